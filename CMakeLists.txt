@@ -1,0 +1,60 @@
+# SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+# SPDX-License-Identifier: BSD-3-Clause
+cmake_minimum_required(VERSION 3.16)
+# C is required: Debian VTK 9.1 (pulled in by PCL's io and visualization) needs MPI's C interface.
+project(pcl_terrain VERSION 0.1.0 LANGUAGES C CXX)
+
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+option(PCL_TERRAIN_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(PCL_TERRAIN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(PCL_TERRAIN_BUILD_APPS "Build the pcl_terrain command-line tool" ON)
+option(PCL_TERRAIN_WITH_VISUALIZATION "Build pcl_terrain_visualization (images of grids and maps)" ON)
+option(PCL_TERRAIN_WITH_LIBUSB "Build the FX6 libusb-1.0 transport" ON)
+option(PCL_TERRAIN_WERROR "Treat compiler warnings as errors (CI)" OFF)
+
+if(NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(PCL_TERRAIN_CCACHE ccache)
+  if(PCL_TERRAIN_CCACHE)
+    set(CMAKE_C_COMPILER_LAUNCHER "${PCL_TERRAIN_CCACHE}")
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${PCL_TERRAIN_CCACHE}")
+  endif()
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+include(PclTerrainWarnings)
+
+set(PCL_TERRAIN_PCL_COMPONENTS common io filters search kdtree sample_consensus segmentation)
+find_package(MPI QUIET COMPONENTS C) # before VTK (through PCL): Debian's VTK config expects it
+find_package(PCL 1.13 REQUIRED COMPONENTS ${PCL_TERRAIN_PCL_COMPONENTS})
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Threads REQUIRED)
+
+set(PCL_TERRAIN_SAMPLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/samples")
+
+add_subdirectory(pcl_terrain)
+add_subdirectory(grabber)
+if(PCL_TERRAIN_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(PCL_TERRAIN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+install(DIRECTORY samples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_terrain/samples
+        PATTERN "CMakeLists.txt" EXCLUDE)
+
+set(PCL_TERRAIN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_terrain)
+install(EXPORT pcl_terrainTargets NAMESPACE pcl_terrain:: DESTINATION ${PCL_TERRAIN_CMAKE_DIR})
+configure_package_config_file(cmake/pcl_terrainConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/pcl_terrainConfig.cmake
+  INSTALL_DESTINATION ${PCL_TERRAIN_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pcl_terrainConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pcl_terrainConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/pcl_terrainConfigVersion.cmake
+        DESTINATION ${PCL_TERRAIN_CMAKE_DIR})

@@ -1,0 +1,105 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/features/lidar_cell_features.h>
+
+#include <pcl/point_types.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pcl_terrain {
+
+namespace detail {
+/** Population standard deviation from sums, clamped against rounding below zero. */
+inline float
+deviation(double sum, double sum_squares, double n)
+{
+  const double mean = sum / n;
+  return static_cast<float>(std::sqrt(std::max(0.0, sum_squares / n - mean * mean)));
+}
+
+inline float
+median(std::vector<float>& values)
+{
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  if (values.size() % 2 == 1)
+    return *middle;
+  const float upper = *middle;
+  const float lower = *std::max_element(values.begin(), middle);
+  return 0.5f * (lower + upper);
+}
+} // namespace detail
+
+template <typename PointT>
+void
+LidarFeatureExtractor<PointT>::compute(LidarCellFeatures& features)
+{
+  static_assert(pcl::traits::has_intensity_v<PointT>,
+                "LidarFeatureExtractor needs a point type with an intensity field");
+  if (!this->initCompute())
+    PCL_TERRAIN_THROW(InvalidParameter,
+                      "[pcl_terrain::LidarFeatureExtractor::compute] no input cloud set");
+  if (grid_ == nullptr)
+    PCL_TERRAIN_THROW(InvalidParameter,
+                      "[pcl_terrain::LidarFeatureExtractor::compute] no terrain grid set");
+  const auto& cloud = *this->input_;
+  const TerrainGrid& grid = *grid_;
+
+  features.cells.clear();
+  for (int c = 0; c < grid.size(); ++c)
+    if (grid.pointCount(c) > 0)
+      features.cells.push_back(c);
+  features.values.resize(static_cast<Eigen::Index>(features.cells.size()), lidar_feature_count);
+
+  const Eigen::Vector3f origin = grid.sensorOrigin();
+  for (std::size_t row = 0; row < features.cells.size(); ++row) {
+    const int cell = features.cells[row];
+    const auto indices = grid.pointIndices(cell);
+    const auto heights = grid.pointHeights(cell);
+    const double n = static_cast<double>(indices.size());
+
+    double h_sum = 0.0, h_squares = 0.0;
+    for (const float h : heights) {
+      h_sum += h;
+      h_squares += static_cast<double>(h) * h;
+    }
+
+    intensities_.clear();
+    double i_sum = 0.0, i_squares = 0.0;
+    for (const auto index : indices) {
+      if (index < 0 || static_cast<std::size_t>(index) >= cloud.size())
+        PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::LidarFeatureExtractor::compute] grid cell "
+                                            << cell << " refers to point " << index
+                                            << " of a cloud with " << cloud.size()
+                                            << " points; build the grid from this cloud");
+      const float intensity = cloud[index].intensity;
+      intensities_.push_back(intensity);
+      i_sum += intensity;
+      i_squares += static_cast<double>(intensity) * intensity;
+    }
+    const auto [i_min, i_max] = std::minmax_element(intensities_.begin(), intensities_.end());
+
+    const Eigen::Vector3f to_origin = origin - grid.cellCentre(cell);
+    const float distance = to_origin.norm();
+
+    auto f = features.values.row(static_cast<Eigen::Index>(row));
+    f[0] = grid.height(cell);
+    f[1] = detail::deviation(h_sum, h_squares, n);
+    f[2] = *i_min;
+    f[3] = *i_max;
+    f[4] = *i_max - *i_min;
+    f[5] = static_cast<float>(i_sum / n);
+    f[6] = detail::median(intensities_);
+    f[7] = detail::deviation(i_sum, i_squares, n);
+    f[8] = distance;
+    f[9] = distance > 0.0f ? std::asin(std::clamp(to_origin.z() / distance, -1.0f, 1.0f)) : 0.0f;
+    f[10] = static_cast<float>(n);
+  }
+  this->deinitCompute();
+}
+
+} // namespace pcl_terrain

@@ -1,0 +1,85 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <pcl_terrain/grid/terrain_grid.h>
+
+#include <pcl/pcl_base.h>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <vector>
+
+namespace pcl_terrain {
+
+/** \brief Number of LiDAR features per cell, x_scan of Eq. 4.4. */
+inline constexpr int lidar_feature_count = 11;
+
+/** \brief Column names of the LiDAR features, in the order of Eq. 4.4. */
+inline constexpr std::array<const char*, lidar_feature_count> lidar_feature_names{
+    "h_max", "h_sigma", "i_min", "i_max", "i_range", "i_mean",
+    "i_median", "i_sigma", "distance", "incidence_angle", "n_points"};
+
+/** \brief The LiDAR features of the non-empty cells of one grid. */
+struct LidarCellFeatures {
+  using Matrix = Eigen::Matrix<float, Eigen::Dynamic, lidar_feature_count, Eigen::RowMajor>;
+  /** \brief Linear indices of the non-empty cells, ascending. */
+  std::vector<int> cells;
+  /** \brief One row per entry of cells, columns as lidar_feature_names. */
+  Matrix values;
+};
+
+/** \brief Computes the 11 LiDAR features of Eq. 4.4 for every non-empty cell of a terrain grid
+ * (§4.3.3).
+ * \details Height features: h_max (maximum height above ground), h_σ. Intensity features: I_min,
+ * I_max, I_r = I_max − I_min, I_μ, I_m (median; the mean of the two middle values for an even
+ * count), I_σ. Cell features: d, the distance of the cell centre (on the ground) to the laser
+ * origin in metres; α, the angle of incidence between the ground plane and the vector from the
+ * cell centre to the laser origin, in radians; N, the number of points. Standard deviations are
+ * population deviations (divided by N), so a one-point cell has h_σ = I_σ = 0.
+ *
+ * Classification uses only TerrainGrid::isClassifiable() cells; the others are computed too so
+ * that batch tools can write and inspect them.
+ * \code
+ * pcl_terrain::LidarFeatureExtractor<pcl::PointXYZI> extractor;
+ * extractor.setInputCloud(filtered);   // the cloud the grid was built from
+ * extractor.setTerrainGrid(grid);
+ * pcl_terrain::LidarCellFeatures features;
+ * extractor.compute(features);
+ * \endcode
+ * \note The grid is held by reference: it must outlive compute().
+ * \ingroup features
+ */
+template <typename PointT>
+class LidarFeatureExtractor : public pcl::PCLBase<PointT> {
+public:
+  using Ptr = pcl::shared_ptr<LidarFeatureExtractor<PointT>>;
+  using ConstPtr = pcl::shared_ptr<const LidarFeatureExtractor<PointT>>;
+  using PointCloud = pcl::PointCloud<PointT>;
+  using PointCloudConstPtr = typename PointCloud::ConstPtr;
+
+  /** \brief Sets the grid whose cells are described (built from the input cloud). */
+  void
+  setTerrainGrid(const TerrainGrid& grid)
+  {
+    grid_ = &grid;
+  }
+
+  /** \brief Computes the features. \param[out] features fully overwritten
+   * \throws InvalidParameter without input cloud or grid
+   * \throws InvalidInput if the grid refers to points the input cloud does not have
+   */
+  void
+  compute(LidarCellFeatures& features);
+
+private:
+  const TerrainGrid* grid_{nullptr};
+  std::vector<float> intensities_; // scratch for the median
+};
+
+} // namespace pcl_terrain
+
+#ifdef PCL_NO_PRECOMPILE
+#include <pcl_terrain/features/impl/lidar_cell_features.hpp>
+#endif

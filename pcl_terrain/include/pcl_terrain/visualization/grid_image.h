@@ -1,0 +1,55 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <pcl_terrain/grid/terrain_grid.h>
+
+#include <opencv2/core/mat.hpp>
+
+#include <string>
+#include <vector>
+
+namespace pcl_terrain {
+
+/** \brief How bird's-eye grid images are drawn. */
+struct GridImageOptions {
+  int pixels_per_cell{8};  ///< side of a cell in the image, pixels (>= 1)
+  float height_min{-0.1f}; ///< height mapped to the first colour of the height ramp, metres
+  float height_max{0.5f};  ///< height mapped to the last colour
+};
+
+/** \brief Draws terrain grids seen from above: forward (x) is up, left (y) is left, the sensor
+ * footprint is marked at the near edge; empty cells are black, cell borders dark grey.
+ * \details Each function returns an 8-bit BGR image (OpenCV's order) with a title bar and a
+ * legend. Use composePanels() to put several side by side.
+ * \ingroup visualization
+ */
+namespace grid_image {
+
+/** \brief Cells coloured by height above ground (blue low … red high). */
+cv::Mat
+height(const TerrainGrid& grid, const GridImageOptions& options = {});
+
+/** \brief Obstacle cells red, classifiable cells green, other non-empty cells grey. */
+cv::Mat
+obstacles(const TerrainGrid& grid, const GridImageOptions& options = {});
+
+/** \brief Cells coloured by class (classColour()).
+ * \param[in] cell_classes a class index per cell (no_class for none), grid.size() entries
+ * \param[in] class_names names of the class indices
+ * \param[in] title the title bar text, e.g. "ground truth"
+ * \throws InvalidParameter if cell_classes has the wrong size or an index out of range
+ */
+cv::Mat
+classes(const TerrainGrid& grid,
+        const std::vector<int>& cell_classes,
+        const std::vector<std::string>& class_names,
+        const std::string& title,
+        const GridImageOptions& options = {});
+
+/** \brief Places images side by side on a common height (shorter ones padded black). */
+cv::Mat
+composePanels(const std::vector<cv::Mat>& panels);
+
+} // namespace grid_image
+} // namespace pcl_terrain

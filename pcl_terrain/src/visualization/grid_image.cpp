@@ -1,0 +1,190 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pcl_terrain/common/parameter_check.h>
+#include <pcl_terrain/common/terrain_classes.h>
+#include <pcl_terrain/visualization/grid_image.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <iomanip>
+#include <sstream>
+
+namespace pcl_terrain::grid_image {
+
+namespace {
+
+constexpr int title_height = 24;
+constexpr int legend_row_height = 18;
+const cv::Scalar background{0, 0, 0};
+const cv::Scalar border{60, 60, 60};
+const cv::Scalar text_colour{235, 235, 235};
+
+cv::Scalar
+bgr(const Rgb& rgb)
+{
+  return {static_cast<double>(rgb[2]), static_cast<double>(rgb[1]), static_cast<double>(rgb[0])};
+}
+
+struct LegendEntry {
+  std::string text;
+  cv::Scalar colour;
+};
+
+/** Draws the cells with `colourOf` (nullopt-like: return false to leave a cell black), a title
+ * bar above and the legend below. */
+cv::Mat
+drawGrid(const TerrainGrid& grid,
+         const GridImageOptions& options,
+         const std::string& title,
+         const std::function<bool(int, cv::Scalar&)>& colourOf,
+         const std::vector<LegendEntry>& legend)
+{
+  check::atLeast("pcl_terrain::grid_image", "pixels_per_cell", options.pixels_per_cell, 1);
+  const int s = options.pixels_per_cell;
+  const int grid_width = std::max(grid.cols() * s, 1);
+  const int grid_height = std::max(grid.rows() * s, 1);
+  const int width = std::max(grid_width, 220);
+  const int height = title_height + grid_height + legend_row_height * static_cast<int>(legend.size()) + 6;
+  cv::Mat image(height, width, CV_8UC3, background);
+  cv::putText(image, title, {4, 17}, cv::FONT_HERSHEY_SIMPLEX, 0.5, text_colour, 1, cv::LINE_AA);
+
+  const int x0 = (width - grid_width) / 2;
+  for (int cell = 0; cell < grid.size(); ++cell) {
+    cv::Scalar colour;
+    if (!colourOf(cell, colour))
+      continue;
+    // Row (x, forward) grows upwards, column (y, left) grows to the left.
+    const int px = x0 + (grid.cols() - 1 - cell % grid.cols()) * s;
+    const int py = title_height + (grid.rows() - 1 - cell / grid.cols()) * s;
+    cv::rectangle(image, cv::Rect(px, py, s, s), colour, cv::FILLED);
+    if (s >= 4)
+      cv::rectangle(image, cv::Rect(px, py, s, s), border, 1);
+  }
+
+  // The sensor footprint (ground-frame origin), where it lies on or below the grid's near edge.
+  const GridGeometry& g = grid.geometry();
+  const float origin_col = (g.y_max - 0.0f) / g.cell_size;
+  const float origin_row = (g.x_min - 0.0f) / g.cell_size; // rows below the near edge
+  const cv::Point origin(x0 + static_cast<int>(origin_col * s),
+                         title_height + grid_height + static_cast<int>(std::max(origin_row, 0.0f) * s));
+  if (origin.x >= 0 && origin.x < width)
+    cv::drawMarker(image, {origin.x, std::min(origin.y, title_height + grid_height - 1)},
+                   {255, 255, 255}, cv::MARKER_TRIANGLE_UP, 10, 2);
+
+  for (std::size_t i = 0; i < legend.size(); ++i) {
+    const int y = title_height + grid_height + 4 + static_cast<int>(i) * legend_row_height;
+    cv::rectangle(image, cv::Rect(4, y + 2, 12, 12), legend[i].colour, cv::FILLED);
+    cv::putText(image, legend[i].text, {22, y + 13}, cv::FONT_HERSHEY_SIMPLEX, 0.42, text_colour,
+                1, cv::LINE_AA);
+  }
+  return image;
+}
+
+cv::Scalar
+heightColour(float height, const GridImageOptions& options)
+{
+  const float span = std::max(options.height_max - options.height_min, 1e-6f);
+  const float t = std::clamp((height - options.height_min) / span, 0.0f, 1.0f);
+  cv::Mat one(1, 1, CV_8UC1, cv::Scalar(std::round(t * 255.0f)));
+  cv::Mat coloured;
+  cv::applyColorMap(one, coloured, cv::COLORMAP_JET);
+  const auto pixel = coloured.at<cv::Vec3b>(0, 0);
+  return {static_cast<double>(pixel[0]), static_cast<double>(pixel[1]), static_cast<double>(pixel[2])};
+}
+
+std::string
+metres(float value)
+{
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(2) << value << " m";
+  return text.str();
+}
+
+} // namespace
+
+cv::Mat
+height(const TerrainGrid& grid, const GridImageOptions& options)
+{
+  return drawGrid(
+      grid, options, "height above ground",
+      [&](int cell, cv::Scalar& colour) {
+        if (grid.pointCount(cell) == 0)
+          return false;
+        colour = heightColour(grid.height(cell), options);
+        return true;
+      },
+      {{"<= " + metres(options.height_min), heightColour(options.height_min, options)},
+       {metres(0.5f * (options.height_min + options.height_max)),
+        heightColour(0.5f * (options.height_min + options.height_max), options)},
+       {">= " + metres(options.height_max), heightColour(options.height_max, options)}});
+}
+
+cv::Mat
+obstacles(const TerrainGrid& grid, const GridImageOptions& options)
+{
+  const cv::Scalar obstacle = bgr(classColour(obstacle_class_name, 0));
+  const cv::Scalar classifiable{60, 170, 60};
+  const cv::Scalar sparse{120, 120, 120};
+  return drawGrid(
+      grid, options, "obstacles",
+      [&](int cell, cv::Scalar& colour) {
+        if (grid.pointCount(cell) == 0)
+          return false;
+        colour = grid.isObstacle(cell) ? obstacle : grid.isClassifiable(cell) ? classifiable : sparse;
+        return true;
+      },
+      {{"obstacle", obstacle}, {"classifiable", classifiable}, {"too few points", sparse}});
+}
+
+cv::Mat
+classes(const TerrainGrid& grid,
+        const std::vector<int>& cell_classes,
+        const std::vector<std::string>& class_names,
+        const std::string& title,
+        const GridImageOptions& options)
+{
+  if (cell_classes.size() != static_cast<std::size_t>(grid.size()))
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::grid_image::classes] "
+                                            << cell_classes.size() << " cell classes for a grid of "
+                                            << grid.size() << " cells");
+  std::vector<LegendEntry> legend;
+  for (std::size_t i = 0; i < class_names.size(); ++i)
+    legend.push_back({class_names[i], bgr(classColour(class_names[i], static_cast<int>(i)))});
+  return drawGrid(
+      grid, options, title,
+      [&](int cell, cv::Scalar& colour) {
+        const int c = cell_classes[cell];
+        if (c == no_class)
+          return false;
+        if (c < 0 || c >= static_cast<int>(class_names.size()))
+          PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::grid_image::classes] cell "
+                                                  << cell << " has class " << c << " of "
+                                                  << class_names.size());
+        colour = legend[c].colour;
+        return true;
+      },
+      legend);
+}
+
+cv::Mat
+composePanels(const std::vector<cv::Mat>& panels)
+{
+  int height = 0;
+  for (const auto& panel : panels)
+    height = std::max(height, panel.rows);
+  std::vector<cv::Mat> padded;
+  for (const auto& panel : panels) {
+    cv::Mat p;
+    cv::copyMakeBorder(panel, p, 0, height - panel.rows, 0, 8, cv::BORDER_CONSTANT, background);
+    padded.push_back(p);
+  }
+  cv::Mat image;
+  if (!padded.empty())
+    cv::hconcat(padded, image);
+  return image;
+}
+
+} // namespace pcl_terrain::grid_image

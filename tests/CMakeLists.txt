@@ -1,0 +1,34 @@
+# SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+# SPDX-License-Identifier: BSD-3-Clause
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(PCL_TERRAIN_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Real data sets for development (tests that need them skip when absent)")
+
+# pcl_terrain_add_test(<name> SOURCES <files…> [LIBS <targets…>] [LABELS <labels…>])
+# One GoogleTest executable per module; data paths come in as compile definitions.
+function(pcl_terrain_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE pcl_terrain ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/common)
+  target_compile_definitions(${name} PRIVATE
+    PCL_TERRAIN_SAMPLES_DIR="${PCL_TERRAIN_SAMPLES_DIR}"
+    PCL_TERRAIN_SHARED_DATA_DIR="${PCL_TERRAIN_SHARED_DATA_DIR}"
+    PCL_TERRAIN_TOOL="$<$<TARGET_EXISTS:pcl_terrain_tool>:$<TARGET_FILE:pcl_terrain_tool>>")
+  pcl_terrain_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+file(GLOB PCL_TERRAIN_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir IN LISTS PCL_TERRAIN_TEST_DIRS)
+  get_filename_component(dir_name ${dir} NAME)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT dir_name STREQUAL "benchmarks")
+    add_subdirectory(${dir_name})
+  endif()
+endforeach()
+
+if(PCL_TERRAIN_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
