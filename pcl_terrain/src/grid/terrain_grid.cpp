@@ -8,15 +8,15 @@
 namespace pcl_terrain {
 
 void
-GridGeometry::validate() const
+GridGeometry::validate(const std::string& prefix) const
 {
   constexpr const char* where = "pcl_terrain::GridGeometry";
-  check::greater(where, "cell_size", cell_size, 0.0f);
-  check::greater(where, "x_max", x_max, x_min);
-  check::greater(where, "y_max", y_max, y_min);
+  check::greater(where, prefix + "cell_size", cell_size, 0.0f);
+  check::greater(where, prefix + "x_max", x_max, x_min);
+  check::greater(where, prefix + "y_max", y_max, y_min);
   // A grid of a million cells is a configuration mistake, not a terrain grid.
   const double cells = std::ceil((x_max - x_min) / cell_size) * std::ceil((y_max - y_min) / cell_size);
-  check::inRange(where, "number of cells", cells, 1.0, 1e6);
+  check::inRange(where, prefix + "number of cells", cells, 1.0, 1e6);
 }
 
 int

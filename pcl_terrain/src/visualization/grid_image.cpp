@@ -2,7 +2,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <pcl_terrain/common/parameter_check.h>
 #include <pcl_terrain/common/terrain_classes.h>
+#include <pcl_terrain/io/atomic_file.h>
 #include <pcl_terrain/visualization/grid_image.h>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include <opencv2/imgproc.hpp>
 
@@ -185,6 +188,22 @@ composePanels(const std::vector<cv::Mat>& panels)
   if (!padded.empty())
     cv::hconcat(padded, image);
   return image;
+}
+
+void
+writePng(const std::string& path, const cv::Mat& image)
+{
+  io::writeAtomically(path, [&](const std::string& temporary) {
+    bool written = false;
+    try {
+      written = cv::imwrite(temporary, image);
+    }
+    catch (const cv::Exception& e) {
+      PCL_TERRAIN_THROW(IoError, path << ": cannot write the PNG image: " << e.what());
+    }
+    if (!written)
+      PCL_TERRAIN_THROW(IoError, path << ": cannot write the PNG image");
+  });
 }
 
 } // namespace pcl_terrain::grid_image

@@ -6,6 +6,7 @@
 
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace pcl_terrain {
 
@@ -47,7 +48,28 @@ private:
  * \ingroup common
  */
 class InvalidParameter : public Error {
+public:
   using Error::Error;
+
+  /** \brief An error about the named parameter (e.g. `grid.cell_size`), so that a config reader
+   * can point at the line that set it. */
+  InvalidParameter(const std::string& message,
+                   std::string parameter,
+                   const char* file_name,
+                   const char* function_name,
+                   unsigned line_number)
+  : Error(message, file_name, function_name, line_number), parameter_(std::move(parameter))
+  {}
+
+  /** \brief The parameter's name, or empty when the error is not about a single parameter. */
+  const std::string&
+  parameter() const noexcept
+  {
+    return parameter_;
+  }
+
+private:
+  std::string parameter_;
 };
 
 /** \brief Input data cannot be used: corrupt or truncated file, mismatched labels, no plane.

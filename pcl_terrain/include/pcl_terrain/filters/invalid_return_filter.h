@@ -31,7 +31,15 @@ public:
   using ConstPtr = pcl::shared_ptr<const InvalidReturnFilter<PointT>>;
   using PointCloud = typename pcl::FilterIndices<PointT>::PointCloud;
 
-  InvalidReturnFilter() { this->filter_name_ = "InvalidReturnFilter"; }
+  /** \brief Constructs the filter.
+   * \param[in] extract_removed_indices whether removed indices are kept (getRemovedIndices());
+   * setKeepOrganized(true) needs them
+   */
+  explicit InvalidReturnFilter(bool extract_removed_indices = false)
+  : pcl::FilterIndices<PointT>(extract_removed_indices)
+  {
+    this->filter_name_ = "InvalidReturnFilter";
+  }
 
   /** \brief Whether a non-positive intensity marks a point invalid (default true, as on the FX6).
    * \note Has no effect for point types without an intensity field.

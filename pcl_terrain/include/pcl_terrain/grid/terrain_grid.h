@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace pcl_terrain {
@@ -24,9 +25,9 @@ struct GridGeometry {
   float y_max{4.0f};     ///< left edge
   float cell_size{0.2f}; ///< side of a cell, metres (20 cm, §4.6)
 
-  /** \brief Throws InvalidParameter naming the first invalid field. */
+  /** \brief Throws InvalidParameter naming the first invalid field, as prefix + field name. */
   void
-  validate() const;
+  validate(const std::string& prefix = "") const;
   /** \brief Number of rows (along x). */
   int
   rows() const;

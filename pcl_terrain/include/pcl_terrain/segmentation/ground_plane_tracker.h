@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 
 namespace pcl_terrain {
 
@@ -19,6 +20,28 @@ struct SensorMounting {
   float pitch_rad{0.0f};
   /** \brief Roll, radians (about the sensor's x axis, left side up positive). */
   float roll_rad{0.0f};
+};
+
+/** \brief Parameters of GroundPlaneTracker; defaults are the dissertation's (§4.6) where it gives them. */
+struct GroundPlaneTrackerParameters {
+  /** \brief d_min: only points this close to the reference plane are fitted, metres (0.1, §4.6). */
+  float candidate_distance{0.1f};
+  /** \brief MSAC inlier threshold, metres (0.1, §4.6). */
+  float msac_distance{0.1f};
+  /** \brief MSAC iterations at most (100, §4.6). */
+  int max_iterations{100};
+  /** \brief m: the reference is updated only if |P̄|/|P| >= this. The dissertation gives no
+   * value; 0.2 keeps frames dominated by obstacles from moving the reference. */
+  float min_candidate_fraction{0.2f};
+  /** \brief Running-average weight limit: k stops growing here, so the reference keeps
+   * following a slowly changing ground. 0 = unlimited, the dissertation's plain average. */
+  int max_average_count{0};
+  /** \brief Initial reference plane; unset = zero plane, i.e. first frame fitted unrestricted. */
+  std::optional<SensorMounting> mounting;
+
+  /** \brief Throws InvalidParameter naming the first invalid field, as prefix + field name. */
+  void
+  validate(const std::string& prefix = "") const;
 };
 
 /** \brief The ground plane of one frame, as found by GroundPlaneTracker. */
@@ -73,27 +96,8 @@ public:
   using PointCloud = pcl::PointCloud<PointT>;
   using PointCloudConstPtr = typename PointCloud::ConstPtr;
 
-  /** \brief Tracker parameters; defaults are the dissertation's (§4.6) where it gives them. */
-  struct Parameters {
-    /** \brief d_min: only points this close to the reference plane are fitted, metres (0.1, §4.6). */
-    float candidate_distance{0.1f};
-    /** \brief MSAC inlier threshold, metres (0.1, §4.6). */
-    float msac_distance{0.1f};
-    /** \brief MSAC iterations at most (100, §4.6). */
-    int max_iterations{100};
-    /** \brief m: the reference is updated only if |P̄|/|P| >= this. The dissertation gives no
-     * value; 0.2 keeps frames dominated by obstacles from moving the reference. */
-    float min_candidate_fraction{0.2f};
-    /** \brief Running-average weight limit: k stops growing here, so the reference keeps
-     * following a slowly changing ground. 0 = unlimited, the dissertation's plain average. */
-    int max_average_count{0};
-    /** \brief Initial reference plane; unset = zero plane, i.e. first frame fitted unrestricted. */
-    std::optional<SensorMounting> mounting;
-
-    /** \brief Throws InvalidParameter naming the first invalid field. */
-    void
-    validate() const;
-  };
+  /** \brief The tracker's parameters (GroundPlaneTrackerParameters). */
+  using Parameters = GroundPlaneTrackerParameters;
 
   /** \brief Constructs the tracker. \throws InvalidParameter for invalid parameters */
   explicit GroundPlaneTracker(const Parameters& parameters = Parameters());

@@ -51,5 +51,11 @@ classes(const TerrainGrid& grid,
 cv::Mat
 composePanels(const std::vector<cv::Mat>& panels);
 
+/** \brief Writes an image as PNG atomically (io::writeAtomically()).
+ * \throws IoError if it cannot be written
+ */
+void
+writePng(const std::string& path, const cv::Mat& image);
+
 } // namespace grid_image
 } // namespace pcl_terrain

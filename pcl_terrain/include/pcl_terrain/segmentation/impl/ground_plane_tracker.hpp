@@ -14,20 +14,6 @@
 namespace pcl_terrain {
 
 template <typename PointT>
-void
-GroundPlaneTracker<PointT>::Parameters::validate() const
-{
-  constexpr const char* where = "pcl_terrain::GroundPlaneTracker::Parameters";
-  check::atLeast(where, "candidate_distance", candidate_distance, 0.0f);
-  check::greater(where, "msac_distance", msac_distance, 0.0f);
-  check::atLeast(where, "max_iterations", max_iterations, 1);
-  check::inRange(where, "min_candidate_fraction", min_candidate_fraction, 0.0f, 1.0f);
-  check::atLeast(where, "max_average_count", max_average_count, 0);
-  if (mounting)
-    check::greater(where, "mounting.height", mounting->height_m, 0.0f);
-}
-
-template <typename PointT>
 GroundPlaneTracker<PointT>::GroundPlaneTracker(const Parameters& parameters)
 : parameters_(parameters)
 {

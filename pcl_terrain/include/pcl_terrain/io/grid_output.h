@@ -1,0 +1,51 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <pcl_terrain/features/lidar_cell_features.h>
+#include <pcl_terrain/grid/terrain_grid.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <string>
+#include <vector>
+
+namespace pcl_terrain::io {
+
+/** \brief The per-cell table of a grid as CSV (docs/formats.md): one row per non-empty cell with
+ * `cell,row,col,x,y`, the 11 features of Eq. 4.4, `obstacle,classifiable` (0/1) and
+ * `ground_truth` (class name; empty when the cell has no labelled point or there are no labels).
+ * \param[in] cell_labels a class per cell, or empty for no ground truth
+ * \param[in] class_names names of the class indices in cell_labels
+ * \ingroup io
+ */
+std::string
+cellTableCsv(const TerrainGrid& grid,
+             const LidarCellFeatures& features,
+             const std::vector<int>& cell_labels,
+             const std::vector<std::string>& class_names);
+
+/** \brief What became of each point of a frame, as stored in the grid cloud's `status` field. */
+enum class PointStatus : std::uint8_t {
+  invalid = 0, ///< non-finite or intensity 0
+  outlier = 1, ///< removed by radius outlier removal
+  outside = 2, ///< kept, but outside the grid extent
+  in_cell = 3  ///< kept and in a cell
+};
+
+/** \brief Writes the frame's cloud as binary PCD with the fields x y z intensity (the input,
+ * organization kept), `cell` (linear cell index or -1), `label` (ground-truth class index per
+ * point or -1) and `status` (PointStatus), atomically.
+ * \param[in] point_labels class per point, or empty
+ * \param[in] kept indices of the points that passed filtering
+ * \throws IoError if the file cannot be written
+ */
+void
+writeGridCloud(const std::string& path,
+               const pcl::PointCloud<pcl::PointXYZI>& cloud,
+               const pcl::Indices& kept,
+               const TerrainGrid& grid,
+               const std::vector<int>& point_labels);
+
+} // namespace pcl_terrain::io

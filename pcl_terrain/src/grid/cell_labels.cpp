@@ -1,0 +1,37 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/common/terrain_classes.h>
+#include <pcl_terrain/grid/cell_labels.h>
+
+#include <algorithm>
+
+namespace pcl_terrain {
+
+std::vector<int>
+majorityCellLabels(const TerrainGrid& grid, const std::vector<int>& point_labels, int class_count)
+{
+  std::vector<int> cell_labels(static_cast<std::size_t>(grid.size()), no_class);
+  std::vector<int> votes(static_cast<std::size_t>(std::max(class_count, 0)));
+  for (int cell = 0; cell < grid.size(); ++cell) {
+    std::fill(votes.begin(), votes.end(), 0);
+    for (const auto index : grid.pointIndices(cell)) {
+      if (index < 0 || static_cast<std::size_t>(index) >= point_labels.size())
+        PCL_TERRAIN_THROW(InvalidInput, "cell " << cell << " has point " << index << " but there are "
+                                                << point_labels.size() << " point labels");
+      const int label = point_labels[static_cast<std::size_t>(index)];
+      if (label == no_class)
+        continue;
+      if (label < 0 || label >= class_count)
+        PCL_TERRAIN_THROW(InvalidInput, "point " << index << " has label " << label << "; expected "
+                                                 << no_class << " or a class in [0, " << class_count << ")");
+      ++votes[static_cast<std::size_t>(label)];
+    }
+    const auto best = std::max_element(votes.begin(), votes.end());
+    if (best != votes.end() && *best > 0)
+      cell_labels[static_cast<std::size_t>(cell)] = static_cast<int>(best - votes.begin());
+  }
+  return cell_labels;
+}
+
+} // namespace pcl_terrain

@@ -1,0 +1,109 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/common/terrain_classes.h>
+#include <pcl_terrain/io/atomic_file.h>
+#include <pcl_terrain/io/grid_output.h>
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/common/point_tests.h>
+#include <pcl/io/pcd_io.h>
+
+#include <cstring>
+#include <sstream>
+
+namespace pcl_terrain::io {
+
+std::string
+cellTableCsv(const TerrainGrid& grid,
+             const LidarCellFeatures& features,
+             const std::vector<int>& cell_labels,
+             const std::vector<std::string>& class_names)
+{
+  std::ostringstream csv;
+  csv.precision(7);
+  csv << "cell,row,col,x,y";
+  for (const char* name : lidar_feature_names)
+    csv << ',' << name;
+  csv << ",obstacle,classifiable,ground_truth\n";
+  for (std::size_t i = 0; i < features.cells.size(); ++i) {
+    const int cell = features.cells[i];
+    const Eigen::Vector3f centre = grid.cellCentre(cell);
+    csv << cell << ',' << cell / grid.cols() << ',' << cell % grid.cols() << ',' << centre.x() << ','
+        << centre.y();
+    for (int f = 0; f < lidar_feature_count; ++f)
+      csv << ',' << features.values(static_cast<Eigen::Index>(i), f);
+    csv << ',' << grid.isObstacle(cell) << ',' << grid.isClassifiable(cell) << ',';
+    if (!cell_labels.empty() && cell_labels[static_cast<std::size_t>(cell)] != no_class)
+      csv << class_names.at(static_cast<std::size_t>(cell_labels[static_cast<std::size_t>(cell)]));
+    csv << '\n';
+  }
+  return csv.str();
+}
+
+namespace {
+void
+addField(pcl::PCLPointCloud2& cloud, const char* name, std::uint8_t datatype, std::uint32_t size)
+{
+  pcl::PCLPointField field;
+  field.name = name;
+  field.offset = cloud.point_step;
+  field.datatype = datatype;
+  field.count = 1;
+  cloud.fields.push_back(field);
+  cloud.point_step += size;
+}
+} // namespace
+
+void
+writeGridCloud(const std::string& path,
+               const pcl::PointCloud<pcl::PointXYZI>& cloud,
+               const pcl::Indices& kept,
+               const TerrainGrid& grid,
+               const std::vector<int>& point_labels)
+{
+  std::vector<std::int32_t> cells(cloud.size(), -1);
+  std::vector<std::uint8_t> status(cloud.size(), static_cast<std::uint8_t>(PointStatus::invalid));
+  for (const auto index : kept)
+    status[static_cast<std::size_t>(index)] = static_cast<std::uint8_t>(PointStatus::outside);
+  for (int cell = 0; cell < grid.size(); ++cell)
+    for (const auto index : grid.pointIndices(cell)) {
+      cells[static_cast<std::size_t>(index)] = cell;
+      status[static_cast<std::size_t>(index)] = static_cast<std::uint8_t>(PointStatus::in_cell);
+    }
+  // Points that passed the invalid-return filter but not the outlier filter.
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (status[i] == static_cast<std::uint8_t>(PointStatus::invalid) && pcl::isXYZFinite(cloud[i]) &&
+        cloud[i].intensity > 0.0f)
+      status[i] = static_cast<std::uint8_t>(PointStatus::outlier);
+
+  pcl::PCLPointCloud2 out;
+  out.width = cloud.width;
+  out.height = cloud.height;
+  out.is_dense = false;
+  addField(out, "x", pcl::PCLPointField::FLOAT32, 4);
+  addField(out, "y", pcl::PCLPointField::FLOAT32, 4);
+  addField(out, "z", pcl::PCLPointField::FLOAT32, 4);
+  addField(out, "intensity", pcl::PCLPointField::FLOAT32, 4);
+  addField(out, "cell", pcl::PCLPointField::INT32, 4);
+  addField(out, "label", pcl::PCLPointField::INT32, 4);
+  addField(out, "status", pcl::PCLPointField::UINT8, 1);
+  out.row_step = out.point_step * out.width;
+  out.data.resize(static_cast<std::size_t>(out.point_step) * cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    std::uint8_t* p = out.data.data() + i * out.point_step;
+    const float xyzi[4] = {cloud[i].x, cloud[i].y, cloud[i].z, cloud[i].intensity};
+    const std::int32_t label = point_labels.empty() ? no_class : point_labels[i];
+    std::memcpy(p, xyzi, sizeof(xyzi));
+    std::memcpy(p + 16, &cells[i], 4);
+    std::memcpy(p + 20, &label, 4);
+    p[24] = status[i];
+  }
+  writeAtomically(path, [&](const std::string& temporary) {
+    pcl::PCDWriter writer;
+    if (writer.writeBinary(temporary, out) != 0)
+      PCL_TERRAIN_THROW(IoError, path << ": cannot write the PCD file");
+  });
+}
+
+} // namespace pcl_terrain::io
