@@ -45,8 +45,7 @@ if(PCL_TERRAIN_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-install(DIRECTORY samples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_terrain/samples
-        PATTERN "CMakeLists.txt" EXCLUDE)
+install(DIRECTORY samples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_terrain/samples)
 
 set(PCL_TERRAIN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_terrain)
 install(EXPORT pcl_terrainTargets NAMESPACE pcl_terrain:: DESTINATION ${PCL_TERRAIN_CMAKE_DIR})

@@ -53,6 +53,38 @@ addField(pcl::PCLPointCloud2& cloud, const char* name, std::uint8_t datatype, st
   cloud.fields.push_back(field);
   cloud.point_step += size;
 }
+
+/** A PCLPointCloud2 of the cloud's size with x y z intensity filled in; more fields may follow. */
+pcl::PCLPointCloud2
+xyziBlob(const pcl::PointCloud<pcl::PointXYZI>& cloud, std::uint32_t extra_bytes)
+{
+  pcl::PCLPointCloud2 out;
+  out.width = cloud.width;
+  out.height = cloud.height;
+  out.is_dense = cloud.is_dense;
+  addField(out, "x", pcl::PCLPointField::FLOAT32, 4);
+  addField(out, "y", pcl::PCLPointField::FLOAT32, 4);
+  addField(out, "z", pcl::PCLPointField::FLOAT32, 4);
+  addField(out, "intensity", pcl::PCLPointField::FLOAT32, 4);
+  const std::uint32_t step = out.point_step + extra_bytes;
+  out.row_step = step * out.width;
+  out.data.resize(static_cast<std::size_t>(step) * cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const float xyzi[4] = {cloud[i].x, cloud[i].y, cloud[i].z, cloud[i].intensity};
+    std::memcpy(out.data.data() + i * step, xyzi, sizeof(xyzi));
+  }
+  return out;
+}
+
+void
+writePcdAtomically(const std::string& path, const pcl::PCLPointCloud2& blob)
+{
+  writeAtomically(path, [&](const std::string& temporary) {
+    pcl::PCDWriter writer;
+    if (writer.writeBinary(temporary, blob) != 0)
+      PCL_TERRAIN_THROW(IoError, path << ": cannot write the PCD file");
+  });
+}
 } // namespace
 
 void
@@ -77,33 +109,36 @@ writeGridCloud(const std::string& path,
         cloud[i].intensity > 0.0f)
       status[i] = static_cast<std::uint8_t>(PointStatus::outlier);
 
-  pcl::PCLPointCloud2 out;
-  out.width = cloud.width;
-  out.height = cloud.height;
+  pcl::PCLPointCloud2 out = xyziBlob(cloud, 9);
   out.is_dense = false;
-  addField(out, "x", pcl::PCLPointField::FLOAT32, 4);
-  addField(out, "y", pcl::PCLPointField::FLOAT32, 4);
-  addField(out, "z", pcl::PCLPointField::FLOAT32, 4);
-  addField(out, "intensity", pcl::PCLPointField::FLOAT32, 4);
   addField(out, "cell", pcl::PCLPointField::INT32, 4);
   addField(out, "label", pcl::PCLPointField::INT32, 4);
   addField(out, "status", pcl::PCLPointField::UINT8, 1);
-  out.row_step = out.point_step * out.width;
-  out.data.resize(static_cast<std::size_t>(out.point_step) * cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     std::uint8_t* p = out.data.data() + i * out.point_step;
-    const float xyzi[4] = {cloud[i].x, cloud[i].y, cloud[i].z, cloud[i].intensity};
     const std::int32_t label = point_labels.empty() ? no_class : point_labels[i];
-    std::memcpy(p, xyzi, sizeof(xyzi));
     std::memcpy(p + 16, &cells[i], 4);
     std::memcpy(p + 20, &label, 4);
     p[24] = status[i];
   }
-  writeAtomically(path, [&](const std::string& temporary) {
-    pcl::PCDWriter writer;
-    if (writer.writeBinary(temporary, out) != 0)
-      PCL_TERRAIN_THROW(IoError, path << ": cannot write the PCD file");
-  });
+  writePcdAtomically(path, out);
+}
+
+void
+writeLabeledPcd(const std::string& path,
+                const pcl::PointCloud<pcl::PointXYZI>& cloud,
+                const std::vector<std::uint32_t>& raw_labels)
+{
+  if (!raw_labels.empty() && raw_labels.size() != cloud.size())
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::io::writeLabeledPcd] " << raw_labels.size()
+                                            << " labels for " << cloud.size() << " points");
+  pcl::PCLPointCloud2 out = xyziBlob(cloud, raw_labels.empty() ? 0 : 4);
+  if (!raw_labels.empty()) {
+    addField(out, "label", pcl::PCLPointField::UINT32, 4);
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      std::memcpy(out.data.data() + i * out.point_step + 16, &raw_labels[i], 4);
+  }
+  writePcdAtomically(path, out);
 }
 
 } // namespace pcl_terrain::io

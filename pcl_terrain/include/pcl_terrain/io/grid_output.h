@@ -48,4 +48,15 @@ writeGridCloud(const std::string& path,
                const TerrainGrid& grid,
                const std::vector<int>& point_labels);
 
+/** \brief Writes a cloud as binary PCD with the fields x y z intensity and, if `raw_labels` is
+ * not empty, `label` (uint32, one raw dataset id per point, as io::readCloud() reads it back
+ * through a label map), atomically; organization is kept.
+ * \throws InvalidParameter if raw_labels is neither empty nor one per point
+ * \throws IoError if the file cannot be written
+ */
+void
+writeLabeledPcd(const std::string& path,
+                const pcl::PointCloud<pcl::PointXYZI>& cloud,
+                const std::vector<std::uint32_t>& raw_labels);
+
 } // namespace pcl_terrain::io

@@ -1,0 +1,62 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include "input_files.h"
+
+#include <pcl_terrain/common/error.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+
+namespace pcl_terrain::apps {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string>
+expandInputs(const std::vector<std::string>& paths, const std::vector<std::string>& extensions)
+{
+  std::vector<std::string> files;
+  for (const auto& path : paths) {
+    if (!fs::is_directory(path)) {
+      files.push_back(path);
+      continue;
+    }
+    std::vector<std::string> found;
+    for (const auto& entry : fs::directory_iterator(path))
+      if (entry.is_regular_file() &&
+          std::find(extensions.begin(), extensions.end(), entry.path().extension().string()) != extensions.end())
+        found.push_back(entry.path().string());
+    if (found.empty()) {
+      std::string list;
+      for (const auto& extension : extensions)
+        list += (list.empty() ? "" : ", ") + extension;
+      PCL_TERRAIN_THROW(InvalidInput, path << ": folder holds no input file (" << list << ")");
+    }
+    std::sort(found.begin(), found.end());
+    files.insert(files.end(), found.begin(), found.end());
+  }
+  return files;
+}
+
+std::vector<std::string>
+uniqueStems(const std::vector<std::string>& inputs)
+{
+  std::map<std::string, int> seen;
+  std::vector<std::string> stems;
+  for (const auto& input : inputs) {
+    const std::string stem = fs::path(input).stem().string();
+    const int count = ++seen[stem];
+    stems.push_back(count == 1 ? stem : stem + "_" + std::to_string(count));
+  }
+  return stems;
+}
+
+std::string
+errorMessage(const std::exception& error, const std::string& input)
+{
+  const auto* own = dynamic_cast<const Error*>(&error);
+  const std::string message = own != nullptr ? own->message() : error.what();
+  return message.find(input) != std::string::npos ? message : input + ": " + message;
+}
+
+} // namespace pcl_terrain::apps

@@ -1,0 +1,28 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <exception>
+#include <string>
+#include <vector>
+
+namespace pcl_terrain::apps {
+
+/** \brief Files named on the command line, with each folder replaced by its files whose
+ * extension is one of `extensions`, sorted by name (frames of a drive in order).
+ * \throws InvalidInput if a folder holds no such file
+ */
+std::vector<std::string>
+expandInputs(const std::vector<std::string>& paths, const std::vector<std::string>& extensions);
+
+/** \brief Output name stems for the inputs: the file stem, with `_2`, `_3`… appended where two
+ * inputs share one, so that no output overwrites another. */
+std::vector<std::string>
+uniqueStems(const std::vector<std::string>& inputs);
+
+/** \brief The message of an error while processing `input`, prefixed with the input's path unless
+ * the message already names it. */
+std::string
+errorMessage(const std::exception& error, const std::string& input);
+
+} // namespace pcl_terrain::apps
