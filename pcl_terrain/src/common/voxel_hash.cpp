@@ -62,7 +62,10 @@ VoxelHash::VoxelHash(const std::vector<Eigen::Vector3f>& positions,
 }
 
 int
-VoxelHash::countWithin(const Eigen::Vector3f& query, int self, int limit) const
+VoxelHash::countWithinSquared(const Eigen::Vector3f& query,
+                              int self,
+                              int limit,
+                              float max_squared_distance) const
 {
   const Key centre = keyOf(query);
   int count = 0;
@@ -73,7 +76,7 @@ VoxelHash::countWithin(const Eigen::Vector3f& query, int self, int limit) const
         if (voxel == voxels_.end())
           continue;
         for (std::uint32_t i = voxel->second.begin; i < voxel->second.end; ++i) {
-          if (ids_[i] == self || (positions_[i] - query).squaredNorm() > radius_squared_)
+          if (ids_[i] == self || (positions_[i] - query).squaredNorm() > max_squared_distance)
             continue;
           if (++count >= limit)
             return count;

@@ -35,7 +35,18 @@ public:
    * \return min(limit, number of such points)
    */
   int
-  countWithin(const Eigen::Vector3f& query, int self, int limit) const;
+  countWithin(const Eigen::Vector3f& query, int self, int limit) const
+  {
+    return countWithinSquared(query, self, limit, radius_squared_);
+  }
+
+  /** \brief Counts the points with squared distance <= max_squared_distance of query, not
+   * counting id `self`; lets a caller reproduce another library's rounding at the radius.
+   * \param[in] max_squared_distance at most radius² (points beyond the 27 cubes are not seen)
+   * \return min(limit, number of such points)
+   */
+  int
+  countWithinSquared(const Eigen::Vector3f& query, int self, int limit, float max_squared_distance) const;
 
 private:
   using Key = std::array<std::int32_t, 3>;

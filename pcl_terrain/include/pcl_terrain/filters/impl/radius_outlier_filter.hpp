@@ -9,9 +9,26 @@
 #include <pcl/common/point_tests.h>
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 namespace pcl_terrain {
+
+namespace detail {
+/** The largest squared distance that pcl::RadiusOutlierRemoval counts as within the radius, so
+ * that `d² <= limit` reproduces its decision exactly, also for neighbours at the radius itself.
+ * For a dense cloud it takes the k-d tree's float d² of the (m+1)-th nearest point and keeps
+ * the point if d² <= r² in double; otherwise FLANN's radius search counts d² < float(r²). */
+inline float
+pclSquaredRadiusLimit(double radius, bool dense)
+{
+  const double squared = radius * radius;
+  const float rounded = static_cast<float>(squared);
+  if (dense)
+    return static_cast<double>(rounded) > squared ? std::nextafter(rounded, 0.0f) : rounded;
+  return std::nextafter(rounded, 0.0f);
+}
+} // namespace detail
 
 template <typename PointT>
 void
@@ -44,7 +61,7 @@ void
 RadiusOutlierFilter<PointT>::applyFilter(pcl::Indices& indices)
 {
   const auto& cloud = *this->input_;
-  const float radius_squared = static_cast<float>(radius_ * radius_);
+  const float radius_squared = detail::pclSquaredRadiusLimit(radius_, cloud.is_dense);
   const bool organized = cloud.isOrganized();
   const int width = static_cast<int>(cloud.width);
   const int height = static_cast<int>(cloud.height);
@@ -64,7 +81,8 @@ RadiusOutlierFilter<PointT>::applyFilter(pcl::Indices& indices)
         }
       voxel_hash.emplace(positions, ids, static_cast<float>(radius_));
     }
-    return voxel_hash->countWithin(cloud[index].getVector3fMap(), index, min_neighbors_);
+    return voxel_hash->countWithinSquared(cloud[index].getVector3fMap(), index, min_neighbors_,
+                                          radius_squared);
   };
   const auto windowCount = [&](int index) {
     const int row = index / width;

@@ -1,0 +1,82 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+// Seeded input clouds shared by the unit tests and the benchmarks.
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <limits>
+#include <random>
+
+namespace pcl_terrain_test {
+
+/** \brief A cloud of `size` points in the cube [0, extent]³: half of them in a few Gaussian
+ * clusters (dense, mostly kept by an outlier filter), half uniform (sparse, mostly removed), so
+ * that a radius filter has both outcomes to get right. Intensities uniform in (0, 1].
+ */
+template <typename PointT = pcl::PointXYZI>
+typename pcl::PointCloud<PointT>::Ptr
+randomClusteredCloud(std::size_t size, float extent, std::mt19937& rng)
+{
+  auto cloud = pcl::make_shared<pcl::PointCloud<PointT>>();
+  std::uniform_real_distribution<float> uniform(0.0f, extent);
+  std::uniform_real_distribution<float> unit(std::numeric_limits<float>::min(), 1.0f);
+  std::normal_distribution<float> spread(0.0f, 0.04f * extent);
+  constexpr int cluster_count = 5;
+  Eigen::Vector3f centres[cluster_count];
+  for (auto& centre : centres)
+    centre = {uniform(rng), uniform(rng), uniform(rng)};
+  cloud->reserve(size);
+  for (std::size_t i = 0; i < size; ++i) {
+    PointT point;
+    if (i % 2 == 0) {
+      const Eigen::Vector3f& centre = centres[(i / 2) % cluster_count];
+      point.getVector3fMap() = centre + Eigen::Vector3f(spread(rng), spread(rng), spread(rng));
+    }
+    else {
+      point.getVector3fMap() = Eigen::Vector3f(uniform(rng), uniform(rng), uniform(rng));
+    }
+    if constexpr (pcl::traits::has_intensity_v<PointT>)
+      point.intensity = unit(rng);
+    cloud->push_back(point);
+  }
+  cloud->is_dense = true;
+  return cloud;
+}
+
+/** \brief Sets about `fraction` of the points' coordinates to NaN (and a few to ±Inf), marking
+ * the cloud not dense. */
+template <typename PointT>
+void
+corruptPoints(pcl::PointCloud<PointT>& cloud, float fraction, std::mt19937& rng)
+{
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (auto& point : cloud) {
+    const float draw = unit(rng);
+    if (draw < 0.8f * fraction)
+      point.x = point.y = point.z = std::numeric_limits<float>::quiet_NaN();
+    else if (draw < 0.9f * fraction)
+      point.y = std::numeric_limits<float>::infinity();
+    else if (draw < fraction)
+      point.z = -std::numeric_limits<float>::infinity();
+  }
+  cloud.is_dense = false;
+}
+
+/** \brief The same points in the same order as one row (width = size, height = 1). */
+template <typename PointT>
+typename pcl::PointCloud<PointT>::Ptr
+unorganizedCopy(const pcl::PointCloud<PointT>& cloud)
+{
+  auto copy = pcl::make_shared<pcl::PointCloud<PointT>>(cloud);
+  copy->width = static_cast<std::uint32_t>(copy->size());
+  copy->height = 1;
+  return copy;
+}
+
+} // namespace pcl_terrain_test
