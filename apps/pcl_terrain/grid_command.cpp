@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -38,7 +39,7 @@ struct GridOptions {
   bool sequence{false};
   bool save_cloud{false};
   bool no_png{false};
-  int pixels_per_cell{8};
+  int pixels_per_cell{0}; // 0: as many as keep a panel within about 1000 pixels, at most 8
 };
 
 json
@@ -70,7 +71,8 @@ processInput(const std::string& input,
   outputs["cells_csv"] = csv_path;
   if (!options.no_png) {
     GridImageOptions image_options;
-    image_options.pixels_per_cell = options.pixels_per_cell;
+    image_options.pixels_per_cell =
+        options.pixels_per_cell > 0 ? options.pixels_per_cell : std::clamp(1000 / std::max(grid.rows(), grid.cols()), 1, 8);
     std::vector<cv::Mat> panels{grid_image::height(grid, image_options), grid_image::obstacles(grid, image_options)};
     if (has_labels)
       panels.push_back(grid_image::classes(grid, cell_labels, labeled.class_names, "ground truth", image_options));
@@ -199,8 +201,8 @@ setupGrid(CLI::App& app)
   grid->add_flag("--save-cloud", options->save_cloud,
                  "Also write each cloud with per-point cell, label and status (.cloud.pcd)");
   grid->add_flag("--no-png", options->no_png, "Do not draw the bird's-eye PNG");
-  grid->add_option("--pixels-per-cell", options->pixels_per_cell, "Cell size in the PNG, pixels")
-      ->capture_default_str()
+  grid->add_option("--pixels-per-cell", options->pixels_per_cell,
+                   "Cell size in the PNG, pixels (default: fit a panel into about 1000 pixels)")
       ->check(CLI::Range(1, 64));
   grid->add_option("--report", options->report_file, "JSON summary (default: OUTPUT/report.json)");
   grid->footer(R"(Outputs, per input STEM: STEM.cells.csv (one row per non-empty cell: centre, the 11

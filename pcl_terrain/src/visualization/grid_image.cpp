@@ -67,15 +67,15 @@ drawGrid(const TerrainGrid& grid,
       cv::rectangle(image, cv::Rect(px, py, s, s), border, 1);
   }
 
-  // The sensor footprint (ground-frame origin), where it lies on or below the grid's near edge.
+  // The sensor footprint (ground-frame origin), clamped onto the grid's edge when outside it.
   const GridGeometry& g = grid.geometry();
-  const float origin_col = (g.y_max - 0.0f) / g.cell_size;
-  const float origin_row = (g.x_min - 0.0f) / g.cell_size; // rows below the near edge
-  const cv::Point origin(x0 + static_cast<int>(origin_col * s),
-                         title_height + grid_height + static_cast<int>(std::max(origin_row, 0.0f) * s));
-  if (origin.x >= 0 && origin.x < width)
-    cv::drawMarker(image, {origin.x, std::min(origin.y, title_height + grid_height - 1)},
-                   {255, 255, 255}, cv::MARKER_TRIANGLE_UP, 10, 2);
+  const float origin_col = g.y_max / g.cell_size;  // columns from the left edge
+  const float origin_row = -g.x_min / g.cell_size; // rows from the near edge
+  const cv::Point origin(
+      std::clamp(x0 + static_cast<int>(origin_col * static_cast<float>(s)), x0, x0 + grid_width - 1),
+      std::clamp(title_height + grid_height - static_cast<int>(origin_row * static_cast<float>(s)), title_height,
+                 title_height + grid_height - 1));
+  cv::drawMarker(image, origin, {255, 255, 255}, cv::MARKER_TRIANGLE_UP, 10, 2);
 
   for (std::size_t i = 0; i < legend.size(); ++i) {
     const int y = title_height + grid_height + 4 + static_cast<int>(i) * legend_row_height;
