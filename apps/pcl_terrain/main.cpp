@@ -45,9 +45,11 @@ main(int argc, char** argv)
   app.set_version_flag("--version", PCL_TERRAIN_VERSION);
   app.require_subcommand(1);
   bool verbose = false;
-  app.add_flag("-v,--verbose", verbose, "Show PCL's and pcl_terrain's debug messages");
+  app.add_flag("-v,--verbose", verbose, "Show PCL's and pcl_terrain's diagnostic messages");
+  // PCL's own error lines (e.g. a failed plane fit) would precede the clear error the tool
+  // reports for the same problem, so they are shown only on request.
   app.parse_complete_callback([&verbose] {
-    pcl::console::setVerbosityLevel(verbose ? pcl::console::L_DEBUG : pcl::console::L_ERROR);
+    pcl::console::setVerbosityLevel(verbose ? pcl::console::L_DEBUG : pcl::console::L_ALWAYS);
   });
   for (const auto setup : pcl_terrain::apps::registeredCommands())
     setup(app);

@@ -135,6 +135,10 @@ walk(const YAML::Node& node,
     const auto& table = fields();
     const auto field = std::find_if(table.begin(), table.end(), [&](const Field& f) { return f.key == key; });
     if (field == table.end()) {
+      const bool is_section = std::any_of(table.begin(), table.end(),
+                                          [&](const Field& f) { return f.key.rfind(key + ".", 0) == 0; });
+      if (is_section)
+        PCL_TERRAIN_THROW(InvalidParameter, source << ":" << lines[key] << ": " << key << ": expected a mapping of keys");
       std::ostringstream known;
       for (const auto& f : table)
         if (f.key.compare(0, prefix.size(), prefix) == 0)

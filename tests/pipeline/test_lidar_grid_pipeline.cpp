@@ -1,0 +1,129 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/common/terrain_classes.h>
+#include <pcl_terrain/grid/cell_labels.h>
+#include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
+#include <pcl_terrain/simulation/synthetic_frame.h>
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+namespace {
+
+using pcl_terrain::LidarGridFrame;
+using pcl_terrain::LidarGridPipeline;
+using pcl_terrain::PipelineConfig;
+namespace simulation = pcl_terrain::simulation;
+using Cloud = pcl::PointCloud<pcl::PointXYZI>;
+
+PipelineConfig
+mountedConfig(const simulation::AngularScanOptions& scan)
+{
+  PipelineConfig config;
+  config.ground.mounting = scan.mounting;
+  return config;
+}
+
+TEST(LidarGridPipeline, FindsTheTrueGroundAndKeepsIndicesAligned)
+{
+  const simulation::AngularScanOptions scan;
+  const simulation::SyntheticFrame truth = simulation::scanScene(simulation::SyntheticScene::campusPatch(), scan);
+  LidarGridPipeline pipeline(mountedConfig(scan));
+  const LidarGridFrame frame = pipeline.process(pcl::make_shared<Cloud>(truth.cloud));
+
+  EXPECT_EQ(frame.input_points, truth.cloud.size());
+  EXPECT_EQ(frame.valid->width, truth.cloud.width); // organization kept
+  EXPECT_NEAR(frame.ground.plane.distance, scan.mounting.height_m, 0.02);
+  const Eigen::Vector3f true_normal = -(truth.ground_T_sensor.linear().row(2).transpose());
+  EXPECT_GT(frame.ground.plane.normal.dot(true_normal), std::cos(1.0 * M_PI / 180.0));
+
+  // Every kept point addresses the same pixel as in the input.
+  for (const auto index : frame.kept)
+    EXPECT_EQ(frame.valid->at(index).x, truth.cloud[index].x);
+
+  // Invalid returns (intensity 0) never survive, and cells get mostly their true classes.
+  for (const auto index : frame.kept)
+    EXPECT_GT(truth.cloud[index].intensity, 0.0f);
+  const auto cells = pcl_terrain::majorityCellLabels(frame.grid, truth.labels, 6);
+  int obstacle_cells = 0, obstacle_labelled = 0;
+  for (int c = 0; c < frame.grid.size(); ++c)
+    if (frame.grid.isObstacle(c)) {
+      ++obstacle_cells;
+      obstacle_labelled += cells[static_cast<std::size_t>(c)] == 5;
+    }
+  EXPECT_GT(obstacle_cells, 0);
+  EXPECT_GE(obstacle_labelled, obstacle_cells * 8 / 10);
+  EXPECT_EQ(frame.features.cells.size(), static_cast<std::size_t>(frame.features.values.rows()));
+}
+
+TEST(LidarGridPipeline, EmptyAndAllInvalidCloudsGiveEmptyGrids)
+{
+  LidarGridPipeline pipeline;
+  const LidarGridFrame empty = pipeline.process(pcl::make_shared<Cloud>());
+  EXPECT_EQ(empty.kept.size(), 0u);
+  EXPECT_TRUE(empty.features.cells.empty());
+
+  Cloud invalid(29, 59);
+  for (auto& p : invalid) {
+    p.getVector3fMap() = Eigen::Vector3f(1.0f, 0.0f, -0.5f);
+    p.intensity = 0.0f;
+  }
+  const LidarGridFrame none = pipeline.process(pcl::make_shared<Cloud>(invalid));
+  EXPECT_EQ(none.valid_points, 0u);
+  EXPECT_TRUE(none.features.cells.empty());
+  EXPECT_FALSE(none.ground.fitted);
+}
+
+TEST(LidarGridPipeline, NanAndInfCoordinatesAreInvalidReturns)
+{
+  const simulation::AngularScanOptions scan;
+  simulation::SyntheticFrame truth = simulation::scanScene(simulation::SyntheticScene::campusPatch(), scan);
+  const std::size_t poisoned = truth.cloud.size() / 2;
+  truth.cloud[poisoned].x = std::numeric_limits<float>::infinity();
+  truth.cloud[poisoned + 1].z = std::numeric_limits<float>::quiet_NaN();
+  truth.cloud[poisoned].intensity = truth.cloud[poisoned + 1].intensity = 0.5f;
+  LidarGridPipeline pipeline(mountedConfig(scan));
+  const LidarGridFrame frame = pipeline.process(pcl::make_shared<Cloud>(truth.cloud));
+  for (const auto index : frame.kept) {
+    EXPECT_NE(static_cast<std::size_t>(index), poisoned);
+    EXPECT_NE(static_cast<std::size_t>(index), poisoned + 1);
+  }
+  EXPECT_NEAR(frame.ground.plane.distance, scan.mounting.height_m, 0.02);
+}
+
+TEST(LidarGridPipeline, TracksTheGroundAcrossFramesUntilReset)
+{
+  simulation::AngularScanOptions scan;
+  LidarGridPipeline pipeline; // no mounting: the first frame is fitted unrestricted
+  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+    scan.seed = seed;
+    const auto frame = pipeline.process(
+        pcl::make_shared<Cloud>(simulation::scanScene(simulation::SyntheticScene::campusPatch(), scan).cloud));
+    EXPECT_TRUE(frame.ground.reference_updated);
+    EXPECT_NEAR(frame.ground.plane.distance, 0.5, 0.02);
+  }
+  // Points only: no plane, but the tracked reference carries the frame.
+  Cloud line;
+  for (int i = 0; i < 5; ++i) {
+    pcl::PointXYZI p;
+    p.getVector3fMap() = Eigen::Vector3f(1.0f + 0.01f * i, 0.0f, 0.0f);
+    p.intensity = 0.5f;
+    line.push_back(p);
+  }
+  const auto carried = pipeline.process(pcl::make_shared<Cloud>(line));
+  EXPECT_FALSE(carried.ground.reference_updated);
+  EXPECT_NEAR(carried.ground.plane.distance, 0.5, 0.02);
+  pipeline.reset();
+  EXPECT_THROW(pipeline.process(pcl::make_shared<Cloud>(line)), pcl_terrain::InvalidInput);
+}
+
+TEST(LidarGridPipeline, RejectsAnInvalidConfig)
+{
+  PipelineConfig config;
+  config.grid.geometry.cell_size = 0.0f;
+  EXPECT_THROW(LidarGridPipeline{config}, pcl_terrain::InvalidParameter);
+}
+
+} // namespace
