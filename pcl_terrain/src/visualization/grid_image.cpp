@@ -89,12 +89,17 @@ drawGrid(const TerrainGrid& grid,
 cv::Scalar
 heightColour(float height, const GridImageOptions& options)
 {
+  // OpenCV's jet colour map, looked up once.
+  static const cv::Mat jet = [] {
+    cv::Mat ramp(1, 256, CV_8UC1), coloured;
+    for (int i = 0; i < 256; ++i)
+      ramp.at<std::uint8_t>(0, i) = static_cast<std::uint8_t>(i);
+    cv::applyColorMap(ramp, coloured, cv::COLORMAP_JET);
+    return coloured;
+  }();
   const float span = std::max(options.height_max - options.height_min, 1e-6f);
   const float t = std::clamp((height - options.height_min) / span, 0.0f, 1.0f);
-  cv::Mat one(1, 1, CV_8UC1, cv::Scalar(std::round(t * 255.0f)));
-  cv::Mat coloured;
-  cv::applyColorMap(one, coloured, cv::COLORMAP_JET);
-  const auto pixel = coloured.at<cv::Vec3b>(0, 0);
+  const auto pixel = jet.at<cv::Vec3b>(0, static_cast<int>(std::lround(t * 255.0f)));
   return {static_cast<double>(pixel[0]), static_cast<double>(pixel[1]), static_cast<double>(pixel[2])};
 }
 
