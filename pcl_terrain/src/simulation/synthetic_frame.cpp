@@ -70,6 +70,26 @@ SyntheticScene::campusPatch()
   return scene;
 }
 
+RayHit
+castRay(const SyntheticScene& scene, const Eigen::Vector3f& origin, const Eigen::Vector3f& direction)
+{
+  RayHit hit{std::numeric_limits<float>::infinity(), no_class, {}};
+  for (const auto& box : scene.boxes) {
+    const float t = intersectBox(origin, direction, box);
+    if (t < hit.range)
+      hit = {t, static_cast<int>(scene.class_names.size()), scene.obstacle_reflectance};
+  }
+  if (direction.z() < 0.0f) {
+    const float t = -origin.z() / direction.z();
+    if (t < hit.range) {
+      const Eigen::Vector3f point = origin + t * direction;
+      const int label = classAt(scene, point.x(), point.y());
+      hit = {t, label, scene.class_reflectance[static_cast<std::size_t>(label)]};
+    }
+  }
+  return hit;
+}
+
 SyntheticFrame
 scanScene(const SyntheticScene& scene, const AngularScanOptions& options)
 {
@@ -89,7 +109,6 @@ scanScene(const SyntheticScene& scene, const AngularScanOptions& options)
   frame.ground_T_sensor = GroundPlane::fromMounting(m.height_m, m.pitch_rad, m.roll_rad).groundFromSensor();
   const Eigen::Matrix3f ground_R_sensor = frame.ground_T_sensor.linear();
   const Eigen::Vector3f origin = frame.ground_T_sensor.translation();
-  const int obstacle_index = static_cast<int>(scene.class_names.size());
 
   std::mt19937 rng(options.seed);
   std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
@@ -109,26 +128,10 @@ scanScene(const SyntheticScene& scene, const AngularScanOptions& options)
                                        std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
       const Eigen::Vector3f ray = ground_R_sensor * ray_sensor;
 
-      float range = std::numeric_limits<float>::infinity();
-      int label = no_class;
-      Reflectance reflectance{};
-      for (const auto& box : scene.boxes) {
-        const float t = intersectBox(origin, ray, box);
-        if (t < range) {
-          range = t;
-          label = obstacle_index;
-          reflectance = scene.obstacle_reflectance;
-        }
-      }
-      if (ray.z() < 0.0f) {
-        const float t = -origin.z() / ray.z();
-        if (t < range) {
-          const Eigen::Vector3f hit = origin + t * ray;
-          range = t;
-          label = classAt(scene, hit.x(), hit.y());
-          reflectance = scene.class_reflectance[label];
-        }
-      }
+      const RayHit hit = castRay(scene, origin, ray);
+      const float range = hit.range;
+      int label = hit.label;
+      const Reflectance& reflectance = hit.reflectance;
 
       pcl::PointXYZI& point = frame.cloud.at(col, row);
       const int index = row * options.columns + col;

@@ -53,6 +53,24 @@ struct SyntheticScene {
   campusPatch();
 };
 
+/** \brief Where a ray meets the scene. */
+struct RayHit {
+  /** \brief Distance along the unit ray, metres; infinity when nothing is hit. */
+  float range;
+  /** \brief Class of the surface hit: a terrain class, class_names.size() for an obstacle,
+   * no_class for nothing. */
+  int label;
+  /** \brief Reflectance of the surface hit. */
+  Reflectance reflectance;
+};
+
+/** \brief Casts one ray into the scene: the nearest of the ground plane z = 0 and the boxes.
+ * \param[in] origin ray origin in the ground frame, metres
+ * \param[in] direction unit direction in the ground frame
+ */
+RayHit
+castRay(const SyntheticScene& scene, const Eigen::Vector3f& origin, const Eigen::Vector3f& direction);
+
 /** \brief How the scene is sampled: a regular angular grid like the FX6's 29 × 59 points over
  * 50° × 60° (§3.2.2), with its range limits, noise, invalid returns and spurious outliers.
  */
