@@ -15,6 +15,18 @@
 
 namespace pcl_terrain_test {
 
+/** \brief A PointXYZI from its fields. */
+inline pcl::PointXYZI
+makePoint(float x, float y, float z, float intensity = 0.5f)
+{
+  pcl::PointXYZI point;
+  point.x = x;
+  point.y = y;
+  point.z = z;
+  point.intensity = intensity;
+  return point;
+}
+
 /** \brief A cloud of `size` points in the cube [0, extent]³: half of them in a few Gaussian
  * clusters (dense, mostly kept by an outlier filter), half uniform (sparse, mostly removed), so
  * that a radius filter has both outcomes to get right. Intensities uniform in (0, 1].

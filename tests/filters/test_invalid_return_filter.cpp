@@ -14,37 +14,28 @@
 
 namespace {
 
+using pcl_terrain_test::makePoint;
+
 using Cloud = pcl::PointCloud<pcl::PointXYZI>;
 
 constexpr float nan = std::numeric_limits<float>::quiet_NaN();
 constexpr float inf = std::numeric_limits<float>::infinity();
-
-pcl::PointXYZI
-point(float x, float y, float z, float intensity)
-{
-  pcl::PointXYZI p;
-  p.x = x;
-  p.y = y;
-  p.z = z;
-  p.intensity = intensity;
-  return p;
-}
 
 // One point of each kind; the comment says whether the filter keeps it by default.
 Cloud::Ptr
 mixedCloud()
 {
   auto cloud = pcl::make_shared<Cloud>();
-  cloud->push_back(point(1.0f, 2.0f, 3.0f, 0.5f));   // 0 kept
-  cloud->push_back(point(nan, 2.0f, 3.0f, 0.5f));    // 1 NaN x
-  cloud->push_back(point(1.0f, inf, 3.0f, 0.5f));    // 2 +Inf y
-  cloud->push_back(point(1.0f, 2.0f, -inf, 0.5f));   // 3 -Inf z
-  cloud->push_back(point(1.0f, 2.0f, 3.0f, 0.0f));   // 4 intensity 0: the FX6's "no return"
-  cloud->push_back(point(1.0f, 2.0f, 3.0f, -0.0f));  // 5 negative zero
-  cloud->push_back(point(1.0f, 2.0f, 3.0f, -1.0f));  // 6 negative intensity
-  cloud->push_back(point(1.0f, 2.0f, 3.0f, nan));    // 7 NaN intensity
-  cloud->push_back(point(-4.0f, 0.0f, 0.0f, 1e-6f)); // 8 kept: tiny but positive
-  cloud->push_back(point(0.0f, 0.0f, 0.0f, 1.0f));   // 9 kept: the origin is a finite point
+  cloud->push_back(makePoint(1.0f, 2.0f, 3.0f, 0.5f));   // 0 kept
+  cloud->push_back(makePoint(nan, 2.0f, 3.0f, 0.5f));    // 1 NaN x
+  cloud->push_back(makePoint(1.0f, inf, 3.0f, 0.5f));    // 2 +Inf y
+  cloud->push_back(makePoint(1.0f, 2.0f, -inf, 0.5f));   // 3 -Inf z
+  cloud->push_back(makePoint(1.0f, 2.0f, 3.0f, 0.0f));   // 4 intensity 0: the FX6's "no return"
+  cloud->push_back(makePoint(1.0f, 2.0f, 3.0f, -0.0f));  // 5 negative zero
+  cloud->push_back(makePoint(1.0f, 2.0f, 3.0f, -1.0f));  // 6 negative intensity
+  cloud->push_back(makePoint(1.0f, 2.0f, 3.0f, nan));    // 7 NaN intensity
+  cloud->push_back(makePoint(-4.0f, 0.0f, 0.0f, 1e-6f)); // 8 kept: tiny but positive
+  cloud->push_back(makePoint(0.0f, 0.0f, 0.0f, 1.0f));   // 9 kept: the origin is a finite point
   cloud->is_dense = false;
   return cloud;
 }
@@ -169,7 +160,7 @@ TEST(InvalidReturnFilter, EmptyAndAllInvalidCloudsGiveEmptyOutput)
 
   auto zeros = pcl::make_shared<Cloud>();
   for (int i = 0; i < 20; ++i)
-    zeros->push_back(point(static_cast<float>(i), 0.0f, 0.0f, 0.0f));
+    zeros->push_back(makePoint(static_cast<float>(i), 0.0f, 0.0f, 0.0f));
   filter.setInputCloud(zeros);
   Cloud output;
   filter.filter(output);

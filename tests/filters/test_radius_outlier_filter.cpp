@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <kitti_scan.h>
+#include <error_message.h>
 #include <test_clouds.h>
 
 #include <pcl_terrain/common/error.h>
@@ -449,17 +450,12 @@ TEST(RadiusOutlierFilter, MatchesPclOnRealKittiScan)
 
 // --- setter validation -----------------------------------------------------------------------------
 
+// The message of the InvalidParameter a call throws.
 template <typename Call>
 std::string
 invalidParameterMessage(Call call)
 {
-  try {
-    call();
-  }
-  catch (const pcl_terrain::InvalidParameter& error) {
-    return error.message();
-  }
-  return "no InvalidParameter thrown";
+  return pcl_terrain_test::errorMessage<pcl_terrain::InvalidParameter>(call);
 }
 
 TEST(RadiusOutlierFilter, SettersRejectInvalidValuesNamingThem)

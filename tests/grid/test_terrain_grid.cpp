@@ -1,5 +1,6 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
+#include <error_message.h>
 #include <test_clouds.h>
 
 #include <pcl_terrain/common/error.h>
@@ -21,6 +22,8 @@
 
 namespace {
 
+using pcl_terrain_test::makePoint;
+
 using Cloud = pcl::PointCloud<pcl::PointXYZI>;
 using Builder = pcl_terrain::TerrainGridBuilder<pcl::PointXYZI>;
 using pcl_terrain::GridGeometry;
@@ -28,17 +31,6 @@ using pcl_terrain::TerrainGrid;
 
 constexpr float nan = std::numeric_limits<float>::quiet_NaN();
 constexpr float deg = 3.14159265358979f / 180.0f;
-
-pcl::PointXYZI
-point(float x, float y, float z, float intensity = 0.5f)
-{
-  pcl::PointXYZI p;
-  p.x = x;
-  p.y = y;
-  p.z = z;
-  p.intensity = intensity;
-  return p;
-}
 
 TerrainGrid
 buildGrid(const Cloud::ConstPtr& cloud,
@@ -192,17 +184,17 @@ TEST(TerrainGridBuilder, CellHeightIsTheMaximumAndFlagsFollowTheThresholds)
   auto cloud = pcl::make_shared<Cloud>();
   // Cell A (x, y ≈ 1.1, 0.1): 10 low points, the highest at exactly the obstacle height.
   for (int i = 0; i < 9; ++i)
-    cloud->push_back(point(1.05f + 0.01f * static_cast<float>(i), 0.05f, 0.01f * static_cast<float>(i)));
-  cloud->push_back(point(1.15f, 0.15f, 0.15f));
+    cloud->push_back(makePoint(1.05f + 0.01f * static_cast<float>(i), 0.05f, 0.01f * static_cast<float>(i)));
+  cloud->push_back(makePoint(1.15f, 0.15f, 0.15f));
   // Cell B (≈ 2.1, 0.1): 9 low points, one short of min_points.
   for (int i = 0; i < 9; ++i)
-    cloud->push_back(point(2.05f + 0.01f * static_cast<float>(i), 0.1f, -0.02f));
+    cloud->push_back(makePoint(2.05f + 0.01f * static_cast<float>(i), 0.1f, -0.02f));
   // Cell C (≈ 3.1, 0.1): 12 points, one just above the obstacle height.
   for (int i = 0; i < 11; ++i)
-    cloud->push_back(point(3.02f + 0.01f * static_cast<float>(i), 0.1f, 0.0f));
-  cloud->push_back(point(3.1f, 0.1f, std::nextafter(0.15f, 1.0f)));
+    cloud->push_back(makePoint(3.02f + 0.01f * static_cast<float>(i), 0.1f, 0.0f));
+  cloud->push_back(makePoint(3.1f, 0.1f, std::nextafter(0.15f, 1.0f)));
   // Cell D (≈ 4.1, 0.1): one point far above the ground.
-  cloud->push_back(point(4.1f, 0.1f, 1.3f));
+  cloud->push_back(makePoint(4.1f, 0.1f, 1.3f));
 
   const TerrainGrid grid = buildGrid(cloud);
   const int a = grid.cellAt(1.1f, 0.1f), b = grid.cellAt(2.1f, 0.1f), c = grid.cellAt(3.1f, 0.1f),
@@ -246,14 +238,14 @@ TEST(TerrainGridBuilder, CellHeightIsTheMaximumAndFlagsFollowTheThresholds)
 TEST(TerrainGridBuilder, CountsPointsOutsideTheGridAndNonFinitePoints)
 {
   auto cloud = pcl::make_shared<Cloud>();
-  cloud->push_back(point(1.0f, 0.0f, 0.0f));   // inside
-  cloud->push_back(point(-0.01f, 0.0f, 0.0f)); // behind the near edge
-  cloud->push_back(point(8.0f, 0.0f, 0.0f));   // on the far edge: outside
-  cloud->push_back(point(1.0f, 4.5f, 0.0f));   // left of the grid
-  cloud->push_back(point(1.0f, -4.5f, 0.0f));  // right of the grid
-  cloud->push_back(point(nan, nan, nan));      // not finite
-  cloud->push_back(point(1.0f, 1.0f, std::numeric_limits<float>::infinity()));
-  cloud->push_back(point(7.9f, 3.9f, 25.0f)); // inside, high above: still inside
+  cloud->push_back(makePoint(1.0f, 0.0f, 0.0f));   // inside
+  cloud->push_back(makePoint(-0.01f, 0.0f, 0.0f)); // behind the near edge
+  cloud->push_back(makePoint(8.0f, 0.0f, 0.0f));   // on the far edge: outside
+  cloud->push_back(makePoint(1.0f, 4.5f, 0.0f));   // left of the grid
+  cloud->push_back(makePoint(1.0f, -4.5f, 0.0f));  // right of the grid
+  cloud->push_back(makePoint(nan, nan, nan));      // not finite
+  cloud->push_back(makePoint(1.0f, 1.0f, std::numeric_limits<float>::infinity()));
+  cloud->push_back(makePoint(7.9f, 3.9f, 25.0f)); // inside, high above: still inside
   cloud->is_dense = false;
   const TerrainGrid grid = buildGrid(cloud);
   EXPECT_EQ(grid.pointsOutside(), 6u);
@@ -418,17 +410,12 @@ TEST(TerrainGridBuilder, SimulatedFrameHasObstacleCellsWhereTheBoxesStand)
 
 // --- bad input and parameters -----------------------------------------------------------------------
 
+// The message of the InvalidParameter a call throws.
 template <typename Call>
 std::string
 invalidParameterMessage(Call call)
 {
-  try {
-    call();
-  }
-  catch (const pcl_terrain::InvalidParameter& error) {
-    return error.message();
-  }
-  return "no InvalidParameter thrown";
+  return pcl_terrain_test::errorMessage<pcl_terrain::InvalidParameter>(call);
 }
 
 TEST(TerrainGridBuilder, SettersRejectInvalidValuesNamingThem)

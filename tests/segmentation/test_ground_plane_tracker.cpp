@@ -1,5 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
+#include <error_message.h>
+
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/segmentation/ground_plane_tracker.h>
 
@@ -452,13 +454,7 @@ TEST(GroundPlaneTracker, SegmentWithoutInputCloudThrows)
 std::string
 constructionError(const Tracker::Parameters& parameters)
 {
-  try {
-    Tracker tracker(parameters);
-  }
-  catch (const pcl_terrain::InvalidParameter& error) {
-    return error.message();
-  }
-  return "no InvalidParameter thrown";
+  return pcl_terrain_test::errorMessage<pcl_terrain::InvalidParameter>([&] { Tracker tracker(parameters); });
 }
 
 TEST(GroundPlaneTracker, InvalidParametersAreRejectedNamingTheField)
