@@ -338,6 +338,8 @@ TEST(TerrainGridBuilder, CompressedStorageMatchesBruteForceAssignment)
   TerrainGrid restricted;
   builder.compute(restricted);
   expectMatchesBruteForce(restricted, *cloud, *subset, ground_T_sensor, geometry);
+  // The indices still address the whole source cloud.
+  EXPECT_EQ(restricted.sourceCloudSize(), cloud->size());
 }
 
 TEST(TerrainGridBuilder, EmptyCloudGivesAGridOfEmptyCells)

@@ -68,7 +68,8 @@ public:
 
   /** \brief Computes the features. \param[out] features fully overwritten
    * \throws InvalidParameter without input cloud or grid
-   * \throws InvalidInput if the grid refers to points the input cloud does not have
+   * \throws InvalidInput if the grid was built from a cloud of another size than the input
+   * cloud, or refers to points the input cloud does not have
    */
   void
   compute(LidarCellFeatures& features);

@@ -161,6 +161,13 @@ public:
   {
     return points_outside_;
   }
+  /** \brief Number of points of the cloud the grid was built from (all of them, not only the
+   * indices used), so that a consumer can tell that it was handed another cloud. */
+  std::size_t
+  sourceCloudSize() const
+  {
+    return source_cloud_size_;
+  }
 
 private:
   template <typename PointT>
@@ -179,6 +186,7 @@ private:
   std::vector<float> heights_;
   std::vector<std::uint8_t> flags_;
   std::size_t points_outside_{0};
+  std::size_t source_cloud_size_{0};
 };
 
 } // namespace pcl_terrain

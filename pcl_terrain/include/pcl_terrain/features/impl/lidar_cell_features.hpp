@@ -48,6 +48,13 @@ LidarFeatureExtractor<PointT>::compute(LidarCellFeatures& features)
                       "[pcl_terrain::LidarFeatureExtractor::compute] no terrain grid set");
   const auto& cloud = *this->input_;
   const TerrainGrid& grid = *grid_;
+  // The grid's point indices address the cloud it was built from; another cloud would give
+  // features of the wrong points without any index being out of range.
+  if (cloud.size() != grid.sourceCloudSize())
+    PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::LidarFeatureExtractor::compute] the terrain grid was "
+                                    "built from a cloud of "
+                                        << grid.sourceCloudSize() << " points, the input cloud has "
+                                        << cloud.size() << "; build the grid from this cloud");
 
   features.cells.clear();
   for (int c = 0; c < grid.size(); ++c)

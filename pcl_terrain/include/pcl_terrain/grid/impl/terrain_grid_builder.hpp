@@ -51,6 +51,7 @@ TerrainGridBuilder<PointT>::compute(TerrainGrid& grid)
   grid.rows_ = geometry_.rows();
   grid.cols_ = geometry_.cols();
   grid.ground_T_sensor_ = ground_T_sensor_;
+  grid.source_cloud_size_ = cloud.size();
   const int cells = grid.size();
 
   // Pass 1: the cell of every point, and the number of points per cell (shifted by one).
