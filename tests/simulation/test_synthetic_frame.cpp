@@ -90,13 +90,29 @@ TEST(ScanScene, EveryPointLiesOnTheRayOfItsPixel)
   EXPECT_GT(finite, 1000);
 }
 
+// The campus scene scanned without outliers, so that every labelled point is where its label says.
+struct CleanCampus {
+  SyntheticScene scene = SyntheticScene::campusPatch();
+  AngularScanOptions options = [] {
+    AngularScanOptions o;
+    o.outlier_fraction = 0.0f;
+    return o;
+  }();
+  SyntheticFrame frame = scanScene(scene, options);
+  int obstacle = static_cast<int>(scene.class_names.size());
+
+  // The point in the ground frame.
+  Eigen::Vector3f
+  ground(std::size_t i) const
+  {
+    return frame.ground_T_sensor * frame.cloud[i].getVector3fMap();
+  }
+};
+
 TEST(ScanScene, GroundPointsLieOnTheGroundPlaneOfTheirPatch)
 {
-  AngularScanOptions options;
-  options.outlier_fraction = 0.0f;
-  const SyntheticScene scene = SyntheticScene::campusPatch();
-  const SyntheticFrame frame = scanScene(scene, options);
-  const int obstacle = static_cast<int>(scene.class_names.size());
+  const CleanCampus campus;
+  const auto& [scene, options, frame, obstacle] = campus;
   int ground = 0;
   for (std::size_t i = 0; i < frame.cloud.size(); ++i) {
     const int label = frame.labels[i];
@@ -105,7 +121,7 @@ TEST(ScanScene, GroundPointsLieOnTheGroundPlaneOfTheirPatch)
     ++ground;
     ASSERT_GE(label, 0);
     ASSERT_LT(label, obstacle);
-    const Eigen::Vector3f g = frame.ground_T_sensor * frame.cloud[i].getVector3fMap();
+    const Eigen::Vector3f g = campus.ground(i);
     // Range noise and roughness move a point along its beam; their vertical part is at most
     // (range noise + roughness) per standard normal draw: 5 draws' worth is a generous bound.
     const float bound = 5.0f * (options.range_noise_m + scene.class_reflectance[label].roughness_m);
@@ -127,21 +143,17 @@ TEST(ScanScene, GroundPointsLieOnTheGroundPlaneOfTheirPatch)
 
 TEST(ScanScene, ObstaclePointsLieOnABoxSurface)
 {
-  AngularScanOptions options;
-  options.outlier_fraction = 0.0f;
-  const SyntheticScene scene = SyntheticScene::campusPatch();
-  const SyntheticFrame frame = scanScene(scene, options);
-  const int obstacle = static_cast<int>(scene.class_names.size());
+  const CleanCampus campus;
   int obstacles = 0;
-  for (std::size_t i = 0; i < frame.cloud.size(); ++i) {
-    if (frame.labels[i] != obstacle)
+  for (std::size_t i = 0; i < campus.frame.cloud.size(); ++i) {
+    if (campus.frame.labels[i] != campus.obstacle)
       continue;
     ++obstacles;
-    const Eigen::Vector3f g = frame.ground_T_sensor * frame.cloud[i].getVector3fMap();
+    const Eigen::Vector3f g = campus.ground(i);
     float nearest = std::numeric_limits<float>::infinity();
-    for (const auto& box : scene.boxes)
+    for (const auto& box : campus.scene.boxes)
       nearest = std::min(nearest, distanceToBoxSurface(g, box));
-    EXPECT_LT(nearest, 5.0f * options.range_noise_m) << "point " << i << " at " << g.transpose();
+    EXPECT_LT(nearest, 5.0f * campus.options.range_noise_m) << "point " << i << " at " << g.transpose();
   }
   EXPECT_GT(obstacles, 20);
 }
