@@ -182,6 +182,17 @@ TEST_F(GridCommand, NoGroundPlaneIsAnErrorNamingTheFile)
   EXPECT_NE(result.output.find("line.pcd: no ground plane found"), std::string::npos) << result.output;
 }
 
+TEST_F(GridCommand, NonFiniteCoordinatesInABinAreAnErrorNamingFileAndRecord)
+{
+  const float record[8] = {1.0f, 0.0f, -0.5f, 0.3f, std::numeric_limits<float>::infinity(), 0.0f, -0.5f, 0.3f};
+  const fs::path scan = dir_ / "inf.bin";
+  std::ofstream(scan, std::ios::binary).write(reinterpret_cast<const char*>(record), sizeof(record));
+  const ToolResult result = runTool("grid " + scan.string() + " -o " + (dir_ / "out").string());
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.output.find("inf.bin: record 1 (byte 16) holds a non-finite value"), std::string::npos)
+      << result.output;
+}
+
 TEST_F(GridCommand, BadConfigNamesFileLineAndKey)
 {
   const fs::path config = dir_ / "bad.yaml";

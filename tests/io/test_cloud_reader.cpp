@@ -332,16 +332,30 @@ TEST_F(CloudReaderTest, ZeroPointsOfBinBecomeNaNInPlace)
   EXPECT_EQ(scan.class_names[static_cast<std::size_t>(scan.labels[3])], "sidewalk");
 }
 
-TEST_F(CloudReaderTest, NonFiniteCoordinatesPassThrough)
+TEST_F(CloudReaderTest, NonFiniteBinRecordsAreCorruption)
 {
-  const LabeledCloud scan =
-      readCloud(write("a.bin", binRecords({{quiet_nan, 1, 2, 0.5f}, {1, -inf, inf, 0.5f}, {1, 2, 3, 0.5f}})));
-  ASSERT_EQ(scan.cloud->size(), 3u);
+  // A .bin marks a no-return as (0, 0, 0); NaN or Inf in a record means a damaged file.
+  expectReadError<pcl_terrain::InvalidInput>(write("nan.bin", binRecords({{1, 2, 3, 0.5f}, {quiet_nan, 1, 2, 0.5f}})), {},
+                                {"nan.bin", "record 1 (byte 16)", "non-finite"});
+  expectReadError<pcl_terrain::InvalidInput>(write("inf.bin", binRecords({{1, -inf, 2, 0.5f}})), {}, {"inf.bin", "record 0"});
+  expectReadError<pcl_terrain::InvalidInput>(write("intensity.bin", binRecords({{1, 2, 3, quiet_nan}})), {},
+                                {"intensity.bin", "record 0"});
+}
+
+TEST_F(CloudReaderTest, PcdNanPointsAreNoReturnsButInfIsCorruption)
+{
+  const std::string header = "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z intensity\nSIZE 4 4 4 4\nTYPE F F F F\n"
+                             "COUNT 1 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n";
+  const LabeledCloud scan = readCloud(write("nan.pcd", header + "nan nan nan 0\n1 2 3 0.5\n"));
+  ASSERT_EQ(scan.cloud->size(), 2u);
   EXPECT_FALSE(scan.cloud->is_dense);
   EXPECT_TRUE(std::isnan(scan.cloud->points[0].x));
-  EXPECT_EQ(scan.cloud->points[0].y, 1.0f);
-  EXPECT_EQ(scan.cloud->points[1].y, -inf);
-  EXPECT_EQ(scan.cloud->points[1].z, inf);
+  EXPECT_EQ(scan.cloud->points[1].z, 3.0f);
+
+  expectReadError<pcl_terrain::InvalidInput>(write("inf.pcd", header + "1 2 3 0.5\n1 inf 3 0.5\n"), {},
+                                {"inf.pcd", "point 1", "expected finite values"});
+  expectReadError<pcl_terrain::InvalidInput>(write("intensity.pcd", header + "1 2 3 nan\n1 2 3 0.5\n"), {},
+                                {"intensity.pcd", "point 0"});
 }
 
 TEST_F(CloudReaderTest, IntensityScaleMultiplies)

@@ -116,6 +116,11 @@ readBin(const std::string& path)
     point.y = littleEndianFloat(record + 4);
     point.z = littleEndianFloat(record + 8);
     point.intensity = littleEndianFloat(record + 12);
+    if (!isFinite(point) || !std::isfinite(point.intensity))
+      PCL_TERRAIN_THROW(InvalidInput, path << ": record " << i << " (byte " << i * bin_record_bytes
+                                           << ") holds a non-finite value (" << point.x << ", " << point.y << ", "
+                                           << point.z << ", " << point.intensity
+                                           << "); expected finite x y z intensity, (0, 0, 0) for no return");
     // Exactly (0, 0, 0) is how RELLIS-3D's Ouster scans mark a no-return (no real return lies at
     // the sensor origin); the point stays in place so that the .label file remains aligned.
     if (point.x == 0.0f && point.y == 0.0f && point.z == 0.0f)
@@ -598,7 +603,15 @@ readCloud(const std::string& path, const CloudReadOptions& options)
   }
 
   bool dense = true;
-  for (auto& point : result.cloud->points) {
+  for (std::size_t i = 0; i < result.cloud->size(); ++i) {
+    auto& point = (*result.cloud)[i];
+    // NaN is PCL's mark of a point without a return; an infinite coordinate or the intensity of
+    // a real point that is not a number is corruption.
+    if (std::isinf(point.x) || std::isinf(point.y) || std::isinf(point.z) ||
+        (isFinite(point) && !std::isfinite(point.intensity)))
+      PCL_TERRAIN_THROW(InvalidInput, path << ": point " << i << " is (" << point.x << ", " << point.y << ", "
+                                           << point.z << ") with intensity " << point.intensity
+                                           << "; expected finite values, or NaN coordinates for no return");
     point.intensity *= options.intensity_scale;
     dense = dense && isFinite(point);
   }

@@ -67,15 +67,18 @@ struct LabeledCloud {
  *   unorganized (width = N, height = 1) even for RELLIS-3D, whose scans are 64 rings × 2048
  *   columns in order: without a header the ring layout cannot be verified.
  *
- * NaN and Inf coordinates in the input are passed through (is_dense is then false): the
- * pipeline treats them as invalid returns and InvalidReturnFilter removes them. An empty file of
- * either format gives an empty, valid cloud.
+ * NaN coordinates in a PCD are PCL's mark of a point without a return (an organized FX6 frame
+ * has them for every invalid pixel): they are passed through (is_dense is then false) and the
+ * pipeline treats them as invalid returns. Infinite coordinates, a non-finite intensity of a
+ * finite point, and any non-finite value in a `.bin` record (which marks a no-return as
+ * (0, 0, 0)) are corruption and throw InvalidInput naming the file and the point. An empty file
+ * of either format gives an empty, valid cloud.
  * \param[in] path the file to read
  * \param[in] options label map, label file and intensity scale (see CloudReadOptions)
  * \return the cloud, its labels (or none) and the label map's class names
  * \throws IoError if the file (or the label file) is missing, a directory or unreadable
  * \throws InvalidInput if the extension is not supported (the message lists the supported ones),
- * the data are corrupt or truncated, a PCD lacks x, y, z or intensity, or the label count
+ * the data are corrupt, truncated or not finite (see above), a PCD lacks x, y, z or intensity, or the label count
  * differs from the point count (the message names both files and both counts)
  * \throws InvalidParameter if options.intensity_scale is not finite and > 0, or the label map
  * cannot be resolved or parsed (see LabelMap::resolve())
