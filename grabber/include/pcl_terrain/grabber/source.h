@@ -1,0 +1,41 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <pcl_terrain/grabber/fx6_scan_geometry.h>
+#include <pcl_terrain/grabber/transport.h>
+
+#include <cstdint>
+#include <string>
+
+namespace pcl_terrain::fx6 {
+
+/** \brief Settings that a source string does not carry. */
+struct SourceOptions {
+  /** \brief Baud rate of a serial: source. */
+  unsigned baud{3000000};
+  /** \brief USB interface number of a usb: source. */
+  int usb_interface{0};
+  /** \brief USB bulk IN endpoint of a usb: source. */
+  std::uint8_t usb_endpoint_in{0x81};
+  /** \brief USB bulk OUT endpoint of a usb: source. */
+  std::uint8_t usb_endpoint_out{0x02};
+  /** \brief Mirror model of the simulator (a real sensor's comes from its Tx/Ty). */
+  ScanGeometry::Parameters geometry;
+  /** \brief Initial frame rate of the simulator. */
+  unsigned rate_hz{16};
+  /** \brief Whether the simulator paces frames by the wall clock. */
+  bool realtime{true};
+};
+
+/** \brief The transport a source string names.
+ * \details `serial:DEVICE` → SerialTransport; `usb:VID:PID` (hex) → UsbTransport (`usb` alone
+ * fails: the FX6's ids are not public); `sim` or `sim:WORLD` (WORLD = flat | boxes | campus,
+ * default boxes) → SimulatedTransport.
+ * \throws InvalidParameter naming the source and what was expected
+ * \ingroup grabber
+ */
+Transport::Ptr
+makeTransport(const std::string& source, const SourceOptions& options = SourceOptions{});
+
+} // namespace pcl_terrain::fx6

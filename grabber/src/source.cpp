@@ -1,0 +1,73 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/grabber/serial_transport.h>
+#include <pcl_terrain/grabber/simulated_transport.h>
+#include <pcl_terrain/grabber/source.h>
+#include <pcl_terrain/grabber/usb_transport.h>
+
+#include <cstdlib>
+
+namespace pcl_terrain::fx6 {
+
+namespace {
+
+constexpr const char* expected_sources =
+    "expected serial:DEVICE, usb:VID:PID (hex ids) or sim[:flat|boxes|campus]";
+
+std::uint16_t
+parseUsbId(const std::string& source, const std::string& text)
+{
+  char* end = nullptr;
+  const unsigned long value = std::strtoul(text.c_str(), &end, 16);
+  if (text.empty() || text.size() > 4 || *end != '\0' || value > 0xFFFF)
+    PCL_TERRAIN_THROW(InvalidParameter, "source = '" << source << "': USB id '" << text
+                                                     << "'; expected 1 to 4 hex digits");
+  return static_cast<std::uint16_t>(value);
+}
+
+} // namespace
+
+Transport::Ptr
+makeTransport(const std::string& source, const SourceOptions& options)
+{
+  const auto colon = source.find(':');
+  const std::string kind = source.substr(0, colon);
+  const std::string rest = colon == std::string::npos ? std::string() : source.substr(colon + 1);
+  if (kind == "serial") {
+    if (rest.empty())
+      PCL_TERRAIN_THROW(InvalidParameter,
+                        "source = '" << source << "': no device; expected serial:/dev/ttyUSB0");
+    SerialTransport::Parameters p;
+    p.device = rest;
+    p.baud = options.baud;
+    return std::make_unique<SerialTransport>(p);
+  }
+  if (kind == "usb") {
+    UsbTransport::Parameters p;
+    if (!rest.empty()) {
+      const auto separator = rest.find(':');
+      if (separator == std::string::npos)
+        PCL_TERRAIN_THROW(InvalidParameter,
+                          "source = '" << source << "'; expected usb:VID:PID, e.g. usb:0403:6001");
+      p.vendor_id = parseUsbId(source, rest.substr(0, separator));
+      p.product_id = parseUsbId(source, rest.substr(separator + 1));
+    }
+    p.interface_number = options.usb_interface;
+    p.endpoint_in = options.usb_endpoint_in;
+    p.endpoint_out = options.usb_endpoint_out;
+    return std::make_unique<UsbTransport>(p);
+  }
+  if (kind == "sim") {
+    SimulatedTransport::Parameters p;
+    p.scene_name = rest.empty() ? "boxes" : rest;
+    p.scene = builtinScene(p.scene_name);
+    p.geometry = options.geometry;
+    p.rate_hz = options.rate_hz;
+    p.realtime = options.realtime;
+    return std::make_unique<SimulatedTransport>(std::move(p));
+  }
+  PCL_TERRAIN_THROW(InvalidParameter, "source = '" << source << "'; " << expected_sources);
+}
+
+} // namespace pcl_terrain::fx6
