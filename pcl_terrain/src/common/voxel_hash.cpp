@@ -5,25 +5,37 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace pcl_terrain {
 
-std::size_t
-VoxelHash::KeyHash::operator()(const Key& key) const noexcept
+namespace {
+
+// floor() for the cube index, inlined (std::floor is a library call on baseline x86-64); exact
+// for the magnitudes the constructor documents.
+inline std::int32_t
+floorToInt(float value)
 {
-  // Large primes (Teschner et al. 2003), good enough to spread neighbouring voxels.
-  return (static_cast<std::size_t>(key[0]) * 73856093u) ^
-         (static_cast<std::size_t>(key[1]) * 19349663u) ^
-         (static_cast<std::size_t>(key[2]) * 83492791u);
+  const auto truncated = static_cast<std::int32_t>(value);
+  return truncated - (value < static_cast<float>(truncated) ? 1 : 0);
 }
+
+} // namespace
 
 VoxelHash::Key
 VoxelHash::keyOf(const Eigen::Vector3f& position) const
 {
-  return {static_cast<std::int32_t>(std::floor(position.x() * inverse_cell_size_)),
-          static_cast<std::int32_t>(std::floor(position.y() * inverse_cell_size_)),
-          static_cast<std::int32_t>(std::floor(position.z() * inverse_cell_size_))};
+  return {floorToInt(position.x() * inverse_cell_size_), floorToInt(position.y() * inverse_cell_size_),
+          floorToInt(position.z() * inverse_cell_size_)};
+}
+
+std::uint32_t
+VoxelHash::bucketOf(const Key& key) const
+{
+  // Multiplicative mixing of the three coordinates (odd 64-bit constants), folded to 32 bits.
+  const std::uint64_t h = static_cast<std::uint64_t>(static_cast<std::uint32_t>(key[0])) * 0x9E3779B97F4A7C15ull ^
+                          static_cast<std::uint64_t>(static_cast<std::uint32_t>(key[1])) * 0xC2B2AE3D27D4EB4Full ^
+                          static_cast<std::uint64_t>(static_cast<std::uint32_t>(key[2])) * 0x165667B19E3779F9ull;
+  return static_cast<std::uint32_t>(h ^ (h >> 29) ^ (h >> 47)) & bucket_mask_;
 }
 
 VoxelHash::VoxelHash(const std::vector<Eigen::Vector3f>& positions,
@@ -36,28 +48,33 @@ VoxelHash::VoxelHash(const std::vector<Eigen::Vector3f>& positions,
     PCL_TERRAIN_THROW(InvalidParameter,
                       "[pcl_terrain::VoxelHash] " << positions.size() << " positions but "
                                                   << ids.size() << " ids; expected equal");
-  // Slightly larger cubes keep "within radius ⇒ adjacent cube" true despite rounding.
-  inverse_cell_size_ = 1.0f / (radius * 1.0001f);
+  // The cubes searched are those meeting the ball of search_radius_ (2 % over the radius, far more
+  // than float rounding of any coordinate below 10 km); cubes of twice that side make them at
+  // most two per axis.
+  search_radius_ = radius * 1.02f;
+  inverse_cell_size_ = 1.0f / (2.0f * search_radius_);
 
-  std::vector<Key> keys(positions.size());
-  std::transform(positions.begin(), positions.end(), keys.begin(),
-                 [this](const Eigen::Vector3f& p) { return keyOf(p); });
-  std::vector<std::uint32_t> order(positions.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(),
-            [&keys](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
+  std::uint32_t buckets = 16;
+  while (buckets < 2 * positions.size())
+    buckets *= 2;
+  bucket_mask_ = buckets - 1;
 
+  // Counting sort by bucket: count (shifted by one), prefix sums, scatter.
+  std::vector<std::uint32_t> point_bucket(positions.size());
+  offsets_.assign(buckets + 1, 0u);
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    point_bucket[i] = bucketOf(keyOf(positions[i]));
+    ++offsets_[point_bucket[i] + 1];
+  }
+  for (std::uint32_t b = 0; b < buckets; ++b)
+    offsets_[b + 1] += offsets_[b];
+  std::vector<std::uint32_t> cursor(offsets_.begin(), offsets_.end() - 1);
   positions_.resize(positions.size());
   ids_.resize(positions.size());
-  voxels_.reserve(positions.size() / 2 + 1);
-  for (std::uint32_t i = 0; i < order.size(); ++i) {
-    positions_[i] = positions[order[i]];
-    ids_[i] = ids[order[i]];
-    const Key& key = keys[order[i]];
-    if (i == 0 || key != keys[order[i - 1]])
-      voxels_.emplace(key, Range{i, i + 1});
-    else
-      voxels_[key].end = i + 1;
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const std::uint32_t slot = cursor[point_bucket[i]]++;
+    positions_[slot] = positions[i];
+    ids_[slot] = ids[i];
   }
 }
 
@@ -67,15 +84,22 @@ VoxelHash::countWithinSquared(const Eigen::Vector3f& query,
                               int limit,
                               float max_squared_distance) const
 {
-  const Key centre = keyOf(query);
+  // Per axis the cubes [lo, hi] meeting the search ball: one or two of them (three when
+  // rounding puts both ends just across cube faces).
+  const Key lo = keyOf(query - Eigen::Vector3f::Constant(search_radius_));
+  const Key hi = keyOf(query + Eigen::Vector3f::Constant(search_radius_));
+  std::uint32_t visited[27];
+  int visited_count = 0;
   int count = 0;
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dz = -1; dz <= 1; ++dz) {
-        const auto voxel = voxels_.find({centre[0] + dx, centre[1] + dy, centre[2] + dz});
-        if (voxel == voxels_.end())
+  for (std::int32_t x = lo[0]; x <= hi[0]; ++x)
+    for (std::int32_t y = lo[1]; y <= hi[1]; ++y)
+      for (std::int32_t z = lo[2]; z <= hi[2]; ++z) {
+        const std::uint32_t bucket = bucketOf({x, y, z});
+        // Two of the cubes may share a bucket: scan it once, or its points count twice.
+        if (std::find(visited, visited + visited_count, bucket) != visited + visited_count)
           continue;
-        for (std::uint32_t i = voxel->second.begin; i < voxel->second.end; ++i) {
+        visited[visited_count++] = bucket;
+        for (std::uint32_t i = offsets_[bucket]; i < offsets_[bucket + 1]; ++i) {
           if (ids_[i] == self || (positions_[i] - query).squaredNorm() > max_squared_distance)
             continue;
           if (++count >= limit)

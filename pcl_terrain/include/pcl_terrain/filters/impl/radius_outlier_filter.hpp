@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace pcl_terrain {
 
@@ -84,22 +86,41 @@ RadiusOutlierFilter<PointT>::applyFilter(pcl::Indices& indices)
     return voxel_hash->countWithinSquared(cloud[index].getVector3fMap(), index, min_neighbors_,
                                           radius_squared);
   };
+  // The image window ring by ring around the pixel: the nearest pixels are the likeliest
+  // neighbours, so most points are confirmed after the first ring. Away from the image border
+  // the window is a list of index offsets, without bounds checks.
+  std::vector<std::pair<int, int>> window; // (row, column) offsets
+  std::vector<int> window_offsets;         // the same as offsets of the linear index
+  if (organized)
+    for (int ring = 1; ring <= window_half_size_; ++ring)
+      for (int dr = -ring; dr <= ring; ++dr)
+        for (int dc = -ring; dc <= ring; ++dc)
+          if (std::max(std::abs(dr), std::abs(dc)) == ring) {
+            window.emplace_back(dr, dc);
+            window_offsets.push_back(dr * width + dc);
+          }
+  const int w = window_half_size_;
   const auto windowCount = [&](int index) {
     const int row = index / width;
     const int col = index % width;
     const Eigen::Vector3f query = cloud[index].getVector3fMap();
+    // A NaN coordinate makes the comparison false, so invalid pixels never count.
+    const auto within = [&](int neighbour) {
+      return (cloud[neighbour].getVector3fMap() - query).squaredNorm() <= radius_squared;
+    };
     int count = 0;
-    for (int r = std::max(0, row - window_half_size_);
-         r <= std::min(height - 1, row + window_half_size_); ++r)
-      for (int c = std::max(0, col - window_half_size_);
-           c <= std::min(width - 1, col + window_half_size_); ++c) {
-        const int neighbour = r * width + c;
-        const PointT& point = cloud[neighbour];
-        // A NaN coordinate makes the comparison false, so invalid pixels never count.
-        if (neighbour != index && (point.getVector3fMap() - query).squaredNorm() <= radius_squared)
-          if (++count >= min_neighbors_)
-            return count;
-      }
+    if (row >= w && row < height - w && col >= w && col < width - w) {
+      for (const int offset : window_offsets)
+        if (within(index + offset) && ++count >= min_neighbors_)
+          return count;
+      return count;
+    }
+    for (const auto& [dr, dc] : window) {
+      const int r = row + dr;
+      const int c = col + dc;
+      if (r >= 0 && r < height && c >= 0 && c < width && within(r * width + c) && ++count >= min_neighbors_)
+        return count;
+    }
     return count;
   };
 
