@@ -10,20 +10,29 @@ namespace pcl_terrain::fx6 {
 
 namespace {
 
-constexpr std::array<std::uint16_t, 256>
-makeCrcTable()
+// Slicing-by-8 tables: tables[k][x] is the CRC of byte x followed by k zero bytes, so that eight
+// input bytes are folded in with independent look-ups (about 4x faster than byte by byte).
+using CrcTables = std::array<std::array<std::uint16_t, 256>, 8>;
+
+constexpr CrcTables
+makeCrcTables()
 {
-  std::array<std::uint16_t, 256> table{};
+  CrcTables tables{};
   for (unsigned byte = 0; byte < 256; ++byte) {
     auto crc = static_cast<std::uint16_t>(byte << 8);
     for (int bit = 0; bit < 8; ++bit)
       crc = static_cast<std::uint16_t>((crc & 0x8000) ? (crc << 1) ^ 0x1021 : crc << 1);
-    table[byte] = crc;
+    tables[0][byte] = crc;
   }
-  return table;
+  for (std::size_t k = 1; k < 8; ++k)
+    for (unsigned byte = 0; byte < 256; ++byte) {
+      const std::uint16_t previous = tables[k - 1][byte];
+      tables[k][byte] = static_cast<std::uint16_t>((previous << 8) ^ tables[0][previous >> 8]);
+    }
+  return tables;
 }
 
-constexpr std::array<std::uint16_t, 256> crc_table = makeCrcTable();
+constexpr CrcTables crc_tables = makeCrcTables();
 
 std::array<std::uint8_t, 3>
 commandCode(Command command) noexcept
@@ -113,9 +122,17 @@ rateCommand(unsigned rate_hz)
 std::uint16_t
 crc16Xmodem(const std::uint8_t* data, std::size_t size) noexcept
 {
+  const auto& t = crc_tables;
   std::uint16_t crc = 0;
-  for (std::size_t i = 0; i < size; ++i)
-    crc = static_cast<std::uint16_t>((crc << 8) ^ crc_table[((crc >> 8) ^ data[i]) & 0xFF]);
+  std::size_t i = 0;
+  for (; i + 8 <= size; i += 8) {
+    const std::uint8_t* b = data + i;
+    crc = static_cast<std::uint16_t>(t[7][(crc >> 8) ^ b[0]] ^ t[6][(crc & 0xFF) ^ b[1]] ^
+                                     t[5][b[2]] ^ t[4][b[3]] ^ t[3][b[4]] ^ t[2][b[5]] ^
+                                     t[1][b[6]] ^ t[0][b[7]]);
+  }
+  for (; i < size; ++i)
+    crc = static_cast<std::uint16_t>((crc << 8) ^ t[0][((crc >> 8) ^ data[i]) & 0xFF]);
   return crc;
 }
 

@@ -95,7 +95,7 @@ Command
 rateCommand(unsigned rate_hz);
 
 /** \brief CRC-16/XMODEM (polynomial 0x1021, initial 0, no reflection, no final xor).
- * \details Check value: "123456789" → 0x31C3. Table-driven, about 1 ns per byte.
+ * \details Check value: "123456789" → 0x31C3. Slicing-by-8 tables (docs/fx6.md, Performance).
  */
 std::uint16_t
 crc16Xmodem(const std::uint8_t* data, std::size_t size) noexcept;
