@@ -77,14 +77,13 @@ runRecord(RecordOptions options)
                          stream.string()),
                      parameters);
 
-  // Written first, so that even an interrupted recording can be replayed.
+  grabber.start();
+  // Written as soon as the sensor streams, so that even an interrupted recording can be replayed.
   fx6::RecordingInfo info;
   info.source = options.source;
   info.rate_hz = options.rate_hz;
   info.geometry = parameters.geometry;
   fx6::writeRecordingInfo(directory.string(), info);
-
-  grabber.start();
   interrupted = 0;
   const auto previous_handler = std::signal(SIGINT, onInterrupt);
   const auto begin = std::chrono::steady_clock::now();
