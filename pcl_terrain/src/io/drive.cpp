@@ -1,0 +1,487 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/common/terrain_classes.h>
+#include <pcl_terrain/io/atomic_file.h>
+#include <pcl_terrain/io/cloud_reader.h>
+#include <pcl_terrain/io/drive.h>
+#include <pcl_terrain/io/grid_output.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace pcl_terrain::io {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int drive_format_version = 1;
+constexpr const char* frames_header =
+    "index,stamp_s,x,y,z,qw,qx,qy,qz,odom_x,odom_y,odom_yaw,cloud,image,label_image";
+
+std::string
+where(const std::string& file, const YAML::Node& node)
+{
+  return file + ":" + std::to_string(node.Mark().line + 1);
+}
+
+YAML::Node
+loadYaml(const std::string& path)
+{
+  if (!fs::is_regular_file(path))
+    PCL_TERRAIN_THROW(IoError, path << ": no such file");
+  try {
+    return YAML::LoadFile(path);
+  }
+  catch (const YAML::ParserException& e) {
+    PCL_TERRAIN_THROW(InvalidInput, path << ":" << e.mark.line + 1 << ": " << e.msg);
+  }
+  catch (const YAML::Exception& e) {
+    PCL_TERRAIN_THROW(IoError, path << ": " << e.what());
+  }
+}
+
+YAML::Node
+required(const YAML::Node& map, const char* key, const std::string& file)
+{
+  if (!map.IsMap())
+    PCL_TERRAIN_THROW(InvalidInput, where(file, map) << ": expected a mapping with key '" << key << "'");
+  const YAML::Node node = map[key];
+  if (!node)
+    PCL_TERRAIN_THROW(InvalidInput, where(file, map) << ": missing key '" << key << "'");
+  return node;
+}
+
+template <typename T>
+T
+as(const YAML::Node& node, const char* key, const std::string& file, const char* expected)
+{
+  try {
+    return node.as<T>();
+  }
+  catch (const YAML::Exception&) {
+    PCL_TERRAIN_THROW(InvalidInput, where(file, node) << ": '" << key << "' is not " << expected);
+  }
+}
+
+template <typename T>
+T
+get(const YAML::Node& map, const char* key, const std::string& file, const char* expected)
+{
+  return as<T>(required(map, key, file), key, file, expected);
+}
+
+void
+emitTransform(YAML::Emitter& out, const char* key, const Eigen::Isometry3d& transform)
+{
+  const Eigen::Quaterniond q(transform.linear());
+  const Eigen::Vector3d t = transform.translation();
+  out << YAML::Key << key << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "translation" << YAML::Value << YAML::Flow << YAML::BeginSeq << t.x() << t.y() << t.z()
+      << YAML::EndSeq;
+  out << YAML::Key << "rotation_wxyz" << YAML::Value << YAML::Flow << YAML::BeginSeq << q.w() << q.x() << q.y()
+      << q.z() << YAML::EndSeq;
+  out << YAML::EndMap;
+}
+
+Eigen::Isometry3d
+readTransform(const YAML::Node& map, const char* key, const std::string& file)
+{
+  const YAML::Node node = required(map, key, file);
+  const auto t = get<std::vector<double>>(node, "translation", file, "a list of 3 numbers");
+  const auto q = get<std::vector<double>>(node, "rotation_wxyz", file, "a list of 4 numbers");
+  if (t.size() != 3 || q.size() != 4)
+    PCL_TERRAIN_THROW(InvalidInput, where(file, node) << ": '" << key
+                                                      << "' needs translation (3 numbers) and rotation_wxyz (4)");
+  const Eigen::Quaterniond quaternion(q[0], q[1], q[2], q[3]);
+  if (std::abs(quaternion.norm() - 1.0) > 1e-3)
+    PCL_TERRAIN_THROW(InvalidInput, where(file, node) << ": '" << key << "' rotation is not a unit quaternion");
+  Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
+  transform.linear() = quaternion.normalized().toRotationMatrix();
+  transform.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
+  return transform;
+}
+
+std::string
+frameName(std::size_t index)
+{
+  char name[32];
+  std::snprintf(name, sizeof(name), "frames/%06zu", index);
+  return name;
+}
+
+std::string
+number(double value)
+{
+  char text[40];
+  std::snprintf(text, sizeof(text), "%.9g", value);
+  return text;
+}
+
+void
+writePng(const std::string& path, const cv::Mat& image)
+{
+  writeAtomically(path, [&](const std::string& temporary) {
+    if (!cv::imwrite(temporary, image, {cv::IMWRITE_PNG_COMPRESSION, 6}))
+      PCL_TERRAIN_THROW(IoError, path << ": cannot write the PNG");
+  });
+}
+
+cv::Mat
+readPng(const std::string& path, int flags, int type)
+{
+  if (!fs::is_regular_file(path))
+    PCL_TERRAIN_THROW(IoError, path << ": no such file");
+  cv::Mat image = cv::imread(path, flags);
+  if (image.empty())
+    PCL_TERRAIN_THROW(InvalidInput, path << ": not a readable PNG");
+  if (image.type() != type)
+    PCL_TERRAIN_THROW(InvalidInput, path << ": unexpected pixel type (channels " << image.channels() << ")");
+  return image;
+}
+
+} // namespace
+
+int
+TerrainRaster::classAt(double x, double y) const
+{
+  const double col = std::floor((x - origin_m.x()) / resolution_m);
+  const double row_from_bottom = std::floor((y - origin_m.y()) / resolution_m);
+  if (col < 0 || row_from_bottom < 0 || col >= classes.cols || row_from_bottom >= classes.rows)
+    return no_class;
+  const int row = classes.rows - 1 - static_cast<int>(row_from_bottom);
+  const std::uint8_t value = classes.at<std::uint8_t>(row, static_cast<int>(col));
+  return value == drive_no_label ? no_class : value;
+}
+
+std::string
+driveLabelMapYaml(const std::vector<std::string>& class_names)
+{
+  std::ostringstream out;
+  out << "# Labels of this drive's PCDs: the `label` field is the class index, 255 = none.\n";
+  out << "classes: [";
+  for (std::size_t i = 0; i < class_names.size(); ++i)
+    out << (i ? ", " : "") << class_names[i];
+  out << "]\nlabels:\n";
+  for (std::size_t i = 0; i < class_names.size(); ++i)
+    out << "  " << i << ": " << class_names[i] << "\n";
+  return out.str();
+}
+
+DriveInfo
+readDriveInfo(const std::string& directory)
+{
+  if (!fs::is_directory(directory))
+    PCL_TERRAIN_THROW(IoError, directory << ": no such drive directory");
+  const std::string file = (fs::path(directory) / "drive.yaml").string();
+  if (!fs::is_regular_file(file))
+    PCL_TERRAIN_THROW(IoError, file << ": no such file (an incomplete drive: drive.yaml is written last)");
+  const YAML::Node root = loadYaml(file);
+  DriveInfo info;
+  info.directory = directory;
+  info.format_version = get<int>(root, "format_version", file, "an integer");
+  if (info.format_version != drive_format_version)
+    PCL_TERRAIN_THROW(InvalidInput, where(file, root["format_version"])
+                                        << ": format_version " << info.format_version << " is not supported; expected "
+                                        << drive_format_version);
+  info.class_names = get<std::vector<std::string>>(root, "classes", file, "a list of class names");
+  if (root["object_classes"])
+    info.object_classes = get<std::vector<std::string>>(root, "object_classes", file, "a list of names");
+  info.world_file = get<std::string>(root, "world", file, "a file name");
+  info.setting = get<std::string>(root, "setting", file, "a string");
+  info.seed = get<std::uint32_t>(root, "seed", file, "an unsigned integer");
+  info.rate_hz = get<double>(root, "rate_hz", file, "a number");
+  if (root["generator"])
+    info.generator = get<std::string>(root, "generator", file, "a string");
+  const auto frame_count = get<std::size_t>(root, "frame_count", file, "an unsigned integer");
+
+  const YAML::Node lidar = required(root, "lidar", file);
+  DriveCalibration& calibration = info.calibration;
+  calibration.lidar_rows = get<int>(lidar, "rows", file, "an integer");
+  calibration.lidar_columns = get<int>(lidar, "columns", file, "an integer");
+  calibration.min_range_m = get<float>(lidar, "min_range_m", file, "a number");
+  calibration.max_range_m = get<float>(lidar, "max_range_m", file, "a number");
+  calibration.robot_T_lidar = readTransform(lidar, "robot_T_lidar", file);
+  const YAML::Node camera = required(root, "camera", file);
+  calibration.has_camera = !camera.IsNull();
+  if (calibration.has_camera) {
+    CameraModel& model = calibration.camera;
+    model.width = get<int>(camera, "width", file, "an integer");
+    model.height = get<int>(camera, "height", file, "an integer");
+    model.fx = get<double>(camera, "fx", file, "a number");
+    model.fy = get<double>(camera, "fy", file, "a number");
+    model.cx = get<double>(camera, "cx", file, "a number");
+    model.cy = get<double>(camera, "cy", file, "a number");
+    const auto distortion = get<std::vector<double>>(camera, "distortion", file, "a list of 5 numbers");
+    if (distortion.size() != 5)
+      PCL_TERRAIN_THROW(InvalidInput, where(file, camera["distortion"]) << ": distortion has " << distortion.size()
+                                                                        << " values; expected 5 (k1 k2 p1 p2 k3)");
+    std::copy(distortion.begin(), distortion.end(), model.distortion.begin());
+    model.camera_T_lidar = readTransform(camera, "camera_T_lidar", file);
+    try {
+      model.validate("camera.");
+    }
+    catch (const InvalidParameter& e) {
+      PCL_TERRAIN_THROW(InvalidInput, where(file, camera) << ": " << e.message());
+    }
+  }
+
+  const std::string table = (fs::path(directory) / "frames.csv").string();
+  std::ifstream in(table);
+  if (!in)
+    PCL_TERRAIN_THROW(IoError, table << ": cannot open");
+  std::string line;
+  if (!std::getline(in, line) || line != frames_header)
+    PCL_TERRAIN_THROW(InvalidInput, table << ":1: header is not '" << frames_header << "'");
+  std::size_t line_number = 1;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.empty())
+      continue;
+    std::vector<std::string> fields;
+    std::stringstream row(line);
+    for (std::string field; std::getline(row, field, ',');)
+      fields.push_back(field);
+    if (!line.empty() && line.back() == ',')
+      fields.emplace_back();
+    if (fields.size() != 15)
+      PCL_TERRAIN_THROW(InvalidInput, table << ":" << line_number << ": " << fields.size()
+                                            << " fields; expected 15");
+    double values[12];
+    for (int k = 0; k < 12; ++k) {
+      char* end = nullptr;
+      values[k] = std::strtod(fields[static_cast<std::size_t>(k)].c_str(), &end);
+      if (fields[static_cast<std::size_t>(k)].empty() || *end != '\0')
+        PCL_TERRAIN_THROW(InvalidInput, table << ":" << line_number << ": field " << k + 1 << " '"
+                                              << fields[static_cast<std::size_t>(k)] << "' is not a number");
+    }
+    DriveFrameRecord record;
+    record.index = static_cast<std::size_t>(values[0]);
+    if (values[0] != static_cast<double>(info.frames.size()))
+      PCL_TERRAIN_THROW(InvalidInput, table << ":" << line_number << ": frame index " << fields[0] << "; expected "
+                                            << info.frames.size());
+    record.stamp_s = values[1];
+    record.world_T_robot = Eigen::Isometry3d::Identity();
+    record.world_T_robot.translation() = Eigen::Vector3d(values[2], values[3], values[4]);
+    record.world_T_robot.linear() =
+        Eigen::Quaterniond(values[5], values[6], values[7], values[8]).normalized().toRotationMatrix();
+    record.odometry = Eigen::Vector3d(values[9], values[10], values[11]);
+    record.cloud_file = fields[12];
+    record.image_file = fields[13];
+    record.label_image_file = fields[14];
+    info.frames.push_back(record);
+  }
+  if (info.frames.size() != frame_count)
+    PCL_TERRAIN_THROW(InvalidInput, table << ": " << info.frames.size() << " frames; " << file << " says "
+                                          << frame_count);
+  return info;
+}
+
+DriveFrame
+readDriveFrame(const DriveInfo& info, std::size_t index, bool load_images)
+{
+  if (index >= info.frames.size())
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::io::readDriveFrame] index = "
+                                            << index << "; expected < " << info.frames.size());
+  const fs::path dir = info.directory;
+  DriveFrame frame;
+  frame.record = info.frames[index];
+  CloudReadOptions options;
+  options.label_map = (dir / "label_map.yaml").string();
+  const std::string cloud_path = (dir / frame.record.cloud_file).string();
+  LabeledCloud labeled = readCloud(cloud_path, options);
+  const auto& c = info.calibration;
+  if (labeled.cloud->width != static_cast<std::uint32_t>(c.lidar_columns) ||
+      labeled.cloud->height != static_cast<std::uint32_t>(c.lidar_rows))
+    PCL_TERRAIN_THROW(InvalidInput, cloud_path << ": " << labeled.cloud->width << " x " << labeled.cloud->height
+                                               << " points; expected " << c.lidar_columns << " x " << c.lidar_rows);
+  if (labeled.labels.size() != labeled.cloud->size())
+    PCL_TERRAIN_THROW(InvalidInput, cloud_path << ": no label field");
+  frame.cloud = labeled.cloud;
+  frame.labels = std::move(labeled.labels);
+  frame.world_T_lidar = frame.record.world_T_robot * c.robot_T_lidar;
+  if (load_images && c.has_camera) {
+    frame.image = readPng((dir / frame.record.image_file).string(), cv::IMREAD_COLOR, CV_8UC3);
+    frame.label_image = readPng((dir / frame.record.label_image_file).string(), cv::IMREAD_UNCHANGED, CV_8UC1);
+    for (const cv::Mat* image : {&frame.image, &frame.label_image})
+      if (image->cols != c.camera.width || image->rows != c.camera.height)
+        PCL_TERRAIN_THROW(InvalidInput, (dir / frame.record.image_file).string()
+                                            << ": " << image->cols << " x " << image->rows << " pixels; expected "
+                                            << c.camera.width << " x " << c.camera.height);
+  }
+  return frame;
+}
+
+TerrainRaster
+readTerrainRaster(const std::string& yaml_path)
+{
+  const YAML::Node root = loadYaml(yaml_path);
+  TerrainRaster raster;
+  raster.resolution_m = get<double>(root, "resolution_m", yaml_path, "a number");
+  if (!(raster.resolution_m > 0.0))
+    PCL_TERRAIN_THROW(InvalidInput, where(yaml_path, root["resolution_m"]) << ": resolution_m must be > 0");
+  const auto origin = get<std::vector<double>>(root, "origin_m", yaml_path, "a list of 2 numbers");
+  if (origin.size() != 2)
+    PCL_TERRAIN_THROW(InvalidInput, where(yaml_path, root["origin_m"]) << ": origin_m needs 2 numbers");
+  raster.origin_m = Eigen::Vector2d(origin[0], origin[1]);
+  raster.class_names = get<std::vector<std::string>>(root, "classes", yaml_path, "a list of class names");
+  const auto image = get<std::string>(root, "image", yaml_path, "a file name");
+  raster.classes = readPng((fs::path(yaml_path).parent_path() / image).string(), cv::IMREAD_UNCHANGED, CV_8UC1);
+  return raster;
+}
+
+Drive
+readDrive(const std::string& directory, bool load_images)
+{
+  Drive drive;
+  drive.info = readDriveInfo(directory);
+  drive.terrain_map = readTerrainRaster((fs::path(directory) / "terrain_map.yaml").string());
+  drive.frames.reserve(drive.info.frames.size());
+  for (std::size_t i = 0; i < drive.info.frames.size(); ++i)
+    drive.frames.push_back(readDriveFrame(drive.info, i, load_images));
+  return drive;
+}
+
+DriveWriter::DriveWriter(const std::string& directory, DriveInfo info, const std::string& world_yaml)
+: info_(std::move(info))
+{
+  constexpr const char* where_name = "pcl_terrain::io::DriveWriter";
+  if (info_.class_names.empty() || info_.class_names.size() >= drive_no_label)
+    PCL_TERRAIN_THROW(InvalidParameter, "[" << where_name << "] " << info_.class_names.size()
+                                            << " class names; expected 1 to 254");
+  info_.directory = directory;
+  info_.frames.clear();
+  std::error_code error;
+  fs::create_directories(fs::path(directory) / "frames", error);
+  if (error || !fs::is_directory(fs::path(directory) / "frames"))
+    PCL_TERRAIN_THROW(IoError, directory << ": cannot create the drive directory"
+                                         << (error ? ": " + error.message() : std::string()));
+  // A stale header from an earlier drive in the same place would make a half-written drive look complete.
+  fs::remove(fs::path(directory) / "drive.yaml", error);
+  writeTextAtomically((fs::path(directory) / info_.world_file).string(), world_yaml);
+  writeTextAtomically((fs::path(directory) / "label_map.yaml").string(), driveLabelMapYaml(info_.class_names));
+}
+
+void
+DriveWriter::writeTerrainMap(const TerrainRaster& raster)
+{
+  const fs::path dir = info_.directory;
+  writePng((dir / "terrain_map.png").string(), raster.classes);
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "image" << YAML::Value << "terrain_map.png";
+  out << YAML::Key << "resolution_m" << YAML::Value << raster.resolution_m;
+  out << YAML::Key << "origin_m" << YAML::Value << YAML::Flow << YAML::BeginSeq << raster.origin_m.x()
+      << raster.origin_m.y() << YAML::EndSeq;
+  out << YAML::Key << "classes" << YAML::Value << YAML::Flow << raster.class_names;
+  out << YAML::Key << "no_label" << YAML::Value << static_cast<int>(drive_no_label);
+  out << YAML::EndMap;
+  writeTextAtomically((dir / "terrain_map.yaml").string(), std::string(out.c_str()) + "\n");
+}
+
+void
+DriveWriter::writeFrame(const DriveFrame& frame)
+{
+  constexpr const char* where_name = "pcl_terrain::io::DriveWriter::writeFrame";
+  if (frame.record.index != info_.frames.size())
+    PCL_TERRAIN_THROW(InvalidParameter, "[" << where_name << "] index = " << frame.record.index << "; expected "
+                                            << info_.frames.size());
+  if (!frame.cloud || frame.labels.size() != frame.cloud->size())
+    PCL_TERRAIN_THROW(InvalidParameter, "[" << where_name << "] labels = " << frame.labels.size()
+                                            << "; expected one per point");
+  const fs::path dir = info_.directory;
+  DriveFrameRecord record = frame.record;
+  const std::string stem = frameName(record.index);
+  record.cloud_file = stem + ".pcd";
+  std::vector<std::uint32_t> raw(frame.labels.size());
+  for (std::size_t i = 0; i < raw.size(); ++i)
+    raw[i] = frame.labels[i] < 0 ? drive_no_label : static_cast<std::uint32_t>(frame.labels[i]);
+  writeLabeledPcd((dir / record.cloud_file).string(), *frame.cloud, raw);
+  if (info_.calibration.has_camera) {
+    const CameraModel& camera = info_.calibration.camera;
+    if (frame.image.type() != CV_8UC3 || frame.label_image.type() != CV_8UC1 || frame.image.cols != camera.width ||
+        frame.image.rows != camera.height || frame.label_image.size() != frame.image.size())
+      PCL_TERRAIN_THROW(InvalidParameter, "[" << where_name << "] images must be " << camera.width << " x "
+                                              << camera.height << " CV_8UC3 + CV_8UC1");
+    record.image_file = stem + ".png";
+    record.label_image_file = stem + "_labels.png";
+    writePng((dir / record.image_file).string(), frame.image);
+    writePng((dir / record.label_image_file).string(), frame.label_image);
+  }
+  else {
+    record.image_file.clear();
+    record.label_image_file.clear();
+  }
+  info_.frames.push_back(record);
+}
+
+void
+DriveWriter::finish()
+{
+  const fs::path dir = info_.directory;
+  std::ostringstream table;
+  table << frames_header << "\n";
+  for (const DriveFrameRecord& r : info_.frames) {
+    const Eigen::Quaterniond q(r.world_T_robot.linear());
+    const Eigen::Vector3d t = r.world_T_robot.translation();
+    table << r.index << "," << number(r.stamp_s) << "," << number(t.x()) << "," << number(t.y()) << ","
+          << number(t.z()) << "," << number(q.w()) << "," << number(q.x()) << "," << number(q.y()) << ","
+          << number(q.z()) << "," << number(r.odometry.x()) << "," << number(r.odometry.y()) << ","
+          << number(r.odometry.z()) << "," << r.cloud_file << "," << r.image_file << "," << r.label_image_file
+          << "\n";
+  }
+  writeTextAtomically((dir / "frames.csv").string(), table.str());
+
+  const DriveCalibration& c = info_.calibration;
+  YAML::Emitter out;
+  out.SetDoublePrecision(9);
+  out.SetFloatPrecision(7);
+  out << YAML::BeginMap;
+  out << YAML::Key << "format_version" << YAML::Value << drive_format_version;
+  out << YAML::Key << "generator" << YAML::Value << info_.generator;
+  out << YAML::Key << "classes" << YAML::Value << YAML::Flow << info_.class_names;
+  out << YAML::Key << "object_classes" << YAML::Value << YAML::Flow << info_.object_classes;
+  out << YAML::Key << "world" << YAML::Value << info_.world_file;
+  out << YAML::Key << "terrain_map" << YAML::Value << "terrain_map.yaml";
+  out << YAML::Key << "setting" << YAML::Value << info_.setting;
+  out << YAML::Key << "seed" << YAML::Value << info_.seed;
+  out << YAML::Key << "rate_hz" << YAML::Value << info_.rate_hz;
+  out << YAML::Key << "frame_count" << YAML::Value << info_.frames.size();
+  out << YAML::Key << "lidar" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "rows" << YAML::Value << c.lidar_rows;
+  out << YAML::Key << "columns" << YAML::Value << c.lidar_columns;
+  out << YAML::Key << "min_range_m" << YAML::Value << c.min_range_m;
+  out << YAML::Key << "max_range_m" << YAML::Value << c.max_range_m;
+  emitTransform(out, "robot_T_lidar", c.robot_T_lidar);
+  out << YAML::EndMap;
+  out << YAML::Key << "camera" << YAML::Value;
+  if (c.has_camera) {
+    out << YAML::BeginMap;
+    out << YAML::Key << "width" << YAML::Value << c.camera.width;
+    out << YAML::Key << "height" << YAML::Value << c.camera.height;
+    out << YAML::Key << "fx" << YAML::Value << c.camera.fx;
+    out << YAML::Key << "fy" << YAML::Value << c.camera.fy;
+    out << YAML::Key << "cx" << YAML::Value << c.camera.cx;
+    out << YAML::Key << "cy" << YAML::Value << c.camera.cy;
+    out << YAML::Key << "distortion" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const double d : c.camera.distortion)
+      out << d;
+    out << YAML::EndSeq;
+    emitTransform(out, "camera_T_lidar", c.camera.camera_T_lidar);
+    out << YAML::EndMap;
+  }
+  else {
+    out << YAML::Null;
+  }
+  out << YAML::EndMap;
+  writeTextAtomically((dir / "drive.yaml").string(), std::string(out.c_str()) + "\n");
+}
+
+} // namespace pcl_terrain::io
