@@ -1,0 +1,410 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/common/parameter_check.h>
+#include <pcl_terrain/simulation/world.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pcl_terrain::simulation {
+
+namespace {
+
+constexpr float infinity = std::numeric_limits<float>::infinity();
+
+float
+cross2(const Eigen::Vector2f& a, const Eigen::Vector2f& b)
+{
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+/** Whether the closed segments ab and cd intersect (touching counts). */
+bool
+segmentsIntersect(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eigen::Vector2f& c, const Eigen::Vector2f& d)
+{
+  const float d1 = cross2(b - a, c - a), d2 = cross2(b - a, d - a);
+  const float d3 = cross2(d - c, a - c), d4 = cross2(d - c, b - c);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+    return true;
+  auto on_segment = [](const Eigen::Vector2f& p, const Eigen::Vector2f& q, const Eigen::Vector2f& r) {
+    return std::min(p.x(), q.x()) <= r.x() && r.x() <= std::max(p.x(), q.x()) && std::min(p.y(), q.y()) <= r.y() &&
+           r.y() <= std::max(p.y(), q.y());
+  };
+  return (d1 == 0 && on_segment(a, b, c)) || (d2 == 0 && on_segment(a, b, d)) || (d3 == 0 && on_segment(c, d, a)) ||
+         (d4 == 0 && on_segment(c, d, b));
+}
+
+float
+valueNoise(float x, float y, std::uint32_t salt)
+{
+  const float fx = std::floor(x), fy = std::floor(y);
+  const auto ix = static_cast<std::uint32_t>(static_cast<std::int32_t>(fx));
+  const auto iy = static_cast<std::uint32_t>(static_cast<std::int32_t>(fy));
+  const float u = x - fx, v = y - fy;
+  const float su = u * u * (3.0f - 2.0f * u), sv = v * v * (3.0f - 2.0f * v);
+  const float a = hashUnit(ix, iy, salt), b = hashUnit(ix + 1, iy, salt);
+  const float c = hashUnit(ix, iy + 1, salt), d = hashUnit(ix + 1, iy + 1, salt);
+  return (a + (b - a) * su) * (1.0f - sv) + (c + (d - c) * su) * sv;
+}
+
+std::uint32_t
+lattice(float value)
+{
+  return static_cast<std::uint32_t>(static_cast<std::int32_t>(std::floor(value)));
+}
+
+/** Distance along the ray to a box obstacle (rotated by yaw), with the outward normal. */
+float
+intersectBox(const Obstacle& box, const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, Eigen::Vector3f& normal)
+{
+  const float c = std::cos(box.yaw_rad), s = std::sin(box.yaw_rad);
+  // Into the box frame: rotate by −yaw about the centre.
+  const Eigen::Vector3f o(c * (origin.x() - box.centre.x()) + s * (origin.y() - box.centre.y()),
+                          -s * (origin.x() - box.centre.x()) + c * (origin.y() - box.centre.y()), origin.z());
+  const Eigen::Vector3f d(c * direction.x() + s * direction.y(), -s * direction.x() + c * direction.y(), direction.z());
+  const Eigen::Vector3f lo(-0.5f * box.size.x(), -0.5f * box.size.y(), box.z_min_m);
+  const Eigen::Vector3f hi(0.5f * box.size.x(), 0.5f * box.size.y(), box.z_max_m);
+  float near = 0.0f, far = infinity;
+  int near_axis = -1;
+  float near_sign = 0.0f;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (std::abs(d[axis]) < 1e-12f) {
+      if (o[axis] < lo[axis] || o[axis] > hi[axis])
+        return infinity;
+      continue;
+    }
+    float t0 = (lo[axis] - o[axis]) / d[axis];
+    float t1 = (hi[axis] - o[axis]) / d[axis];
+    float sign = -1.0f;
+    if (t0 > t1) {
+      std::swap(t0, t1);
+      sign = 1.0f;
+    }
+    if (t0 > near) {
+      near = t0;
+      near_axis = axis;
+      near_sign = sign;
+    }
+    far = std::min(far, t1);
+    if (near > far)
+      return infinity;
+  }
+  if (near_axis < 0)
+    return infinity; // the origin is inside the box: seen from inside, a solid shows nothing
+  Eigen::Vector3f n_box = Eigen::Vector3f::Zero();
+  n_box[near_axis] = near_sign;
+  normal = Eigen::Vector3f(c * n_box.x() - s * n_box.y(), s * n_box.x() + c * n_box.y(), n_box.z());
+  return near;
+}
+
+/** Distance along the ray to a vertical cylinder with caps, with the outward normal. */
+float
+intersectCylinder(const Obstacle& cylinder, const Eigen::Vector3f& origin, const Eigen::Vector3f& direction,
+                  Eigen::Vector3f& normal)
+{
+  const float radius = cylinder.size.x();
+  const float ox = origin.x() - cylinder.centre.x(), oy = origin.y() - cylinder.centre.y();
+  float best = infinity;
+  const float a = direction.x() * direction.x() + direction.y() * direction.y();
+  if (a > 1e-12f) {
+    const float b = 2.0f * (ox * direction.x() + oy * direction.y());
+    const float c = ox * ox + oy * oy - radius * radius;
+    const float disc = b * b - 4.0f * a * c;
+    if (disc >= 0.0f && c > 0.0f) {
+      const float t = (-b - std::sqrt(disc)) / (2.0f * a);
+      const float z = origin.z() + t * direction.z();
+      if (t > 0.0f && z >= cylinder.z_min_m && z <= cylinder.z_max_m) {
+        best = t;
+        normal = Eigen::Vector3f(ox + t * direction.x(), oy + t * direction.y(), 0.0f) / radius;
+      }
+    }
+  }
+  for (const float cap : {cylinder.z_max_m, cylinder.z_min_m}) {
+    if (std::abs(direction.z()) < 1e-12f)
+      break;
+    const bool top = cap == cylinder.z_max_m;
+    if ((top && origin.z() <= cap) || (!top && origin.z() >= cap))
+      continue;
+    const float t = (cap - origin.z()) / direction.z();
+    const float px = ox + t * direction.x(), py = oy + t * direction.y();
+    if (t > 0.0f && t < best && px * px + py * py <= radius * radius) {
+      best = t;
+      normal = Eigen::Vector3f(0.0f, 0.0f, top ? 1.0f : -1.0f);
+    }
+  }
+  return best;
+}
+
+float
+intersectObstacle(const Obstacle& obstacle, const Eigen::Vector3f& origin, const Eigen::Vector3f& direction,
+                  Eigen::Vector3f& normal)
+{
+  return obstacle.shape == Shape::box ? intersectBox(obstacle, origin, direction, normal)
+                                      : intersectCylinder(obstacle, origin, direction, normal);
+}
+
+} // namespace
+
+float
+hashUnit(std::uint32_t a, std::uint32_t b, std::uint32_t c)
+{
+  // Three rounds of a murmur-style finaliser over the mixed inputs.
+  std::uint32_t h = a * 0x9E3779B1u ^ (b + 0x7F4A7C15u) * 0x85EBCA77u ^ (c + 0x165667B1u) * 0xC2B2AE3Du;
+  h ^= h >> 16;
+  h *= 0x7FEB352Du;
+  h ^= h >> 15;
+  h *= 0x846CA68Bu;
+  h ^= h >> 16;
+  return static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
+}
+
+bool
+pointInPolygon(const std::vector<Eigen::Vector2f>& polygon, float x, float y)
+{
+  bool inside = false;
+  const std::size_t n = polygon.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Eigen::Vector2f& a = polygon[i];
+    const Eigen::Vector2f& b = polygon[j];
+    if ((a.y() > y) != (b.y() > y) && x < (b.x() - a.x()) * (y - a.y()) / (b.y() - a.y()) + a.x())
+      inside = !inside;
+  }
+  return inside;
+}
+
+bool
+isSimplePolygon(const std::vector<Eigen::Vector2f>& polygon)
+{
+  const std::size_t n = polygon.size();
+  if (n < 3)
+    return false;
+  float area = 0.0f;
+  for (std::size_t i = 0; i < n; ++i)
+    area += cross2(polygon[i], polygon[(i + 1) % n]);
+  if (std::abs(area) < 1e-9f)
+    return false;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (polygon[i] == polygon[j])
+        return false;
+      const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
+      if (!adjacent && segmentsIntersect(polygon[i], polygon[(i + 1) % n], polygon[j], polygon[(j + 1) % n]))
+        return false;
+    }
+  return true;
+}
+
+std::vector<std::string>
+World::classNames() const
+{
+  std::vector<std::string> names;
+  for (const Material& material : materials)
+    names.push_back(material.name);
+  names.emplace_back(obstacle_class_name);
+  return names;
+}
+
+void
+World::finalize()
+{
+  constexpr const char* where = "pcl_terrain::simulation::World::finalize";
+  if (materials.empty())
+    PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] the world has no terrain classes; expected at least one");
+  check::inRange(where, "default_class", default_class, 0, static_cast<int>(materials.size()) - 1);
+  for (const Material& m : materials) {
+    const std::string p = "materials." + m.name + ".";
+    check::inRange(where, p + "reflectance_mean", m.reflectance_mean, 0.001f, 0.999f);
+    check::atLeast(where, p + "reflectance_sigma", m.reflectance_sigma, 0.0f);
+    check::atLeast(where, p + "patch_sigma", m.patch_sigma, 0.0f);
+    check::atLeast(where, p + "incidence_exponent", m.incidence_exponent, 0.0f);
+    check::inRange(where, p + "shiny_fraction", m.shiny_fraction, 0.0f, 1.0f);
+    check::atLeast(where, p + "amplitude_m", m.amplitude_m, 0.0f);
+    check::greater(where, p + "scale_m", m.scale_m, 0.0f);
+    check::atLeast(where, p + "density", m.density, 0.0f);
+    check::atLeast(where, p + "shake", m.shake, 0.0f);
+  }
+  region_bounds_.clear();
+  patch_reflectance_.clear();
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    const Region& region = regions[r];
+    check::inRange(where, "regions[" + std::to_string(r) + "].class", region.class_index, 0,
+                   static_cast<int>(materials.size()) - 1);
+    if (!isSimplePolygon(region.polygon))
+      PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] region " << r
+                                              << ": the polygon is self-intersecting or degenerate; expected a "
+                                                 "simple polygon of at least 3 distinct vertices");
+    Eigen::Vector4f bounds(infinity, infinity, -infinity, -infinity);
+    for (const Eigen::Vector2f& v : region.polygon)
+      bounds = Eigen::Vector4f(std::min(bounds[0], v.x()), std::min(bounds[1], v.y()), std::max(bounds[2], v.x()),
+                               std::max(bounds[3], v.y()));
+    region_bounds_.push_back(bounds);
+    const Material& m = materials[static_cast<std::size_t>(region.class_index)];
+    // A deterministic normal draw (Box–Muller on two hashes) per region.
+    const float u1 = std::max(hashUnit(texture_seed, static_cast<std::uint32_t>(r), 11u), 1e-6f);
+    const float u2 = hashUnit(texture_seed, static_cast<std::uint32_t>(r), 12u);
+    const float z = std::sqrt(-2.0f * std::log(u1)) * std::cos(6.2831853f * u2);
+    patch_reflectance_.push_back(std::clamp(m.reflectance_mean + m.patch_sigma * z, 0.01f, 0.99f));
+  }
+  for (std::size_t o = 0; o < obstacles.size(); ++o) {
+    const Obstacle& ob = obstacles[o];
+    const std::string p = "obstacles[" + std::to_string(o) + "].";
+    check::greater(where, p + "size", ob.size.x(), 0.0f);
+    if (ob.shape == Shape::box)
+      check::greater(where, p + "size", ob.size.y(), 0.0f);
+    check::greater(where, p + "z_max", ob.z_max_m, ob.z_min_m);
+    check::inRange(where, p + "reflectance", ob.reflectance, 0.001f, 0.999f);
+    if (std::find(object_classes.begin(), object_classes.end(), ob.object_class) == object_classes.end())
+      object_classes.push_back(ob.object_class);
+  }
+  check::greater(where, "speed_mps", speed_mps, 0.0f);
+  if (!(map_max.x() > map_min.x() && map_max.y() > map_min.y())) {
+    // No explicit extent: the regions' bounds with a 2 m margin.
+    Eigen::Vector2f lo(infinity, infinity), hi(-infinity, -infinity);
+    for (const Eigen::Vector4f& b : region_bounds_) {
+      lo = lo.cwiseMin(b.head<2>());
+      hi = hi.cwiseMax(b.tail<2>());
+    }
+    for (const Eigen::Vector2f& w : waypoints) {
+      lo = lo.cwiseMin(w);
+      hi = hi.cwiseMax(w);
+    }
+    if (!(hi.x() > lo.x() && hi.y() > lo.y())) {
+      lo = Eigen::Vector2f(-10.0f, -10.0f);
+      hi = Eigen::Vector2f(10.0f, 10.0f);
+    }
+    map_min = lo - Eigen::Vector2f::Constant(2.0f);
+    map_max = hi + Eigen::Vector2f::Constant(2.0f);
+  }
+}
+
+int
+World::regionAt(float x, float y) const
+{
+  for (std::size_t r = regions.size(); r-- > 0;) {
+    const Eigen::Vector4f& b = region_bounds_[r];
+    if (x >= b[0] && y >= b[1] && x <= b[2] && y <= b[3] && pointInPolygon(regions[r].polygon, x, y))
+      return static_cast<int>(r);
+  }
+  return -1;
+}
+
+float
+World::patchReflectance(int region) const
+{
+  if (region < 0)
+    return materials[static_cast<std::size_t>(default_class)].reflectance_mean;
+  return patch_reflectance_[static_cast<std::size_t>(region)];
+}
+
+float
+World::reliefHeight(int class_index, float x, float y) const
+{
+  const Material& m = materials[static_cast<std::size_t>(class_index)];
+  const float a = m.amplitude_m, s = m.scale_m;
+  switch (m.relief) {
+  case Relief::smooth:
+    return a * (2.0f * hashUnit(lattice(x * 100.0f), lattice(y * 100.0f), 3u) - 1.0f);
+  case Relief::tiles: {
+    const float u = x / s - std::floor(x / s), v = y / s - std::floor(y / s);
+    const float joint = 0.01f / s;
+    return (u < joint || v < joint) ? -a : 0.0f;
+  }
+  case Relief::cobblestones: {
+    const float row = std::floor(y / s);
+    const float shifted = x / s + 0.5f * (static_cast<int>(row) & 1);
+    const float u = shifted - std::floor(shifted), v = y / s - row;
+    const float d = 2.0f * std::max(std::abs(u - 0.5f), std::abs(v - 0.5f));
+    constexpr float stone = 0.8f; // the stone's share of its cell; the rest is joint
+    if (d > stone)
+      return -0.5f * a;
+    const float r = d / stone;
+    const float tilt = 0.6f + 0.4f * hashUnit(lattice(shifted), lattice(row), 5u);
+    return a * (1.0f - r * r) * tilt - 0.5f * a * (1.0f - tilt);
+  }
+  case Relief::gravel:
+    return a * (valueNoise(x / s, y / s, 7u) + 0.5f * valueNoise(3.0f * x / s, 3.0f * y / s, 8u) - 0.75f);
+  case Relief::grass:
+    return 0.0f;
+  }
+  return 0.0f;
+}
+
+WorldHit
+World::castRay(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float max_range_m) const
+{
+  WorldHit hit;
+  hit.range = infinity;
+  for (std::size_t o = 0; o < obstacles.size(); ++o) {
+    Eigen::Vector3f normal;
+    const float t = intersectObstacle(obstacles[o], origin, direction, normal);
+    if (t < hit.range && t <= max_range_m) {
+      hit.range = t;
+      hit.obstacle = static_cast<int>(o);
+      hit.normal = normal;
+    }
+  }
+  if (direction.z() < 0.0f && origin.z() > 0.0f) {
+    const float t = -origin.z() / direction.z();
+    if (t < hit.range && t <= max_range_m) {
+      hit.range = t;
+      hit.obstacle = -1;
+      hit.normal = Eigen::Vector3f::UnitZ();
+    }
+  }
+  if (hit.range == infinity)
+    return hit;
+  hit.point = origin + hit.range * direction;
+  if (hit.obstacle >= 0) {
+    hit.label = obstacleLabel();
+  }
+  else {
+    hit.point.z() = 0.0f;
+    hit.region = regionAt(hit.point.x(), hit.point.y());
+    hit.label = hit.region < 0 ? default_class : regions[static_cast<std::size_t>(hit.region)].class_index;
+  }
+  return hit;
+}
+
+bool
+World::occluded(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float max_range_m) const
+{
+  Eigen::Vector3f normal;
+  for (const Obstacle& obstacle : obstacles)
+    if (intersectObstacle(obstacle, origin, direction, normal) < max_range_m)
+      return true;
+  return false;
+}
+
+std::vector<Material>
+World::defaultMaterials()
+{
+  // Reflectances: grass high (chlorophyll), asphalt low (§4.2), cobblestones and gravel between
+  // with overlapping spreads; tuned against the real cells of docs/simulation.md.
+  std::vector<Material> m(5);
+  m[0] = {"asphalt", 0.16f, 0.045f, 0.02f, 1.0f, -0.02f, 0.0f, Relief::smooth, 0.003f, 0.01f, 0.0f, 1.0f,
+          {{90, 90, 92}}, 0.10f};
+  m[1] = {"cobblestones", 0.26f, 0.07f, 0.03f, 0.9f, -0.02f, 0.0f, Relief::cobblestones, 0.018f, 0.12f, 0.0f, 3.0f,
+          {{105, 112, 128}}, 0.22f};
+  m[2] = {"grass", 0.55f, 0.12f, 0.05f, 0.5f, -0.03f, 0.0f, Relief::grass, 0.06f, 0.02f, 12.0f, 1.8f,
+          {{70, 120, 50}}, 0.25f};
+  m[3] = {"gravel", 0.33f, 0.08f, 0.03f, 0.8f, -0.02f, 0.0f, Relief::gravel, 0.02f, 0.04f, 0.0f, 2.5f,
+          {{160, 145, 110}}, 0.28f};
+  m[4] = {"tiles", 0.38f, 0.06f, 0.04f, 1.0f, -0.02f, 0.04f, Relief::tiles, 0.004f, 0.3f, 0.0f, 1.3f,
+          {{165, 110, 95}}, 0.12f};
+  return m;
+}
+
+World
+World::flat(int class_index)
+{
+  World world;
+  world.materials = defaultMaterials();
+  world.default_class = class_index;
+  world.regions.push_back({class_index, {{-20.0f, -20.0f}, {20.0f, -20.0f}, {20.0f, 20.0f}, {-20.0f, 20.0f}}});
+  world.finalize();
+  return world;
+}
+
+} // namespace pcl_terrain::simulation
