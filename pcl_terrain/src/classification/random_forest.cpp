@@ -1,0 +1,288 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pcl_terrain/classification/opencv_forest.h>
+#include <pcl_terrain/classification/random_forest.h>
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/common/parameter_check.h>
+
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace pcl_terrain {
+
+void
+RandomForestParameters::validate(const std::string& prefix) const
+{
+  constexpr const char* where = "pcl_terrain::RandomForestParameters";
+  check::atLeast(where, prefix + "tree_count", tree_count, 1);
+  check::inRange(where, prefix + "max_depth", max_depth, 1, 64);
+  check::atLeast(where, prefix + "min_sample_count", min_sample_count, 1);
+  check::atLeast(where, prefix + "active_feature_count", active_feature_count, 0);
+}
+
+namespace {
+
+void
+validateTrainingSet(const FeatureMatrix& samples, const std::vector<int>& labels, const ModelSchema& schema)
+{
+  const int classes = static_cast<int>(schema.class_names.size());
+  if (samples.rows() == 0)
+    PCL_TERRAIN_THROW(InvalidInput, "empty training set: no samples");
+  if (samples.cols() != static_cast<Eigen::Index>(schema.feature_names.size()))
+    PCL_TERRAIN_THROW(InvalidInput, "training samples have " << samples.cols() << " features; the schema names "
+                                                             << schema.feature_names.size());
+  if (static_cast<Eigen::Index>(labels.size()) != samples.rows())
+    PCL_TERRAIN_THROW(InvalidInput, labels.size() << " labels for " << samples.rows() << " training samples");
+  if (classes < 2)
+    PCL_TERRAIN_THROW(InvalidInput, "a classifier needs at least two classes; the schema has " << classes);
+  if (!samples.allFinite())
+    PCL_TERRAIN_THROW(InvalidInput, "training samples contain a non-finite value");
+  std::vector<int> counts(static_cast<std::size_t>(classes), 0);
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (labels[i] < 0 || labels[i] >= classes)
+      PCL_TERRAIN_THROW(InvalidInput, "training label " << labels[i] << " of sample " << i << " is out of range; expected [0, "
+                                                        << classes << ")");
+    ++counts[static_cast<std::size_t>(labels[i])];
+  }
+  for (int k = 0; k < classes; ++k)
+    if (counts[static_cast<std::size_t>(k)] == 0)
+      PCL_TERRAIN_THROW(InvalidInput, "class '" << schema.class_names[static_cast<std::size_t>(k)]
+                                                << "' has no training samples; remove it from the class list or add samples");
+}
+
+} // namespace
+
+cv::Ptr<cv::ml::RTrees>
+trainOpenCvForest(const FeatureMatrix& samples,
+                  const std::vector<int>& labels,
+                  const ModelSchema& schema,
+                  const RandomForestParameters& parameters)
+{
+  parameters.validate();
+  validateTrainingSet(samples, labels, schema);
+  cv::Mat data(static_cast<int>(samples.rows()), static_cast<int>(samples.cols()), CV_32F);
+  for (int r = 0; r < data.rows; ++r)
+    std::copy(samples.row(r).data(), samples.row(r).data() + data.cols, data.ptr<float>(r));
+  cv::Mat responses(static_cast<int>(labels.size()), 1, CV_32S);
+  std::copy(labels.begin(), labels.end(), responses.ptr<int>(0));
+  cv::Mat var_type(1, data.cols + 1, CV_8U, cv::Scalar(cv::ml::VAR_ORDERED));
+  var_type.at<std::uint8_t>(0, data.cols) = cv::ml::VAR_CATEGORICAL;
+  const auto train_data = cv::ml::TrainData::create(data, cv::ml::ROW_SAMPLE, responses, cv::noArray(), cv::noArray(),
+                                                    cv::noArray(), var_type);
+
+  const int active = parameters.active_feature_count > 0
+                         ? std::min(parameters.active_feature_count, data.cols)
+                         : std::max(1, static_cast<int>(std::lround(std::sqrt(static_cast<double>(data.cols)))));
+  auto trees = cv::ml::RTrees::create();
+  trees->setMaxDepth(parameters.max_depth);
+  trees->setMinSampleCount(parameters.min_sample_count);
+  trees->setRegressionAccuracy(0.0f);
+  trees->setUseSurrogates(false);
+  trees->setMaxCategories(16);
+  trees->setCVFolds(0);
+  trees->setUse1SERule(false);
+  trees->setTruncatePrunedTree(false);
+  trees->setCalculateVarImportance(false);
+  trees->setActiveVarCount(active);
+  trees->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, parameters.tree_count, 0.0));
+  if (!trees->train(train_data))
+    PCL_TERRAIN_THROW(InvalidInput, "OpenCV RTrees training failed on " << samples.rows() << " samples");
+  return trees;
+}
+
+RandomForest
+flattenOpenCvForest(const cv::ml::RTrees& trees, const ModelSchema& schema)
+{
+  if (!trees.isTrained() || !trees.isClassifier())
+    PCL_TERRAIN_THROW(InvalidInput, "flattenOpenCvForest: the RTrees model is not a trained classifier");
+  if (trees.getVarCount() != static_cast<int>(schema.feature_names.size()))
+    PCL_TERRAIN_THROW(InvalidInput, "flattenOpenCvForest: the RTrees model has " << trees.getVarCount()
+                                                                                 << " variables; the schema names "
+                                                                                 << schema.feature_names.size());
+  const std::vector<int>& roots = trees.getRoots();
+  const std::vector<cv::ml::DTrees::Node>& cv_nodes = trees.getNodes();
+  const std::vector<cv::ml::DTrees::Split>& cv_splits = trees.getSplits();
+  const int classes = static_cast<int>(schema.class_names.size());
+  // OpenCV fills subsets only for categorical variables (subsetOfs is not reset for ordered ones).
+  const bool has_subsets = !trees.getSubsets().empty();
+
+  std::vector<RandomForest::Node> nodes;
+  std::vector<std::int32_t> offsets{0};
+  nodes.reserve(cv_nodes.size());
+  // Pre-order copy: left subtree right after its parent, the right child's index patched in.
+  const std::function<void(int)> copy = [&](int index) {
+    const cv::ml::DTrees::Node& node = cv_nodes[static_cast<std::size_t>(index)];
+    const std::size_t at = nodes.size();
+    if (node.split < 0) {
+      const int label = static_cast<int>(std::lround(node.value));
+      if (label < 0 || label >= classes)
+        PCL_TERRAIN_THROW(InvalidInput, "flattenOpenCvForest: leaf votes for class " << label << "; the schema has "
+                                                                                     << classes << " classes");
+      nodes.push_back({0.0f, -1, label});
+      return;
+    }
+    const cv::ml::DTrees::Split& split = cv_splits[static_cast<std::size_t>(node.split)];
+    if (has_subsets)
+      PCL_TERRAIN_THROW(InvalidInput, "flattenOpenCvForest: categorical splits are not supported");
+    // OpenCV goes left for value <= c, and the other way round for an inversed split.
+    const int first = split.inversed ? node.right : node.left;
+    const int second = split.inversed ? node.left : node.right;
+    nodes.push_back({split.c, split.varIdx, 0});
+    copy(first);
+    nodes[at].right = static_cast<std::int32_t>(nodes.size());
+    copy(second);
+  };
+  for (const int root : roots) {
+    copy(root);
+    offsets.push_back(static_cast<std::int32_t>(nodes.size()));
+  }
+  return RandomForest::fromNodes(std::move(nodes), std::move(offsets), schema);
+}
+
+RandomForest
+RandomForest::train(const FeatureMatrix& samples,
+                    const std::vector<int>& labels,
+                    const ModelSchema& schema,
+                    const RandomForestParameters& parameters)
+{
+  const auto trees = trainOpenCvForest(samples, labels, schema, parameters);
+  return flattenOpenCvForest(*trees, schema);
+}
+
+RandomForest
+RandomForest::fromNodes(std::vector<Node> nodes, std::vector<std::int32_t> tree_offsets, ModelSchema schema)
+{
+  const auto features = static_cast<std::int32_t>(schema.feature_names.size());
+  const auto classes = static_cast<std::int32_t>(schema.class_names.size());
+  if (classes < 2)
+    PCL_TERRAIN_THROW(InvalidInput, "forest: " << classes << " classes; expected at least 2");
+  if (features < 1)
+    PCL_TERRAIN_THROW(InvalidInput, "forest: no features");
+  if (tree_offsets.size() < 2 || tree_offsets.front() != 0 ||
+      tree_offsets.back() != static_cast<std::int32_t>(nodes.size()))
+    PCL_TERRAIN_THROW(InvalidInput, "forest: tree offsets do not cover the " << nodes.size() << " nodes");
+  for (std::size_t t = 0; t + 1 < tree_offsets.size(); ++t) {
+    const std::int32_t first = tree_offsets[t], last = tree_offsets[t + 1];
+    if (last <= first)
+      PCL_TERRAIN_THROW(InvalidInput, "forest: tree " << t << " is empty");
+    // A valid pre-order tree: every inner node's right child lies after its left subtree and
+    // inside the tree; walking it visits every node exactly once.
+    std::vector<std::int32_t> stack{first};
+    std::int32_t expected = first;
+    while (!stack.empty()) {
+      const std::int32_t i = stack.back();
+      stack.pop_back();
+      if (i != expected)
+        PCL_TERRAIN_THROW(InvalidInput, "forest: tree " << t << " is not in pre-order at node " << i);
+      ++expected;
+      const Node& node = nodes[static_cast<std::size_t>(i)];
+      if (node.feature < 0) {
+        if (node.feature != -1 || node.right < 0 || node.right >= classes)
+          PCL_TERRAIN_THROW(InvalidInput, "forest: leaf " << i << " of tree " << t << " votes for class " << node.right
+                                                          << "; expected [0, " << classes << ")");
+        continue;
+      }
+      if (node.feature >= features || !std::isfinite(node.threshold))
+        PCL_TERRAIN_THROW(InvalidInput, "forest: node " << i << " of tree " << t << " splits on feature " << node.feature
+                                                        << " at " << node.threshold << "; expected a feature in [0, "
+                                                        << features << ") and a finite threshold");
+      if (node.right <= i + 1 || node.right >= last)
+        PCL_TERRAIN_THROW(InvalidInput, "forest: node " << i << " of tree " << t << " has right child " << node.right
+                                                        << "; expected in (" << i + 1 << ", " << last << ")");
+      stack.push_back(node.right);
+      stack.push_back(i + 1);
+    }
+    if (expected != last)
+      PCL_TERRAIN_THROW(InvalidInput, "forest: tree " << t << " reaches " << expected - first << " of its "
+                                                      << last - first << " nodes");
+  }
+  RandomForest forest;
+  forest.nodes_ = std::move(nodes);
+  forest.tree_offsets_ = std::move(tree_offsets);
+  forest.schema_ = std::move(schema);
+  return forest;
+}
+
+void
+RandomForest::votes(const float* sample, int* votes) const
+{
+  std::fill(votes, votes + classCount(), 0);
+  const Node* nodes = nodes_.data();
+  const std::size_t trees = tree_offsets_.empty() ? 0 : tree_offsets_.size() - 1;
+  for (std::size_t t = 0; t < trees; ++t) {
+    const Node* node = nodes + tree_offsets_[t];
+    while (node->feature >= 0)
+      node = sample[node->feature] <= node->threshold ? node + 1 : nodes + node->right;
+    ++votes[node->right];
+  }
+}
+
+void
+RandomForest::requireColumns(const FeatureMatrix& samples, const char* where) const
+{
+  if (treeCount() == 0)
+    PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::RandomForest::" << where << "] the forest is empty (not trained)");
+  if (samples.cols() != featureCount())
+    PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::RandomForest::" << where << "] samples have " << samples.cols()
+                                                                   << " features; the model (" << schema_.feature_set
+                                                                   << ") expects " << featureCount());
+}
+
+Eigen::MatrixXi
+RandomForest::votes(const FeatureMatrix& samples) const
+{
+  requireColumns(samples, "votes");
+  Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> result(samples.rows(), classCount());
+  for (Eigen::Index i = 0; i < samples.rows(); ++i)
+    votes(samples.row(i).data(), result.row(i).data());
+  return result;
+}
+
+FeatureMatrix
+RandomForest::probabilities(const FeatureMatrix& samples) const
+{
+  requireColumns(samples, "probabilities");
+  FeatureMatrix result(samples.rows(), classCount());
+  std::vector<int> counts(static_cast<std::size_t>(classCount()));
+  const float scale = 1.0f / static_cast<float>(treeCount());
+  for (Eigen::Index i = 0; i < samples.rows(); ++i) {
+    votes(samples.row(i).data(), counts.data());
+    for (int k = 0; k < classCount(); ++k)
+      result(i, k) = static_cast<float>(counts[static_cast<std::size_t>(k)]) * scale;
+  }
+  return result;
+}
+
+std::vector<int>
+RandomForest::predict(const FeatureMatrix& samples) const
+{
+  requireColumns(samples, "predict");
+  std::vector<int> result(static_cast<std::size_t>(samples.rows()));
+  std::vector<int> counts(static_cast<std::size_t>(classCount()));
+  for (Eigen::Index i = 0; i < samples.rows(); ++i) {
+    votes(samples.row(i).data(), counts.data());
+    result[static_cast<std::size_t>(i)] =
+        static_cast<int>(std::max_element(counts.begin(), counts.end()) - counts.begin());
+  }
+  return result;
+}
+
+void
+RandomForest::requireFeatures(const std::string& feature_set, const std::vector<std::string>& feature_names) const
+{
+  if (feature_set != schema_.feature_set)
+    PCL_TERRAIN_THROW(InvalidInput, "the model was trained on feature set '" << schema_.feature_set << "', not '"
+                                                                             << feature_set << "'");
+  if (feature_names.size() != schema_.feature_names.size())
+    PCL_TERRAIN_THROW(InvalidInput, "the model expects " << schema_.feature_names.size() << " features ("
+                                                         << schema_.feature_set << "); the data have "
+                                                         << feature_names.size());
+  for (std::size_t i = 0; i < feature_names.size(); ++i)
+    if (feature_names[i] != schema_.feature_names[i])
+      PCL_TERRAIN_THROW(InvalidInput, "feature " << i << " is '" << feature_names[i] << "'; the model expects '"
+                                                 << schema_.feature_names[i] << "'");
+}
+
+} // namespace pcl_terrain

@@ -1,0 +1,248 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <error_message.h>
+
+#include <pcl_terrain/classification/opencv_forest.h>
+#include <pcl_terrain/classification/random_forest.h>
+#include <pcl_terrain/io/model_io.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+namespace {
+
+using pcl_terrain::FeatureMatrix;
+using pcl_terrain::InvalidInput;
+using pcl_terrain::ModelSchema;
+using pcl_terrain::RandomForest;
+using pcl_terrain_test::errorMessage;
+constexpr auto npos = std::string::npos;
+
+ModelSchema
+schemaFor(int features, int classes)
+{
+  ModelSchema schema;
+  schema.feature_set = "test";
+  for (int j = 0; j < features; ++j)
+    schema.feature_names.push_back("f" + std::to_string(j));
+  for (int k = 0; k < classes; ++k)
+    schema.class_names.push_back("c" + std::to_string(k));
+  return schema;
+}
+
+/** Noisy classes: class k has its mean at k along every feature, σ = 0.8, so they overlap. */
+void
+noisyClasses(int n, int features, int classes, std::uint32_t seed, FeatureMatrix& x, std::vector<int>& y)
+{
+  std::mt19937 rng{seed};
+  std::normal_distribution<float> noise(0.0f, 0.8f);
+  x.resize(n, features);
+  y.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    y[static_cast<std::size_t>(i)] = i % classes;
+    for (int j = 0; j < features; ++j)
+      x(i, j) = static_cast<float>((i % classes) * (j % 3 == 0 ? 1 : -1)) + noise(rng);
+  }
+}
+
+TEST(RandomForest, SeparatesAThresholdExactly)
+{
+  std::mt19937 rng{42};
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  FeatureMatrix x(400, 3);
+  std::vector<int> y(400);
+  for (int i = 0; i < 400; ++i) {
+    x.row(i) << u(rng), u(rng), u(rng);
+    y[static_cast<std::size_t>(i)] = x(i, 1) >= 0.5f ? 1 : 0; // only feature 1 matters
+  }
+  const auto forest = RandomForest::train(x, y, schemaFor(3, 2));
+  EXPECT_EQ(forest.treeCount(), 100);
+  FeatureMatrix test(4, 3);
+  test << 0.5f, 0.1f, 0.9f, 0.2f, 0.9f, 0.1f, 0.9f, 0.02f, 0.5f, 0.1f, 0.97f, 0.5f;
+  const FeatureMatrix p = forest.probabilities(test);
+  EXPECT_FLOAT_EQ(p(0, 0), 1.0f);
+  EXPECT_FLOAT_EQ(p(1, 1), 1.0f);
+  EXPECT_FLOAT_EQ(p(2, 0), 1.0f);
+  EXPECT_FLOAT_EQ(p(3, 1), 1.0f);
+  EXPECT_EQ(forest.predict(test), (std::vector<int>{0, 1, 0, 1}));
+}
+
+TEST(RandomForest, LearnsXorThatNoSingleSplitSeparates)
+{
+  std::mt19937 rng{7};
+  std::normal_distribution<float> noise(0.0f, 0.1f);
+  FeatureMatrix x(800, 2);
+  std::vector<int> y(800);
+  for (int i = 0; i < 800; ++i) {
+    const int a = i % 2, b = (i / 2) % 2;
+    x.row(i) << static_cast<float>(a) + noise(rng), static_cast<float>(b) + noise(rng);
+    y[static_cast<std::size_t>(i)] = a ^ b;
+  }
+  const auto forest = RandomForest::train(x, y, schemaFor(2, 2));
+  FeatureMatrix test(4, 2);
+  test << 0, 0, 1, 0, 0, 1, 1, 1;
+  EXPECT_EQ(forest.predict(test), (std::vector<int>{0, 1, 1, 0}));
+}
+
+TEST(RandomForest, ProbabilitiesAreVoteFractionsSummingToOne)
+{
+  FeatureMatrix x, test;
+  std::vector<int> y, unused;
+  noisyClasses(600, 11, 5, 1, x, y);
+  noisyClasses(300, 11, 5, 2, test, unused);
+  pcl_terrain::RandomForestParameters parameters;
+  parameters.tree_count = 10;
+  const auto forest = RandomForest::train(x, y, schemaFor(11, 5), parameters);
+  const FeatureMatrix p = forest.probabilities(test);
+  const Eigen::MatrixXi votes = forest.votes(test);
+  for (Eigen::Index i = 0; i < test.rows(); ++i) {
+    EXPECT_NEAR(p.row(i).sum(), 1.0f, 1e-6f);
+    EXPECT_EQ(votes.row(i).sum(), 10);
+    for (int k = 0; k < 5; ++k)
+      EXPECT_FLOAT_EQ(p(i, k), static_cast<float>(votes(i, k)) / 10.0f);
+  }
+}
+
+TEST(RandomForest, FlattenedTreesVoteExactlyAsOpenCv)
+{
+  FeatureMatrix x, test;
+  std::vector<int> y, unused;
+  noisyClasses(1500, 11, 5, 3, x, y);
+  noisyClasses(5000, 11, 5, 4, test, unused);
+  const auto schema = schemaFor(11, 5);
+  const auto trees = pcl_terrain::trainOpenCvForest(x, y, schema);
+  const auto forest = pcl_terrain::flattenOpenCvForest(*trees, schema);
+  cv::Mat samples(static_cast<int>(test.rows()), 11, CV_32F, test.data());
+  cv::Mat cv_votes;
+  trees->getVotes(samples, cv_votes, 0);
+  ASSERT_EQ(cv_votes.rows, test.rows() + 1);
+  for (int k = 0; k < 5; ++k)
+    ASSERT_EQ(cv_votes.at<int>(0, k), k); // header row: class labels in ascending order
+  const Eigen::MatrixXi votes = forest.votes(test);
+  int differing = 0;
+  for (int i = 0; i < test.rows(); ++i)
+    for (int k = 0; k < 5; ++k)
+      differing += votes(i, k) != cv_votes.at<int>(i + 1, k);
+  EXPECT_EQ(differing, 0);
+}
+
+TEST(RandomForest, RejectsEmptyTrainingSetAndClassWithoutSamples)
+{
+  EXPECT_NE(errorMessage<InvalidInput>([] { RandomForest::train(FeatureMatrix(0, 3), {}, schemaFor(3, 2)); })
+                .find("empty training set"),
+            npos);
+  FeatureMatrix x(4, 3);
+  x.setRandom();
+  EXPECT_NE(errorMessage<InvalidInput>([&] { RandomForest::train(x, {0, 0, 2, 2}, schemaFor(3, 3)); })
+                .find("class 'c1' has no training samples"),
+            npos);
+  EXPECT_NE(errorMessage<InvalidInput>([&] { RandomForest::train(x, {0, 1, 0, 1}, schemaFor(4, 2)); })
+                .find("3 features; the schema names 4"),
+            npos);
+  EXPECT_NE(errorMessage<InvalidInput>([&] { RandomForest::train(x, {0, 1, 0, 5}, schemaFor(3, 2)); })
+                .find("label 5"),
+            npos);
+  pcl_terrain::RandomForestParameters bad;
+  bad.tree_count = 0;
+  EXPECT_NE(errorMessage<pcl_terrain::InvalidParameter>([&] { RandomForest::train(x, {0, 1, 0, 1}, schemaFor(3, 2), bad); })
+                .find("tree_count = 0"),
+            npos);
+}
+
+TEST(RandomForest, RejectsSamplesOfOtherFeatures)
+{
+  FeatureMatrix x;
+  std::vector<int> y;
+  noisyClasses(100, 4, 2, 5, x, y);
+  pcl_terrain::RandomForestParameters parameters;
+  parameters.tree_count = 3;
+  const auto forest = RandomForest::train(x, y, schemaFor(4, 2), parameters);
+  EXPECT_NE(errorMessage<InvalidInput>([&] { forest.probabilities(FeatureMatrix::Zero(2, 5)); })
+                .find("samples have 5 features; the model (test) expects 4"),
+            npos);
+  EXPECT_NE(errorMessage<InvalidInput>([&] { forest.requireFeatures("ltp k=9", schemaFor(4, 2).feature_names); })
+                .find("trained on feature set 'test', not 'ltp k=9'"),
+            npos);
+  EXPECT_NE(errorMessage<InvalidInput>([&] { forest.requireFeatures("test", {"f0", "f1", "fx", "f3"}); })
+                .find("feature 2 is 'fx'; the model expects 'f2'"),
+            npos);
+  EXPECT_NO_THROW(forest.requireFeatures("test", schemaFor(4, 2).feature_names));
+  EXPECT_NE(errorMessage<InvalidInput>([] { RandomForest().predict(FeatureMatrix::Zero(1, 1)); }).find("empty"), npos);
+}
+
+class ModelFile : public ::testing::Test {
+protected:
+  void
+  SetUp() override
+  {
+    FeatureMatrix x;
+    std::vector<int> y;
+    noisyClasses(300, 6, 3, 6, x, y);
+    noisyClasses(200, 6, 3, 8, test_, y_test_);
+    pcl_terrain::RandomForestParameters parameters;
+    parameters.tree_count = 20;
+    forest_ = RandomForest::train(x, y, schemaFor(6, 3), parameters);
+    bytes_ = pcl_terrain::io::forestToBytes(forest_);
+  }
+  RandomForest forest_;
+  FeatureMatrix test_;
+  std::vector<int> y_test_;
+  std::string bytes_;
+};
+
+TEST_F(ModelFile, RoundTripKeepsSchemaAndVotes)
+{
+  const auto path = (std::filesystem::temp_directory_path() / "pcl_terrain_test_model.forest").string();
+  pcl_terrain::io::writeForest(path, forest_);
+  const auto loaded = pcl_terrain::io::readForest(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(loaded.schema().feature_set, "test");
+  EXPECT_EQ(loaded.schema().feature_names, forest_.schema().feature_names);
+  EXPECT_EQ(loaded.schema().class_names, forest_.schema().class_names);
+  EXPECT_EQ(loaded.treeCount(), 20);
+  EXPECT_EQ(loaded.votes(test_), forest_.votes(test_));
+}
+
+TEST_F(ModelFile, CorruptTruncatedOrForeignFilesAreClearErrors)
+{
+  std::string flipped = bytes_;
+  flipped[flipped.size() / 2] = static_cast<char>(flipped[flipped.size() / 2] ^ 0x40);
+  EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::io::forestFromBytes(flipped, "m.forest"); })
+                .find("m.forest: model file corrupt or truncated (checksum mismatch)"),
+            npos);
+  EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::io::forestFromBytes(bytes_.substr(0, 100), "m.forest"); })
+                .find("checksum"),
+            npos);
+  EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::io::forestFromBytes("ply\nformat ascii", "m.forest"); })
+                .find("not a pcl_terrain model file"),
+            npos);
+  std::string other_version = bytes_;
+  other_version[8] = 7;
+  EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::io::forestFromBytes(other_version, "m.forest"); })
+                .find("model format version 7; this build reads version 1"),
+            npos);
+  EXPECT_NE(errorMessage<pcl_terrain::IoError>([] { pcl_terrain::io::readForest("/nonexistent/m.forest"); })
+                .find("cannot open"),
+            npos);
+}
+
+TEST_F(ModelFile, StructurallyInvalidTreesAreRejectedEvenWithAValidChecksum)
+{
+  std::vector<RandomForest::Node> nodes = forest_.nodes();
+  const auto inner = std::find_if(nodes.begin(), nodes.end(), [](const auto& n) { return n.feature >= 0; });
+  ASSERT_NE(inner, nodes.end());
+  inner->right = 1 << 20; // would read out of bounds
+  EXPECT_NE(errorMessage<InvalidInput>([&] { RandomForest::fromNodes(nodes, forest_.treeOffsets(), forest_.schema()); })
+                .find("right child"),
+            npos);
+  nodes = forest_.nodes();
+  nodes.front().feature = 6;
+  EXPECT_NE(errorMessage<InvalidInput>([&] { RandomForest::fromNodes(nodes, forest_.treeOffsets(), forest_.schema()); })
+                .find("splits on feature 6"),
+            npos);
+}
+
+} // namespace
