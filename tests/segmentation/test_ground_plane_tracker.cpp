@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <error_message.h>
+#include <test_clouds.h>
 
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/segmentation/ground_plane_tracker.h>
@@ -197,6 +198,105 @@ TEST(GroundPlaneTracker, EstimateIsConsistentWithBruteForce)
   }
   const double n = static_cast<double>(estimate.inliers.size());
   EXPECT_NEAR(estimate.height_variance, squares / n - (sum / n) * (sum / n), 1e-7);
+}
+
+// --- step 2 is PCL's MSAC, bit for bit ----------------------------------------------------------
+
+// pcl::SACSegmentation with the tracker's settings on the given points.
+bool
+stockFit(const Cloud::ConstPtr& cloud, const pcl::Indices& indices, pcl::Indices& inliers, GroundPlane& plane)
+{
+  pcl::SACSegmentation<pcl::PointXYZI> msac;
+  msac.setModelType(pcl::SACMODEL_PLANE);
+  msac.setMethodType(pcl::SAC_MSAC);
+  msac.setDistanceThreshold(Tracker::Parameters().msac_distance);
+  msac.setMaxIterations(Tracker::Parameters().max_iterations);
+  msac.setOptimizeCoefficients(true);
+  msac.setInputCloud(cloud);
+  msac.setIndices(pcl::make_shared<pcl::Indices>(indices));
+  pcl::PointIndices point_indices;
+  pcl::ModelCoefficients coefficients;
+  msac.segment(point_indices, coefficients);
+  inliers = point_indices.indices;
+  if (coefficients.values.size() != 4 || inliers.size() < 3)
+    return false;
+  plane = GroundPlane::fromCoefficients(Eigen::Vector4f::Map(coefficients.values.data()));
+  return true;
+}
+
+// The tracker reimplements PCL's MSAC for speed (same random sequence, same arithmetic); its
+// inliers and plane must be exactly PCL's, on easy and on hard inputs.
+TEST(GroundPlaneTracker, FitIsExactlyPclSacSegmentationMsac)
+{
+  std::mt19937 rng{42};
+  std::uniform_int_distribution<int> ground_count(0, 600), clutter_count(0, 600);
+  std::uniform_real_distribution<float> noise(0.0f, 0.08f), height(0.2f, 2.0f), pitch(-30.0f, 40.0f);
+  int compared = 0, without_plane = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const SensorMounting mounting{height(rng), pitch(rng) * deg, 0.3f * pitch(rng) * deg};
+    Scene scene(mounting, 1000 + trial);
+    scene.addGround(trial < 5 ? trial : ground_count(rng), 0.3f, 3.0f, -1.5f, 1.5f, noise(rng));
+    scene.addBlob(clutter_count(rng), {0.5f, -1.5f, 0.0f}, {3.0f, 1.5f, 1.5f});
+    if (trial % 3 == 0)
+      scene.addWall(200, 2.5f, -1.0f, 1.0f, 0.0f, 1.5f);
+    if (trial % 7 == 0 && !scene.cloud()->empty()) // duplicates: samples PCL rejects as collinear
+      for (int i = 0; i < 30; ++i)
+        scene.cloud()->push_back((*scene.cloud())[0]);
+    if (trial < 2) { // no plane at all: two points, or points on a line
+      scene.cloud()->clear();
+      for (int i = 0; i < (trial == 0 ? 2 : 40); ++i)
+        scene.cloud()->push_back(pcl_terrain_test::makePoint(0.1f * static_cast<float>(i), 0.05f * static_cast<float>(i), -0.5f));
+    }
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(scene.cloud()->size()) + " points");
+
+    pcl::Indices all(scene.cloud()->size());
+    std::iota(all.begin(), all.end(), 0);
+    pcl::Indices stock_inliers;
+    GroundPlane stock_plane;
+    const bool stock_found = scene.cloud()->size() >= 3 && stockFit(scene.cloud(), all, stock_inliers, stock_plane);
+
+    // Without a reference, every point is a candidate.
+    Tracker fresh;
+    fresh.setInputCloud(scene.cloud());
+    GroundPlaneEstimate estimate;
+    try {
+      fresh.segment(estimate);
+    }
+    catch (const pcl_terrain::InvalidInput&) {
+      EXPECT_FALSE(stock_found) << "the tracker found no plane where PCL did";
+      ++without_plane;
+      continue;
+    }
+    ASSERT_EQ(estimate.fitted, stock_found);
+    if (!stock_found)
+      continue;
+    ++compared;
+    EXPECT_EQ(estimate.inliers, stock_inliers);
+    EXPECT_EQ(estimate.plane.normal, stock_plane.normal);
+    EXPECT_EQ(estimate.plane.distance, stock_plane.distance);
+
+    // With a reference (the mounting), on the candidates near it.
+    Tracker mounted(withMounting(mounting));
+    const GroundPlane reference = *mounted.referencePlane();
+    pcl::Indices candidates;
+    for (const auto index : all)
+      if (std::abs(reference.heightOf((*scene.cloud())[index].getVector3fMap())) <= 0.1f)
+        candidates.push_back(index);
+    const GroundPlaneEstimate near = segment(mounted, scene.cloud());
+    pcl::Indices near_inliers;
+    GroundPlane near_plane;
+    const bool near_found = candidates.size() >= 3 && stockFit(scene.cloud(), candidates, near_inliers, near_plane);
+    ASSERT_EQ(near.fitted, near_found);
+    if (near_found) {
+      EXPECT_EQ(near.inliers, near_inliers);
+    }
+    if (near.reference_updated) { // otherwise the frame's plane is the reference, not the fit
+      EXPECT_EQ(near.plane.normal, near_plane.normal);
+      EXPECT_EQ(near.plane.distance, near_plane.distance);
+    }
+  }
+  EXPECT_GT(compared, 45);
+  EXPECT_GT(without_plane, 0);
 }
 
 // --- Fig. 4.6b: a wall larger than the ground --------------------------------------------------

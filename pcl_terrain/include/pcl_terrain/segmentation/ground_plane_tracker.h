@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace pcl_terrain {
 
@@ -68,7 +69,8 @@ struct GroundPlaneEstimate {
 /** \brief Tracks the ground plane over consecutive frames (§4.3.2, Fig. 4.6).
  * \details For each frame: (1) take the points within `candidate_distance` (d_min) of the
  * reference plane, (2) fit a plane to them with MSAC (PCL's SACMODEL_PLANE + SAC_MSAC, inlier
- * distance 0.1 m, at most 100 iterations, coefficients refined on the inliers), (3) if the
+ * distance 0.1 m, at most 100 iterations, coefficients refined on the inliers; reimplemented with
+ * PCL's exact sampling and arithmetic, so the fit equals pcl::SACSegmentation's), (3) if the
  * candidates make up at least `min_candidate_fraction` (m) of the points, move the reference
  * plane towards the fit by the running average ā := ā + (a − ā)/k, k := k + 1.
  *
@@ -131,6 +133,10 @@ private:
   Parameters parameters_;
   Eigen::Vector4f reference_{Eigen::Vector4f::Zero()}; // (ā, b̄, c̄, d̄) of n·p − d = 0
   int average_count_{1};                               // k
+  // Scratch kept between frames to avoid reallocation.
+  pcl::Indices candidates_;
+  pcl::Indices shuffled_;
+  std::vector<Eigen::Vector4f, Eigen::aligned_allocator<Eigen::Vector4f>> points_;
 };
 
 } // namespace pcl_terrain
