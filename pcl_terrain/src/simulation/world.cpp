@@ -36,19 +36,6 @@ segmentsIntersect(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eige
          (d4 == 0 && on_segment(c, d, b));
 }
 
-float
-valueNoise(float x, float y, std::uint32_t salt)
-{
-  const float fx = std::floor(x), fy = std::floor(y);
-  const auto ix = static_cast<std::uint32_t>(static_cast<std::int32_t>(fx));
-  const auto iy = static_cast<std::uint32_t>(static_cast<std::int32_t>(fy));
-  const float u = x - fx, v = y - fy;
-  const float su = u * u * (3.0f - 2.0f * u), sv = v * v * (3.0f - 2.0f * v);
-  const float a = hashUnit(ix, iy, salt), b = hashUnit(ix + 1, iy, salt);
-  const float c = hashUnit(ix, iy + 1, salt), d = hashUnit(ix + 1, iy + 1, salt);
-  return (a + (b - a) * su) * (1.0f - sv) + (c + (d - c) * su) * sv;
-}
-
 std::uint32_t
 lattice(float value)
 {
@@ -158,6 +145,19 @@ hashUnit(std::uint32_t a, std::uint32_t b, std::uint32_t c)
   h *= 0x846CA68Bu;
   h ^= h >> 16;
   return static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
+}
+
+float
+valueNoise(float x, float y, std::uint32_t salt)
+{
+  const float fx = std::floor(x), fy = std::floor(y);
+  const auto ix = static_cast<std::uint32_t>(static_cast<std::int32_t>(fx));
+  const auto iy = static_cast<std::uint32_t>(static_cast<std::int32_t>(fy));
+  const float u = x - fx, v = y - fy;
+  const float su = u * u * (3.0f - 2.0f * u), sv = v * v * (3.0f - 2.0f * v);
+  const float a = hashUnit(ix, iy, salt), b = hashUnit(ix + 1, iy, salt);
+  const float c = hashUnit(ix, iy + 1, salt), d = hashUnit(ix + 1, iy + 1, salt);
+  return (a + (b - a) * su) * (1.0f - sv) + (c + (d - c) * su) * sv;
 }
 
 bool

@@ -202,4 +202,8 @@ pointInPolygon(const std::vector<Eigen::Vector2f>& polygon, float x, float y);
 float
 hashUnit(std::uint32_t a, std::uint32_t b, std::uint32_t c);
 
+/** \brief Smooth value noise in [0, 1] on the unit lattice (smoothstep-interpolated hashUnit). */
+float
+valueNoise(float x, float y, std::uint32_t salt);
+
 } // namespace pcl_terrain::simulation

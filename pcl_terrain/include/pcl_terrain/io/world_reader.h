@@ -1,0 +1,41 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <pcl_terrain/simulation/world.h>
+
+#include <string>
+
+namespace pcl_terrain::io {
+
+/** \brief Reads a simulated world from a YAML file (format: docs/simulation.md, "World files").
+ * \details Parsing is strict so that a typo does not silently change the world: an unknown key,
+ * a missing required key, a value of the wrong YAML type, an unknown terrain class or obstacle
+ * type, a polygon with fewer than 3 vertices or self-intersecting, a non-positive size or a
+ * reflectance outside (0, 1) throws InvalidInput with the message `FILE:LINE: what; expected …`
+ * (LINE 1-based, the line of the offending node).
+ * \code
+ * const pcl_terrain::simulation::World world = pcl_terrain::io::readWorld("samples/worlds/campus_loop.yaml");
+ * \endcode
+ * \throws IoError if the file cannot be read
+ * \throws InvalidInput for any error in the text (see above)
+ * \ingroup io
+ */
+simulation::World
+readWorld(const std::string& path);
+
+/** \brief Parses a world from YAML text; messages name `source_name`.
+ * \throws InvalidInput as readWorld()
+ * \ingroup io
+ */
+simulation::World
+parseWorld(const std::string& yaml_text, const std::string& source_name);
+
+/** \brief The obstacle types a world file knows, with their default shapes and reflectances:
+ * wall, bench, tree, bush, car, stone, roof, pole, board (a checkerboard calibration board).
+ * \ingroup io
+ */
+std::vector<std::string>
+worldObstacleTypes();
+
+} // namespace pcl_terrain::io

@@ -1,0 +1,120 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <pcl_terrain/camera/camera_model.h>
+#include <pcl_terrain/simulation/camera_renderer.h>
+#include <pcl_terrain/simulation/lidar_simulator.h>
+#include <pcl_terrain/simulation/robot.h>
+#include <pcl_terrain/simulation/world.h>
+
+#include <opencv2/core/mat.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+namespace pcl_terrain::simulation {
+
+/** \brief Everything a simulated drive needs besides the world and the trajectory.
+ * \ingroup simulation
+ */
+struct DriveSimulationParameters {
+  RobotParameters robot;                ///< speed, rate, shaking, odometry noise
+  SensorRig rig;                        ///< sensor mounting on the robot
+  LidarModel lidar{LidarModel::angularGrid()}; ///< beam directions and measurement model
+  CameraModel camera{defaultCamera()};  ///< intrinsics and distortion (camera_T_lidar is set from rig)
+  bool with_camera{true};               ///< render images
+  Lighting lighting{Lighting::midday};  ///< §4.6 setting
+  std::uint32_t seed{1};                ///< seed of every random draw
+  /** \brief Frames to simulate; 0 = the whole trajectory (one lap of a closed one). */
+  std::size_t frames{0};
+
+  /** \brief 640 × 480, f = 500 px, mild barrel distortion (k1 = −0.12, k2 = 0.03). */
+  static CameraModel
+  defaultCamera();
+};
+
+/** \brief One simulated frame.
+ * \ingroup simulation
+ */
+struct SimulatedFrame {
+  std::size_t index{0};                                            ///< 0-based
+  RobotState robot;                                                ///< true pose, odometry, stamp
+  Eigen::Isometry3d world_T_lidar{Eigen::Isometry3d::Identity()};  ///< true LiDAR pose
+  LidarScan scan;                                                  ///< cloud, labels, return kinds
+  CameraImage camera;                                              ///< empty mats without camera
+};
+
+/** \brief Drives a robot through a world and simulates its LiDAR and camera, frame by frame.
+ * \details Deterministic: the random streams of the robot, of each scan and of each image are
+ * derived from the seed and the frame index, so frame k is the same whichever frames were
+ * simulated before.
+ * \code
+ * simulation::DriveSimulator simulator(world, trajectory, parameters);
+ * while (!simulator.done()) { const auto frame = simulator.next(); write(frame); }
+ * \endcode
+ * \ingroup simulation
+ */
+class DriveSimulator {
+public:
+  /** \brief Keeps a reference to `world`.
+   * \throws InvalidParameter for invalid parameters */
+  DriveSimulator(const World& world, Trajectory trajectory, DriveSimulationParameters parameters);
+
+  /** \brief Number of frames this drive has. */
+  std::size_t
+  frameCount() const noexcept
+  {
+    return frame_count_;
+  }
+
+  /** \brief Whether every frame was produced. */
+  bool
+  done() const noexcept
+  {
+    return next_index_ >= frame_count_;
+  }
+
+  /** \brief Simulates the next frame.
+   * \throws InvalidParameter if done() */
+  SimulatedFrame
+  next();
+
+  /** \brief The camera model with camera_T_lidar of the rig. */
+  const CameraModel&
+  camera() const noexcept
+  {
+    return parameters_.camera;
+  }
+
+  /** \brief The parameters (camera_T_lidar filled in). */
+  const DriveSimulationParameters&
+  parameters() const noexcept
+  {
+    return parameters_;
+  }
+
+private:
+  const World& world_;
+  DriveSimulationParameters parameters_;
+  RobotSimulator robot_;
+  LidarSimulator lidar_;
+  std::unique_ptr<CameraRenderer> renderer_;
+  std::size_t frame_count_{0};
+  std::size_t next_index_{0};
+};
+
+/** \brief The true terrain class of the world on a raster: CV_8UC1, row 0 = largest y (north
+ * up), column 0 = world.map_min.x(), cell (row, col) centred at (x0 + (col + ½)·res,
+ * y1 − (row + ½)·res); 255 is never written (every cell has a class).
+ * \ingroup simulation
+ */
+cv::Mat
+rasterizeTerrain(const World& world, double resolution_m);
+
+/** \brief A seed for stream `stream` of frame `index` (a fixed integer mix of the three). */
+std::uint32_t
+deriveSeed(std::uint32_t seed, std::uint64_t index, std::uint32_t stream);
+
+} // namespace pcl_terrain::simulation

@@ -1,0 +1,478 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/io/world_reader.h>
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace pcl_terrain::io {
+
+namespace {
+
+using simulation::Material;
+using simulation::Obstacle;
+using simulation::Relief;
+using simulation::Shape;
+using simulation::World;
+
+constexpr float deg = 3.14159265358979f / 180.0f;
+
+struct ObstacleDefaults {
+  Shape shape;
+  Eigen::Vector2f size;
+  float z_min, z_max, reflectance;
+  Rgb colour;
+};
+
+const std::map<std::string, ObstacleDefaults>&
+obstacleDefaults()
+{
+  static const std::map<std::string, ObstacleDefaults> defaults{
+      {"wall", {Shape::box, {4.0f, 0.25f}, 0.0f, 2.0f, 0.30f, {{170, 160, 150}}}},
+      {"bench", {Shape::box, {1.6f, 0.5f}, 0.0f, 0.45f, 0.25f, {{120, 80, 50}}}},
+      {"tree", {Shape::cylinder, {0.15f, 0.0f}, 0.0f, 3.0f, 0.40f, {{90, 70, 50}}}},
+      {"bush", {Shape::cylinder, {0.6f, 0.0f}, 0.0f, 0.9f, 0.55f, {{60, 110, 45}}}},
+      {"car", {Shape::box, {4.2f, 1.8f}, 0.0f, 1.5f, 0.20f, {{40, 60, 140}}}},
+      {"stone", {Shape::cylinder, {0.3f, 0.0f}, 0.0f, 0.4f, 0.28f, {{130, 130, 125}}}},
+      {"roof", {Shape::box, {6.0f, 4.0f}, 2.4f, 2.6f, 0.25f, {{110, 100, 95}}}},
+      {"pole", {Shape::cylinder, {0.1f, 0.0f}, 0.0f, 3.0f, 0.30f, {{80, 80, 80}}}},
+      {"board", {Shape::box, {0.02f, 0.8f}, 0.3f, 1.1f, 0.50f, {{255, 255, 255}}}},
+  };
+  return defaults;
+}
+
+/** The strict reader of one document: every access names the file and line on failure. */
+class Reader {
+public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void
+  fail(const YAML::Node& node, const std::string& what) const
+  {
+    PCL_TERRAIN_THROW(InvalidInput, source_ << ":" << node.Mark().line + 1 << ": " << what);
+  }
+
+  void
+  keys(const YAML::Node& map, const std::string& what, std::initializer_list<const char*> allowed) const
+  {
+    if (!map.IsMap())
+      fail(map, what + " is not a mapping; expected key: value pairs");
+    for (const auto& entry : map) {
+      const std::string key = entry.first.as<std::string>();
+      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* k) { return key == k; })) {
+        std::string list;
+        for (const char* k : allowed)
+          list += std::string(list.empty() ? "" : ", ") + k;
+        fail(entry.first, "unknown key '" + key + "' in " + what + "; expected one of " + list);
+      }
+    }
+  }
+
+  YAML::Node
+  required(const YAML::Node& map, const char* key, const std::string& what) const
+  {
+    const YAML::Node node = map[key];
+    if (!node)
+      fail(map, "missing key '" + std::string(key) + "' in " + what);
+    return node;
+  }
+
+  float
+  number(const YAML::Node& node, const std::string& name) const
+  {
+    if (!node.IsScalar())
+      fail(node, name + " is not a number");
+    try {
+      const double value = node.as<double>();
+      if (!std::isfinite(value))
+        fail(node, name + " is not finite");
+      return static_cast<float>(value);
+    }
+    catch (const YAML::Exception&) {
+      fail(node, name + " = '" + node.Scalar() + "' is not a number");
+    }
+  }
+
+  float
+  number(const YAML::Node& map, const char* key, float fallback, const std::string& what) const
+  {
+    const YAML::Node node = map[key];
+    return node ? number(node, what + "." + key) : fallback;
+  }
+
+  std::string
+  text(const YAML::Node& node, const std::string& name) const
+  {
+    if (!node.IsScalar())
+      fail(node, name + " is not a string");
+    return node.Scalar();
+  }
+
+  bool
+  flag(const YAML::Node& node, const std::string& name) const
+  {
+    try {
+      return node.as<bool>();
+    }
+    catch (const YAML::Exception&) {
+      fail(node, name + " = '" + (node.IsScalar() ? node.Scalar() : std::string("…")) + "' is not true or false");
+    }
+  }
+
+  Eigen::Vector2f
+  point(const YAML::Node& node, const std::string& name) const
+  {
+    if (!node.IsSequence() || node.size() != 2)
+      fail(node, name + " is not a point; expected [x, y]");
+    return {number(node[0], name + "[0]"), number(node[1], name + "[1]")};
+  }
+
+  std::vector<Eigen::Vector2f>
+  points(const YAML::Node& node, const std::string& name) const
+  {
+    if (!node.IsSequence())
+      fail(node, name + " is not a list of points; expected [[x, y], …]");
+    std::vector<Eigen::Vector2f> result;
+    for (std::size_t i = 0; i < node.size(); ++i)
+      result.push_back(point(node[i], name + "[" + std::to_string(i) + "]"));
+    return result;
+  }
+
+  Rgb
+  colour(const YAML::Node& node, const std::string& name) const
+  {
+    if (!node.IsSequence() || node.size() != 3)
+      fail(node, name + " is not a colour; expected [r, g, b] in 0…255");
+    Rgb rgb{};
+    for (std::size_t i = 0; i < 3; ++i) {
+      const float v = number(node[i], name);
+      if (v < 0.0f || v > 255.0f)
+        fail(node[i], name + " component " + std::to_string(v) + " outside 0…255");
+      rgb[i] = static_cast<std::uint8_t>(std::lround(v));
+    }
+    return rgb;
+  }
+
+  Material
+  material(const YAML::Node& node, const std::vector<Material>& defaults) const
+  {
+    Material m;
+    if (node.IsScalar()) {
+      m.name = node.Scalar();
+      for (const Material& d : defaults)
+        if (d.name == m.name)
+          return d;
+      return m;
+    }
+    keys(node, "a class",
+         {"name", "reflectance_mean", "reflectance_sigma", "patch_sigma", "incidence_exponent", "range_gain",
+          "shiny_fraction", "relief", "amplitude_m", "scale_m", "density", "shake", "colour", "colour_variation"});
+    m.name = text(required(node, "name", "a class"), "name");
+    for (const Material& d : defaults)
+      if (d.name == m.name)
+        m = d;
+    const std::string what = "class " + m.name;
+    m.reflectance_mean = number(node, "reflectance_mean", m.reflectance_mean, what);
+    m.reflectance_sigma = number(node, "reflectance_sigma", m.reflectance_sigma, what);
+    m.patch_sigma = number(node, "patch_sigma", m.patch_sigma, what);
+    m.incidence_exponent = number(node, "incidence_exponent", m.incidence_exponent, what);
+    m.range_gain = number(node, "range_gain", m.range_gain, what);
+    m.shiny_fraction = number(node, "shiny_fraction", m.shiny_fraction, what);
+    m.amplitude_m = number(node, "amplitude_m", m.amplitude_m, what);
+    m.scale_m = number(node, "scale_m", m.scale_m, what);
+    m.density = number(node, "density", m.density, what);
+    m.shake = number(node, "shake", m.shake, what);
+    m.colour_variation = number(node, "colour_variation", m.colour_variation, what);
+    if (node["colour"])
+      m.colour = colour(node["colour"], what + ".colour");
+    if (node["relief"]) {
+      static const std::map<std::string, Relief> reliefs{{"smooth", Relief::smooth},
+                                                         {"tiles", Relief::tiles},
+                                                         {"cobblestones", Relief::cobblestones},
+                                                         {"gravel", Relief::gravel},
+                                                         {"grass", Relief::grass}};
+      const std::string relief = text(node["relief"], what + ".relief");
+      const auto it = reliefs.find(relief);
+      if (it == reliefs.end())
+        fail(node["relief"], "unknown relief '" + relief + "'; expected smooth, tiles, cobblestones, gravel or grass");
+      m.relief = it->second;
+    }
+    auto positive = [&](const char* key, float value, float low, float high) {
+      if (!(value >= low && value <= high))
+        fail(node[key] ? node[key] : node, what + "." + key + " = " + std::to_string(value) + "; expected in [" +
+                                               std::to_string(low) + ", " + std::to_string(high) + "]");
+    };
+    positive("reflectance_mean", m.reflectance_mean, 0.001f, 0.999f);
+    positive("reflectance_sigma", m.reflectance_sigma, 0.0f, 1.0f);
+    positive("patch_sigma", m.patch_sigma, 0.0f, 1.0f);
+    positive("incidence_exponent", m.incidence_exponent, 0.0f, 10.0f);
+    positive("shiny_fraction", m.shiny_fraction, 0.0f, 1.0f);
+    positive("amplitude_m", m.amplitude_m, 0.0f, 1.0f);
+    positive("scale_m", m.scale_m, 0.001f, 10.0f);
+    positive("density", m.density, 0.0f, 1000.0f);
+    positive("shake", m.shake, 0.0f, 20.0f);
+    return m;
+  }
+
+  int
+  classIndex(const YAML::Node& node, const World& world, const std::string& name) const
+  {
+    const std::string cls = text(node, name);
+    for (std::size_t k = 0; k < world.materials.size(); ++k)
+      if (world.materials[k].name == cls)
+        return static_cast<int>(k);
+    std::string list;
+    for (const Material& m : world.materials)
+      list += (list.empty() ? "" : ", ") + m.name;
+    fail(node, "unknown class '" + cls + "'; expected one of " + list);
+  }
+
+  void
+  region(const YAML::Node& node, std::size_t index, World& world) const
+  {
+    const std::string what = "regions[" + std::to_string(index) + "]";
+    keys(node, what, {"class", "polygon", "rectangle", "path", "width"});
+    const int cls = classIndex(required(node, "class", what), world, what + ".class");
+    const int shapes = (node["polygon"] ? 1 : 0) + (node["rectangle"] ? 1 : 0) + (node["path"] ? 1 : 0);
+    if (shapes != 1)
+      fail(node, what + " needs exactly one of polygon, rectangle or path (with width)");
+    if (node["polygon"]) {
+      std::vector<Eigen::Vector2f> polygon = points(node["polygon"], what + ".polygon");
+      if (polygon.size() < 3)
+        fail(node["polygon"], what + ".polygon has " + std::to_string(polygon.size()) + " vertices; expected at least 3");
+      if (!simulation::isSimplePolygon(polygon))
+        fail(node["polygon"], what + ".polygon is self-intersecting or degenerate; expected a simple polygon");
+      world.regions.push_back({cls, std::move(polygon)});
+    }
+    else if (node["rectangle"]) {
+      const YAML::Node r = node["rectangle"];
+      if (!r.IsSequence() || r.size() != 4)
+        fail(r, what + ".rectangle is not [x_min, y_min, x_max, y_max]");
+      const float x0 = number(r[0], what + ".rectangle"), y0 = number(r[1], what + ".rectangle");
+      const float x1 = number(r[2], what + ".rectangle"), y1 = number(r[3], what + ".rectangle");
+      if (!(x1 > x0 && y1 > y0))
+        fail(r, what + ".rectangle is empty; expected x_max > x_min and y_max > y_min");
+      world.regions.push_back({cls, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}});
+    }
+    else {
+      const std::vector<Eigen::Vector2f> path = points(node["path"], what + ".path");
+      if (path.size() < 2)
+        fail(node["path"], what + ".path has " + std::to_string(path.size()) + " points; expected at least 2");
+      const float width = number(required(node, "width", what), what + ".width");
+      if (!(width > 0.0f))
+        fail(node["width"], what + ".width = " + std::to_string(width) + "; expected > 0");
+      // One rectangle per segment, lengthened by half the width at both ends so that corners are covered.
+      for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+        Eigen::Vector2f along = path[i + 1] - path[i];
+        if (along.norm() < 1e-6f)
+          fail(node["path"], what + ".path repeats a point");
+        along.normalize();
+        const Eigen::Vector2f half_along = 0.5f * width * along;
+        const Eigen::Vector2f half_across(-half_along.y(), half_along.x());
+        const Eigen::Vector2f a = path[i] - half_along, b = path[i + 1] + half_along;
+        world.regions.push_back({cls, {a - half_across, b - half_across, b + half_across, a + half_across}});
+      }
+    }
+  }
+
+  void
+  obstacle(const YAML::Node& node, std::size_t index, World& world) const
+  {
+    const std::string what = "obstacles[" + std::to_string(index) + "]";
+    keys(node, what,
+         {"type", "shape", "centre", "size", "radius", "yaw_deg", "z_min", "height", "reflectance",
+          "reflectance_sigma", "colour", "crown_radius", "crown_height", "squares"});
+    const YAML::Node type_node = required(node, "type", what);
+    const std::string type = text(type_node, what + ".type");
+    const auto& defaults = obstacleDefaults();
+    const auto it = defaults.find(type);
+    if (it == defaults.end()) {
+      std::string list;
+      for (const auto& d : defaults)
+        list += (list.empty() ? "" : ", ") + d.first;
+      fail(type_node, "unknown obstacle type '" + type + "'; expected one of " + list);
+    }
+    const ObstacleDefaults& d = it->second;
+    Obstacle ob;
+    ob.object_class = type;
+    ob.shape = d.shape;
+    if (node["shape"]) {
+      const std::string shape = text(node["shape"], what + ".shape");
+      if (shape != "box" && shape != "cylinder")
+        fail(node["shape"], what + ".shape = '" + shape + "'; expected box or cylinder");
+      ob.shape = shape == "box" ? Shape::box : Shape::cylinder;
+    }
+    ob.centre = point(required(node, "centre", what), what + ".centre");
+    ob.size = d.size;
+    if (ob.shape == Shape::box && node["size"])
+      ob.size = point(node["size"], what + ".size");
+    if (ob.shape == Shape::cylinder)
+      ob.size = Eigen::Vector2f(number(node, "radius", d.shape == Shape::cylinder ? d.size.x() : 0.5f, what), 0.0f);
+    if (ob.shape == Shape::box && node["radius"])
+      fail(node["radius"], what + ".radius is for cylinders; a box has size [length, width]");
+    if (ob.shape == Shape::cylinder && node["size"])
+      fail(node["size"], what + ".size is for boxes; a cylinder has radius");
+    ob.yaw_rad = number(node, "yaw_deg", 0.0f, what) * deg;
+    ob.z_min_m = number(node, "z_min", d.z_min, what);
+    ob.z_max_m = ob.z_min_m + number(node, "height", d.z_max - d.z_min, what);
+    ob.reflectance = number(node, "reflectance", d.reflectance, what);
+    ob.reflectance_sigma = number(node, "reflectance_sigma", 0.04f, what);
+    ob.colour = node["colour"] ? colour(node["colour"], what + ".colour") : d.colour;
+    if (!(ob.size.x() > 0.0f) || (ob.shape == Shape::box && !(ob.size.y() > 0.0f)))
+      fail(node, what + " has a size or radius <= 0; expected > 0");
+    if (!(ob.z_max_m > ob.z_min_m) || ob.z_min_m < 0.0f)
+      fail(node, what + " has height <= 0 or z_min < 0; expected height > 0, z_min >= 0");
+    if (!(ob.reflectance > 0.0f && ob.reflectance < 1.0f))
+      fail(node["reflectance"] ? node["reflectance"] : node,
+           what + ".reflectance = " + std::to_string(ob.reflectance) + "; expected in (0, 1)");
+    if (type == "board") {
+      const float squares = number(node, "squares", 8.0f, what);
+      if (!(squares >= 2.0f && squares <= 32.0f))
+        fail(node["squares"], what + ".squares; expected 2…32");
+      ob.checkerboard_squares = static_cast<int>(squares);
+    }
+    else if (node["squares"]) {
+      fail(node["squares"], what + ".squares is only for type board");
+    }
+    world.obstacles.push_back(ob);
+    if (type == "tree") {
+      const float crown_radius = number(node, "crown_radius", 1.2f, what);
+      const float crown_height = number(node, "crown_height", 2.5f, what);
+      if (crown_radius > 0.0f && crown_height > 0.0f) {
+        Obstacle crown = ob;
+        crown.shape = Shape::cylinder;
+        crown.size = Eigen::Vector2f(crown_radius, 0.0f);
+        crown.z_min_m = ob.z_max_m - 1.0f;
+        crown.z_max_m = crown.z_min_m + crown_height;
+        crown.reflectance = 0.6f;
+        crown.colour = Rgb{{50, 100, 40}};
+        world.obstacles.push_back(crown);
+      }
+    }
+    else if (node["crown_radius"] || node["crown_height"]) {
+      fail(node, what + ": crown_radius and crown_height are only for type tree");
+    }
+  }
+
+  World
+  world(const YAML::Node& root) const
+  {
+    if (!root.IsMap())
+      fail(root, "a world file is a mapping; expected keys classes, default_class, regions, obstacles, trajectory");
+    keys(root, "the world", {"name", "classes", "default_class", "regions", "obstacles", "trajectory", "map",
+                             "texture_seed"});
+    World w;
+    const std::vector<Material> defaults = World::defaultMaterials();
+    if (root["classes"]) {
+      const YAML::Node classes = root["classes"];
+      if (!classes.IsSequence() || classes.size() == 0)
+        fail(classes, "classes is not a non-empty list");
+      std::set<std::string> seen;
+      for (const auto& entry : classes) {
+        w.materials.push_back(material(entry, defaults));
+        if (!seen.insert(w.materials.back().name).second)
+          fail(entry, "class '" + w.materials.back().name + "' is listed twice");
+        if (w.materials.back().name == obstacle_class_name)
+          fail(entry, "'obstacle' is reserved for the obstacles; expected a terrain class");
+      }
+    }
+    else {
+      w.materials = defaults;
+    }
+    w.default_class = classIndex(required(root, "default_class", "the world"), w, "default_class");
+    const YAML::Node regions = required(root, "regions", "the world");
+    if (!regions.IsSequence())
+      fail(regions, "regions is not a list");
+    for (std::size_t i = 0; i < regions.size(); ++i)
+      region(regions[i], i, w);
+    if (root["obstacles"]) {
+      const YAML::Node obstacles = root["obstacles"];
+      if (!obstacles.IsSequence())
+        fail(obstacles, "obstacles is not a list");
+      for (std::size_t i = 0; i < obstacles.size(); ++i)
+        obstacle(obstacles[i], i, w);
+    }
+    if (root["trajectory"]) {
+      const YAML::Node t = root["trajectory"];
+      keys(t, "trajectory", {"waypoints", "closed", "speed_mps"});
+      w.waypoints = points(required(t, "waypoints", "trajectory"), "trajectory.waypoints");
+      if (w.waypoints.size() < 2)
+        fail(t["waypoints"], "trajectory.waypoints has fewer than 2 points");
+      if (t["closed"])
+        w.closed_loop = flag(t["closed"], "trajectory.closed");
+      w.speed_mps = number(t, "speed_mps", w.speed_mps, "trajectory");
+      if (!(w.speed_mps > 0.0f))
+        fail(t["speed_mps"], "trajectory.speed_mps; expected > 0");
+    }
+    if (root["map"]) {
+      const YAML::Node m = root["map"];
+      keys(m, "map", {"min", "max"});
+      w.map_min = point(required(m, "min", "map"), "map.min");
+      w.map_max = point(required(m, "max", "map"), "map.max");
+      if (!(w.map_max.x() > w.map_min.x() && w.map_max.y() > w.map_min.y()))
+        fail(m, "map is empty; expected max > min");
+    }
+    if (root["texture_seed"]) {
+      const float seed = number(root["texture_seed"], "texture_seed");
+      if (seed < 0.0f || seed != std::floor(seed))
+        fail(root["texture_seed"], "texture_seed; expected an unsigned integer");
+      w.texture_seed = static_cast<std::uint32_t>(seed);
+    }
+    try {
+      w.finalize();
+    }
+    catch (const InvalidParameter& e) {
+      fail(root, e.message());
+    }
+    return w;
+  }
+
+private:
+  std::string source_;
+};
+
+} // namespace
+
+std::vector<std::string>
+worldObstacleTypes()
+{
+  std::vector<std::string> types;
+  for (const auto& d : obstacleDefaults())
+    types.push_back(d.first);
+  return types;
+}
+
+simulation::World
+parseWorld(const std::string& yaml_text, const std::string& source_name)
+{
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  }
+  catch (const YAML::ParserException& e) {
+    PCL_TERRAIN_THROW(InvalidInput, source_name << ":" << e.mark.line + 1 << ": " << e.msg);
+  }
+  return Reader(source_name).world(root);
+}
+
+simulation::World
+readWorld(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    PCL_TERRAIN_THROW(IoError, path << ": cannot open the world file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad())
+    PCL_TERRAIN_THROW(IoError, path << ": cannot read the world file");
+  return parseWorld(text.str(), path);
+}
+
+} // namespace pcl_terrain::io

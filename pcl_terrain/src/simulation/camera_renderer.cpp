@@ -1,0 +1,254 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/simulation/camera_renderer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace pcl_terrain::simulation {
+
+namespace {
+
+constexpr float deg = 3.14159265358979f / 180.0f;
+constexpr float max_distance_m = 60.0f;
+constexpr float lamp_spacing_m = 12.0f;
+constexpr float lamp_height_m = 5.0f;
+
+struct Light {
+  Eigen::Vector3f ambient;
+  Eigen::Vector3f sun_colour{0.0f, 0.0f, 0.0f};
+  Eigen::Vector3f sun_direction{0.0f, 0.0f, 1.0f}; // toward the sun
+  Eigen::Vector3f sky;
+  float noise;
+  bool lamps{false};
+};
+
+Light
+lightFor(Lighting lighting, double stamp_s)
+{
+  auto sun = [](float elevation_deg, float azimuth_deg) {
+    return Eigen::Vector3f(std::cos(elevation_deg * deg) * std::cos(azimuth_deg * deg),
+                           std::cos(elevation_deg * deg) * std::sin(azimuth_deg * deg), std::sin(elevation_deg * deg));
+  };
+  Light light;
+  switch (lighting) {
+  case Lighting::morning:
+    light.ambient = {0.92f, 0.94f, 1.0f};
+    light.sky = {0.78f, 0.80f, 0.84f};
+    light.noise = 0.012f;
+    break;
+  case Lighting::midday:
+    light.ambient = {0.38f, 0.40f, 0.46f};
+    light.sun_colour = {0.95f, 0.92f, 0.84f};
+    light.sun_direction = sun(58.0f, 135.0f);
+    light.sky = {0.55f, 0.72f, 0.95f};
+    light.noise = 0.008f;
+    break;
+  case Lighting::dusk: {
+    // Rapidly changing illumination (§4.6): the light falls to a third within about a minute.
+    const float f = 0.35f + 0.65f * std::exp(-static_cast<float>(stamp_s) / 60.0f);
+    light.ambient = Eigen::Vector3f(0.30f, 0.24f, 0.26f) * f;
+    light.sun_colour = Eigen::Vector3f(0.85f, 0.50f, 0.28f) * f;
+    light.sun_direction = sun(9.0f, 250.0f);
+    light.sky = Eigen::Vector3f(0.80f, 0.50f, 0.40f) * f;
+    light.noise = 0.02f;
+    break;
+  }
+  case Lighting::night:
+    light.ambient = {0.05f, 0.05f, 0.06f};
+    light.sky = {0.03f, 0.03f, 0.06f};
+    light.noise = 0.035f;
+    light.lamps = true;
+    break;
+  }
+  return light;
+}
+
+Eigen::Vector3f
+toLinear(const Rgb& c)
+{
+  return Eigen::Vector3f(c[0], c[1], c[2]) / 255.0f;
+}
+
+std::uint32_t
+cell(float value)
+{
+  return static_cast<std::uint32_t>(static_cast<std::int32_t>(std::floor(value)));
+}
+
+} // namespace
+
+std::string
+lightingName(Lighting lighting)
+{
+  switch (lighting) {
+  case Lighting::morning:
+    return "morning";
+  case Lighting::midday:
+    return "midday";
+  case Lighting::dusk:
+    return "dusk";
+  case Lighting::night:
+    return "night";
+  }
+  return "morning";
+}
+
+Lighting
+parseLighting(const std::string& name)
+{
+  for (const Lighting l : {Lighting::morning, Lighting::midday, Lighting::dusk, Lighting::night})
+    if (lightingName(l) == name)
+      return l;
+  PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::simulation::parseLighting] setting = '"
+                                          << name << "'; expected morning, midday, dusk or night");
+}
+
+CameraRenderer::CameraRenderer(const World& world, const CameraModel& camera, Lighting lighting)
+: world_(world), camera_(camera), lighting_(lighting)
+{
+  camera_.validate();
+  rays_camera_.reserve(static_cast<std::size_t>(camera_.width) * static_cast<std::size_t>(camera_.height));
+  for (int v = 0; v < camera_.height; ++v)
+    for (int u = 0; u < camera_.width; ++u)
+      rays_camera_.push_back(camera_.pixelRay(Eigen::Vector2d(u, v)).cast<float>().normalized());
+}
+
+Eigen::Vector3f
+CameraRenderer::groundColour(int class_index, int region, float x, float y) const
+{
+  const Material& m = world_.materials[static_cast<std::size_t>(class_index)];
+  const auto r = static_cast<std::uint32_t>(region + 1);
+  const std::uint32_t seed = world_.texture_seed;
+  const float var = m.colour_variation;
+  // Patches of one class differ in brightness and hue.
+  Eigen::Vector3f base = toLinear(m.colour) * (1.0f + 0.24f * (hashUnit(seed, r, 21u) - 0.5f));
+  base += 0.06f * Eigen::Vector3f(hashUnit(seed, r, 22u) - 0.5f, hashUnit(seed, r, 23u) - 0.5f,
+                                  hashUnit(seed, r, 24u) - 0.5f);
+  float g = 1.0f;
+  const float s = m.scale_m;
+  switch (m.relief) {
+  case Relief::smooth:
+    g = 1.0f + var * (1.2f * (hashUnit(cell(x * 150.0f), cell(y * 150.0f), 31u) - 0.5f) +
+                      0.8f * (valueNoise(x / 0.5f, y / 0.5f, 32u) - 0.5f));
+    break;
+  case Relief::tiles: {
+    const float u = x / s - std::floor(x / s), v = y / s - std::floor(y / s);
+    const float joint = 0.012f / s;
+    g = (u < joint || v < joint) ? 0.6f
+                                 : 1.0f + var * (2.0f * (hashUnit(cell(x / s), cell(y / s), 33u) - 0.5f) +
+                                                 0.3f * (hashUnit(cell(x * 200.0f), cell(y * 200.0f), 34u) - 0.5f));
+    break;
+  }
+  case Relief::cobblestones: {
+    const float row = std::floor(y / s);
+    const float shifted = x / s + 0.5f * (static_cast<int>(row) & 1);
+    const float u = shifted - std::floor(shifted), v = y / s - row;
+    const float d = 2.0f * std::max(std::abs(u - 0.5f), std::abs(v - 0.5f));
+    g = d > 0.8f ? 0.42f
+                 : (1.0f + var * 2.0f * (hashUnit(cell(shifted), cell(row), 35u) - 0.5f)) *
+                       (0.82f + 0.18f * (1.0f - d * d / 0.64f)) +
+                       0.08f * (hashUnit(cell(x * 200.0f), cell(y * 200.0f), 36u) - 0.5f);
+    break;
+  }
+  case Relief::gravel:
+    g = 1.0f + var * (2.4f * (hashUnit(cell(x * 70.0f), cell(y * 70.0f), 37u) - 0.5f) +
+                      0.8f * (valueNoise(x / 0.3f, y / 0.3f, 38u) - 0.5f));
+    break;
+  case Relief::grass: {
+    const float blade = hashUnit(cell(x * 250.0f), cell(y * 50.0f), 39u);
+    const float patch = valueNoise(x / 0.8f, y / 0.8f, 40u);
+    g = 0.7f + 0.6f * blade * (1.0f - var) + var * (patch - 0.5f) * 2.0f * 0.5f;
+    // Dry patches: toward yellow.
+    base += (patch - 0.5f) * Eigen::Vector3f(0.12f, 0.05f, -0.02f);
+    break;
+  }
+  }
+  return (base * g).cwiseMax(0.0f).cwiseMin(1.0f);
+}
+
+CameraImage
+CameraRenderer::render(const Eigen::Isometry3d& world_T_camera, double stamp_s, std::uint32_t seed) const
+{
+  const Light light = lightFor(lighting_, stamp_s);
+  CameraImage out;
+  out.image.create(camera_.height, camera_.width, CV_8UC3);
+  out.labels.create(camera_.height, camera_.width, CV_8UC1);
+  const Eigen::Matrix3f world_R_camera = world_T_camera.linear().cast<float>();
+  const Eigen::Vector3f origin = world_T_camera.translation().cast<float>();
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> normal(0.0f, 1.0f);
+  const bool sun = light.sun_colour.squaredNorm() > 0.0f;
+
+  std::size_t i = 0;
+  for (int v = 0; v < camera_.height; ++v) {
+    auto* bgr = out.image.ptr<cv::Vec3b>(v);
+    auto* label = out.labels.ptr<std::uint8_t>(v);
+    for (int u = 0; u < camera_.width; ++u, ++i) {
+      const Eigen::Vector3f ray = world_R_camera * rays_camera_[i];
+      const WorldHit hit = world_.castRay(origin, ray, max_distance_m);
+      Eigen::Vector3f colour;
+      if (hit.label == no_class) {
+        // Sky, brighter toward the horizon; the ground beyond the far limit fades into it.
+        colour = light.sky * (0.85f + 0.15f * (1.0f - std::max(ray.z(), 0.0f)));
+        label[u] = 255;
+      }
+      else {
+        Eigen::Vector3f albedo;
+        if (hit.obstacle >= 0) {
+          const Obstacle& ob = world_.obstacles[static_cast<std::size_t>(hit.obstacle)];
+          albedo = toLinear(ob.colour);
+          if (ob.checkerboard_squares > 0 && ob.shape == Shape::box) {
+            // The board's face: squares of side width / n in the box's (y, z) plane.
+            const float c = std::cos(ob.yaw_rad), s = std::sin(ob.yaw_rad);
+            const float local_y = -s * (hit.point.x() - ob.centre.x()) + c * (hit.point.y() - ob.centre.y());
+            const float side = ob.size.y() / static_cast<float>(ob.checkerboard_squares);
+            const int a = static_cast<int>(std::floor((local_y + 0.5f * ob.size.y()) / side));
+            const int b = static_cast<int>(std::floor((hit.point.z() - ob.z_min_m) / side));
+            albedo = ((a + b) & 1) ? Eigen::Vector3f(0.05f, 0.05f, 0.05f) : Eigen::Vector3f(0.92f, 0.92f, 0.92f);
+          }
+          else {
+            albedo *= 0.9f + 0.2f * hashUnit(cell(hit.point.x() * 20.0f + hit.point.z() * 7.0f),
+                                             cell(hit.point.y() * 20.0f + hit.point.z() * 13.0f), 41u);
+          }
+        }
+        else {
+          albedo = groundColour(hit.label, hit.region, hit.point.x(), hit.point.y());
+        }
+        const Eigen::Vector3f lift = hit.point + 0.01f * hit.normal;
+        // Sky visibility: under a roof only light from the sides arrives.
+        const float sky_view = world_.occluded(lift, Eigen::Vector3f::UnitZ(), 20.0f) ? 0.45f : 1.0f;
+        Eigen::Vector3f irradiance = light.ambient * sky_view * (0.75f + 0.25f * std::max(hit.normal.z(), 0.0f));
+        if (sun) {
+          const float n_dot_l = hit.normal.dot(light.sun_direction);
+          if (n_dot_l > 0.0f && !world_.occluded(lift, light.sun_direction, 80.0f))
+            irradiance += light.sun_colour * n_dot_l;
+        }
+        if (light.lamps) {
+          // The nearest street lamps of a lattice; the lamps are not solids.
+          const float lx = std::round(hit.point.x() / lamp_spacing_m), ly = std::round(hit.point.y() / lamp_spacing_m);
+          for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -1; dy <= 1; ++dy) {
+              const Eigen::Vector3f lamp((lx + dx) * lamp_spacing_m, (ly + dy) * lamp_spacing_m, lamp_height_m);
+              const Eigen::Vector3f to_lamp = lamp - hit.point;
+              const float d2 = to_lamp.squaredNorm();
+              const float cosine = std::max(hit.normal.dot(to_lamp) / std::sqrt(d2), 0.0f);
+              irradiance += Eigen::Vector3f(1.0f, 0.72f, 0.38f) * (9.0f * cosine / (d2 + 1.0f));
+            }
+        }
+        colour = albedo.cwiseProduct(irradiance);
+        label[u] = static_cast<std::uint8_t>(hit.label);
+      }
+      const float n = light.noise * normal(rng);
+      for (int c = 0; c < 3; ++c) {
+        const float value = std::clamp(colour[c] + n, 0.0f, 1.0f);
+        bgr[u][2 - c] = static_cast<std::uint8_t>(std::lround(255.0f * value));
+      }
+    }
+  }
+  return out;
+}
+
+} // namespace pcl_terrain::simulation

@@ -1,0 +1,97 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/simulation/drive_simulator.h>
+
+#include <cmath>
+
+namespace pcl_terrain::simulation {
+
+std::uint32_t
+deriveSeed(std::uint32_t seed, std::uint64_t index, std::uint32_t stream)
+{
+  std::uint64_t h = (static_cast<std::uint64_t>(seed) << 32) ^ (index * 0x9E3779B97F4A7C15ull) ^
+                    (static_cast<std::uint64_t>(stream) * 0xC2B2AE3D27D4EB4Full);
+  h ^= h >> 33;
+  h *= 0xFF51AFD7ED558CCDull;
+  h ^= h >> 33;
+  h *= 0xC4CEB9FE1A85EC53ull;
+  h ^= h >> 33;
+  return static_cast<std::uint32_t>(h);
+}
+
+CameraModel
+DriveSimulationParameters::defaultCamera()
+{
+  CameraModel camera;
+  camera.width = 640;
+  camera.height = 480;
+  camera.fx = 500.0;
+  camera.fy = 500.0;
+  camera.cx = 319.5;
+  camera.cy = 239.5;
+  camera.distortion = {{-0.12, 0.03, 0.0, 0.0, 0.0}};
+  return camera;
+}
+
+DriveSimulator::DriveSimulator(const World& world, Trajectory trajectory, DriveSimulationParameters parameters)
+: world_(world)
+, parameters_(std::move(parameters))
+, robot_(world, std::move(trajectory), parameters_.robot, deriveSeed(parameters_.seed, 0, 1))
+, lidar_(world, parameters_.lidar)
+{
+  parameters_.camera.camera_T_lidar = parameters_.rig.cameraTLidar();
+  if (parameters_.with_camera)
+    renderer_ = std::make_unique<CameraRenderer>(world_, parameters_.camera, parameters_.lighting);
+  if (parameters_.frames > 0) {
+    frame_count_ = parameters_.frames;
+  }
+  else {
+    const double step = parameters_.robot.speed_mps / parameters_.robot.rate_hz;
+    const double length = robot_.trajectory().length();
+    frame_count_ = robot_.trajectory().closed() ? static_cast<std::size_t>(std::ceil(length / step))
+                                                : static_cast<std::size_t>(std::floor(length / step)) + 1;
+  }
+}
+
+SimulatedFrame
+DriveSimulator::next()
+{
+  if (done())
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::simulation::DriveSimulator::next] all " << frame_count_
+                                                                                              << " frames were produced");
+  SimulatedFrame frame;
+  frame.index = next_index_;
+  if (next_index_ > 0)
+    robot_.step();
+  frame.robot = robot_.state();
+  frame.world_T_lidar = frame.robot.world_T_robot * parameters_.rig.robot_T_lidar;
+  frame.scan = lidar_.scan(frame.world_T_lidar.cast<float>(), deriveSeed(parameters_.seed, frame.index, 2));
+  if (renderer_)
+    frame.camera = renderer_->render(frame.robot.world_T_robot * parameters_.rig.robot_T_camera, frame.robot.stamp_s,
+                                     deriveSeed(parameters_.seed, frame.index, 3));
+  ++next_index_;
+  return frame;
+}
+
+cv::Mat
+rasterizeTerrain(const World& world, double resolution_m)
+{
+  if (!(resolution_m > 0.0))
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::simulation::rasterizeTerrain] resolution_m = " << resolution_m
+                                                                                                     << "; expected > 0");
+  const int cols = static_cast<int>(std::ceil((world.map_max.x() - world.map_min.x()) / resolution_m));
+  const int rows = static_cast<int>(std::ceil((world.map_max.y() - world.map_min.y()) / resolution_m));
+  cv::Mat raster(rows, cols, CV_8UC1);
+  const double y1 = world.map_min.y() + rows * resolution_m;
+  for (int r = 0; r < rows; ++r) {
+    auto* out = raster.ptr<std::uint8_t>(r);
+    const auto y = static_cast<float>(y1 - (r + 0.5) * resolution_m);
+    for (int c = 0; c < cols; ++c)
+      out[c] = static_cast<std::uint8_t>(
+          world.classAt(static_cast<float>(world.map_min.x() + (c + 0.5) * resolution_m), y));
+  }
+  return raster;
+}
+
+} // namespace pcl_terrain::simulation

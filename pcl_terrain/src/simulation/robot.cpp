@@ -1,0 +1,201 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/common/parameter_check.h>
+#include <pcl_terrain/simulation/robot.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace pcl_terrain::simulation {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+double
+wrapAngle(double angle)
+{
+  return std::atan2(std::sin(angle), std::cos(angle));
+}
+
+} // namespace
+
+Trajectory::Trajectory(std::vector<Eigen::Vector2d> waypoints, bool closed)
+: points_(std::move(waypoints)), closed_(closed)
+{
+  if (points_.size() < 2)
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::simulation::Trajectory] waypoints = "
+                                            << points_.size() << "; expected at least 2");
+  if (closed_ && (points_.front() - points_.back()).norm() > 1e-9)
+    points_.push_back(points_.front());
+  cumulative_.push_back(0.0);
+  for (std::size_t i = 1; i < points_.size(); ++i) {
+    const double segment = (points_[i] - points_[i - 1]).norm();
+    if (!(segment > 1e-9))
+      PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::simulation::Trajectory] waypoints " << i - 1 << " and " << i
+                                                                                            << " coincide; expected "
+                                                                                               "distinct consecutive "
+                                                                                               "waypoints");
+    cumulative_.push_back(cumulative_.back() + segment);
+  }
+}
+
+Trajectory
+Trajectory::fromFile(const std::string& path, bool closed)
+{
+  std::ifstream in(path);
+  if (!in)
+    PCL_TERRAIN_THROW(IoError, path << ": cannot open the trajectory file");
+  std::vector<Eigen::Vector2d> points;
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    const auto hash = line.find('#');
+    if (hash != std::string::npos)
+      line.erase(hash);
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream fields(line);
+    double x = 0.0, y = 0.0;
+    std::string rest;
+    if (!(fields >> x)) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos)
+        continue;
+      PCL_TERRAIN_THROW(InvalidInput, path << ":" << number << ": '" << line << "' is not 'x,y'");
+    }
+    if (!(fields >> y) || (fields >> rest) || !std::isfinite(x) || !std::isfinite(y))
+      PCL_TERRAIN_THROW(InvalidInput, path << ":" << number << ": '" << line << "' is not 'x,y'");
+    points.emplace_back(x, y);
+  }
+  if (points.size() < 2)
+    PCL_TERRAIN_THROW(InvalidInput, path << ": " << points.size() << " waypoints; expected at least 2");
+  try {
+    return Trajectory(std::move(points), closed);
+  }
+  catch (const InvalidParameter& e) {
+    PCL_TERRAIN_THROW(InvalidInput, path << ": " << e.message());
+  }
+}
+
+Eigen::Vector2d
+Trajectory::position(double s) const
+{
+  const double total = length();
+  s = closed_ ? s - std::floor(s / total) * total : std::clamp(s, 0.0, total);
+  const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
+  const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - cumulative_.begin(), 1)),
+                                              points_.size() - 1);
+  const double t = (s - cumulative_[i - 1]) / (cumulative_[i] - cumulative_[i - 1]);
+  return points_[i - 1] + std::clamp(t, 0.0, 1.0) * (points_[i] - points_[i - 1]);
+}
+
+Pose2
+Trajectory::pose(double s) const
+{
+  constexpr double half_chord = 0.5;
+  double s0 = s - half_chord, s1 = s + half_chord;
+  if (!closed_) {
+    s0 = std::clamp(s0, 0.0, length() - 2 * half_chord > 0 ? length() - 2 * half_chord : 0.0);
+    s1 = std::min(s0 + 2 * half_chord, length());
+  }
+  const Eigen::Vector2d chord = position(s1) - position(s0);
+  const Eigen::Vector2d p = position(s);
+  return {p.x(), p.y(), std::atan2(chord.y(), chord.x())};
+}
+
+void
+RobotParameters::validate() const
+{
+  constexpr const char* where = "pcl_terrain::simulation::RobotParameters";
+  check::greater(where, "speed_mps", speed_mps, 0.0);
+  check::greater(where, "rate_hz", rate_hz, 0.0);
+  check::atLeast(where, "shake_pitch_rad", shake_pitch_rad, 0.0);
+  check::atLeast(where, "shake_roll_rad", shake_roll_rad, 0.0);
+  check::greater(where, "shake_time_s", shake_time_s, 0.0);
+  check::atLeast(where, "wheel_scale_sigma", wheel_scale_sigma, 0.0);
+  check::atLeast(where, "wheel_noise_m_per_sqrt_m", wheel_noise_m_per_sqrt_m, 0.0);
+  check::atLeast(where, "compass_bias_rad", compass_bias_rad, 0.0);
+  check::atLeast(where, "compass_noise_rad", compass_noise_rad, 0.0);
+}
+
+Eigen::Isometry3d
+SensorRig::lidarMounting(double forward_m, double height_m, double pitch_deg)
+{
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(forward_m, 0.0, height_m);
+  // Pitching down is a positive rotation about +y (x turns toward −z).
+  t.linear() = Eigen::AngleAxisd(pitch_deg * pi / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  return t;
+}
+
+Eigen::Isometry3d
+SensorRig::cameraMounting(double forward_m, double height_m, double pitch_deg)
+{
+  Eigen::Matrix3d body_R_optical;
+  // optical x (right) = −y body, optical y (down) = −z body, optical z (axis) = +x body
+  body_R_optical << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  Eigen::Isometry3d t = lidarMounting(forward_m, height_m, pitch_deg);
+  t.linear() = t.linear() * body_R_optical;
+  return t;
+}
+
+RobotSimulator::RobotSimulator(const World& world, Trajectory trajectory, RobotParameters parameters, std::uint32_t seed)
+: world_(world), trajectory_(std::move(trajectory)), parameters_(parameters), rng_(seed)
+{
+  parameters_.validate();
+  wheel_scale_ = 1.0 + parameters_.wheel_scale_sigma * normal_(rng_);
+  compass_bias_ = parameters_.compass_bias_rad * normal_(rng_);
+  state_.true_pose = trajectory_.pose(0.0);
+  state_.odometry = state_.true_pose;
+  updateBody();
+}
+
+void
+RobotSimulator::updateBody()
+{
+  const Pose2& p = state_.true_pose;
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(p.x, p.y, 0.0);
+  t.linear() = (Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch_, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(roll_, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  state_.world_T_robot = t;
+}
+
+void
+RobotSimulator::step()
+{
+  const double dt = 1.0 / parameters_.rate_hz;
+  const double ds = parameters_.speed_mps * dt;
+  const Pose2 before = state_.true_pose;
+  state_.stamp_s += dt;
+  state_.distance_m += ds;
+  if (!trajectory_.closed())
+    state_.distance_m = std::min(state_.distance_m, trajectory_.length());
+  state_.true_pose = trajectory_.pose(state_.distance_m);
+  const Pose2& after = state_.true_pose;
+  const double true_ds = std::hypot(after.x - before.x, after.y - before.y);
+
+  // Body shaking, harder on rough ground: AR(1) with the stationary deviation scaled by the terrain.
+  const double shake = world_.materials[static_cast<std::size_t>(
+                                            world_.classAt(static_cast<float>(after.x), static_cast<float>(after.y)))]
+                           .shake;
+  const double a = std::exp(-dt / parameters_.shake_time_s);
+  const double innovation = std::sqrt(1.0 - a * a);
+  const double n_pitch = normal_(rng_), n_roll = normal_(rng_);
+  pitch_ = a * pitch_ + innovation * shake * parameters_.shake_pitch_rad * n_pitch;
+  roll_ = a * roll_ + innovation * shake * parameters_.shake_roll_rad * n_roll;
+  updateBody();
+
+  // Dead reckoning: measured distance along the compass heading at the middle of the step.
+  const double n_wheel = normal_(rng_), n_compass = normal_(rng_);
+  const double measured_ds = true_ds * wheel_scale_ + parameters_.wheel_noise_m_per_sqrt_m * std::sqrt(true_ds) * n_wheel;
+  const double heading_mid = before.yaw + 0.5 * wrapAngle(after.yaw - before.yaw);
+  const double compass = wrapAngle(heading_mid + compass_bias_ + parameters_.compass_noise_rad * n_compass);
+  state_.odometry.x += measured_ds * std::cos(compass);
+  state_.odometry.y += measured_ds * std::sin(compass);
+  state_.odometry.yaw = wrapAngle(after.yaw + compass_bias_ + parameters_.compass_noise_rad * n_compass);
+}
+
+} // namespace pcl_terrain::simulation
