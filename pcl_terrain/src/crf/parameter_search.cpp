@@ -1,0 +1,71 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pcl_terrain/common/confusion_matrix.h>
+#include <pcl_terrain/common/parameter_check.h>
+#include <pcl_terrain/crf/parameter_search.h>
+
+namespace pcl_terrain::crf {
+
+ParameterSearchResult
+searchParameters(const std::vector<LabelledGrid>& grids,
+                 int classes,
+                 PairwiseEnergy energy,
+                 const std::vector<double>& lambdas,
+                 const std::vector<double>& betas,
+                 int folds,
+                 const AnnealingParameters& annealing)
+{
+  constexpr const char* where = "pcl_terrain::crf::searchParameters";
+  check::atLeast(where, "number of lambdas", static_cast<int>(lambdas.size()), 1);
+  check::atLeast(where, "number of betas", static_cast<int>(betas.size()), 1);
+  check::inRange(where, "folds", folds, 2, static_cast<int>(grids.size()));
+
+  // The adjacency statistics of each fold, from the other folds' true labels.
+  const auto foldOf = [folds](std::size_t g) { return static_cast<int>(g % static_cast<std::size_t>(folds)); };
+  std::vector<AdjacencyModel> training_adjacency;
+  for (int f = 0; f < folds; ++f) {
+    std::vector<GridGraph> graphs;
+    std::vector<std::vector<int>> labels;
+    for (std::size_t g = 0; g < grids.size(); ++g)
+      if (foldOf(g) != f) {
+        graphs.push_back(grids[g].graph);
+        labels.push_back(grids[g].truth);
+      }
+    training_adjacency.push_back(AdjacencyModel::count(graphs, labels, classes));
+  }
+
+  ParameterSearchResult result;
+  result.rates.resize(static_cast<Eigen::Index>(lambdas.size()), static_cast<Eigen::Index>(betas.size()));
+  ConfusionMatrix cellwise(classes);
+  for (const auto& grid : grids) {
+    std::vector<int> most_probable(static_cast<std::size_t>(grid.probabilities.rows()));
+    for (Eigen::Index i = 0; i < grid.probabilities.rows(); ++i)
+      grid.probabilities.row(i).maxCoeff(&most_probable[static_cast<std::size_t>(i)]);
+    cellwise.add(grid.truth, most_probable);
+  }
+  result.cellwise_classification_rate = cellwise.classificationRate();
+
+  result.classification_rate = -1.0;
+  for (std::size_t a = 0; a < lambdas.size(); ++a)
+    for (std::size_t b = 0; b < betas.size(); ++b) {
+      ConfusionMatrix confusion(classes);
+      for (std::size_t g = 0; g < grids.size(); ++g) {
+        const LabelledGrid& grid = grids[g];
+        const GridCrf crf =
+            energy == PairwiseEnergy::contrast
+                ? GridCrf::contrast(grid.graph, grid.probabilities, grid.appearance, lambdas[a], betas[b])
+                : GridCrf::adjacency(grid.graph, grid.probabilities, training_adjacency[foldOf(g)], lambdas[a], betas[b]);
+        confusion.add(grid.truth, anneal(crf, annealing).labels);
+      }
+      const double rate = confusion.classificationRate();
+      result.rates(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = rate;
+      if (rate > result.classification_rate) {
+        result.classification_rate = rate;
+        result.lambda = lambdas[a];
+        result.beta = betas[b];
+      }
+    }
+  return result;
+}
+
+} // namespace pcl_terrain::crf
