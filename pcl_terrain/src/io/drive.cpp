@@ -129,7 +129,7 @@ void
 writePng(const std::string& path, const cv::Mat& image)
 {
   writeAtomically(path, [&](const std::string& temporary) {
-    if (!cv::imwrite(temporary, image, {cv::IMWRITE_PNG_COMPRESSION, 6}))
+    if (!cv::imwrite(temporary, image, {cv::IMWRITE_PNG_COMPRESSION, 3}))
       PCL_TERRAIN_THROW(IoError, path << ": cannot write the PNG");
   });
 }

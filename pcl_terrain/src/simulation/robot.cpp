@@ -90,18 +90,27 @@ Trajectory::position(double s) const
   return points_[i - 1] + std::clamp(t, 0.0, 1.0) * (points_[i] - points_[i - 1]);
 }
 
+Eigen::Vector2d
+Trajectory::smoothedPosition(double s) const
+{
+  // The mean of the polyline 0.5 m behind and ahead: corners become chamfers the robot can drive.
+  constexpr double half_window = 0.5;
+  if (closed_)
+    return 0.5 * (position(s - half_window) + position(s + half_window));
+  const double h = std::min(half_window, 0.5 * length());
+  const double centre = std::clamp(s, h, length() - h);
+  return 0.5 * (position(centre - h) + position(centre + h)) + (position(s) - position(centre));
+}
+
 Pose2
 Trajectory::pose(double s) const
 {
-  constexpr double half_chord = 0.5;
-  double s0 = s - half_chord, s1 = s + half_chord;
-  if (!closed_) {
-    s0 = std::clamp(s0, 0.0, length() - 2 * half_chord > 0 ? length() - 2 * half_chord : 0.0);
-    s1 = std::min(s0 + 2 * half_chord, length());
-  }
-  const Eigen::Vector2d chord = position(s1) - position(s0);
-  const Eigen::Vector2d p = position(s);
-  return {p.x(), p.y(), std::atan2(chord.y(), chord.x())};
+  constexpr double epsilon = 0.05;
+  const Eigen::Vector2d p = smoothedPosition(s);
+  Eigen::Vector2d tangent = smoothedPosition(s + epsilon) - smoothedPosition(s - epsilon);
+  if (tangent.squaredNorm() < 1e-12)
+    tangent = position(s + epsilon) - position(s - epsilon);
+  return {p.x(), p.y(), std::atan2(tangent.y(), tangent.x())};
 }
 
 void

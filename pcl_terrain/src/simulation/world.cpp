@@ -44,9 +44,10 @@ lattice(float value)
 
 /** Distance along the ray to a box obstacle (rotated by yaw), with the outward normal. */
 float
-intersectBox(const Obstacle& box, const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, Eigen::Vector3f& normal)
+intersectBox(const Obstacle& box, const Eigen::Vector2f& cos_sin, const Eigen::Vector3f& origin,
+             const Eigen::Vector3f& direction, Eigen::Vector3f& normal)
 {
-  const float c = std::cos(box.yaw_rad), s = std::sin(box.yaw_rad);
+  const float c = cos_sin.x(), s = cos_sin.y();
   // Into the box frame: rotate by −yaw about the centre.
   const Eigen::Vector3f o(c * (origin.x() - box.centre.x()) + s * (origin.y() - box.centre.y()),
                           -s * (origin.x() - box.centre.x()) + c * (origin.y() - box.centre.y()), origin.z());
@@ -125,10 +126,10 @@ intersectCylinder(const Obstacle& cylinder, const Eigen::Vector3f& origin, const
 }
 
 float
-intersectObstacle(const Obstacle& obstacle, const Eigen::Vector3f& origin, const Eigen::Vector3f& direction,
-                  Eigen::Vector3f& normal)
+intersectObstacle(const Obstacle& obstacle, const Eigen::Vector2f& cos_sin, const Eigen::Vector3f& origin,
+                  const Eigen::Vector3f& direction, Eigen::Vector3f& normal)
 {
-  return obstacle.shape == Shape::box ? intersectBox(obstacle, origin, direction, normal)
+  return obstacle.shape == Shape::box ? intersectBox(obstacle, cos_sin, origin, direction, normal)
                                       : intersectCylinder(obstacle, origin, direction, normal);
 }
 
@@ -206,6 +207,108 @@ World::classNames() const
   return names;
 }
 
+namespace {
+constexpr float obstacle_cell_m = 2.0f;
+
+float
+boundingRadius(const Obstacle& obstacle)
+{
+  return obstacle.shape == Shape::box ? 0.5f * obstacle.size.norm() : obstacle.size.x();
+}
+} // namespace
+
+void
+World::buildObstacleGrid()
+{
+  grid_cells_.clear();
+  grid_cols_ = grid_rows_ = 0;
+  yaw_cos_sin_.clear();
+  for (const Obstacle& ob : obstacles)
+    yaw_cos_sin_.emplace_back(std::cos(ob.yaw_rad), std::sin(ob.yaw_rad));
+  if (obstacles.empty())
+    return;
+  Eigen::Vector2f lo(infinity, infinity), hi(-infinity, -infinity);
+  for (const Obstacle& ob : obstacles) {
+    const float r = boundingRadius(ob);
+    lo = lo.cwiseMin(ob.centre - Eigen::Vector2f::Constant(r));
+    hi = hi.cwiseMax(ob.centre + Eigen::Vector2f::Constant(r));
+  }
+  grid_origin_ = lo;
+  grid_cols_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / obstacle_cell_m)));
+  grid_rows_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / obstacle_cell_m)));
+  grid_cells_.assign(static_cast<std::size_t>(grid_cols_) * static_cast<std::size_t>(grid_rows_), {});
+  for (std::size_t o = 0; o < obstacles.size(); ++o) {
+    const Obstacle& ob = obstacles[o];
+    const float r = boundingRadius(ob);
+    const int c0 = std::clamp(static_cast<int>(std::floor((ob.centre.x() - r - lo.x()) / obstacle_cell_m)), 0, grid_cols_ - 1);
+    const int c1 = std::clamp(static_cast<int>(std::floor((ob.centre.x() + r - lo.x()) / obstacle_cell_m)), 0, grid_cols_ - 1);
+    const int r0 = std::clamp(static_cast<int>(std::floor((ob.centre.y() - r - lo.y()) / obstacle_cell_m)), 0, grid_rows_ - 1);
+    const int r1 = std::clamp(static_cast<int>(std::floor((ob.centre.y() + r - lo.y()) / obstacle_cell_m)), 0, grid_rows_ - 1);
+    for (int row = r0; row <= r1; ++row)
+      for (int col = c0; col <= c1; ++col)
+        grid_cells_[static_cast<std::size_t>(row * grid_cols_ + col)].push_back(static_cast<int>(o));
+  }
+}
+
+template <typename Visit>
+void
+World::traverse(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float max_range_m, Visit&& visit) const
+{
+  if (grid_cells_.empty())
+    return;
+  const float g = obstacle_cell_m;
+  const Eigen::Vector2f lo = grid_origin_;
+  const Eigen::Vector2f hi = lo + g * Eigen::Vector2f(static_cast<float>(grid_cols_), static_cast<float>(grid_rows_));
+  // Clip the ground track to the grid box (slabs in x and y).
+  float t_enter = 0.0f, t_exit = max_range_m;
+  for (int axis = 0; axis < 2; ++axis) {
+    if (std::abs(direction[axis]) < 1e-9f) {
+      if (origin[axis] < lo[axis] || origin[axis] > hi[axis])
+        return;
+      continue;
+    }
+    float t0 = (lo[axis] - origin[axis]) / direction[axis];
+    float t1 = (hi[axis] - origin[axis]) / direction[axis];
+    if (t0 > t1)
+      std::swap(t0, t1);
+    t_enter = std::max(t_enter, t0);
+    t_exit = std::min(t_exit, t1);
+  }
+  if (t_enter > t_exit)
+    return;
+  const Eigen::Vector2f start = origin.head<2>() + t_enter * direction.head<2>();
+  int col = std::clamp(static_cast<int>(std::floor((start.x() - lo.x()) / g)), 0, grid_cols_ - 1);
+  int row = std::clamp(static_cast<int>(std::floor((start.y() - lo.y()) / g)), 0, grid_rows_ - 1);
+  const int step_col = direction.x() > 0.0f ? 1 : -1, step_row = direction.y() > 0.0f ? 1 : -1;
+  auto boundary = [&](int axis, int index, int step) {
+    if (std::abs(direction[axis]) < 1e-9f)
+      return infinity;
+    const float edge = lo[axis] + g * static_cast<float>(index + (step > 0 ? 1 : 0));
+    return (edge - origin[axis]) / direction[axis];
+  };
+  float next_col = boundary(0, col, step_col), next_row = boundary(1, row, step_row);
+  const float delta_col = std::abs(direction.x()) < 1e-9f ? infinity : g / std::abs(direction.x());
+  const float delta_row = std::abs(direction.y()) < 1e-9f ? infinity : g / std::abs(direction.y());
+  while (true) {
+    const float cell_exit = std::min({next_col, next_row, t_exit});
+    const float best = visit(grid_cells_[static_cast<std::size_t>(row * grid_cols_ + col)]);
+    if (best <= cell_exit || cell_exit >= t_exit)
+      return;
+    if (next_col < next_row) {
+      col += step_col;
+      next_col += delta_col;
+      if (col < 0 || col >= grid_cols_)
+        return;
+    }
+    else {
+      row += step_row;
+      next_row += delta_row;
+      if (row < 0 || row >= grid_rows_)
+        return;
+    }
+  }
+}
+
 void
 World::finalize()
 {
@@ -258,6 +361,7 @@ World::finalize()
     if (std::find(object_classes.begin(), object_classes.end(), ob.object_class) == object_classes.end())
       object_classes.push_back(ob.object_class);
   }
+  buildObstacleGrid();
   check::greater(where, "speed_mps", speed_mps, 0.0f);
   if (!(map_max.x() > map_min.x() && map_max.y() > map_min.y())) {
     // No explicit extent: the regions' bounds with a 2 m margin.
@@ -336,15 +440,18 @@ World::castRay(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, 
 {
   WorldHit hit;
   hit.range = infinity;
-  for (std::size_t o = 0; o < obstacles.size(); ++o) {
-    Eigen::Vector3f normal;
-    const float t = intersectObstacle(obstacles[o], origin, direction, normal);
-    if (t < hit.range && t <= max_range_m) {
-      hit.range = t;
-      hit.obstacle = static_cast<int>(o);
-      hit.normal = normal;
+  traverse(origin, direction, max_range_m, [&](const std::vector<int>& candidates) {
+    for (const int o : candidates) {
+      Eigen::Vector3f normal;
+      const float t = intersectObstacle(obstacles[static_cast<std::size_t>(o)], yaw_cos_sin_[static_cast<std::size_t>(o)], origin, direction, normal);
+      if (t < hit.range && t <= max_range_m) {
+        hit.range = t;
+        hit.obstacle = o;
+        hit.normal = normal;
+      }
     }
-  }
+    return hit.range;
+  });
   if (direction.z() < 0.0f && origin.z() > 0.0f) {
     const float t = -origin.z() / direction.z();
     if (t < hit.range && t <= max_range_m) {
@@ -370,11 +477,17 @@ World::castRay(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, 
 bool
 World::occluded(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float max_range_m) const
 {
-  Eigen::Vector3f normal;
-  for (const Obstacle& obstacle : obstacles)
-    if (intersectObstacle(obstacle, origin, direction, normal) < max_range_m)
-      return true;
-  return false;
+  bool blocked = false;
+  traverse(origin, direction, max_range_m, [&](const std::vector<int>& candidates) {
+    Eigen::Vector3f normal;
+    for (const int o : candidates)
+      if (intersectObstacle(obstacles[static_cast<std::size_t>(o)], yaw_cos_sin_[static_cast<std::size_t>(o)], origin, direction, normal) < max_range_m) {
+        blocked = true;
+        return 0.0f;
+      }
+    return infinity;
+  });
+  return blocked;
 }
 
 std::vector<Material>

@@ -22,8 +22,10 @@ struct Pose2 {
 };
 
 /** \brief A path through waypoints, parameterised by arc length.
- * \details Positions follow the polyline; the heading is the direction of the chord from
- * s − 0.5 m to s + 0.5 m, so that it turns smoothly through corners instead of jumping.
+ * \details The robot drives the polyline with its corners cut: the pose at s is the mean of the
+ * polyline points at s − 0.5 m and s + 0.5 m (a 1 m chamfer at a right-angled corner), and the
+ * heading is the tangent of that path, so that position and heading agree (the odometry
+ * integrates the one along the other).
  * \ingroup simulation
  */
 class Trajectory {
@@ -52,9 +54,13 @@ public:
   Eigen::Vector2d
   position(double s) const;
 
-  /** \brief Pose at arc length s (position and smoothed heading). */
+  /** \brief Pose at arc length s on the corner-cut path (see the class details). */
   Pose2
   pose(double s) const;
+
+  /** \brief Position at arc length s on the corner-cut path. */
+  Eigen::Vector2d
+  smoothedPosition(double s) const;
 
   /** \brief Whether the path is closed. */
   bool

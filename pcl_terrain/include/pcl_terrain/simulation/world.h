@@ -185,8 +185,23 @@ struct World {
   defaultMaterials();
 
 private:
+  void
+  buildObstacleGrid();
+
+  /** Calls visit(obstacle index) for the obstacles of the grid cells the ray's ground track
+   * crosses, nearest cell first, until visit returns a hit range within the current cell. */
+  template <typename Visit>
+  void
+  traverse(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float max_range_m, Visit&& visit) const;
+
   std::vector<Eigen::Vector4f> region_bounds_; // min x, min y, max x, max y
   std::vector<float> patch_reflectance_;
+  // Obstacles by 2 m cells of their bounding circles, so that a ray tests only those near its path.
+  Eigen::Vector2f grid_origin_{0.0f, 0.0f};
+  int grid_cols_{0};
+  int grid_rows_{0};
+  std::vector<std::vector<int>> grid_cells_;
+  std::vector<Eigen::Vector2f> yaw_cos_sin_;
 };
 
 /** \brief Whether a closed polygon is simple (no two non-adjacent edges intersect, no repeated
