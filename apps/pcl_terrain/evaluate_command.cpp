@@ -1,0 +1,177 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+// `pcl_terrain evaluate`: k-fold cross-validation over whole grids or images, or a trained model on
+// a separate test set (§4.6).
+
+#include "command.h"
+#include "training_options.h"
+
+#include <pcl_terrain/classification/baseline_classifiers.h>
+#include <pcl_terrain/classification/evaluation.h>
+#include <pcl_terrain/io/atomic_file.h>
+#include <pcl_terrain/io/model_io.h>
+#include <pcl_terrain/visualization/confusion_image.h>
+#include <pcl_terrain/visualization/grid_image.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+namespace pcl_terrain::apps {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct EvaluateOptions {
+  std::vector<std::string> inputs;
+  std::string model_file;
+  std::vector<std::string> test_inputs;
+  int folds{5};
+  unsigned seed{42};
+  std::string classifier{"forest"};
+  std::string output_dir;
+  std::string report_file;
+  std::string title;
+  TrainingOptions training;
+};
+
+nlohmann::json
+rateJson(double value)
+{
+  return std::isnan(value) ? nlohmann::json(nullptr) : nlohmann::json(value);
+}
+
+void
+runEvaluate(EvaluateOptions& options)
+{
+  resolveClassMap(options.training);
+  options.training.forest.validate();
+  const bool with_model = !options.model_file.empty();
+  if (with_model == !options.inputs.empty())
+    throw CLI::ValidationError("evaluate", "give either INPUTS (cross-validation) or --model M --test DATA");
+  if (with_model && options.test_inputs.empty())
+    throw CLI::ValidationError("--model", "needs --test DATA");
+
+  std::size_t failed = 0;
+  std::vector<std::string> class_names;
+  std::string description;
+  std::unique_ptr<ConfusionMatrix> confusion;
+  const auto start = std::chrono::steady_clock::now();
+  if (with_model) {
+    const RandomForest forest = io::readForest(options.model_file);
+    io::TrainingDataOptions data = options.training.data;
+    // The test data are described by the model's feature set: "lidar", "ltp k=9", "tsurf sigma=30".
+    const std::string& set = forest.schema().feature_set;
+    std::istringstream words(set);
+    words >> data.features;
+    std::string parameter;
+    while (words >> parameter) {
+      if (parameter.rfind("k=", 0) == 0)
+        data.image.ltp_threshold = std::stoi(parameter.substr(2));
+      else if (parameter.rfind("sigma=", 0) == 0)
+        data.image.tsurf_scale = std::stof(parameter.substr(6));
+      else if (parameter == "flat")
+        data.image.tsurf_gaussian = false;
+    }
+    data.classes = forest.schema().class_names;
+    const SampleSet test = loadSamplesWithProgress(options.test_inputs, data, failed);
+    forest.requireFeatures(test.schema.feature_set, test.schema.feature_names);
+    class_names = forest.schema().class_names;
+    confusion = std::make_unique<ConfusionMatrix>(static_cast<int>(class_names.size()));
+    confusion->add(test.labels, forest.predict(test.values));
+    description = "model " + options.model_file + " (" + std::to_string(forest.treeCount()) + " trees, " + set +
+                  ") on a separate test set";
+  }
+  else {
+    const SampleSet samples = loadSamplesWithProgress(options.inputs, options.training.data, failed);
+    class_names = samples.schema.class_names;
+    const TrainPredict train_predict = options.classifier == "forest"
+                                           ? forestTrainPredict(options.training.forest)
+                                           : baselineTrainPredict(baselineClassifier(options.classifier));
+    confusion = std::make_unique<ConfusionMatrix>(
+        crossValidate(samples, options.folds, train_predict, static_cast<std::uint32_t>(options.seed)));
+    description = std::to_string(options.folds) + "-fold cross-validation over " +
+                  std::to_string(samples.group_names.size()) + " groups, " + options.classifier +
+                  (options.classifier == "forest" ? " (" + std::to_string(options.training.forest.tree_count) + " trees)" : "") +
+                  ", " + samples.schema.feature_set;
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string markdown = confusionMarkdown(*confusion, class_names);
+  std::cout << "\n" << description << "\n\n" << markdown;
+
+  const std::string title = options.title.empty() ? description : options.title;
+  nlohmann::json report{{"command", "evaluate"},
+                        {"mode", with_model ? "model" : "cross_validation"},
+                        {"description", description},
+                        {"classification_rate", rateJson(confusion->classificationRate())},
+                        {"accuracy", rateJson(confusion->accuracy())},
+                        {"classes", class_names},
+                        {"seconds", seconds},
+                        {"inputs_skipped", failed}};
+  nlohmann::json rates = nlohmann::json::object(), matrix = nlohmann::json::array();
+  for (int k = 0; k < static_cast<int>(class_names.size()); ++k) {
+    rates[class_names[static_cast<std::size_t>(k)]] = rateJson(confusion->truePositiveRate(k));
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < static_cast<int>(class_names.size()); ++c)
+      row.push_back(static_cast<long>(confusion->counts()(k, c)));
+    matrix.push_back(row);
+  }
+  report["per_class_rates"] = rates;
+  report["confusion_matrix"] = matrix;
+  if (!options.output_dir.empty()) {
+    fs::create_directories(options.output_dir);
+    const std::string md_path = (fs::path(options.output_dir) / "confusion.md").string();
+    const std::string png_path = (fs::path(options.output_dir) / "confusion.png").string();
+    io::writeTextAtomically(md_path, "# " + title + "\n\n" + markdown);
+    grid_image::writePng(png_path, confusionImage(*confusion, class_names, title));
+    report["outputs"] = {{"markdown", md_path}, {"png", png_path}};
+    std::cout << "Wrote " << md_path << " and " << png_path << "\n";
+  }
+  if (!options.report_file.empty())
+    io::writeTextAtomically(options.report_file, report.dump(2) + "\n");
+  if (failed > 0)
+    PCL_TERRAIN_THROW(InvalidInput, failed << " inputs failed (listed above); the evaluation used the others");
+}
+
+void
+setupEvaluate(CLI::App& app)
+{
+  auto options = std::make_shared<EvaluateOptions>();
+  CLI::App* evaluate = app.add_subcommand(
+      "evaluate", "Cross-validation over whole grids/images, or a model on a test set: classification rate (§4.6)");
+  evaluate->add_option("inputs", options->inputs, "Data for cross-validation (kinds as for `train`)")
+      ->check(CLI::ExistingPath);
+  evaluate->add_option("--model", options->model_file, "Evaluate this trained model instead (needs --test)")
+      ->check(CLI::ExistingFile);
+  evaluate->add_option("--test", options->test_inputs, "Test data for --model (kinds as for `train`)")
+      ->check(CLI::ExistingPath);
+  evaluate->add_option("-k,--folds", options->folds, "Number of folds")->capture_default_str()->check(CLI::Range(2, 1000));
+  evaluate->add_option("--seed", options->seed, "Seed of the fold assignment")->capture_default_str();
+  evaluate->add_option("--classifier", options->classifier, "forest, or one of OpenCV's mlp, logistic, svm, tree (Tab. 4.3)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"forest", "mlp", "logistic", "svm", "tree"}));
+  addTrainingDataOptions(evaluate, options->training);
+  addForestOptions(evaluate, options->training);
+  evaluate->add_option("-o,--output", options->output_dir, "Write confusion.md and confusion.png here");
+  evaluate->add_option("--report", options->report_file,
+                       "JSON with classification_rate, per_class_rates and confusion_matrix");
+  evaluate->add_option("--title", options->title, "Title of the confusion matrix outputs");
+  evaluate->footer(R"(Folds split whole groups — grids (one per cell table or cloud), images, or with
+--tile-size spatial tiles — never the cells of one grid (§4.6). The classification rate is the
+mean per-class true-positive rate.
+
+Examples:
+  pcl_terrain evaluate ../shared/data/deep-pavements/images -f ltp -k 5 -o out/eval_ltp --report out/ltp.json
+  pcl_terrain evaluate out/kitti/*.cells.csv --tile-size 10 --classes road,sidewalk,parking,terrain,vegetation
+  pcl_terrain evaluate --model kitti.forest --test out/kitti_test/*.cells.csv --report test.json)");
+  evaluate->callback([options] { runEvaluate(*options); });
+}
+
+const bool registered = registerCommand(&setupEvaluate);
+
+} // namespace
+} // namespace pcl_terrain::apps

@@ -1,0 +1,66 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <pcl_terrain/classification/evaluation.h>
+#include <pcl_terrain/features/image_cell_features.h>
+#include <pcl_terrain/io/cloud_reader.h>
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace pcl_terrain::io {
+
+/** \brief Feature-set name of the 11 LiDAR cell features (Eq. 4.4). */
+inline constexpr const char* lidar_feature_set = "lidar";
+
+/** \brief How loadTrainingData() turns inputs into labelled samples.
+ * \ingroup io
+ */
+struct TrainingDataOptions {
+  /** \brief `lidar` (cells of clouds or feature CSVs) or an image descriptor `lbp`, `ltp`, `tsurf`,
+   * `mean_rgb` (images in class folders). */
+  std::string features{lidar_feature_set};
+  ImageFeatureParameters image;      ///< LTP threshold, TSURF scale (image features only)
+  /** \brief Classes, in model order; empty = every class found (after class_map) but `obstacle`,
+   * sorted by name. Samples of other classes are left out. */
+  std::vector<std::string> classes;
+  /** \brief Renames ground-truth classes or class folders (raw → class), e.g. sett → cobblestones. */
+  std::map<std::string, std::string> class_map;
+  CloudReadOptions read;             ///< label map and intensity scale for labelled clouds
+  std::string config_file;           ///< pipeline config for labelled clouds (empty: defaults)
+  /** \brief > 0: cells are grouped by square tiles of this side (metres, ground frame of each cloud)
+   * shared by all inputs, so that cross-validation folds are spatially disjoint; 0 (default):
+   * one group per grid. Image samples are always one group per image. */
+  float tile_size_m{0.0f};
+};
+
+/** \brief Called once per input: its path, and the error message if it failed (then skipped). */
+using InputReport = std::function<void(const std::string& input, int samples, const std::string& error)>;
+
+/** \brief Loads labelled samples from any mix of the input kinds of `pcl_terrain train`.
+ * \details Kinds, by path: `*.csv` = a cell table of `pcl_terrain grid` (classifiable cells with a
+ * ground-truth class; the 11 feature columns are found by name); `*.pcd`, `*.bin` = a labelled
+ * cloud, run through LidarGridPipeline and labelled by majorityCellLabels() (classifiable cells);
+ * a folder of class folders of images (deep-pavements layout: `ROOT/<class>/<image>`, decoded by
+ * content, alpha = mask) for image features; any other folder = its csv/pcd/bin files.
+ * A failing input is reported through `report` and skipped.
+ * \throws InvalidParameter for an unknown feature set or an input kind that does not fit it
+ * \throws InvalidInput if no sample remains (empty training set), or with explicit `classes`
+ * when the data have none of one class (the message names it)
+ * \ingroup io
+ */
+SampleSet
+loadTrainingData(const std::vector<std::string>& inputs,
+                 const TrainingDataOptions& options,
+                 const InputReport& report = InputReport());
+
+/** \brief Reads an image by content (PNG, JPEG, TIFF… whatever the extension says), 8 bits per
+ * channel (16-bit scaled down), keeping an alpha channel.
+ * \throws IoError if it cannot be opened or decoded \ingroup io */
+cv::Mat
+readImage(const std::string& path);
+
+} // namespace pcl_terrain::io
