@@ -1,3 +1,6 @@
 # SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 # SPDX-License-Identifier: BSD-3-Clause
 pcl_terrain_add_test(test_simulation SOURCES test_synthetic_frame.cpp)
+# The world simulator (issue 4): worlds and their reader, LiDAR, robot, drives and `pcl_terrain simulate`.
+pcl_terrain_add_test(test_world_simulation
+  SOURCES test_world.cpp test_lidar_simulator.cpp test_robot.cpp test_drive.cpp)

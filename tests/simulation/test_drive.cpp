@@ -1,0 +1,240 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <error_message.h>
+
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/io/drive.h>
+#include <pcl_terrain/io/world_reader.h>
+#include <pcl_terrain/simulation/drive_simulator.h>
+
+#include <opencv2/core.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace pcl_terrain;
+using namespace pcl_terrain::simulation;
+using pcl_terrain_test::errorMessage;
+
+const std::string worlds_dir = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/";
+
+fs::path
+freshDirectory(const std::string& name)
+{
+  const fs::path dir = fs::temp_directory_path() / ("pcl_terrain_test_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::string
+fileBytes(const fs::path& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/** Every regular file under `dir` by relative path, with its bytes. */
+std::map<std::string, std::string>
+treeBytes(const fs::path& dir)
+{
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    if (entry.is_regular_file())
+      files[fs::relative(entry.path(), dir).string()] = fileBytes(entry.path());
+  return files;
+}
+
+/** A short drive simulated in memory and written with DriveWriter. */
+struct WrittenDrive {
+  fs::path dir;
+  World world;
+  std::vector<SimulatedFrame> frames;
+  DriveSimulationParameters parameters;
+};
+
+WrittenDrive
+writeShortDrive(const std::string& name)
+{
+  WrittenDrive out;
+  out.dir = freshDirectory(name);
+  out.world = io::readWorld(worlds_dir + "two_patches.yaml");
+  out.parameters.frames = 4;
+  out.parameters.seed = 11;
+  out.parameters.camera.width = 160;
+  out.parameters.camera.height = 120;
+  out.parameters.camera.fx = out.parameters.camera.fy = 125.0;
+  out.parameters.camera.cx = 79.5;
+  out.parameters.camera.cy = 59.5;
+  std::vector<Eigen::Vector2d> waypoints;
+  for (const auto& w : out.world.waypoints)
+    waypoints.push_back(w.cast<double>());
+  DriveSimulator simulator(out.world, Trajectory(waypoints, false), out.parameters);
+  io::DriveInfo info;
+  info.class_names = out.world.classNames();
+  info.object_classes = out.world.object_classes;
+  info.setting = "midday";
+  info.seed = 11;
+  info.calibration.robot_T_lidar = simulator.parameters().rig.robot_T_lidar;
+  info.calibration.has_camera = true;
+  info.calibration.camera = simulator.camera();
+  io::DriveWriter writer(out.dir.string(), info, "# world\n");
+  io::TerrainRaster raster;
+  raster.classes = rasterizeTerrain(out.world, 0.1);
+  raster.resolution_m = 0.1;
+  raster.origin_m = out.world.map_min.cast<double>();
+  raster.class_names = info.class_names;
+  writer.writeTerrainMap(raster);
+  while (!simulator.done()) {
+    SimulatedFrame frame = simulator.next();
+    io::DriveFrame f;
+    f.record.index = frame.index;
+    f.record.stamp_s = frame.robot.stamp_s;
+    f.record.world_T_robot = frame.robot.world_T_robot;
+    f.record.odometry = {frame.robot.odometry.x, frame.robot.odometry.y, frame.robot.odometry.yaw};
+    f.cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZI>>(frame.scan.cloud);
+    f.labels = frame.scan.labels;
+    f.image = frame.camera.image;
+    f.label_image = frame.camera.labels;
+    writer.writeFrame(f);
+    out.frames.push_back(std::move(frame));
+  }
+  writer.finish();
+  return out;
+}
+
+bool
+sameImage(const cv::Mat& a, const cv::Mat& b)
+{
+  return a.size() == b.size() && a.type() == b.type() && cv::countNonZero(a.reshape(1) != b.reshape(1)) == 0;
+}
+
+TEST(Drive, ReadBackEqualsWhatWasSimulated)
+{
+  const WrittenDrive written = writeShortDrive("roundtrip");
+  const io::Drive drive = io::readDrive(written.dir.string());
+  ASSERT_EQ(drive.frames.size(), 4u);
+  EXPECT_EQ(drive.info.class_names, written.world.classNames());
+  EXPECT_EQ(drive.info.setting, "midday");
+  EXPECT_EQ(drive.info.seed, 11u);
+  const CameraModel& camera = drive.info.calibration.camera;
+  EXPECT_EQ(camera.width, 160);
+  EXPECT_DOUBLE_EQ(camera.distortion[0], written.parameters.camera.distortion[0]);
+  EXPECT_TRUE(camera.camera_T_lidar.isApprox(written.parameters.rig.cameraTLidar(), 1e-8));
+  for (std::size_t k = 0; k < 4; ++k) {
+    const io::DriveFrame& f = drive.frames[k];
+    const SimulatedFrame& s = written.frames[k];
+    ASSERT_EQ(f.cloud->width, 29u);
+    ASSERT_EQ(f.cloud->height, 59u);
+    for (std::size_t i = 0; i < f.cloud->size(); ++i) {
+      const auto& a = (*f.cloud)[i];
+      const auto& b = s.scan.cloud[i];
+      EXPECT_EQ(std::memcmp(&a.x, &b.x, 3 * sizeof(float)), 0);
+      EXPECT_EQ(a.intensity, b.intensity);
+    }
+    EXPECT_EQ(f.labels, s.scan.labels);
+    EXPECT_TRUE(sameImage(f.image, s.camera.image));
+    EXPECT_TRUE(sameImage(f.label_image, s.camera.labels));
+    EXPECT_TRUE(f.record.world_T_robot.isApprox(s.robot.world_T_robot, 1e-7));
+    EXPECT_NEAR(f.record.odometry.x(), s.robot.odometry.x, 1e-7);
+    EXPECT_TRUE(f.world_T_lidar.isApprox(s.world_T_lidar, 1e-7));
+  }
+  // The terrain map says what the world says.
+  EXPECT_EQ(drive.terrain_map.classAt(0.0, 0.0), written.world.classAt(0.0f, 0.0f));
+  EXPECT_EQ(drive.terrain_map.classAt(3.55, 1.0), written.world.classAt(3.55f, 1.0f));
+  EXPECT_EQ(drive.terrain_map.classAt(-1000.0, 0.0), no_class);
+}
+
+TEST(Drive, LabelImageAgreesWithThePointLabelsProjected)
+{
+  const WrittenDrive written = writeShortDrive("projection");
+  const io::Drive drive = io::readDrive(written.dir.string());
+  const CameraModel& camera = drive.info.calibration.camera;
+  int checked = 0, agree = 0;
+  for (const io::DriveFrame& f : drive.frames)
+    for (std::size_t i = 0; i < f.cloud->size(); ++i) {
+      if (f.labels[i] == no_class)
+        continue;
+      const auto pixel = camera.projectLidar((*f.cloud)[i].getVector3fMap().cast<double>());
+      if (!pixel || !camera.inImage(*pixel))
+        continue;
+      ++checked;
+      agree += f.label_image.at<std::uint8_t>(static_cast<int>(pixel->y()), static_cast<int>(pixel->x())) == f.labels[i];
+    }
+  ASSERT_GT(checked, 500);
+  // Disagreement only at class borders and where the camera sees past an object's edge.
+  EXPECT_GT(static_cast<double>(agree) / checked, 0.95);
+}
+
+TEST(Drive, IncompleteOrCorruptDrivesAreRejected)
+{
+  const WrittenDrive written = writeShortDrive("corrupt");
+  const fs::path yaml = written.dir / "drive.yaml";
+  const std::string header = fileBytes(yaml);
+  fs::remove(yaml);
+  EXPECT_NE(errorMessage<IoError>([&] { io::readDriveInfo(written.dir.string()); }).find("incomplete drive"),
+            std::string::npos);
+  std::string broken = header;
+  broken.replace(broken.find("rate_hz:"), 8, "rate_Hz:");
+  std::ofstream(yaml) << broken;
+  EXPECT_NE(errorMessage<InvalidInput>([&] { io::readDriveInfo(written.dir.string()); }).find("missing key 'rate_hz'"),
+            std::string::npos);
+  std::ofstream(yaml) << header;
+  std::ofstream(written.dir / "frames.csv", std::ios::app) << "7,0,0,0,0,1,0,0,0,0,0,0,x.pcd,,\n";
+  EXPECT_NE(errorMessage<InvalidInput>([&] { io::readDriveInfo(written.dir.string()); }).find("frames.csv:6: frame index 7; expected 4"),
+            std::string::npos);
+}
+
+TEST(SimulateCommand, TwoRunsWithTheSameSeedAreByteIdentical)
+{
+  const std::string tool = PCL_TERRAIN_TOOL;
+  if (tool.empty())
+    GTEST_SKIP() << "the pcl_terrain tool is not built";
+  const fs::path a = freshDirectory("simulate_a"), b = freshDirectory("simulate_b"), c = freshDirectory("simulate_c");
+  auto run = [&](const fs::path& out, int seed) {
+    const std::string command = "\"" + tool + "\" simulate \"" + worlds_dir + "campus_loop.yaml\" --frames 3 --seed " +
+                                std::to_string(seed) + " --setting dusk -o \"" + out.string() + "\" > /dev/null";
+    return std::system(command.c_str());
+  };
+  ASSERT_EQ(run(a, 5), 0);
+  ASSERT_EQ(run(b, 5), 0);
+  ASSERT_EQ(run(c, 6), 0);
+  const auto files_a = treeBytes(a), files_b = treeBytes(b), files_c = treeBytes(c);
+  EXPECT_EQ(files_a.size(), 6u + 3u * 3u);
+  EXPECT_TRUE(files_a == files_b);
+  EXPECT_NE(files_a.at("frames/000001.pcd"), files_c.at("frames/000001.pcd"));
+  const io::Drive drive = io::readDrive(a.string());
+  EXPECT_EQ(drive.frames.size(), 3u);
+  EXPECT_EQ(drive.info.setting, "dusk");
+  EXPECT_EQ(drive.info.calibration.lidar_columns, 29);
+}
+
+TEST(SimulateCommand, BadWorldFileExitsWithOneAndNamesTheLine)
+{
+  const std::string tool = PCL_TERRAIN_TOOL;
+  if (tool.empty())
+    GTEST_SKIP() << "the pcl_terrain tool is not built";
+  const fs::path dir = freshDirectory("simulate_bad");
+  fs::create_directories(dir);
+  const fs::path world = dir / "bad.yaml";
+  std::ofstream(world) << "default_class: asphalt\nregions:\n  - class: lava\n    rectangle: [0, 0, 1, 1]\n";
+  const std::string command = "\"" + tool + "\" simulate \"" + world.string() + "\" -o \"" + (dir / "out").string() +
+                              "\" > \"" + (dir / "log.txt").string() + "\" 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  EXPECT_NE(fileBytes(dir / "log.txt").find(world.string() + ":3: unknown class 'lava'"), std::string::npos);
+}
+
+} // namespace

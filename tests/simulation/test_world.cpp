@@ -1,0 +1,181 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <error_message.h>
+
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/io/world_reader.h>
+#include <pcl_terrain/simulation/robot.h>
+#include <pcl_terrain/simulation/world.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+using namespace pcl_terrain;
+using namespace pcl_terrain::simulation;
+using pcl_terrain_test::errorMessage;
+
+const std::string worlds_dir = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/";
+
+/** Writes `text` to a temporary world file and returns its path. */
+std::string
+writeWorld(const std::string& name, const std::string& text)
+{
+  const std::string path = (std::filesystem::temp_directory_path() / ("pcl_terrain_" + name + ".yaml")).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* const valid_world = R"(classes: [asphalt, grass]
+default_class: asphalt
+regions:
+  - class: grass
+    polygon: [[0, 0], [4, 0], [4, 4], [0, 4]]
+obstacles:
+  - {type: bench, centre: [2, 6]}
+)";
+
+TEST(WorldReader, ReadsTheCampusLoop)
+{
+  const World world = io::readWorld(worlds_dir + "campus_loop.yaml");
+  EXPECT_EQ(world.classNames(),
+            (std::vector<std::string>{"asphalt", "cobblestones", "grass", "gravel", "tiles", "obstacle"}));
+  EXPECT_EQ(world.default_class, 2);
+  EXPECT_TRUE(world.closed_loop);
+  std::vector<Eigen::Vector2d> waypoints;
+  for (const auto& w : world.waypoints)
+    waypoints.push_back(w.cast<double>());
+  EXPECT_NEAR(Trajectory(waypoints, true).length(), 120.0, 1e-9);
+  // Every class occurs along the path.
+  std::vector<bool> seen(5, false);
+  for (double s = 0.0; s < 120.0; s += 0.25) {
+    const Eigen::Vector2d p = Trajectory(waypoints, true).position(s);
+    seen[static_cast<std::size_t>(world.classAt(static_cast<float>(p.x()), static_cast<float>(p.y())))] = true;
+  }
+  EXPECT_EQ(seen, std::vector<bool>(5, true));
+  // The covered passage: a roof above the path.
+  EXPECT_TRUE(world.occluded({30.0f, 20.0f, 0.5f}, Eigen::Vector3f::UnitZ(), 10.0f));
+  EXPECT_FALSE(world.occluded({10.0f, 0.0f, 0.5f}, Eigen::Vector3f::UnitZ(), 10.0f));
+}
+
+TEST(WorldReader, ReadsEverySampleWorld)
+{
+  for (const auto& entry : std::filesystem::directory_iterator(worlds_dir)) {
+    if (entry.path().extension() == ".yaml") {
+      EXPECT_NO_THROW(io::readWorld(entry.path().string())) << entry.path();
+    }
+  }
+}
+
+TEST(WorldReader, RegionsAndObstaclesAsWritten)
+{
+  const World world = io::parseWorld(valid_world, "valid");
+  ASSERT_EQ(world.materials.size(), 2u);
+  EXPECT_EQ(world.classAt(2.0f, 2.0f), 1);
+  EXPECT_EQ(world.classAt(5.0f, 2.0f), 0);
+  ASSERT_EQ(world.obstacles.size(), 1u);
+  EXPECT_EQ(world.obstacles[0].object_class, "bench");
+  EXPECT_FLOAT_EQ(world.obstacles[0].z_max_m, 0.45f);
+  EXPECT_EQ(world.object_classes, std::vector<std::string>{"bench"});
+}
+
+struct BadWorld {
+  const char* name;
+  const char* text;
+  int line;
+  const char* expected;
+};
+
+class WorldReaderBadFile : public ::testing::TestWithParam<BadWorld> {};
+
+TEST_P(WorldReaderBadFile, NamesFileAndLine)
+{
+  const BadWorld& bad = GetParam();
+  const std::string path = writeWorld(bad.name, bad.text);
+  const std::string message = errorMessage<InvalidInput>([&] { io::readWorld(path); });
+  EXPECT_NE(message.find(path + ":" + std::to_string(bad.line) + ":"), std::string::npos) << message;
+  EXPECT_NE(message.find(bad.expected), std::string::npos) << message;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Kinds,
+    WorldReaderBadFile,
+    ::testing::Values(
+        BadWorld{"unknown_class", "classes: [asphalt, grass]\ndefault_class: asphalt\nregions:\n  - class: lava\n    "
+                                  "rectangle: [0, 0, 1, 1]\n",
+                 4, "unknown class 'lava'; expected one of asphalt, grass"},
+        BadWorld{"self_intersecting",
+                 "default_class: asphalt\nregions:\n  - class: grass\n    polygon: [[0, 0], [2, 2], [2, 0], [0, 2]]\n", 4,
+                 "self-intersecting"},
+        BadWorld{"missing_field", "default_class: asphalt\nregions:\n  - rectangle: [0, 0, 1, 1]\n", 3,
+                 "missing key 'class'"},
+        BadWorld{"wrong_type", "default_class: asphalt\nregions: []\nobstacles:\n  - type: wall\n    centre: [1, 2]\n   "
+                               " height: tall\n",
+                 6, "height = 'tall' is not a number"},
+        BadWorld{"unknown_key", "default_class: asphalt\nregions: []\nobstacle: []\n", 3, "unknown key 'obstacle'"},
+        BadWorld{"unknown_obstacle", "default_class: asphalt\nregions: []\nobstacles:\n  - {type: dragon, centre: [0, 0]}\n",
+                 4, "unknown obstacle type 'dragon'"},
+        BadWorld{"bad_point", "default_class: asphalt\nregions:\n  - class: grass\n    polygon: [[0, 0], [1], [1, 1]]\n",
+                 4, "is not a point; expected [x, y]"},
+        BadWorld{"syntax", "default_class: asphalt\nregions: [\n", 3, ""}),
+    [](const auto& test_info) { return std::string(test_info.param.name); });
+
+TEST(WorldReader, MissingFileIsAnIoError)
+{
+  EXPECT_NE(errorMessage<IoError>([] { io::readWorld("/nonexistent/world.yaml"); }).find("/nonexistent/world.yaml"),
+            std::string::npos);
+}
+
+TEST(Polygon, SimpleAndSelfIntersecting)
+{
+  EXPECT_TRUE(isSimplePolygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}));
+  EXPECT_FALSE(isSimplePolygon({{0, 0}, {1, 1}, {1, 0}, {0, 1}})); // bow tie
+  EXPECT_FALSE(isSimplePolygon({{0, 0}, {1, 0}, {2, 0}}));         // no area
+  EXPECT_FALSE(isSimplePolygon({{0, 0}, {1, 0}}));
+  EXPECT_TRUE(pointInPolygon({{0, 0}, {4, 0}, {0, 4}}, 1.0f, 1.0f));
+  EXPECT_FALSE(pointInPolygon({{0, 0}, {4, 0}, {0, 4}}, 3.0f, 3.0f));
+}
+
+TEST(WorldCastRay, GroundAtTheAnalyticRange)
+{
+  const World world = World::flat(0);
+  const float angle = 25.0f * 3.14159265f / 180.0f;
+  const Eigen::Vector3f direction(std::cos(angle), 0.0f, -std::sin(angle));
+  const WorldHit hit = world.castRay({0.0f, 0.0f, 0.5f}, direction);
+  EXPECT_NEAR(hit.range, 0.5f / std::sin(angle), 1e-5f);
+  EXPECT_NEAR(hit.point.x(), 0.5f / std::tan(angle), 1e-5f);
+  EXPECT_EQ(hit.label, 0);
+  EXPECT_EQ(hit.obstacle, -1);
+}
+
+TEST(WorldCastRay, RotatedBoxAndCylinder)
+{
+  World world = World::flat(0);
+  Obstacle box;
+  box.centre = {5.0f, 0.0f};
+  box.size = {2.0f, 2.0f};
+  box.yaw_rad = 3.14159265f / 4.0f; // a corner points at the origin, √2 from the centre
+  box.z_max_m = 2.0f;
+  Obstacle cylinder;
+  cylinder.shape = Shape::cylinder;
+  cylinder.centre = {0.0f, 5.0f};
+  cylinder.size = {0.5f, 0.0f};
+  cylinder.z_max_m = 1.0f;
+  world.obstacles = {box, cylinder};
+  world.finalize();
+  const WorldHit to_box = world.castRay({0.0f, 0.0f, 1.0f}, Eigen::Vector3f::UnitX());
+  EXPECT_NEAR(to_box.range, 5.0f - std::sqrt(2.0f), 1e-4f);
+  EXPECT_EQ(to_box.label, world.obstacleLabel());
+  const WorldHit to_cylinder = world.castRay({0.0f, 0.0f, 0.5f}, Eigen::Vector3f::UnitY());
+  EXPECT_NEAR(to_cylinder.range, 4.5f, 1e-4f);
+  EXPECT_NEAR(to_cylinder.normal.y(), -1.0f, 1e-4f);
+  // Over the cylinder's top: the ray passes and meets nothing.
+  EXPECT_EQ(world.castRay({0.0f, 0.0f, 1.5f}, Eigen::Vector3f::UnitY()).label, no_class);
+}
+
+} // namespace
