@@ -30,6 +30,54 @@ makeScene(const simulation::SyntheticScene& scene)
   };
 }
 
+Scene
+makeScene(std::shared_ptr<const simulation::World> world)
+{
+  if (!world)
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::fx6::makeScene] world = null; expected a world");
+  return [world](const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float& intensity) {
+    const simulation::WorldHit hit = world->castRay(origin, direction, max_encodable_range_m);
+    if (hit.label == no_class)
+      return no_return;
+    const float reflectance = hit.obstacle >= 0 ? world->obstacles[static_cast<std::size_t>(hit.obstacle)].reflectance
+                                                : world->patchReflectance(hit.region);
+    intensity = std::clamp(reflectance * std::max(-direction.dot(hit.normal), 0.0f), 1.0f / 4096.0f, 0.999f);
+    return hit.range;
+  };
+}
+
+std::function<Eigen::Isometry3f(std::uint64_t frame)>
+makeTrajectoryPoses(std::shared_ptr<const simulation::World> world,
+                    simulation::Trajectory trajectory,
+                    const simulation::RobotParameters& robot,
+                    const simulation::SensorRig& rig,
+                    std::uint32_t seed)
+{
+  if (!world)
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::fx6::makeTrajectoryPoses] world = null; expected a world");
+  struct State {
+    std::shared_ptr<const simulation::World> world;
+    simulation::Trajectory trajectory;
+    simulation::RobotParameters robot;
+    Eigen::Isometry3d robot_T_lidar;
+    std::uint32_t seed;
+    std::unique_ptr<simulation::RobotSimulator> simulator;
+    std::uint64_t frame{0};
+  };
+  auto state = std::make_shared<State>(State{world, std::move(trajectory), robot, rig.robot_T_lidar, seed, nullptr, 0});
+  state->simulator = std::make_unique<simulation::RobotSimulator>(*state->world, state->trajectory, state->robot, seed);
+  return [state](std::uint64_t frame) {
+    if (frame < state->frame) {
+      state->simulator =
+          std::make_unique<simulation::RobotSimulator>(*state->world, state->trajectory, state->robot, state->seed);
+      state->frame = 0;
+    }
+    for (; state->frame < frame; ++state->frame)
+      state->simulator->step();
+    return (state->simulator->state().world_T_robot * state->robot_T_lidar).cast<float>();
+  };
+}
+
 simulation::SyntheticScene
 builtinWorld(const std::string& name)
 {
@@ -69,7 +117,10 @@ SimulatedTransport::defaultPose()
 }
 
 SimulatedTransport::SimulatedTransport(Parameters parameters)
-: parameters_(std::move(parameters)), geometry_(parameters_.geometry), rate_hz_(parameters_.rate_hz)
+: parameters_(std::move(parameters))
+, world_T_lidar_(parameters_.trajectory ? parameters_.trajectory(0) : parameters_.world_T_lidar)
+, geometry_(parameters_.geometry)
+, rate_hz_(parameters_.rate_hz)
 {
   rateCommand(parameters_.rate_hz); // validates 8 or 16
   if (parameters_.chunk_size == 0)
@@ -110,9 +161,8 @@ SimulatedTransport::virtualNowUs() const
 float
 SimulatedTransport::castRay(const Eigen::Vector3f& direction, float& intensity) const
 {
-  const Eigen::Vector3f world_direction = parameters_.world_T_lidar.linear() * direction;
-  const float range =
-      parameters_.scene(parameters_.world_T_lidar.translation(), world_direction, intensity);
+  const Eigen::Vector3f world_direction = world_T_lidar_.linear() * direction;
+  const float range = parameters_.scene(world_T_lidar_.translation(), world_direction, intensity);
   if (!(range >= parameters_.min_range_m) || !(range <= max_encodable_range_m))
     return no_return;
   return range;
@@ -172,6 +222,8 @@ SimulatedTransport::appendFrame()
 {
   const std::uint64_t frame = frames_produced_++;
   ++frames_since_start_;
+  if (parameters_.trajectory)
+    world_T_lidar_ = parameters_.trajectory(frame);
   // The sensor alternates frame indices from 0 after every start.
   const auto frame_index = static_cast<std::uint8_t>((frames_since_start_ - 1) % 2);
   if (parameters_.drop_every_n_frames > 0 && (frame + 1) % parameters_.drop_every_n_frames == 0)

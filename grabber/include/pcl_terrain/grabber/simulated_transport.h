@@ -5,7 +5,9 @@
 #include <pcl_terrain/grabber/fx6_codec.h>
 #include <pcl_terrain/grabber/fx6_scan_geometry.h>
 #include <pcl_terrain/grabber/transport.h>
+#include <pcl_terrain/simulation/robot.h>
 #include <pcl_terrain/simulation/synthetic_frame.h>
+#include <pcl_terrain/simulation/world.h>
 
 #include <Eigen/Geometry>
 
@@ -32,6 +34,29 @@ using Scene = std::function<float(const Eigen::Vector3f& origin,
  */
 Scene
 makeScene(const simulation::SyntheticScene& scene);
+
+/** \brief A Scene that casts rays into a simulation::World (terrain regions and obstacles); the
+ * intensity is the Lambertian return of the surface's mean reflectance (patch reflectance for
+ * terrain), without the per-point noise of simulation::LidarSimulator.
+ * \details The world is shared: the Scene keeps it alive.
+ * \ingroup grabber
+ */
+Scene
+makeScene(std::shared_ptr<const simulation::World> world);
+
+/** \brief Poses of laser3d per ranging frame: a robot driving `trajectory` through `world` at the
+ * speed and rate of `robot` (body shaking included), with the LiDAR mounted as in `rig`.
+ * \details Frame n is the robot's state after n frame periods (simulation::RobotSimulator, so a
+ * drive simulated with the same world, trajectory, parameters and seed has the same true poses).
+ * Frames are expected in increasing order; asking for an earlier one replays from the start.
+ * \ingroup grabber
+ */
+std::function<Eigen::Isometry3f(std::uint64_t frame)>
+makeTrajectoryPoses(std::shared_ptr<const simulation::World> world,
+                    simulation::Trajectory trajectory,
+                    const simulation::RobotParameters& robot,
+                    const simulation::SensorRig& rig,
+                    std::uint32_t seed);
 
 /** \brief The built-in worlds: "flat" (ground only), "boxes" (ground and three boxes 1.5–3.6 m
  * ahead) and "campus" (simulation::SyntheticScene::campusPatch()).
@@ -74,6 +99,10 @@ public:
     std::string scene_name{"boxes"};
     /** \brief Pose of laser3d in the world; default 0.5 m above the ground, pitched 25° down. */
     Eigen::Isometry3f world_T_lidar{defaultPose()};
+    /** \brief If set, the pose of laser3d for ranging frame n (0-based, counted from
+     * construction, dropped frames included), replacing world_T_lidar: a robot driving through
+     * the world (see makeTrajectoryPoses()). */
+    std::function<Eigen::Isometry3f(std::uint64_t frame)> trajectory;
     /** \brief Mirror model (Tx, Ty, …); the grabber must use the same to decode. */
     ScanGeometry::Parameters geometry;
     /** \brief Frame rate before any rate command, 8 or 16. */
@@ -158,8 +187,9 @@ public:
     return ranging_;
   }
 
-  /** \brief The expected range (metres, NaN for none) of the beam `direction` (laser3d), as the
-   * simulator would measure it before quantization; for tests. */
+  /** \brief The expected range (metres, NaN for none) of the beam `direction` (laser3d) from the
+   * current pose (that of the last frame produced, or the first one), as the simulator would
+   * measure it before quantization; for tests. */
   float
   castRay(const Eigen::Vector3f& direction, float& intensity) const;
 
@@ -171,6 +201,7 @@ private:
   appendFrame();
 
   Parameters parameters_;
+  Eigen::Isometry3f world_T_lidar_;
   ScanGeometry geometry_;
   std::vector<ScanPattern> patterns_;
   StreamDecoder command_decoder_;
