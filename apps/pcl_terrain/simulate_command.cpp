@@ -33,6 +33,7 @@ struct SimulateOptions {
   double rate_hz{8.0};
   double speed_mps{0.0};
   double map_resolution_m{0.05};
+  std::size_t image_every{1};
   bool no_camera{false};
 };
 
@@ -88,6 +89,7 @@ runSimulate(const SimulateOptions& options)
   parameters.robot.speed_mps = options.speed_mps > 0.0 ? options.speed_mps : world.speed_mps;
   parameters.lidar = fx6LidarModel();
   parameters.with_camera = !options.no_camera;
+  parameters.image_every = options.image_every;
   parameters.lighting = lighting;
   parameters.seed = options.seed;
   parameters.frames = options.frames;
@@ -134,7 +136,7 @@ runSimulate(const SimulateOptions& options)
     out.record.odometry = Eigen::Vector3d(frame.robot.odometry.x, frame.robot.odometry.y, frame.robot.odometry.yaw);
     out.cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZI>>(std::move(frame.scan.cloud));
     out.labels = std::move(frame.scan.labels);
-    out.image = frame.camera.image;
+    out.image = frame.camera.image; // empty between every image_every-th frame
     out.label_image = frame.camera.labels;
     writer.writeFrame(out);
     for (const int label : out.labels)
@@ -184,6 +186,10 @@ setupSimulate(CLI::App& app)
   sim->add_option("--map-resolution", options->map_resolution_m, "Cell side of terrain_map.png, metres")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 1.0));
+  sim->add_option("--image-every", options->image_every,
+                  "Write the camera image of every n-th frame only (smaller drives; others have no image)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   sim->add_flag("--no-camera", options->no_camera, "LiDAR only: no images (about 20x faster)");
   sim->footer(R"(Writes DRIVE/drive.yaml (classes, calibration, setting, seed), frames.csv (true pose and
 odometry per frame), frames/NNNNNN.pcd (29 x 59 organized cloud with the true class per point),

@@ -238,3 +238,26 @@ TEST(SimulateCommand, BadWorldFileExitsWithOneAndNamesTheLine)
 }
 
 } // namespace
+
+namespace {
+
+TEST(DefaultDrive, ShippedDriveReadsWithImagesEveryTwelfthFrame)
+{
+  const io::Drive drive = io::readDrive(std::string(PCL_TERRAIN_SAMPLES_DIR) + "/drives/campus_default");
+  ASSERT_EQ(drive.frames.size(), 43u);
+  const World world = io::readWorld(std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/campus_loop.yaml");
+  EXPECT_EQ(drive.info.class_names, world.classNames());
+  std::vector<int> class_points(drive.info.class_names.size(), 0);
+  for (const io::DriveFrame& f : drive.frames) {
+    EXPECT_EQ(f.image.empty(), f.record.index % 12 != 0) << f.record.index;
+    for (const int label : f.labels)
+      if (label != no_class)
+        ++class_points[static_cast<std::size_t>(label)];
+  }
+  // The drive crosses from asphalt onto cobblestones beside the lawn.
+  EXPECT_GT(class_points[0], 5000);
+  EXPECT_GT(class_points[1], 5000);
+  EXPECT_GT(class_points[2], 1000);
+}
+
+} // namespace

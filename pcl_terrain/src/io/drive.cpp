@@ -307,7 +307,7 @@ readDriveFrame(const DriveInfo& info, std::size_t index, bool load_images)
   frame.cloud = labeled.cloud;
   frame.labels = std::move(labeled.labels);
   frame.world_T_lidar = frame.record.world_T_robot * c.robot_T_lidar;
-  if (load_images && c.has_camera) {
+  if (load_images && c.has_camera && !frame.record.image_file.empty()) {
     frame.image = readPng((dir / frame.record.image_file).string(), cv::IMREAD_COLOR, CV_8UC3);
     frame.label_image = readPng((dir / frame.record.label_image_file).string(), cv::IMREAD_UNCHANGED, CV_8UC1);
     for (const cv::Mat* image : {&frame.image, &frame.label_image})
@@ -404,7 +404,7 @@ DriveWriter::writeFrame(const DriveFrame& frame)
   for (std::size_t i = 0; i < raw.size(); ++i)
     raw[i] = frame.labels[i] < 0 ? drive_no_label : static_cast<std::uint32_t>(frame.labels[i]);
   writeLabeledPcd((dir / record.cloud_file).string(), *frame.cloud, raw);
-  if (info_.calibration.has_camera) {
+  if (info_.calibration.has_camera && !frame.image.empty()) {
     const CameraModel& camera = info_.calibration.camera;
     if (frame.image.type() != CV_8UC3 || frame.label_image.type() != CV_8UC1 || frame.image.cols != camera.width ||
         frame.image.rows != camera.height || frame.label_image.size() != frame.image.size())

@@ -40,6 +40,8 @@ DriveSimulator::DriveSimulator(const World& world, Trajectory trajectory, DriveS
 , robot_(world, std::move(trajectory), parameters_.robot, deriveSeed(parameters_.seed, 0, 1))
 , lidar_(world, parameters_.lidar)
 {
+  if (parameters_.image_every == 0)
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::simulation::DriveSimulator] image_every = 0; expected >= 1");
   parameters_.camera.camera_T_lidar = parameters_.rig.cameraTLidar();
   if (parameters_.with_camera)
     renderer_ = std::make_unique<CameraRenderer>(world_, parameters_.camera, parameters_.lighting);
@@ -67,7 +69,7 @@ DriveSimulator::next()
   frame.robot = robot_.state();
   frame.world_T_lidar = frame.robot.world_T_robot * parameters_.rig.robot_T_lidar;
   frame.scan = lidar_.scan(frame.world_T_lidar.cast<float>(), deriveSeed(parameters_.seed, frame.index, 2));
-  if (renderer_)
+  if (renderer_ && frame.index % parameters_.image_every == 0)
     frame.camera = renderer_->render(frame.robot.world_T_robot * parameters_.rig.robot_T_camera, frame.robot.stamp_s,
                                      deriveSeed(parameters_.seed, frame.index, 3));
   ++next_index_;

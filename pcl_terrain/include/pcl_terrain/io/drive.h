@@ -50,8 +50,8 @@ struct DriveFrameRecord {
    * odometry frame, which coincides with the world frame at the first frame. */
   Eigen::Vector3d odometry{0.0, 0.0, 0.0};
   std::string cloud_file;                 ///< relative to the drive directory
-  std::string image_file;                 ///< relative; empty without camera
-  std::string label_image_file;           ///< relative; empty without camera
+  std::string image_file;                 ///< relative; empty without camera or for a frame without image
+  std::string label_image_file;           ///< relative; empty when image_file is
 };
 
 /** \brief The header of a drive: what `drive.yaml` and `frames.csv` say.
@@ -78,7 +78,7 @@ struct DriveFrame {
   DriveFrameRecord record;                            ///< index, stamp, poses, file names
   pcl::PointCloud<pcl::PointXYZI>::Ptr cloud;         ///< organized rows × columns, laser3d; NaN = no return
   std::vector<int> labels;                            ///< true class per point (index into class_names) or no_class
-  cv::Mat image;                                      ///< CV_8UC3 BGR; empty without camera or when not loaded
+  cv::Mat image;                                      ///< CV_8UC3 BGR; empty without camera, for a frame without image, or when not loaded
   cv::Mat label_image;                                ///< CV_8UC1 true class per pixel, drive_no_label for sky/none
   Eigen::Isometry3d world_T_lidar{Eigen::Isometry3d::Identity()}; ///< record.world_T_robot · robot_T_lidar
 };
@@ -180,9 +180,10 @@ public:
 
   /** \brief Writes one frame's files; frames must come in order 0, 1, 2, …
    * \details frame.record.index and stamp are used; file names are assigned
-   * (`frames/NNNNNN.pcd`, `.png`, `_labels.png`).
-   * \throws InvalidParameter for an index out of order, labels not one per point, images
-   * missing or of the wrong type/size when the calibration has a camera
+   * (`frames/NNNNNN.pcd`, `.png`, `_labels.png`). A frame with an empty image has no image
+   * files (a drive may carry images only every n-th frame).
+   * \throws InvalidParameter for an index out of order, labels not one per point, or images of
+   * the wrong type or size
    * \throws IoError on write failure */
   void
   writeFrame(const DriveFrame& frame);

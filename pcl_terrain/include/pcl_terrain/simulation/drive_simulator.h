@@ -25,6 +25,7 @@ struct DriveSimulationParameters {
   LidarModel lidar{LidarModel::angularGrid()}; ///< beam directions and measurement model
   CameraModel camera{defaultCamera()};  ///< intrinsics and distortion (camera_T_lidar is set from rig)
   bool with_camera{true};               ///< render images
+  std::size_t image_every{1};           ///< render only every n-th frame (the others have empty images)
   Lighting lighting{Lighting::midday};  ///< §4.6 setting
   std::uint32_t seed{1};                ///< seed of every random draw
   /** \brief Frames to simulate; 0 = the whole trajectory (one lap of a closed one). */
