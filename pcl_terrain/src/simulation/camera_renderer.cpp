@@ -181,6 +181,11 @@ CameraRenderer::render(const Eigen::Isometry3d& world_T_camera, double stamp_s, 
   std::mt19937 rng(seed);
   std::normal_distribution<float> normal(0.0f, 1.0f);
   const bool sun = light.sun_colour.squaredNorm() > 0.0f;
+  // A shadow ray need not go farther than where it passes above the tallest obstacle.
+  float top = 0.0f;
+  for (const Obstacle& ob : world_.obstacles)
+    top = std::max(top, ob.z_max_m);
+  const float shadow_length = sun ? std::min(80.0f, top / std::max(light.sun_direction.z(), 0.05f) + 0.1f) : 0.0f;
 
   std::size_t i = 0;
   for (int v = 0; v < camera_.height; ++v) {
@@ -223,7 +228,7 @@ CameraRenderer::render(const Eigen::Isometry3d& world_T_camera, double stamp_s, 
         Eigen::Vector3f irradiance = light.ambient * sky_view * (0.75f + 0.25f * std::max(hit.normal.z(), 0.0f));
         if (sun) {
           const float n_dot_l = hit.normal.dot(light.sun_direction);
-          if (n_dot_l > 0.0f && !world_.occluded(lift, light.sun_direction, 80.0f))
+          if (n_dot_l > 0.0f && !world_.occluded(lift, light.sun_direction, shadow_length))
             irradiance += light.sun_colour * n_dot_l;
         }
         if (light.lamps) {

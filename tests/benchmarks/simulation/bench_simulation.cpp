@@ -1,0 +1,83 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+// Simulated frames per second on the campus loop: LiDAR only, and LiDAR + camera per lighting.
+// The stock alternative (simulation::scanScene, the flat synthetic scene) runs side by side as
+// the floor of what one scan costs.
+
+#include <pcl_terrain/io/world_reader.h>
+#include <pcl_terrain/simulation/drive_simulator.h>
+#include <pcl_terrain/simulation/synthetic_frame.h>
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace pcl_terrain;
+using namespace pcl_terrain::simulation;
+
+const World&
+campus()
+{
+  static const World world = io::readWorld(std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/campus_loop.yaml");
+  return world;
+}
+
+Trajectory
+loop()
+{
+  std::vector<Eigen::Vector2d> waypoints;
+  for (const auto& w : campus().waypoints)
+    waypoints.push_back(w.cast<double>());
+  return Trajectory(waypoints, true);
+}
+
+/** Frames of a lap, simulated one after another (the simulator restarts after a lap). */
+void
+simulateDrive(benchmark::State& state, bool camera, Lighting lighting)
+{
+  DriveSimulationParameters p;
+  p.with_camera = camera;
+  p.lighting = lighting;
+  auto simulator = std::make_unique<DriveSimulator>(campus(), loop(), p);
+  for (auto _ : state) {
+    if (simulator->done())
+      simulator = std::make_unique<DriveSimulator>(campus(), loop(), p);
+    SimulatedFrame frame = simulator->next();
+    benchmark::DoNotOptimize(frame.scan.cloud.points.data());
+    benchmark::DoNotOptimize(frame.camera.image.data);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void
+BM_LidarOnly(benchmark::State& state)
+{
+  simulateDrive(state, false, Lighting::midday);
+}
+BENCHMARK(BM_LidarOnly)->Unit(benchmark::kMicrosecond);
+
+void
+BM_LidarAndCamera(benchmark::State& state)
+{
+  simulateDrive(state, true, static_cast<Lighting>(state.range(0)));
+}
+BENCHMARK(BM_LidarAndCamera)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->ArgName("lighting")->Unit(benchmark::kMillisecond);
+
+void
+BM_ScanSceneFlat(benchmark::State& state)
+{
+  const SyntheticScene scene = SyntheticScene::campusPatch();
+  AngularScanOptions options;
+  for (auto _ : state) {
+    ++options.seed;
+    SyntheticFrame frame = scanScene(scene, options);
+    benchmark::DoNotOptimize(frame.cloud.points.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_ScanSceneFlat)->Unit(benchmark::kMicrosecond);
+
+} // namespace
+
+BENCHMARK_MAIN();
