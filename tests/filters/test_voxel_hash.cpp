@@ -82,6 +82,17 @@ INSTANTIATE_TEST_SUITE_P(Clouds,
                                            HashCase{12, 1000.0f, 0.5f}, HashCase{40, 50.0f, 2.0f},
                                            HashCase{2000, 10000.0f, 0.15f}, HashCase{1, 1.0f, 0.1f}));
 
+TEST(VoxelHash, FarPointsBeyondTheCubeIndexRangeAreStillCountedExactly)
+{
+  // Cube indices of these points do not fit in 32 bits; they are clamped, not undefined.
+  const std::vector<Eigen::Vector3f> positions{{1e12f, 0.0f, 0.0f}, {1e12f, 0.0f, 0.0f}, {-1e12f, 5e11f, 0.0f},
+                                               {0.0f, 0.0f, 0.0f}, {0.1f, 0.0f, 0.0f}};
+  const VoxelHash hash(positions, {0, 1, 2, 3, 4}, 0.15f);
+  EXPECT_EQ(hash.countWithin(positions[0], 0, 10), 1);
+  EXPECT_EQ(hash.countWithin(positions[2], 2, 10), 0);
+  EXPECT_EQ(hash.countWithin(positions[3], 3, 10), 1);
+}
+
 TEST(VoxelHash, EmptyHashFindsNothing)
 {
   const VoxelHash hash({}, {}, 0.15f);

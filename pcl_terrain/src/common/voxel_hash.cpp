@@ -11,11 +11,13 @@ namespace pcl_terrain {
 namespace {
 
 // floor() for the cube index, inlined (std::floor is a library call on baseline x86-64); exact
-// for the magnitudes the constructor documents.
+// for the magnitudes the constructor documents. Beyond them (a stray return at 10⁹ m) the value
+// is clamped, so that the conversion stays defined: such points share the outermost cubes, where
+// the distance test still decides.
 inline std::int32_t
 floorToInt(float value)
 {
-  const auto truncated = static_cast<std::int32_t>(value);
+  const auto truncated = static_cast<std::int32_t>(std::clamp(value, -2.0e9f, 2.0e9f));
   return truncated - (value < static_cast<float>(truncated) ? 1 : 0);
 }
 
