@@ -75,12 +75,13 @@ TEST(LidarSimulator, PointOnAPlaneAtTheKnownRangeAndAngle)
   const Eigen::Vector3f world_point = world_T_lidar * scan.cloud[0].getVector3fMap();
   EXPECT_NEAR(world_point.z(), 0.0f, 1e-5f);
   EXPECT_NEAR(world_point.x(), 0.5f / std::tan(35.0f * deg), 1e-5f);
-  // Lambertian asphalt at normal-ish incidence: I = ρ cos θ (θ from the normal = 55°), 12-bit.
+  // Asphalt: I = ρ cos^k θ (θ from the normal = 55°) · (1 + gain · (r − 2 m)), 12-bit.
+  const Material& asphalt = world.materials[0];
   const float rho = world.patchReflectance(world.regionAt(0.7f, 0.0f));
-  const float expected_intensity = std::floor(rho * std::cos(55.0f * deg) * (1.0f + world.materials[0].range_gain *
-                                                                                          (expected_range - 2.0f)) *
-                                              4096.0f) /
-                                   4096.0f;
+  const float expected_intensity =
+      std::floor(rho * std::pow(std::cos(55.0f * deg), asphalt.incidence_exponent) *
+                 (1.0f + asphalt.range_gain * (expected_range - 2.0f)) * 4096.0f) /
+      4096.0f;
   EXPECT_NEAR(scan.cloud[0].intensity, expected_intensity, 1.0f / 4096.0f + 1e-6f);
 }
 
@@ -183,7 +184,7 @@ TEST(LidarSimulator, GrassReflectsMoreThanAsphalt)
     }
     return sum / n;
   };
-  EXPECT_GT(meanIntensity(2), 1.5 * meanIntensity(0));
+  EXPECT_GT(meanIntensity(2), 1.25 * meanIntensity(0));
 }
 
 TEST(LidarModel, RejectsDirectionsOfTheWrongCount)

@@ -496,15 +496,15 @@ World::defaultMaterials()
   // Reflectances: grass high (chlorophyll), asphalt low (§4.2), cobblestones and gravel between
   // with overlapping spreads; tuned against the real cells of docs/simulation.md.
   std::vector<Material> m(5);
-  m[0] = {"asphalt", 0.16f, 0.045f, 0.02f, 1.0f, -0.02f, 0.0f, Relief::smooth, 0.003f, 0.01f, 0.0f, 1.0f,
+  m[0] = {"asphalt", 0.20f, 0.05f, 0.02f, 0.7f, -0.02f, 0.0f, Relief::smooth, 0.002f, 0.01f, 0.0f, 1.0f,
           {{90, 90, 92}}, 0.10f};
-  m[1] = {"cobblestones", 0.26f, 0.07f, 0.03f, 0.9f, -0.02f, 0.0f, Relief::cobblestones, 0.018f, 0.12f, 0.0f, 3.0f,
+  m[1] = {"cobblestones", 0.23f, 0.07f, 0.025f, 0.7f, -0.02f, 0.0f, Relief::cobblestones, 0.015f, 0.12f, 0.0f, 3.0f,
           {{105, 112, 128}}, 0.22f};
-  m[2] = {"grass", 0.55f, 0.12f, 0.05f, 0.5f, -0.03f, 0.0f, Relief::grass, 0.06f, 0.02f, 12.0f, 1.8f,
+  m[2] = {"grass", 0.27f, 0.09f, 0.04f, 0.5f, -0.03f, 0.0f, Relief::grass, 0.045f, 0.02f, 15.0f, 1.8f,
           {{70, 120, 50}}, 0.25f};
-  m[3] = {"gravel", 0.33f, 0.08f, 0.03f, 0.8f, -0.02f, 0.0f, Relief::gravel, 0.02f, 0.04f, 0.0f, 2.5f,
+  m[3] = {"gravel", 0.24f, 0.08f, 0.025f, 0.7f, -0.02f, 0.0f, Relief::gravel, 0.018f, 0.04f, 0.0f, 2.5f,
           {{160, 145, 110}}, 0.28f};
-  m[4] = {"tiles", 0.38f, 0.06f, 0.04f, 1.0f, -0.02f, 0.04f, Relief::tiles, 0.004f, 0.3f, 0.0f, 1.3f,
+  m[4] = {"tiles", 0.25f, 0.06f, 0.03f, 0.8f, -0.02f, 0.04f, Relief::tiles, 0.004f, 0.3f, 0.0f, 1.3f,
           {{165, 110, 95}}, 0.12f};
   return m;
 }

@@ -28,7 +28,7 @@ struct LidarModel {
   std::vector<Eigen::Vector3f> directions;
   float min_range_m{0.1f};                    ///< FX6: 0.1 m
   float max_range_m{16.0f};                   ///< FX6: 16 m; farther surfaces give no return
-  float range_noise_m{0.012f};                ///< standard deviation of the range noise
+  float range_noise_m{0.008f};                ///< standard deviation of the range noise
   float range_quantum_m{0.004f};              ///< range resolution (FX6 protocol: 4 mm); 0 = none
   float intensity_noise{0.01f};               ///< additive intensity noise (standard deviation)
   int intensity_bits{12};                     ///< intensities are quantised to 2^bits levels in [0, 1)
