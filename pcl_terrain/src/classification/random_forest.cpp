@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 namespace pcl_terrain {
 
@@ -163,17 +164,20 @@ RandomForest::fromNodes(std::vector<Node> nodes, std::vector<std::int32_t> tree_
   if (tree_offsets.size() < 2 || tree_offsets.front() != 0 ||
       tree_offsets.back() != static_cast<std::int32_t>(nodes.size()))
     PCL_TERRAIN_THROW(InvalidInput, "forest: tree offsets do not cover the " << nodes.size() << " nodes");
+  std::vector<int> depths;
   for (std::size_t t = 0; t + 1 < tree_offsets.size(); ++t) {
     const std::int32_t first = tree_offsets[t], last = tree_offsets[t + 1];
     if (last <= first)
       PCL_TERRAIN_THROW(InvalidInput, "forest: tree " << t << " is empty");
     // A valid pre-order tree: every inner node's right child lies after its left subtree and
     // inside the tree; walking it visits every node exactly once.
-    std::vector<std::int32_t> stack{first};
+    std::vector<std::pair<std::int32_t, int>> stack{{first, 0}}; // node, depth
     std::int32_t expected = first;
+    int depth = 0;
     while (!stack.empty()) {
-      const std::int32_t i = stack.back();
+      const auto [i, level] = stack.back();
       stack.pop_back();
+      depth = std::max(depth, level);
       if (i != expected)
         PCL_TERRAIN_THROW(InvalidInput, "forest: tree " << t << " is not in pre-order at node " << i);
       ++expected;
@@ -191,14 +195,23 @@ RandomForest::fromNodes(std::vector<Node> nodes, std::vector<std::int32_t> tree_
       if (node.right <= i + 1 || node.right >= last)
         PCL_TERRAIN_THROW(InvalidInput, "forest: node " << i << " of tree " << t << " has right child " << node.right
                                                         << "; expected in (" << i + 1 << ", " << last << ")");
-      stack.push_back(node.right);
-      stack.push_back(i + 1);
+      stack.emplace_back(node.right, level + 1);
+      stack.emplace_back(i + 1, level + 1);
     }
+    depths.push_back(depth);
     if (expected != last)
       PCL_TERRAIN_THROW(InvalidInput, "forest: tree " << t << " reaches " << expected - first << " of its "
                                                       << last - first << " nodes");
   }
   RandomForest forest;
+  forest.search_ = nodes;
+  forest.leaf_classes_.assign(nodes.size(), 0);
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    if (nodes[i].feature < 0) {
+      forest.leaf_classes_[i] = nodes[i].right;
+      forest.search_[i] = {-std::numeric_limits<float>::infinity(), 0, static_cast<std::int32_t>(i)};
+    }
+  forest.tree_depths_ = std::move(depths);
   forest.nodes_ = std::move(nodes);
   forest.tree_offsets_ = std::move(tree_offsets);
   forest.schema_ = std::move(schema);
@@ -230,13 +243,59 @@ RandomForest::requireColumns(const FeatureMatrix& samples, const char* where) co
                                                                    << ") expects " << featureCount());
 }
 
+void
+RandomForest::countVotes(const FeatureMatrix& samples, int* votes) const
+{
+  // Tree by tree, so that one tree's nodes stay in cache while every sample descends it, and
+  // eight samples at a time, stepping each tree's depth without a branch: a leaf of the search
+  // layout sends every value to itself, so lanes that arrive early simply wait.
+  const auto rows = static_cast<std::size_t>(samples.rows());
+  const auto columns = static_cast<std::size_t>(samples.cols());
+  const std::size_t classes = static_cast<std::size_t>(classCount());
+  std::fill(votes, votes + rows * classes, 0);
+  constexpr std::size_t lanes = 8;
+  const float* data = samples.data();
+  const Node* base = search_.data();
+  for (std::size_t t = 0; t + 1 < tree_offsets_.size(); ++t) {
+    const Node* root = base + tree_offsets_[t];
+    const int depth = tree_depths_[t];
+    std::size_t i = 0;
+    for (; i + lanes <= rows; i += lanes) {
+      const Node* node[lanes];
+      for (std::size_t l = 0; l < lanes; ++l)
+        node[l] = root;
+      // Four branch-free levels at a time, then stop once every lane sits on a leaf.
+      for (int level = 0; level < depth; level += 4) {
+        for (int step = 0; step < 4; ++step)
+          for (std::size_t l = 0; l < lanes; ++l) {
+            const Node* n = node[l];
+            node[l] = data[(i + l) * columns + static_cast<std::size_t>(n->feature)] <= n->threshold ? n + 1 : base + n->right;
+          }
+        bool all_leaves = true;
+        for (std::size_t l = 0; l < lanes; ++l)
+          all_leaves &= node[l]->right == node[l] - base;
+        if (all_leaves)
+          break;
+      }
+      for (std::size_t l = 0; l < lanes; ++l)
+        ++votes[(i + l) * classes + static_cast<std::size_t>(leaf_classes_[static_cast<std::size_t>(node[l] - base)])];
+    }
+    for (; i < rows; ++i) {
+      const float* sample = data + i * columns;
+      const Node* node = root;
+      for (int level = 0; level < depth; ++level)
+        node = sample[node->feature] <= node->threshold ? node + 1 : base + node->right;
+      ++votes[i * classes + static_cast<std::size_t>(leaf_classes_[static_cast<std::size_t>(node - base)])];
+    }
+  }
+}
+
 Eigen::MatrixXi
 RandomForest::votes(const FeatureMatrix& samples) const
 {
   requireColumns(samples, "votes");
   Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> result(samples.rows(), classCount());
-  for (Eigen::Index i = 0; i < samples.rows(); ++i)
-    votes(samples.row(i).data(), result.row(i).data());
+  countVotes(samples, result.data());
   return result;
 }
 
@@ -244,27 +303,22 @@ FeatureMatrix
 RandomForest::probabilities(const FeatureMatrix& samples) const
 {
   requireColumns(samples, "probabilities");
-  FeatureMatrix result(samples.rows(), classCount());
-  std::vector<int> counts(static_cast<std::size_t>(classCount()));
-  const float scale = 1.0f / static_cast<float>(treeCount());
-  for (Eigen::Index i = 0; i < samples.rows(); ++i) {
-    votes(samples.row(i).data(), counts.data());
-    for (int k = 0; k < classCount(); ++k)
-      result(i, k) = static_cast<float>(counts[static_cast<std::size_t>(k)]) * scale;
-  }
-  return result;
+  Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> counts(samples.rows(), classCount());
+  countVotes(samples, counts.data());
+  return counts.cast<float>() * (1.0f / static_cast<float>(treeCount()));
 }
 
 std::vector<int>
 RandomForest::predict(const FeatureMatrix& samples) const
 {
   requireColumns(samples, "predict");
+  Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> counts(samples.rows(), classCount());
+  countVotes(samples, counts.data());
   std::vector<int> result(static_cast<std::size_t>(samples.rows()));
-  std::vector<int> counts(static_cast<std::size_t>(classCount()));
   for (Eigen::Index i = 0; i < samples.rows(); ++i) {
-    votes(samples.row(i).data(), counts.data());
-    result[static_cast<std::size_t>(i)] =
-        static_cast<int>(std::max_element(counts.begin(), counts.end()) - counts.begin());
+    Eigen::Index best = 0;
+    counts.row(i).maxCoeff(&best); // first maximum: ties go to the lowest class index
+    result[static_cast<std::size_t>(i)] = static_cast<int>(best);
   }
   return result;
 }

@@ -157,10 +157,17 @@ public:
 
 private:
   void
+  countVotes(const FeatureMatrix& samples, int* votes) const;
+  void
   requireColumns(const FeatureMatrix& samples, const char* where) const;
 
   std::vector<Node> nodes_;
   std::vector<std::int32_t> tree_offsets_;
+  // Search layout for batch inference: nodes_ with every leaf turned into a node that sends any
+  // value to itself (threshold −∞, right = itself), its class in leaf_classes_; depth per tree.
+  std::vector<Node> search_;
+  std::vector<std::int32_t> leaf_classes_;
+  std::vector<int> tree_depths_;
   ModelSchema schema_;
 };
 

@@ -1,0 +1,167 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <error_message.h>
+
+#include <pcl_terrain/classification/evaluation.h>
+#include <pcl_terrain/io/training_data.h>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using pcl_terrain::InvalidInput;
+using pcl_terrain_test::errorMessage;
+constexpr auto npos = std::string::npos;
+
+class TrainingData : public ::testing::Test {
+protected:
+  void
+  SetUp() override
+  {
+    root_ = fs::temp_directory_path() / ("pcl_terrain_training_data_" + std::to_string(::getpid()));
+    fs::create_directories(root_);
+  }
+  void
+  TearDown() override
+  {
+    fs::remove_all(root_);
+  }
+  std::string
+  writeCsv(const std::string& name, const std::vector<std::string>& rows)
+  {
+    std::ofstream out(root_ / name);
+    out << "cell,row,col,x,y,h_max,h_sigma,i_min,i_max,i_range,i_mean,i_median,i_sigma,distance,incidence_angle,n_points,"
+           "obstacle,classifiable,ground_truth\n";
+    for (const auto& row : rows)
+      out << row << "\n";
+    return (root_ / name).string();
+  }
+  fs::path root_;
+};
+
+TEST_F(TrainingData, CellTableRowsBecomeSamplesGroupedByFileOrTile)
+{
+  const std::string a = writeCsv("a.csv", {"0,0,0,0.1,0.1,0.02,0.01,5,9,4,7,7,1,1,0.5,12,0,1,asphalt",
+                                           "1,0,1,0.1,0.3,0.03,0.01,5,9,4,7,7,1,1,0.5,12,0,1,grass",
+                                           "2,0,2,0.1,0.5,0.5,0.01,5,9,4,7,7,1,1,0.5,12,1,0,obstacle",
+                                           "3,0,3,0.1,0.7,0.03,0.01,5,9,4,7,7,1,1,0.5,12,0,1,"});
+  const std::string b = writeCsv("b.csv", {"0,0,0,5.1,0.1,0.02,0.01,5,9,4,7,7,1,1,0.5,12,0,1,asphalt"});
+  const auto samples = pcl_terrain::io::loadTrainingData({a, b}, {});
+  ASSERT_EQ(samples.size(), 3); // the obstacle and the unlabelled cell are left out
+  EXPECT_EQ(samples.schema.feature_set, "lidar");
+  EXPECT_EQ(samples.schema.class_names, (std::vector<std::string>{"asphalt", "grass"}));
+  EXPECT_EQ(samples.labels, (std::vector<int>{0, 1, 0}));
+  EXPECT_EQ(samples.groups, (std::vector<int>{0, 0, 1}));
+  EXPECT_FLOAT_EQ(samples.values(1, 0), 0.03f);
+  EXPECT_FLOAT_EQ(samples.values(0, 10), 12.0f);
+  pcl_terrain::io::TrainingDataOptions tiles;
+  tiles.tile_size_m = 4.0f;
+  const auto tiled = pcl_terrain::io::loadTrainingData({a, b}, tiles);
+  EXPECT_EQ(tiled.group_names, (std::vector<std::string>{"tile(0,0)", "tile(1,0)"}));
+}
+
+TEST_F(TrainingData, EmptySetMissingClassAndCorruptRowsAreClearErrors)
+{
+  const std::string empty = writeCsv("empty.csv", {"2,0,2,0.1,0.5,0.5,0.01,5,9,4,7,7,1,1,0.5,12,1,0,obstacle"});
+  EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::io::loadTrainingData({empty}, {}); }).find("empty training set"),
+            npos);
+  const std::string one = writeCsv("one.csv", {"0,0,0,0.1,0.1,0.02,0.01,5,9,4,7,7,1,1,0.5,12,0,1,asphalt"});
+  pcl_terrain::io::TrainingDataOptions options;
+  options.classes = {"asphalt", "gravel"};
+  EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::io::loadTrainingData({one}, options); })
+                .find("class 'gravel' has no samples"),
+            npos);
+  // A corrupt file is reported and skipped, naming file and line; the others still load.
+  const std::string bad = writeCsv("bad.csv", {"0,0,0,0.1,0.1,abc,0.01,5,9,4,7,7,1,1,0.5,12,0,1,asphalt"});
+  std::string reported;
+  const auto samples = pcl_terrain::io::loadTrainingData(
+      {bad, one}, {}, [&](const std::string&, int, const std::string& error) { reported += error; });
+  EXPECT_EQ(samples.size(), 1);
+  EXPECT_NE(reported.find("bad.csv:2: column 'h_max' = 'abc'; expected a finite number"), npos);
+  std::ofstream(root_ / "foreign.csv") << "a,b,c\n1,2,3\n";
+  reported.clear();
+  EXPECT_THROW(pcl_terrain::io::loadTrainingData({(root_ / "foreign.csv").string()}, {},
+                                                 [&](const std::string&, int, const std::string& e) { reported += e; }),
+               InvalidInput);
+  EXPECT_NE(reported.find("no column 'h_max'"), npos);
+}
+
+TEST_F(TrainingData, ImageFoldersGiveOneSamplePerImageAndClassMapMergesFolders)
+{
+  for (const char* name : {"sett", "cobblestone", "grass"}) {
+    fs::create_directories(root_ / "images" / name);
+    for (int i = 0; i < 2; ++i) {
+      cv::Mat image(24, 32, CV_8UC3);
+      cv::randu(image, cv::Scalar::all(0), cv::Scalar::all(255));
+      // A PNG written under a .jpg name: images are decoded by content.
+      cv::imwrite((root_ / "images" / name / ("crop" + std::to_string(i) + ".png")).string(), image);
+      fs::rename(root_ / "images" / name / ("crop" + std::to_string(i) + ".png"),
+                 root_ / "images" / name / ("crop" + std::to_string(i) + ".jpg"));
+    }
+  }
+  std::ofstream(root_ / "images" / "grass" / "broken.png") << "not an image";
+  pcl_terrain::io::TrainingDataOptions options;
+  options.features = "ltp";
+  options.class_map = {{"sett", "cobblestones"}, {"cobblestone", "cobblestones"}};
+  int failures = 0;
+  const auto samples = pcl_terrain::io::loadTrainingData(
+      {(root_ / "images").string()}, options,
+      [&](const std::string&, int, const std::string& error) { failures += !error.empty(); });
+  EXPECT_EQ(failures, 1);
+  EXPECT_EQ(samples.size(), 6);
+  EXPECT_EQ(samples.schema.feature_set, "ltp k=9");
+  EXPECT_EQ(samples.values.cols(), 512);
+  EXPECT_EQ(samples.schema.class_names, (std::vector<std::string>{"cobblestones", "grass"}));
+  EXPECT_EQ(samples.group_names.size(), 6u); // one group per image
+  options.features = "lidar";
+  EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::io::loadTrainingData({(root_ / "images").string()}, options); })
+                .find("no inputs for feature set 'lidar'"),
+            npos);
+}
+
+TEST(GroupFolds, EveryGroupInOneFoldAndFoldsBalanced)
+{
+  const auto folds = pcl_terrain::groupFolds(23, 5);
+  std::vector<int> sizes(5, 0);
+  for (const int f : folds)
+    ++sizes[static_cast<std::size_t>(f)];
+  EXPECT_EQ(*std::max_element(sizes.begin(), sizes.end()) - *std::min_element(sizes.begin(), sizes.end()), 1);
+  EXPECT_NE(errorMessage<InvalidInput>([] { pcl_terrain::groupFolds(3, 5); }).find("at least 5 groups"), npos);
+}
+
+TEST(CrossValidate, TestFoldsNeverShareAGroupWithTraining)
+{
+  pcl_terrain::SampleSet samples;
+  samples.schema = {"test", {"f"}, {"a", "b"}};
+  samples.values.resize(40, 1);
+  for (int i = 0; i < 40; ++i) {
+    samples.values(i, 0) = static_cast<float>(i);
+    samples.labels.push_back(i % 2);
+    samples.groups.push_back(i / 4); // 10 groups of 4 samples
+  }
+  for (int g = 0; g < 10; ++g)
+    samples.group_names.push_back("g" + std::to_string(g));
+  int calls = 0;
+  const auto confusion = pcl_terrain::crossValidate(samples, 5, [&](const pcl_terrain::SampleSet& train, const pcl_terrain::FeatureMatrix& test) {
+    ++calls;
+    for (Eigen::Index i = 0; i < test.rows(); ++i) {
+      const int group = static_cast<int>(test(i, 0)) / 4;
+      EXPECT_EQ(std::find(train.groups.begin(), train.groups.end(), group), train.groups.end());
+    }
+    return std::vector<int>(static_cast<std::size_t>(test.rows()), 0);
+  });
+  EXPECT_EQ(calls, 5);
+  EXPECT_DOUBLE_EQ(confusion.counts().sum(), 40.0);
+  EXPECT_DOUBLE_EQ(confusion.classificationRate(), 0.5); // class a all right, class b all wrong
+  const std::string table = pcl_terrain::confusionMarkdown(confusion, {"a", "b"});
+  EXPECT_NE(table.find("| a | 20 | 0 | 20 | 100.0 |"), npos);
+  EXPECT_NE(table.find("Classification rate (mean per-class true-positive rate): 50.0 %"), npos);
+}
+
+} // namespace
