@@ -91,6 +91,19 @@ TEST_F(ClassificationTool, TrainThenEvaluateTheModelOnALabelledFrame)
   EXPECT_EQ(json.at("confusion_matrix").size(), json.at("classes").size());
   EXPECT_TRUE(fs::exists(dir_ / "eval" / "confusion.png"));
   EXPECT_TRUE(fs::exists(dir_ / "eval" / "confusion.md"));
+
+  const auto classify = runTool("classify " + sample_frame + " -m " + model + " --save-cloud -o " + (dir_ / "cls").string());
+  ASSERT_EQ(classify.exit_code, 0) << classify.output;
+  EXPECT_TRUE(fs::exists(dir_ / "cls" / "fx6_campus_frame.classes.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "cls" / "fx6_campus_frame.classified.pcd"));
+  std::ifstream csv(dir_ / "cls" / "fx6_campus_frame.probabilities.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("cell,row,col,x,y,predicted,p_", 0), 0u) << header;
+  int rows = 0;
+  while (std::getline(csv, row))
+    ++rows;
+  EXPECT_EQ(rows, 28); // the frame's classifiable cells
 }
 
 TEST_F(ClassificationTool, CrossValidatesTexturesAndRefusesAModelOfOtherFeatures)
