@@ -3,6 +3,7 @@
 #include <error_message.h>
 
 #include <pcl_terrain/classification/evaluation.h>
+#include <pcl_terrain/io/drive.h>
 #include <pcl_terrain/io/training_data.h>
 
 #include <gtest/gtest.h>
@@ -123,6 +124,26 @@ TEST_F(TrainingData, ImageFoldersGiveOneSamplePerImageAndClassMapMergesFolders)
   EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::io::loadTrainingData({(root_ / "images").string()}, options); })
                 .find("no inputs for feature set 'lidar'"),
             npos);
+}
+
+TEST(TrainingDataDrive, EmbeddedDriveGivesLidarCellsPerFrameAndImageCellsOfCameraFrames)
+{
+  const std::string drive = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/drives/campus_default";
+  const auto info = pcl_terrain::io::readDriveInfo(drive);
+  const auto lidar = pcl_terrain::io::loadTrainingData({drive}, {});
+  EXPECT_GT(lidar.size(), 100);
+  EXPECT_EQ(lidar.group_names.size(), info.frames.size()); // one group per frame
+  for (const auto& name : lidar.schema.class_names)
+    EXPECT_NE(std::find(info.class_names.begin(), info.class_names.end(), name), info.class_names.end());
+  pcl_terrain::io::TrainingDataOptions options;
+  options.features = "ltp";
+  const auto image = pcl_terrain::io::loadTrainingData({drive}, options);
+  std::size_t camera_frames = 0;
+  for (const auto& frame : info.frames)
+    camera_frames += !frame.image_file.empty();
+  EXPECT_EQ(image.group_names.size(), camera_frames);
+  EXPECT_EQ(image.values.cols(), 512);
+  EXPECT_GT(image.size(), 50);
 }
 
 TEST(GroupFolds, EveryGroupInOneFoldAndFoldsBalanced)

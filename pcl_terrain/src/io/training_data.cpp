@@ -4,6 +4,7 @@
 #include <pcl_terrain/common/terrain_classes.h>
 #include <pcl_terrain/features/lidar_cell_features.h>
 #include <pcl_terrain/grid/cell_labels.h>
+#include <pcl_terrain/io/drive.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
 #include <pcl_terrain/io/training_data.h>
 #include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
@@ -136,6 +137,75 @@ readLabelledCloud(const std::string& path, const TrainingDataOptions& options, s
   }
 }
 
+/** The true class of a cell patch: the majority class of its labelled pixels (no_class if none). */
+int
+patchLabel(const cv::Mat& label_image, const CellPatch& patch, int classes)
+{
+  std::vector<int> counts(static_cast<std::size_t>(classes), 0);
+  for (int y = 0; y < patch.bounds.height; ++y) {
+    const std::uint8_t* labels = label_image.ptr<std::uint8_t>(patch.bounds.y + y) + patch.bounds.x;
+    const std::uint8_t* mask = patch.mask.ptr<std::uint8_t>(y);
+    for (int x = 0; x < patch.bounds.width; ++x)
+      if (mask[x] != 0 && labels[x] < classes)
+        ++counts[labels[x]];
+  }
+  const auto best = std::max_element(counts.begin(), counts.end());
+  return *best > 0 ? static_cast<int>(best - counts.begin()) : no_class;
+}
+
+/** A labelled drive (io/drive.h): LiDAR cells of every frame, or image cells of the frames with
+ * an image; one group per frame, or world tiles. */
+void
+readDriveSamples(const std::string& directory,
+                 const TrainingDataOptions& options,
+                 const ImageCellFeatureExtractor* extractor,
+                 std::vector<RawSample>& out)
+{
+  const DriveInfo info = readDriveInfo(directory);
+  if (extractor && !info.calibration.has_camera)
+    PCL_TERRAIN_THROW(InvalidInput, directory << ": the drive has no camera; image features need one");
+  LidarGridPipeline pipeline(options.config_file.empty() ? PipelineConfig() : loadPipelineConfig(options.config_file));
+  const int classes = static_cast<int>(info.class_names.size());
+  for (std::size_t f = 0; f < info.frames.size(); ++f) {
+    // Every frame goes through the pipeline, so that the ground plane is tracked along the drive.
+    const DriveFrame frame = readDriveFrame(info, f, extractor != nullptr && !info.frames[f].image_file.empty());
+    const LidarGridFrame grid_frame = pipeline.process(frame.cloud);
+    const TerrainGrid& grid = grid_frame.grid;
+    const Eigen::Isometry3f world_T_ground =
+        (frame.world_T_lidar * grid.groundFromSensor().inverse().cast<double>()).cast<float>();
+    std::ostringstream frame_name;
+    frame_name << directory << "#" << f;
+    const auto add = [&](const float* values, int count, int label, int cell) {
+      const Eigen::Vector3f centre = world_T_ground * grid.cellCentre(cell);
+      out.push_back({std::vector<float>(values, values + count), info.class_names[static_cast<std::size_t>(label)],
+                     groupOf(frame_name.str(), centre.x(), centre.y(), options.tile_size_m)});
+    };
+    if (extractor) {
+      if (frame.image.empty() || frame.label_image.empty())
+        continue;
+      const ImageCellFeatures features = extractor->compute(frame.image, grid, info.calibration.camera);
+      std::size_t row = 0;
+      for (const auto& patch : features.patches) {
+        if (!patch.usable)
+          continue;
+        const int label = patchLabel(frame.label_image, patch, classes);
+        if (label != no_class)
+          add(features.values.row(static_cast<Eigen::Index>(row)).data(), static_cast<int>(features.values.cols()), label,
+              patch.cell);
+        ++row;
+      }
+      continue;
+    }
+    const std::vector<int> cell_labels = majorityCellLabels(grid, frame.labels, classes);
+    for (std::size_t i = 0; i < grid_frame.features.cells.size(); ++i) {
+      const int cell = grid_frame.features.cells[i];
+      const int label = cell_labels[static_cast<std::size_t>(cell)];
+      if (grid.isClassifiable(cell) && label != no_class)
+        add(grid_frame.features.values.row(static_cast<Eigen::Index>(i)).data(), lidar_feature_count, label, cell);
+    }
+  }
+}
+
 bool
 isImageFolderRoot(const fs::path& path)
 {
@@ -177,7 +247,7 @@ loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptio
   std::vector<std::pair<std::string, std::string>> files; // (path, class folder or empty)
   for (const auto& input : inputs) {
     const fs::path path(input);
-    if (!fs::is_directory(path)) {
+    if (!fs::is_directory(path) || fs::exists(path / "drive.yaml")) {
       files.emplace_back(input, std::string());
       continue;
     }
@@ -208,7 +278,10 @@ loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptio
   for (const auto& [file, class_folder] : files) {
     const std::size_t before = raw.size();
     try {
-      if (lidar) {
+      if (fs::is_directory(file)) {
+        readDriveSamples(file, options, lidar ? nullptr : &extractor, raw);
+      }
+      else if (lidar) {
         const std::string extension = lowerExtension(file);
         if (extension == ".csv")
           readCellTable(file, options, raw);

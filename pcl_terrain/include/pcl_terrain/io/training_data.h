@@ -45,7 +45,10 @@ using InputReport = std::function<void(const std::string& input, int samples, co
  * ground-truth class; the 11 feature columns are found by name); `*.pcd`, `*.bin` = a labelled
  * cloud, run through LidarGridPipeline and labelled by majorityCellLabels() (classifiable cells);
  * a folder of class folders of images (deep-pavements layout: `ROOT/<class>/<image>`, decoded by
- * content, alpha = mask) for image features; any other folder = its csv/pcd/bin files.
+ * content, alpha = mask) for image features; a labelled drive (a folder with `drive.yaml`,
+ * io/drive.h): the LiDAR cells of every frame, or for image features the usable camera patches of
+ * the frames with an image, labelled by the majority class of their pixels in the label image,
+ * one group per frame (tiles in world coordinates); any other folder = its csv/pcd/bin files.
  * A failing input is reported through `report` and skipped.
  * \throws InvalidParameter for an unknown feature set or an input kind that does not fit it
  * \throws InvalidInput if no sample remains (empty training set), or with explicit `classes`
