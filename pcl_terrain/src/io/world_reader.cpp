@@ -43,7 +43,7 @@ obstacleDefaults()
       {"stone", {Shape::cylinder, {0.3f, 0.0f}, 0.0f, 0.4f, 0.28f, {{130, 130, 125}}}},
       {"roof", {Shape::box, {6.0f, 4.0f}, 2.4f, 2.6f, 0.25f, {{110, 100, 95}}}},
       {"pole", {Shape::cylinder, {0.1f, 0.0f}, 0.0f, 3.0f, 0.30f, {{80, 80, 80}}}},
-      {"board", {Shape::box, {0.02f, 0.8f}, 0.3f, 1.1f, 0.50f, {{255, 255, 255}}}},
+      {"board", {Shape::box, {0.02f, 0.5f}, 0.05f, 0.55f, 0.50f, {{255, 255, 255}}}},
   };
   return defaults;
 }

@@ -49,8 +49,8 @@ lightFor(Lighting lighting, double stamp_s)
   case Lighting::dusk: {
     // Rapidly changing illumination (§4.6): the light falls to a third within about a minute.
     const float f = 0.35f + 0.65f * std::exp(-static_cast<float>(stamp_s) / 60.0f);
-    light.ambient = Eigen::Vector3f(0.30f, 0.24f, 0.26f) * f;
-    light.sun_colour = Eigen::Vector3f(0.85f, 0.50f, 0.28f) * f;
+    light.ambient = Eigen::Vector3f(0.45f, 0.36f, 0.38f) * f;
+    light.sun_colour = Eigen::Vector3f(1.0f, 0.60f, 0.33f) * f;
     light.sun_direction = sun(9.0f, 250.0f);
     light.sky = Eigen::Vector3f(0.80f, 0.50f, 0.40f) * f;
     light.noise = 0.02f;
@@ -240,7 +240,7 @@ CameraRenderer::render(const Eigen::Isometry3d& world_T_camera, double stamp_s, 
               const Eigen::Vector3f to_lamp = lamp - hit.point;
               const float d2 = to_lamp.squaredNorm();
               const float cosine = std::max(hit.normal.dot(to_lamp) / std::sqrt(d2), 0.0f);
-              irradiance += Eigen::Vector3f(1.0f, 0.72f, 0.38f) * (9.0f * cosine / (d2 + 1.0f));
+              irradiance += Eigen::Vector3f(1.0f, 0.72f, 0.38f) * (4.0f * cosine / (d2 + 1.0f));
             }
         }
         colour = albedo.cwiseProduct(irradiance);

@@ -204,7 +204,8 @@ private:
   DriveInfo info_;
 };
 
-/** \brief The `label_map.yaml` text of a drive (LabelMap format: id i → class_names[i]). */
+/** \brief The `label_map.yaml` text of a drive (LabelMap format: id i → class_names[i]).
+ * \ingroup io */
 std::string
 driveLabelMapYaml(const std::vector<std::string>& class_names);
 

@@ -24,12 +24,14 @@ enum class Lighting : std::uint8_t {
   night    ///< night: dim diffuse light of street lamps, strong sensor noise
 };
 
-/** \brief `morning`, `midday`, `dusk` or `night`. */
+/** \brief `morning`, `midday`, `dusk` or `night`.
+ * \ingroup simulation */
 std::string
 lightingName(Lighting lighting);
 
 /** \brief Parses a lighting name.
- * \throws InvalidParameter for another name, listing the four */
+ * \throws InvalidParameter for another name, listing the four
+ * \ingroup simulation */
 Lighting
 parseLighting(const std::string& name);
 

@@ -114,7 +114,8 @@ private:
 cv::Mat
 rasterizeTerrain(const World& world, double resolution_m);
 
-/** \brief A seed for stream `stream` of frame `index` (a fixed integer mix of the three). */
+/** \brief A seed for stream `stream` of frame `index` (a fixed integer mix of the three).
+ * \ingroup simulation */
 std::uint32_t
 deriveSeed(std::uint32_t seed, std::uint64_t index, std::uint32_t stream);
 

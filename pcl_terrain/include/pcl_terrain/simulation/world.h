@@ -205,19 +205,23 @@ private:
 };
 
 /** \brief Whether a closed polygon is simple (no two non-adjacent edges intersect, no repeated
- * vertex, non-zero area). */
+ * vertex, non-zero area).
+ * \ingroup simulation */
 bool
 isSimplePolygon(const std::vector<Eigen::Vector2f>& polygon);
 
-/** \brief Even–odd point-in-polygon test. */
+/** \brief Even–odd point-in-polygon test.
+ * \ingroup simulation */
 bool
 pointInPolygon(const std::vector<Eigen::Vector2f>& polygon, float x, float y);
 
-/** \brief A deterministic hash of integers to [0, 1): the noise source of textures and relief. */
+/** \brief A deterministic hash of integers to [0, 1): the noise source of textures and relief.
+ * \ingroup simulation */
 float
 hashUnit(std::uint32_t a, std::uint32_t b, std::uint32_t c);
 
-/** \brief Smooth value noise in [0, 1] on the unit lattice (smoothstep-interpolated hashUnit). */
+/** \brief Smooth value noise in [0, 1] on the unit lattice (smoothstep-interpolated hashUnit).
+ * \ingroup simulation */
 float
 valueNoise(float x, float y, std::uint32_t salt);
 
