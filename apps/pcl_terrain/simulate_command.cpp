@@ -190,7 +190,7 @@ setupSimulate(CLI::App& app)
                   "Write the camera image of every n-th frame only (smaller drives; others have no image)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  sim->add_flag("--no-camera", options->no_camera, "LiDAR only: no images (about 20x faster)");
+  sim->add_flag("--no-camera", options->no_camera, "LiDAR only: no images (over 100x faster, see docs/simulation.md)");
   sim->footer(R"(Writes DRIVE/drive.yaml (classes, calibration, setting, seed), frames.csv (true pose and
 odometry per frame), frames/NNNNNN.pcd (29 x 59 organized cloud with the true class per point),
 frames/NNNNNN.png + NNNNNN_labels.png (camera image and class per pixel), terrain_map.png/.yaml
