@@ -4,11 +4,10 @@
 include_guard(GLOBAL)
 
 # pcl_terrain_add_stage_benchmark(<name> SOURCES <files…> [LIBS <targets…>])
-# Does what tests/benchmarks' pcl_terrain_add_benchmark() means to do, from a subdirectory:
-# that function attaches the run command with add_custom_command(TARGET run_benchmarks …), which
-# CMake (3.25) refuses outside the directory that created run_benchmarks. Here the run is a
-# target of its own, run_<name>, that run_benchmarks depends on; it runs pinned to core 0 and
-# writes JSON next to the others.
+# A Google Benchmark program with a run_<name> target that runs it pinned to core 0 and writes
+# JSON to <build>/benchmarks/; run_benchmarks (tests/benchmarks/CMakeLists.txt) depends on all of
+# them. A target of its own, because CMake refuses add_custom_command(TARGET run_benchmarks)
+# outside the directory that created run_benchmarks.
 function(pcl_terrain_add_stage_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})

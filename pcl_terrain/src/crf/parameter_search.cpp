@@ -6,6 +6,23 @@
 
 namespace pcl_terrain::crf {
 
+std::vector<AdjacencyModel>
+foldAdjacency(const std::vector<GridGraph>& graphs, const std::vector<std::vector<int>>& truth, int classes, int folds)
+{
+  std::vector<AdjacencyModel> models;
+  for (int fold = 0; fold < folds; ++fold) {
+    std::vector<GridGraph> training_graphs;
+    std::vector<std::vector<int>> training_truth;
+    for (std::size_t g = 0; g < graphs.size(); ++g)
+      if (static_cast<int>(g % static_cast<std::size_t>(folds)) != fold) {
+        training_graphs.push_back(graphs[g]);
+        training_truth.push_back(truth[g]);
+      }
+    models.push_back(AdjacencyModel::count(training_graphs, training_truth, classes));
+  }
+  return models;
+}
+
 ParameterSearchResult
 searchParameters(const std::vector<LabelledGrid>& grids,
                  int classes,
@@ -20,19 +37,14 @@ searchParameters(const std::vector<LabelledGrid>& grids,
   check::atLeast(where, "number of betas", static_cast<int>(betas.size()), 1);
   check::inRange(where, "folds", folds, 2, static_cast<int>(grids.size()));
 
-  // The adjacency statistics of each fold, from the other folds' true labels.
-  const auto foldOf = [folds](std::size_t g) { return static_cast<int>(g % static_cast<std::size_t>(folds)); };
-  std::vector<AdjacencyModel> training_adjacency;
-  for (int f = 0; f < folds; ++f) {
-    std::vector<GridGraph> graphs;
-    std::vector<std::vector<int>> labels;
-    for (std::size_t g = 0; g < grids.size(); ++g)
-      if (foldOf(g) != f) {
-        graphs.push_back(grids[g].graph);
-        labels.push_back(grids[g].truth);
-      }
-    training_adjacency.push_back(AdjacencyModel::count(graphs, labels, classes));
+  const auto foldOf = [folds](std::size_t g) { return g % static_cast<std::size_t>(folds); };
+  std::vector<GridGraph> graphs;
+  std::vector<std::vector<int>> truth;
+  for (const auto& grid : grids) {
+    graphs.push_back(grid.graph);
+    truth.push_back(grid.truth);
   }
+  const std::vector<AdjacencyModel> training_adjacency = foldAdjacency(graphs, truth, classes, folds);
 
   ParameterSearchResult result;
   result.rates.resize(static_cast<Eigen::Index>(lambdas.size()), static_cast<Eigen::Index>(betas.size()));

@@ -32,6 +32,14 @@ struct ParameterSearchResult {
   Eigen::MatrixXd rates;
 };
 
+/** \brief For k-fold cross-validation over grids (grid g in fold g mod k): the adjacency
+ * statistics of each fold, counted on the true labels of the other folds' grids.
+ * \param[in] graphs the grids' graphs
+ * \param[in] truth the grids' true labels
+ */
+std::vector<AdjacencyModel>
+foldAdjacency(const std::vector<GridGraph>& graphs, const std::vector<std::vector<int>>& truth, int classes, int folds);
+
 /** \brief Chooses λ and β by k-fold cross-validation over whole grids (§5.4: "determined using
  * cross-validation").
  * \details For each pair, every fold's grids are refined with simulated annealing; with Eq. 5.2 the
