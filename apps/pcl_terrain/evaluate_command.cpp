@@ -17,6 +17,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 
@@ -36,6 +37,9 @@ struct EvaluateOptions {
   std::string output_dir;
   std::string report_file;
   std::string title;
+  std::string fusion;
+  float fusion_k{0.5f};
+  std::string image_features{"ltp"};
   TrainingOptions training;
 };
 
@@ -45,11 +49,75 @@ rateJson(double value)
   return std::isnan(value) ? nlohmann::json(nullptr) : nlohmann::json(value);
 }
 
+/** Re-indexes a sample set's labels onto `classes` (a superset of its own). */
+void
+useClasses(SampleSet& samples, const std::vector<std::string>& classes)
+{
+  for (int& label : samples.labels) {
+    const auto& name = samples.schema.class_names[static_cast<std::size_t>(label)];
+    label = static_cast<int>(std::find(classes.begin(), classes.end(), name) - classes.begin());
+  }
+  samples.schema.class_names = classes;
+}
+
+/** `--fusion`: LiDAR and camera forests per fold and their fusion on the camera's cells (§4.5). */
+void
+runFusion(EvaluateOptions& options)
+{
+  io::TrainingDataOptions lidar_options = options.training.data, image_options = options.training.data;
+  lidar_options.features = io::lidar_feature_set;
+  lidar_options.tile_size_m = image_options.tile_size_m = 0.0f; // cells are matched per grid
+  image_options.features = options.image_features;
+  std::size_t failed_lidar = 0, failed_image = 0;
+  SampleSet lidar = loadSamplesWithProgress(options.inputs, lidar_options, failed_lidar);
+  SampleSet image = loadSamplesWithProgress(options.inputs, image_options, failed_image);
+  std::vector<std::string> classes = lidar.schema.class_names;
+  for (const auto& name : image.schema.class_names)
+    if (std::find(classes.begin(), classes.end(), name) == classes.end())
+      classes.push_back(name);
+  std::sort(classes.begin(), classes.end());
+  useClasses(lidar, classes);
+  useClasses(image, classes);
+  const bool weighted = options.fusion == "weighted";
+  const FusionEvaluation result = crossValidateFusion(lidar, image, options.folds, options.training.forest, weighted,
+                                                      options.fusion_k, static_cast<std::uint32_t>(options.seed));
+  const std::string method = weighted ? "weighted sum, k = " + std::to_string(options.fusion_k) : std::string("normalized maximum");
+  std::cout << "\n" << options.folds << "-fold cross-validation over grids; " << result.cells << " camera cells ("
+            << result.cells_with_lidar << " also classified by the LiDAR)\n\nCamera only (" << image.schema.feature_set
+            << "):\n\n"
+            << confusionMarkdown(result.image_only, classes) << "\nLiDAR only (1/K where it has no cell):\n\n"
+            << confusionMarkdown(result.lidar_only, classes) << "\nFused (" << method << "):\n\n"
+            << confusionMarkdown(result.fused, classes);
+  const auto entry = [&](const ConfusionMatrix& m) {
+    nlohmann::json rates = nlohmann::json::object();
+    for (int k = 0; k < static_cast<int>(classes.size()); ++k)
+      rates[classes[static_cast<std::size_t>(k)]] = rateJson(m.truePositiveRate(k));
+    return nlohmann::json{{"classification_rate", rateJson(m.classificationRate())}, {"accuracy", rateJson(m.accuracy())},
+                          {"per_class_rates", rates}};
+  };
+  nlohmann::json report{{"command", "evaluate"}, {"mode", "fusion"}, {"method", method}, {"classes", classes},
+                        {"cells", result.cells}, {"cells_with_lidar", result.cells_with_lidar},
+                        {"image_features", image.schema.feature_set},
+                        {"classification_rate", rateJson(result.fused.classificationRate())},
+                        {"image_only", entry(result.image_only)}, {"lidar_only", entry(result.lidar_only)},
+                        {"fused", entry(result.fused)}};
+  if (!options.report_file.empty())
+    io::writeTextAtomically(options.report_file, report.dump(2) + "\n");
+  if (failed_lidar + failed_image > 0)
+    PCL_TERRAIN_THROW(InvalidInput, failed_lidar + failed_image << " inputs failed (listed above); the evaluation used the others");
+}
+
 void
 runEvaluate(EvaluateOptions& options)
 {
   resolveClassMap(options.training);
   options.training.forest.validate();
+  if (!options.fusion.empty()) {
+    if (options.inputs.empty())
+      throw CLI::ValidationError("--fusion", "needs INPUTS (labelled drives with camera)");
+    runFusion(options);
+    return;
+  }
   const bool with_model = !options.model_file.empty();
   if (with_model == !options.inputs.empty())
     throw CLI::ValidationError("evaluate", "give either INPUTS (cross-validation) or --model M --test DATA");
@@ -160,6 +228,15 @@ setupEvaluate(CLI::App& app)
   evaluate->add_option("--report", options->report_file,
                        "JSON with classification_rate, per_class_rates and confusion_matrix");
   evaluate->add_option("--title", options->title, "Title of the confusion matrix outputs");
+  evaluate->add_option("--fusion", options->fusion,
+                       "Cross-validate LiDAR-camera fusion on labelled drives: weighted (Eq. 4.11) or max (Eq. 4.12)")
+      ->check(CLI::IsMember({"weighted", "max"}));
+  evaluate->add_option("--fusion-k", options->fusion_k, "Camera weight k of the weighted sum")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0f, 1.0f));
+  evaluate->add_option("--image-features", options->image_features, "Camera features for --fusion")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"lbp", "ltp", "tsurf"}));
   evaluate->footer(R"(Folds split whole groups — grids (one per cell table or cloud), images, or with
 --tile-size spatial tiles — never the cells of one grid (§4.6). The classification rate is the
 mean per-class true-positive rate.
@@ -167,7 +244,8 @@ mean per-class true-positive rate.
 Examples:
   pcl_terrain evaluate ../shared/data/deep-pavements/images -f ltp -k 5 -o out/eval_ltp --report out/ltp.json
   pcl_terrain evaluate out/kitti/*.cells.csv --tile-size 10 --classes road,sidewalk,parking,terrain,vegetation
-  pcl_terrain evaluate --model kitti.forest --test out/kitti_test/*.cells.csv --report test.json)");
+  pcl_terrain evaluate --model kitti.forest --test out/kitti_test/*.cells.csv --report test.json
+  pcl_terrain evaluate samples/drives/campus_default --fusion weighted --fusion-k 0.5 -k 4 --report fusion.json)");
   evaluate->callback([options] { runEvaluate(*options); });
 }
 

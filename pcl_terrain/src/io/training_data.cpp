@@ -37,6 +37,7 @@ struct RawSample {
   std::vector<float> values;
   std::string class_name;
   std::string group;
+  int cell{-1}; ///< grid cell, -1 for a whole image
 };
 
 std::string
@@ -82,7 +83,7 @@ readCellTable(const std::string& path, const TrainingDataOptions& options, std::
   std::vector<std::size_t> feature_columns;
   for (const char* name : lidar_feature_names)
     feature_columns.push_back(column(name));
-  const std::size_t x_column = column("x"), y_column = column("y"), classifiable_column = column("classifiable"),
+  const std::size_t cell_column = column("cell"), x_column = column("x"), y_column = column("y"), classifiable_column = column("classifiable"),
                     truth_column = column("ground_truth");
   int line_number = 1;
   while (std::getline(in, line)) {
@@ -108,6 +109,7 @@ readCellTable(const std::string& path, const TrainingDataOptions& options, std::
       sample.values.push_back(number(c));
     sample.class_name = fields[truth_column];
     sample.group = groupOf(path, number(x_column), number(y_column), options.tile_size_m);
+    sample.cell = static_cast<int>(number(cell_column));
     out.push_back(std::move(sample));
   }
 }
@@ -133,6 +135,7 @@ readLabelledCloud(const std::string& path, const TrainingDataOptions& options, s
     sample.class_name = labelled.class_names[static_cast<std::size_t>(label)];
     const Eigen::Vector3f centre = frame.grid.cellCentre(cell);
     sample.group = groupOf(path, centre.x(), centre.y(), options.tile_size_m);
+    sample.cell = cell;
     out.push_back(std::move(sample));
   }
 }
@@ -178,7 +181,7 @@ readDriveSamples(const std::string& directory,
     const auto add = [&](const float* values, int count, int label, int cell) {
       const Eigen::Vector3f centre = world_T_ground * grid.cellCentre(cell);
       out.push_back({std::vector<float>(values, values + count), info.class_names[static_cast<std::size_t>(label)],
-                     groupOf(frame_name.str(), centre.x(), centre.y(), options.tile_size_m)});
+                     groupOf(frame_name.str(), centre.x(), centre.y(), options.tile_size_m), cell});
     };
     if (extractor) {
       if (frame.image.empty() || frame.label_image.empty())
@@ -294,7 +297,7 @@ loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptio
         if (class_folder.empty())
           PCL_TERRAIN_THROW(InvalidParameter, file << ": image features need a folder of class folders of images");
         const Eigen::VectorXf values = extractor.computeImage(readImage(file));
-        raw.push_back({std::vector<float>(values.data(), values.data() + values.size()), class_folder, file});
+        raw.push_back({std::vector<float>(values.data(), values.data() + values.size()), class_folder, file, -1});
       }
       if (report)
         report(file, static_cast<int>(raw.size() - before), std::string());
@@ -338,6 +341,7 @@ loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptio
     if (inserted)
       samples.group_names.push_back(sample.group);
     samples.groups.push_back(group->second);
+    samples.cells.push_back(sample.cell);
   }
   if (kept.empty())
     PCL_TERRAIN_THROW(InvalidInput, "empty training set: no labelled sample of the classes ["

@@ -25,6 +25,7 @@ struct SampleSet {
   std::vector<int> labels;              ///< class index per row
   std::vector<int> groups;              ///< group index per row
   std::vector<std::string> group_names; ///< name per group index
+  std::vector<int> cells;               ///< grid cell per row (-1: not a cell, e.g. a whole image)
 
   /** \brief Number of samples. */
   int
@@ -70,5 +71,33 @@ crossValidate(const SampleSet& samples, int k, const TrainPredict& train_predict
  * fold only (a class absent from it is never predicted). */
 TrainPredict
 forestTrainPredict(const RandomForestParameters& parameters);
+
+/** \brief What crossValidateFusion() measured on the camera's cells. */
+struct FusionEvaluation {
+  ConfusionMatrix image_only{1};  ///< the image forest alone
+  ConfusionMatrix lidar_only{1};  ///< the LiDAR forest where it sees the cell, else 1/K (ties: class 0)
+  ConfusionMatrix fused{1};       ///< fused by fuseCellProbabilities()
+  int cells{0};                   ///< camera cells evaluated
+  int cells_with_lidar{0};        ///< of those, cells the LiDAR classified too
+};
+
+/** \brief Cross-validates LiDAR–camera fusion (§4.5, Tab. 4.4) over whole grids.
+ * \details `lidar` and `image` are the LiDAR and camera samples of the same grids: group names
+ * name the grid (frame) and `cells` the cell, so that a camera cell finds its LiDAR cell. Folds
+ * split the union of grids; per fold one forest per sensor is trained on the other folds, and every
+ * camera cell of the held-out grids is classified by the image forest alone, by the LiDAR forest
+ * (1/K where it has no sample of the cell) and by the fusion, against the camera cell's label.
+ * \param[in] weighted true: weighted sum with weight k (Eq. 4.11); false: normalized maximum (Eq. 4.12)
+ * \throws InvalidInput if the two sets have other class lists or lack cells; as crossValidate()
+ * \ingroup classification
+ */
+FusionEvaluation
+crossValidateFusion(const SampleSet& lidar,
+                    const SampleSet& image,
+                    int k,
+                    const RandomForestParameters& parameters,
+                    bool weighted,
+                    float fusion_k,
+                    std::uint32_t seed = 42);
 
 } // namespace pcl_terrain
