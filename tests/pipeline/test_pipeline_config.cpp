@@ -86,7 +86,7 @@ TEST(PipelineConfig, YamlRoundTripKeepsEveryValue)
 
 TEST(PipelineConfig, ShippedConfigsParse)
 {
-  for (const char* name : {"semantickitti.yaml", "rellis3d.yaml"})
+  for (const char* name : {"semantickitti.yaml", "rellis3d.yaml", "fx6_dataset2.yaml"})
     EXPECT_NO_THROW(pcl_terrain::io::loadPipelineConfig(std::string(PCL_TERRAIN_SAMPLES_DIR) + "/config/" + name))
         << name;
 }
