@@ -1,0 +1,52 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include <vector>
+
+namespace pcl_terrain {
+
+/** \brief A plane n · x = d (unit normal n, distance d ≥ 0 from the origin), metres. */
+struct Plane3d {
+  Eigen::Vector3d normal{0.0, 0.0, 1.0};
+  double distance{0.0};
+};
+
+/** \brief One calibration pose of the checkerboard: its plane in the camera frame (from the
+ * board's detected pose) and its points in the LiDAR frame (selected by a box or by hand). */
+struct BoardObservation {
+  Plane3d camera_plane;
+  std::vector<Eigen::Vector3d> lidar_points;
+};
+
+/** \brief Result of the extrinsic calibration. */
+struct ExtrinsicCalibration {
+  Eigen::Isometry3d camera_T_lidar{Eigen::Isometry3d::Identity()}; ///< after the second stage
+  Eigen::Isometry3d first_stage{Eigen::Isometry3d::Identity()};    ///< closed-form estimate
+  double rms_point_to_plane_m{0.0}; ///< RMS distance of the transformed LiDAR points to the camera planes
+  int iterations{0};                ///< Gauss–Newton iterations of the second stage
+};
+
+/** \brief Least-squares plane through points (smallest eigenvector of their covariance), oriented so
+ * that d ≥ 0. \throws InvalidInput for fewer than 3 points or collinear points \ingroup calibration */
+Plane3d
+fitPlane(const std::vector<Eigen::Vector3d>& points);
+
+/** \brief LiDAR–camera extrinsic calibration by the two-stage method of Unnikrishnan and Hebert
+ * (2005), §4.5.
+ * \details Stage 1 (closed form): the rotation R minimizing Σ‖n_c − R n_l‖² over the board
+ * normals (Kabsch / SVD), then the translation t minimizing Σ (n_cᵀ t − (d_c − d_l))² (the
+ * distances from the camera origin to each plane). Stage 2: Gauss–Newton on SE(3) over all
+ * point-to-plane residuals n_cᵀ (R p + t) − d_c, started at stage 1.
+ * \note At least three boards with linearly independent normals are needed; a wider spread of
+ * orientations gives a better-conditioned translation.
+ * \throws InvalidInput for fewer than 3 observations, a board with fewer than 3 points, or
+ * normals that do not span 3-D
+ * \ingroup calibration
+ */
+ExtrinsicCalibration
+calibrateLidarCamera(const std::vector<BoardObservation>& observations, int max_iterations = 50);
+
+} // namespace pcl_terrain

@@ -1,0 +1,130 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pcl_terrain/calibration/lidar_camera_extrinsic.h>
+#include <pcl_terrain/common/error.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+
+#include <cmath>
+
+namespace pcl_terrain {
+
+Plane3d
+fitPlane(const std::vector<Eigen::Vector3d>& points)
+{
+  if (points.size() < 3)
+    PCL_TERRAIN_THROW(InvalidInput, "fitPlane: " << points.size() << " points; expected at least 3");
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points)
+    mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const auto& p : points)
+    covariance += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  if (solver.eigenvalues()(1) <= 1e-12 * std::max(1.0, solver.eigenvalues()(2)))
+    PCL_TERRAIN_THROW(InvalidInput, "fitPlane: the points are collinear");
+  Plane3d plane;
+  plane.normal = solver.eigenvectors().col(0).normalized();
+  plane.distance = plane.normal.dot(mean);
+  if (plane.distance < 0.0) {
+    plane.normal = -plane.normal;
+    plane.distance = -plane.distance;
+  }
+  return plane;
+}
+
+namespace {
+Eigen::Matrix3d
+skew(const Eigen::Vector3d& v)
+{
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+} // namespace
+
+ExtrinsicCalibration
+calibrateLidarCamera(const std::vector<BoardObservation>& observations, int max_iterations)
+{
+  if (observations.size() < 3)
+    PCL_TERRAIN_THROW(InvalidInput, "calibrateLidarCamera: " << observations.size()
+                                                            << " board observations; expected at least 3 with different orientations");
+  std::vector<Plane3d> lidar_planes;
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    if (observations[i].lidar_points.size() < 3)
+      PCL_TERRAIN_THROW(InvalidInput, "calibrateLidarCamera: board " << i << " has " << observations[i].lidar_points.size()
+                                                                     << " LiDAR points; expected at least 3");
+    lidar_planes.push_back(fitPlane(observations[i].lidar_points));
+  }
+  // Stage 1a: rotation aligning the LiDAR normals with the camera normals (Kabsch).
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d normals_c = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    h += lidar_planes[i].normal * observations[i].camera_plane.normal.transpose();
+    normals_c += observations[i].camera_plane.normal * observations[i].camera_plane.normal.transpose();
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  if (svd.singularValues()(2) < 1e-6 * svd.singularValues()(0) ||
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(normals_c).eigenvalues()(0) < 1e-6)
+    PCL_TERRAIN_THROW(InvalidInput, "calibrateLidarCamera: the board normals do not span 3-D; tilt the board differently");
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
+  const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
+  // Stage 1b: translation from the plane distances: n_c · t = d_c − d_l.
+  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    const Eigen::Vector3d& n = observations[i].camera_plane.normal;
+    // The LiDAR plane's distance, with its normal oriented like the camera's.
+    const double sign = (r * lidar_planes[i].normal).dot(n) < 0.0 ? -1.0 : 1.0;
+    a += n * n.transpose();
+    b += n * (observations[i].camera_plane.distance - sign * lidar_planes[i].distance);
+  }
+  ExtrinsicCalibration result;
+  result.first_stage.linear() = r;
+  result.first_stage.translation() = a.ldlt().solve(b);
+
+  // Stage 2: Gauss–Newton over the point-to-plane residuals, left-multiplied SE(3) increments.
+  Eigen::Isometry3d t = result.first_stage;
+  for (int iteration = 0; iteration < max_iterations; ++iteration) {
+    Eigen::Matrix<double, 6, 6> jtj = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> jtr = Eigen::Matrix<double, 6, 1>::Zero();
+    for (const auto& observation : observations) {
+      const Eigen::Vector3d& n = observation.camera_plane.normal;
+      for (const auto& p : observation.lidar_points) {
+        const Eigen::Vector3d q = t * p;
+        const double residual = n.dot(q) - observation.camera_plane.distance;
+        Eigen::Matrix<double, 1, 6> j;
+        j.leftCols<3>() = -n.transpose() * skew(q); // rotation part: d(n·(ω×q))/dω
+        j.rightCols<3>() = n.transpose();
+        jtj += j.transpose() * j;
+        jtr += j.transpose() * residual;
+      }
+    }
+    const Eigen::Matrix<double, 6, 1> step = -jtj.ldlt().solve(jtr);
+    Eigen::Isometry3d delta = Eigen::Isometry3d::Identity();
+    const double angle = step.head<3>().norm();
+    if (angle > 0.0)
+      delta.linear() = Eigen::AngleAxisd(angle, step.head<3>() / angle).toRotationMatrix();
+    delta.translation() = step.tail<3>();
+    t = delta * t;
+    result.iterations = iteration + 1;
+    if (step.norm() < 1e-12)
+      break;
+  }
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (const auto& observation : observations)
+    for (const auto& p : observation.lidar_points) {
+      const double residual = observation.camera_plane.normal.dot(t * p) - observation.camera_plane.distance;
+      sum += residual * residual;
+      ++count;
+    }
+  result.rms_point_to_plane_m = std::sqrt(sum / static_cast<double>(count));
+  result.camera_T_lidar = t;
+  return result;
+}
+
+} // namespace pcl_terrain
