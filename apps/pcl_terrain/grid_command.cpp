@@ -129,8 +129,10 @@ processInput(const std::string& input,
 }
 
 void
-runGrid(const GridOptions& options)
+runGrid(GridOptions options)
 {
+  if (options.read.label_map.empty())
+    options.read.label_map = driveLabelMap(options.inputs);
   const PipelineConfig config =
       options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
   const std::vector<std::string> inputs = expandInputs(options.inputs, {".pcd", ".bin"});
@@ -183,7 +185,7 @@ setupGrid(CLI::App& app)
   auto options = std::make_shared<GridOptions>();
   CLI::App* grid = app.add_subcommand("grid", "Point clouds → terrain grids with the 11 LiDAR cell features (§4.3)");
   grid->add_option("inputs", options->inputs,
-                   "PCD files, KITTI/SemanticKITTI/RELLIS-3D .bin files, or folders of them")
+                   "PCD files, KITTI/SemanticKITTI/RELLIS-3D .bin files, folders of them, or drive directories")
       ->required()
       ->check(CLI::ExistingPath);
   grid->add_option("-o,--output", options->output_dir, "Output folder (created if missing)")
@@ -212,6 +214,7 @@ A failing input is reported and skipped; the exit code is then 1.
 
 Examples:
   pcl_terrain grid samples/data/fx6_campus_frame.pcd -o out/grid
+  pcl_terrain grid samples/drives/campus_default -c samples/config/fx6_dataset2.yaml --sequence -o out/drive
   pcl_terrain grid ../shared/data/semantickitti-00-mini/velodyne -c samples/config/semantickitti.yaml \
       --sequence -o out/kitti
   pcl_terrain grid 000104.bin --labels rellis3d --intensity-scale 100 -c samples/config/rellis3d.yaml -o out/rellis)");

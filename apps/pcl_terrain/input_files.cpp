@@ -16,11 +16,12 @@ std::vector<std::string>
 expandInputs(const std::vector<std::string>& paths, const std::vector<std::string>& extensions)
 {
   std::vector<std::string> files;
-  for (const auto& path : paths) {
-    if (!fs::is_directory(path)) {
-      files.push_back(path);
+  for (const auto& given : paths) {
+    if (!fs::is_directory(given)) {
+      files.push_back(given);
       continue;
     }
+    const std::string path = fs::exists(fs::path(given) / "drive.yaml") ? (fs::path(given) / "frames").string() : given;
     std::vector<std::string> found;
     for (const auto& entry : fs::directory_iterator(path))
       if (entry.is_regular_file() &&
@@ -36,6 +37,15 @@ expandInputs(const std::vector<std::string>& paths, const std::vector<std::strin
     files.insert(files.end(), found.begin(), found.end());
   }
   return files;
+}
+
+std::string
+driveLabelMap(const std::vector<std::string>& paths)
+{
+  for (const auto& path : paths)
+    if (fs::is_directory(path) && fs::exists(fs::path(path) / "drive.yaml"))
+      return (fs::path(path) / "label_map.yaml").string();
+  return {};
 }
 
 std::vector<std::string>

@@ -118,8 +118,10 @@ percent(double rate)
 }
 
 void
-runSpatial(const SpatialOptions& options)
+runSpatial(SpatialOptions options)
 {
+  if (options.read.label_map.empty())
+    options.read.label_map = driveLabelMap(options.inputs);
   const PipelineConfig config = options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
   const std::vector<std::string> inputs = expandInputs(options.inputs, {".pcd", ".bin"});
   LidarGridPipeline pipeline(config);
@@ -227,7 +229,7 @@ setupSpatial(CLI::App& app)
   auto options = std::make_shared<SpatialOptions>();
   CLI::App* spatial = app.add_subcommand(
       "spatial", "Cross-validated cell-wise vs spatial classification (CRF Eq. 5.1 / 5.2, MRF) of labelled clouds");
-  spatial->add_option("inputs", options->inputs, "Labelled PCD or .bin (+ .label) files, or folders of them")
+  spatial->add_option("inputs", options->inputs, "Labelled PCD or .bin (+ .label) files, folders of them, or drive directories")
       ->required()
       ->check(CLI::ExistingPath);
   spatial->add_option("--classes", options->classes, "Classes to score, as named by the label map (comma separated)")
