@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `pcl_terrain grid` run as a user would: through the built executable, checking its outputs.
 
+#include "run_tool.h"
+
 #include <pcl_terrain/io/grid_output.h>
 
 #include <gtest/gtest.h>
@@ -20,23 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct ToolResult {
-  int exit_code;
-  std::string output; // stdout and stderr
-};
-
-ToolResult
-runTool(const std::string& arguments)
-{
-  const std::string command = std::string(PCL_TERRAIN_TOOL) + " " + arguments + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof(buffer), pipe) != nullptr)
-    output += buffer;
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using pcl_terrain::test::ToolResult;
+using pcl_terrain::test::runTool;
 
 std::string
 readText(const fs::path& path)

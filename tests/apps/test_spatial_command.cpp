@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `pcl_terrain spatial` run as a user would, on scans of the synthetic campus patch.
 
+#include "run_tool.h"
+
 #include <pcl_terrain/common/terrain_classes.h>
 #include <pcl_terrain/io/grid_output.h>
 #include <pcl_terrain/simulation/synthetic_frame.h>
@@ -9,7 +11,6 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -19,17 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::pair<int, std::string>
-run(const std::string& arguments)
-{
-  FILE* pipe = ::popen((std::string(PCL_TERRAIN_TOOL) + " " + arguments + " 2>&1").c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof(buffer), pipe) != nullptr)
-    output += buffer;
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using pcl_terrain::test::runTool;
 
 class SpatialCommand : public ::testing::Test {
 protected:
@@ -64,7 +55,7 @@ TEST_F(SpatialCommand, ReportsCellwiseAndSpatialRatesOnTheSameCells)
 {
   const fs::path report = dir_ / "report.json", table = dir_ / "table.md";
   const auto [code, output] =
-      run("spatial " + (dir_ / "scans").string() + " -c " + (dir_ / "mounted.yaml").string() +
+      runTool("spatial " + (dir_ / "scans").string() + " -c " + (dir_ / "mounted.yaml").string() +
           " --classes asphalt,cobblestones,grass --tile-cells 40 --folds 3 --trees 20 --report " +
           report.string() + " --markdown " + table.string());
   ASSERT_EQ(code, 0) << output;
@@ -93,15 +84,15 @@ TEST_F(SpatialCommand, ReportsCellwiseAndSpatialRatesOnTheSameCells)
 
 TEST_F(SpatialCommand, UnknownClassAndUnlabelledInputAreErrors)
 {
-  auto [code, output] = run("spatial " + (dir_ / "scans").string() + " --classes asphalt,lava --folds 2");
-  EXPECT_EQ(code, 1);
-  EXPECT_NE(output.find("--classes: 'lava' is not a class of the label map"), std::string::npos) << output;
+  const auto lava = runTool("spatial " + (dir_ / "scans").string() + " --classes asphalt,lava --folds 2");
+  EXPECT_EQ(lava.exit_code, 1);
+  EXPECT_NE(lava.output.find("--classes: 'lava' is not a class of the label map"), std::string::npos) << lava.output;
 
   pcl::PointCloud<pcl::PointXYZI> cloud(2, 1);
   pcl_terrain::io::writeLabeledPcd((dir_ / "unlabelled.pcd").string(), cloud, {});
-  std::tie(code, output) = run("spatial " + (dir_ / "unlabelled.pcd").string() + " --classes asphalt --folds 2");
-  EXPECT_EQ(code, 1);
-  EXPECT_NE(output.find("unlabelled.pcd: has no labels"), std::string::npos) << output;
+  const auto unlabelled = runTool("spatial " + (dir_ / "unlabelled.pcd").string() + " --classes asphalt --folds 2");
+  EXPECT_EQ(unlabelled.exit_code, 1);
+  EXPECT_NE(unlabelled.output.find("unlabelled.pcd: has no labels"), std::string::npos) << unlabelled.output;
 }
 
 } // namespace
