@@ -39,7 +39,7 @@ namespace pcl_terrain::fx6 {
  * = 59 high (vertical, 60°, XY byte b5), row 0 at the top and column 0 at the left (+y), as PCL's
  * organized clouds from cameras; at(column, row) = points[row * 29 + column].
  * \note Tx and Ty are per-device values printed on the back of the sensor; the defaults are
- * typical placeholders (unknown for any real unit) and only the simulator's pattern is
+ * assumed values (no real unit's are public) and only the simulator's pattern is
  * consistent with them.
  * \ingroup grabber
  */
@@ -48,10 +48,10 @@ public:
   /** \brief Settings of the mirror model. */
   struct Parameters {
     /** \brief Inner-axis period constant Tx in clock ticks. Device-specific (printed on the
-     * back of the sensor); the default is a placeholder: Ty / Tx = 200 gives the simulator one
+     * back of the sensor); the default is an assumed value, not a real unit's: Ty / Tx = 200 gives the simulator one
      * inner-axis crossing per cell and a regular grid. */
     double tx_ticks{3000.0};
-    /** \brief Outer-axis period constant Ty in clock ticks (device-specific; placeholder). One
+    /** \brief Outer-axis period constant Ty in clock ticks (device-specific; the default is assumed, as for Tx). One
      * frame spans Ty ticks. */
     double ty_ticks{600000.0};
     /** \brief Mechanical half-angle of the inner axis in degrees (12.5: 50° optical). */
