@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `pcl_terrain train` and `pcl_terrain evaluate` run as a user would, through the built executable.
 
+#include "run_tool.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -19,23 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 constexpr auto npos = std::string::npos;
 
-struct ToolResult {
-  int exit_code;
-  std::string output; // stdout and stderr
-};
-
-ToolResult
-runTool(const std::string& arguments)
-{
-  const std::string command = std::string(PCL_TERRAIN_TOOL) + " " + arguments + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof(buffer), pipe) != nullptr)
-    output += buffer;
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using pcl_terrain::test::ToolResult;
+using pcl_terrain::test::runTool;
 
 const std::string sample_frame = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/data/fx6_campus_frame.pcd";
 
