@@ -126,7 +126,7 @@ setupRecord(CLI::App& app)
       "record", "Record the raw byte stream of an FX6 (or of the simulated FX6) into a directory");
   sub->add_option("--source", options->source,
                   "serial:DEVICE (e.g. serial:/dev/ttyUSB0), usb:VID:PID (hex ids, see lsusb) or "
-                  "sim[:WORLD] with WORLD = flat | boxes | campus")
+                  "sim[:WORLD] with WORLD = flat | boxes | campus or a world file (.yaml)")
       ->required();
   sub->add_option("--rate", options->rate_hz, "Frame rate to request, Hz")
       ->check(CLI::IsMember({8u, 16u}))
@@ -157,6 +157,7 @@ setupRecord(CLI::App& app)
       ->capture_default_str();
   sub->footer("Examples:\n"
               "  pcl_terrain record --source sim:boxes --duration 5 -o drive_sim\n"
+              "  pcl_terrain record --source sim:samples/worlds/campus_loop.yaml --duration 10 -o drive_campus\n"
               "  pcl_terrain record --source serial:/dev/ttyUSB0 --tx 10000 --ty 580000 -o drive1\n"
               "  pcl_terrain record --source usb:1234:5678 --rate 8 --duration 60 -o drive2\n"
               "Prints progress to stderr and a one-line summary (frames, measured rate, dropped, "

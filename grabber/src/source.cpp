@@ -5,6 +5,7 @@
 #include <pcl_terrain/grabber/simulated_transport.h>
 #include <pcl_terrain/grabber/source.h>
 #include <pcl_terrain/grabber/usb_transport.h>
+#include <pcl_terrain/io/world_reader.h>
 
 #include <cstdlib>
 
@@ -13,7 +14,7 @@ namespace pcl_terrain::fx6 {
 namespace {
 
 constexpr const char* expected_sources =
-    "expected serial:DEVICE, usb:VID:PID (hex ids) or sim[:flat|boxes|campus]";
+    "expected serial:DEVICE, usb:VID:PID (hex ids), sim[:flat|boxes|campus] or sim:WORLD.yaml";
 
 std::uint16_t
 parseUsbId(const std::string& source, const std::string& text)
@@ -61,7 +62,24 @@ makeTransport(const std::string& source, const SourceOptions& options)
   if (kind == "sim") {
     SimulatedTransport::Parameters p;
     p.scene_name = rest.empty() ? "boxes" : rest;
-    p.scene = builtinScene(p.scene_name);
+    const bool world_file = p.scene_name.size() > 5 && p.scene_name.rfind(".yaml") == p.scene_name.size() - 5;
+    if (world_file) {
+      // A world file: the sensor rides the world's own trajectory, mounted as in data set II.
+      const auto world = std::make_shared<const simulation::World>(io::readWorld(p.scene_name));
+      p.scene = makeScene(world);
+      if (world->waypoints.size() >= 2) {
+        std::vector<Eigen::Vector2d> waypoints;
+        for (const auto& w : world->waypoints)
+          waypoints.push_back(w.cast<double>());
+        simulation::RobotParameters robot;
+        robot.speed_mps = world->speed_mps;
+        robot.rate_hz = options.rate_hz;
+        p.trajectory = makeTrajectoryPoses(world, simulation::Trajectory(std::move(waypoints), world->closed_loop),
+                                           robot, simulation::SensorRig{}, 1);
+      }
+    }
+    else
+      p.scene = builtinScene(p.scene_name);
     p.geometry = options.geometry;
     p.rate_hz = options.rate_hz;
     p.realtime = options.realtime;

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -110,6 +111,37 @@ TEST_F(Fx6Tool, RecordsTheSimulatorAndReplaysItIntoOrganizedPcds)
   EXPECT_EQ(static_cast<std::size_t>(std::count(index.begin(), index.end(), '\n')), frames + 1);
   EXPECT_NE(replay.out.find("replayed " + std::to_string(frames) + " frames"), std::string::npos)
       << replay.out;
+}
+
+TEST_F(Fx6Tool, RecordsTheSimulatorDrivingThroughAWorldFile)
+{
+  // The live path without hardware: the simulated FX6 on a world file, along its trajectory.
+  const fs::path recording = scratch_ / "world";
+  const fs::path pcds = scratch_ / "world_pcds";
+  const std::string world = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/two_patches.yaml";
+  const ToolRun record = runTool("record --source 'sim:" + world + "' --duration 1 -o '" + recording.string() + "'", scratch_);
+  ASSERT_EQ(record.exit_code, 0) << record.out << record.err;
+  const ToolRun replay = runTool("replay '" + recording.string() + "' -o '" + pcds.string() + "'", scratch_);
+  ASSERT_EQ(replay.exit_code, 0) << replay.out << replay.err;
+  std::size_t frames = 0, with_returns = 0;
+  for (const auto& entry : fs::directory_iterator(pcds)) {
+    if (entry.path().extension() != ".pcd")
+      continue;
+    ++frames;
+    pcl::PointCloud<pcl::PointXYZI> cloud;
+    ASSERT_EQ(pcl::io::loadPCDFile(entry.path().string(), cloud), 0) << entry.path();
+    // Mounted 0.5 m above the world's ground: most beams that return hit it.
+    const auto valid = std::count_if(cloud.begin(), cloud.end(), [](const pcl::PointXYZI& p) { return p.intensity > 0.0f; });
+    with_returns += valid > 500;
+  }
+  EXPECT_GE(frames, 8u);
+  EXPECT_EQ(with_returns, frames);
+
+  const ToolRun missing = runTool("record --source sim:" + (scratch_ / "none.yaml").string() + " --duration 1 -o '" +
+                                      (scratch_ / "x").string() + "'",
+                                  scratch_);
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE((missing.out + missing.err).find("none.yaml"), std::string::npos) << missing.err;
 }
 
 TEST_F(Fx6Tool, ATruncatedRecordingExitsWithTheOffset)

@@ -31,7 +31,9 @@ struct SourceOptions {
 /** \brief The transport a source string names.
  * \details `serial:DEVICE` → SerialTransport; `usb:VID:PID` (hex) → UsbTransport (`usb` alone
  * fails: the FX6's ids are not public); `sim` or `sim:WORLD` (WORLD = flat | boxes | campus,
- * default boxes) → SimulatedTransport.
+ * default boxes) → SimulatedTransport; `sim:FILE.yaml` → SimulatedTransport on a world file
+ * (io::readWorld, docs/simulation.md), the sensor riding the world's trajectory at its speed.
+ * \throws InvalidInput or IoError for a bad or missing world file
  * \throws InvalidParameter naming the source and what was expected
  * \ingroup grabber
  */
