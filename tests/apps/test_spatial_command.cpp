@@ -27,7 +27,9 @@ protected:
   void
   SetUp() override
   {
-    dir_ = fs::temp_directory_path() / "pcl_terrain_spatial_command";
+    // ctest runs the tests of this suite in parallel: one directory each.
+    dir_ = fs::temp_directory_path() /
+           ("pcl_terrain_spatial_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "scans");
     // Six scans of the same scene with different noise, labelled with the fx6sim classes (its
