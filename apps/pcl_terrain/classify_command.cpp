@@ -166,25 +166,20 @@ runClassify(const ClassifyOptions& options)
                          std::vector<std::string>(lidar_feature_names.begin(), lidar_feature_names.end()));
   const PipelineConfig config = options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
   const std::vector<std::string> inputs = expandInputs(options.inputs, {".pcd", ".bin"});
-  fs::create_directories(options.output_dir);
+  createOutputDirectory(options.output_dir);
   LidarGridPipeline pipeline(config);
   const std::vector<std::string> stems = uniqueStems(inputs);
   nlohmann::json entries = nlohmann::json::array();
-  std::size_t failed = 0;
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    std::cout << "[" << i + 1 << "/" << inputs.size() << "] " << inputs[i] << "\n" << std::flush;
-    if (!options.sequence)
-      pipeline.reset();
-    try {
-      entries.push_back(processInput(inputs[i], stems[i], options, forest, pipeline));
-    }
-    catch (const std::exception& e) {
-      const std::string message = errorMessage(e, inputs[i]);
-      std::cerr << "  error: " << message << "\n";
-      entries.push_back({{"input", inputs[i]}, {"status", "failed"}, {"error", message}});
-      ++failed;
-    }
-  }
+  const std::size_t failed = processEachInput(
+      inputs,
+      [&](std::size_t i) {
+        if (!options.sequence)
+          pipeline.reset();
+        entries.push_back(processInput(inputs[i], stems[i], options, forest, pipeline));
+      },
+      [&](std::size_t i, const std::string& message) {
+        entries.push_back({{"input", inputs[i]}, {"status", "failed"}, {"error", message}});
+      });
   const std::string report_path =
       options.report_file.empty() ? (fs::path(options.output_dir) / "report.json").string() : options.report_file;
   const nlohmann::json report{{"command", "classify"},       {"model", options.model_file},

@@ -4,6 +4,7 @@
 // a separate test set (§4.6).
 
 #include "command.h"
+#include "input_files.h"
 #include "training_options.h"
 
 #include <pcl_terrain/classification/baseline_classifiers.h>
@@ -191,7 +192,7 @@ runEvaluate(EvaluateOptions& options)
   report["per_class_rates"] = rates;
   report["confusion_matrix"] = matrix;
   if (!options.output_dir.empty()) {
-    fs::create_directories(options.output_dir);
+    createOutputDirectory(options.output_dir);
     const std::string md_path = (fs::path(options.output_dir) / "confusion.md").string();
     const std::string png_path = (fs::path(options.output_dir) / "confusion.png").string();
     io::writeTextAtomically(md_path, "# " + title + "\n\n" + markdown);

@@ -136,31 +136,22 @@ runGrid(GridOptions options)
   const PipelineConfig config =
       options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
   const std::vector<std::string> inputs = expandInputs(options.inputs, {".pcd", ".bin"});
-  std::error_code error;
-  fs::create_directories(options.output_dir, error);
-  if (error || !fs::is_directory(options.output_dir))
-    PCL_TERRAIN_THROW(IoError, options.output_dir << ": cannot create the output directory"
-                                                  << (error ? ": " + error.message() : std::string()));
+  createOutputDirectory(options.output_dir);
   io::writeTextAtomically((fs::path(options.output_dir) / "config.yaml").string(), io::pipelineConfigToYaml(config));
 
   LidarGridPipeline pipeline(config);
   const std::vector<std::string> stems = uniqueStems(inputs);
   json entries = json::array();
-  std::size_t failed = 0;
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    std::cout << "[" << i + 1 << "/" << inputs.size() << "] " << inputs[i] << "\n" << std::flush;
-    if (!options.sequence)
-      pipeline.reset();
-    try {
-      entries.push_back(processInput(inputs[i], stems[i], options, pipeline));
-    }
-    catch (const std::exception& e) {
-      const std::string message = errorMessage(e, inputs[i]);
-      std::cerr << "  error: " << message << "\n";
-      entries.push_back({{"input", inputs[i]}, {"status", "failed"}, {"error", message}});
-      ++failed;
-    }
-  }
+  const std::size_t failed = processEachInput(
+      inputs,
+      [&](std::size_t i) {
+        if (!options.sequence)
+          pipeline.reset();
+        entries.push_back(processInput(inputs[i], stems[i], options, pipeline));
+      },
+      [&](std::size_t i, const std::string& message) {
+        entries.push_back({{"input", inputs[i]}, {"status", "failed"}, {"error", message}});
+      });
 
   const std::string report_path =
       options.report_file.empty() ? (fs::path(options.output_dir) / "report.json").string() : options.report_file;

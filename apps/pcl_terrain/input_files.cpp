@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iostream>
 #include <map>
 
 namespace pcl_terrain::apps {
@@ -59,6 +60,37 @@ uniqueStems(const std::vector<std::string>& inputs)
     stems.push_back(count == 1 ? stem : stem + "_" + std::to_string(count));
   }
   return stems;
+}
+
+void
+createOutputDirectory(const std::string& directory)
+{
+  std::error_code error;
+  fs::create_directories(directory, error);
+  if (error || !fs::is_directory(directory))
+    PCL_TERRAIN_THROW(IoError, directory << ": cannot create the output directory"
+                                         << (error ? ": " + error.message() : std::string()));
+}
+
+std::size_t
+processEachInput(const std::vector<std::string>& inputs,
+                 const std::function<void(std::size_t)>& process,
+                 const std::function<void(std::size_t, const std::string&)>& failed)
+{
+  std::size_t failures = 0;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    std::cout << "[" << i + 1 << "/" << inputs.size() << "] " << inputs[i] << "\n" << std::flush;
+    try {
+      process(i);
+    }
+    catch (const std::exception& e) {
+      const std::string message = errorMessage(e, inputs[i]);
+      std::cerr << "  error: " << message << "\n";
+      failed(i, message);
+      ++failures;
+    }
+  }
+  return failures;
 }
 
 std::string

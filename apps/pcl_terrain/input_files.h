@@ -3,6 +3,7 @@
 #pragma once
 
 #include <exception>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,22 @@ driveLabelMap(const std::vector<std::string>& paths);
  * inputs share one, so that no output overwrites another. */
 std::vector<std::string>
 uniqueStems(const std::vector<std::string>& inputs);
+
+/** \brief Creates an output directory (and its parents) unless it exists.
+ * \throws IoError naming the directory if it cannot be created
+ */
+void
+createOutputDirectory(const std::string& directory);
+
+/** \brief The batch loop of the tools: for each input, prints `[i/n] input`, calls `process(i)`,
+ * and on an exception reports it (prefixed with the input) through `failed(i, message)` and goes
+ * on with the next input, so that one bad file loses no other.
+ * \return the number of inputs that failed
+ */
+std::size_t
+processEachInput(const std::vector<std::string>& inputs,
+                 const std::function<void(std::size_t)>& process,
+                 const std::function<void(std::size_t, const std::string&)>& failed);
 
 /** \brief The message of an error while processing `input`, prefixed with the input's path unless
  * the message already names it. */

@@ -3,6 +3,7 @@
 // `pcl_terrain record`: records the raw FX6 byte stream of a sensor, or of the simulated FX6.
 
 #include "command.h"
+#include "input_files.h"
 
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/grabber/fx6_grabber.h>
@@ -55,11 +56,7 @@ runRecord(RecordOptions options)
 {
   const fs::path directory(options.output);
   const fs::path stream = directory / fx6::raw_stream_file_name;
-  std::error_code error;
-  fs::create_directories(directory, error);
-  if (error)
-    PCL_TERRAIN_THROW(IoError, options.output << ": cannot create the directory ("
-                                              << error.message() << ")");
+  createOutputDirectory(options.output);
   if (fs::exists(stream))
     PCL_TERRAIN_THROW(IoError, stream.string() << ": a recording exists already; choose "
                                                   "another -o or remove it");

@@ -3,6 +3,7 @@
 // `pcl_terrain replay`: turns an FX6 recording into one organized PCD file per frame.
 
 #include "command.h"
+#include "input_files.h"
 
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/grabber/fx6_grabber.h>
@@ -33,11 +34,7 @@ struct ReplayOptions {
 void
 runReplay(const ReplayOptions& options)
 {
-  std::error_code error;
-  fs::create_directories(options.output, error);
-  if (error)
-    PCL_TERRAIN_THROW(IoError, options.output << ": cannot create the directory ("
-                                              << error.message() << ")");
+  createOutputDirectory(options.output);
   Fx6ReplayGrabber grabber(options.recording, options.realtime);
 
   std::mutex mutex;
