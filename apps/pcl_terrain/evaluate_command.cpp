@@ -4,6 +4,7 @@
 // a separate test set (§4.6).
 
 #include "command.h"
+#include "confusion_report.h"
 #include "input_files.h"
 #include "training_options.h"
 
@@ -44,12 +45,6 @@ struct EvaluateOptions {
   TrainingOptions training;
 };
 
-nlohmann::json
-rateJson(double value)
-{
-  return std::isnan(value) ? nlohmann::json(nullptr) : nlohmann::json(value);
-}
-
 /** Re-indexes a sample set's labels onto `classes` (a superset of its own). */
 void
 useClasses(SampleSet& samples, const std::vector<std::string>& classes)
@@ -89,17 +84,11 @@ runFusion(EvaluateOptions& options)
             << confusionMarkdown(result.image_only, classes) << "\nLiDAR only (1/K where it has no cell):\n\n"
             << confusionMarkdown(result.lidar_only, classes) << "\nFused (" << method << "):\n\n"
             << confusionMarkdown(result.fused, classes);
-  const auto entry = [&](const ConfusionMatrix& m) {
-    nlohmann::json rates = nlohmann::json::object();
-    for (int k = 0; k < static_cast<int>(classes.size()); ++k)
-      rates[classes[static_cast<std::size_t>(k)]] = rateJson(m.truePositiveRate(k));
-    return nlohmann::json{{"classification_rate", rateJson(m.classificationRate())}, {"accuracy", rateJson(m.accuracy())},
-                          {"per_class_rates", rates}};
-  };
+  const auto entry = [&](const ConfusionMatrix& m) { return confusionReport(m, classes); };
   nlohmann::json report{{"command", "evaluate"}, {"mode", "fusion"}, {"method", method}, {"classes", classes},
                         {"cells", result.cells}, {"cells_with_lidar", result.cells_with_lidar},
                         {"image_features", image.schema.feature_set},
-                        {"classification_rate", rateJson(result.fused.classificationRate())},
+                        {"classification_rate", entry(result.fused)["classification_rate"]},
                         {"image_only", entry(result.image_only)}, {"lidar_only", entry(result.lidar_only)},
                         {"fused", entry(result.fused)}};
   if (!options.report_file.empty())
@@ -176,21 +165,10 @@ runEvaluate(EvaluateOptions& options)
   nlohmann::json report{{"command", "evaluate"},
                         {"mode", with_model ? "model" : "cross_validation"},
                         {"description", description},
-                        {"classification_rate", rateJson(confusion->classificationRate())},
-                        {"accuracy", rateJson(confusion->accuracy())},
                         {"classes", class_names},
                         {"seconds", seconds},
                         {"inputs_skipped", failed}};
-  nlohmann::json rates = nlohmann::json::object(), matrix = nlohmann::json::array();
-  for (int k = 0; k < static_cast<int>(class_names.size()); ++k) {
-    rates[class_names[static_cast<std::size_t>(k)]] = rateJson(confusion->truePositiveRate(k));
-    nlohmann::json row = nlohmann::json::array();
-    for (int c = 0; c < static_cast<int>(class_names.size()); ++c)
-      row.push_back(static_cast<long>(confusion->counts()(k, c)));
-    matrix.push_back(row);
-  }
-  report["per_class_rates"] = rates;
-  report["confusion_matrix"] = matrix;
+  report.update(confusionReport(*confusion, class_names));
   if (!options.output_dir.empty()) {
     createOutputDirectory(options.output_dir);
     const std::string md_path = (fs::path(options.output_dir) / "confusion.md").string();

@@ -4,6 +4,7 @@
 // of labelled LiDAR clouds.
 
 #include "command.h"
+#include "confusion_report.h"
 #include "input_files.h"
 
 #include <pcl_terrain/common/error.h>
@@ -87,26 +88,6 @@ addTiles(const LidarGridFrame& frame,
       }
       tiles.push_back(std::move(tile));
     }
-}
-
-json
-confusionJson(const ConfusionMatrix& confusion, const std::vector<std::string>& names)
-{
-  json per_class = json::object();
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    const double rate = confusion.truePositiveRate(static_cast<int>(k));
-    per_class[names[k]] = std::isnan(rate) ? json(nullptr) : json(rate);
-  }
-  json matrix = json::array();
-  for (Eigen::Index t = 0; t < confusion.counts().rows(); ++t) {
-    json row = json::array();
-    for (Eigen::Index p = 0; p < confusion.counts().cols(); ++p)
-      row.push_back(static_cast<long>(confusion.counts()(t, p)));
-    matrix.push_back(row);
-  }
-  return {{"classification_rate", confusion.classificationRate()},
-          {"per_class_rates", per_class},
-          {"confusion_matrix", matrix}};
 }
 
 std::string
@@ -208,11 +189,11 @@ runSpatial(SpatialOptions options)
       {"classes", options.classes},
       {"cellwise_classification_rate", result.cellwise.classificationRate()},
       {"classification_rate", result.adjacency.classificationRate()},
-      {"cellwise", confusionJson(result.cellwise, options.classes)},
-      {"crf_eq_5_1", confusionJson(result.contrast, options.classes)},
-      {"crf_eq_5_2", confusionJson(result.adjacency, options.classes)},
-      {"mrf_cellwise", confusionJson(result.mrf_cellwise, options.classes)},
-      {"mrf", confusionJson(result.mrf, options.classes)},
+      {"cellwise", confusionReport(result.cellwise, options.classes)},
+      {"crf_eq_5_1", confusionReport(result.contrast, options.classes)},
+      {"crf_eq_5_2", confusionReport(result.adjacency, options.classes)},
+      {"mrf_cellwise", confusionReport(result.mrf_cellwise, options.classes)},
+      {"mrf", confusionReport(result.mrf, options.classes)},
       {"parameters",
        {{"eq_5_1", {{"lambda", result.contrast_search.lambda}, {"beta", result.contrast_search.beta}}},
         {"eq_5_2", {{"lambda", result.adjacency_search.lambda}, {"beta", result.adjacency_search.beta}}},
