@@ -222,7 +222,7 @@ TEST_F(ModelFile, CorruptTruncatedOrForeignFilesAreClearErrors)
   std::string other_version = bytes_;
   other_version[8] = 7;
   EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::io::forestFromBytes(other_version, "m.forest"); })
-                .find("model format version 7; this build reads version 1"),
+                .find("model format version 7; this build reads versions 1 to 2"),
             npos);
   EXPECT_NE(errorMessage<pcl_terrain::IoError>([] { pcl_terrain::io::readForest("/nonexistent/m.forest"); })
                 .find("cannot open"),

@@ -5,29 +5,6 @@
 
 namespace pcl_terrain::crf {
 
-namespace {
-
-/** The cells of the tiles that are not in `fold`, stacked. */
-void
-trainingCells(const std::vector<CellTile>& tiles, int folds, int fold, FeatureMatrix& features, std::vector<int>& labels)
-{
-  Eigen::Index rows = 0;
-  for (std::size_t t = 0; t < tiles.size(); ++t)
-    if (static_cast<int>(t) % folds != fold)
-      rows += tiles[t].features.rows();
-  features.resize(rows, tiles.front().features.cols());
-  labels.clear();
-  Eigen::Index row = 0;
-  for (std::size_t t = 0; t < tiles.size(); ++t)
-    if (static_cast<int>(t) % folds != fold) {
-      features.middleRows(row, tiles[t].features.rows()) = tiles[t].features;
-      row += tiles[t].features.rows();
-      labels.insert(labels.end(), tiles[t].truth.begin(), tiles[t].truth.end());
-    }
-}
-
-} // namespace
-
 SpatialEvaluation
 evaluateSpatial(const std::vector<CellTile>& tiles, const ModelSchema& schema, const SpatialEvaluationOptions& options)
 {
@@ -46,21 +23,13 @@ evaluateSpatial(const std::vector<CellTile>& tiles, const ModelSchema& schema, c
   result.cellwise = result.contrast = result.adjacency = result.mrf_cellwise = result.mrf = ConfusionMatrix(classes);
 
   // Held-out forest probabilities and Gaussian MRFs, fold by fold.
-  std::vector<LabelledGrid> labelled(tiles.size());
-  std::vector<GaussianClassModel> gaussians(static_cast<std::size_t>(options.folds));
+  const std::vector<LabelledGrid> labelled = heldOutProbabilities(tiles, schema, options.folds, options.forest);
+  std::vector<GaussianClassModel> gaussians;
   for (int fold = 0; fold < options.folds; ++fold) {
     FeatureMatrix features;
     std::vector<int> labels;
-    trainingCells(tiles, options.folds, fold, features, labels);
-    const RandomForest forest = RandomForest::train(features, labels, schema, options.forest);
-    gaussians[static_cast<std::size_t>(fold)] = GaussianClassModel::fit(features.cast<double>(), labels, classes);
-    for (std::size_t t = 0; t < tiles.size(); ++t)
-      if (static_cast<int>(t) % options.folds == fold) {
-        labelled[t].graph = tiles[t].graph;
-        labelled[t].probabilities = forest.probabilities(tiles[t].features).cast<double>();
-        labelled[t].appearance = tiles[t].appearance;
-        labelled[t].truth = tiles[t].truth;
-      }
+    foldTrainingCells(tiles, options.folds, fold, features, labels);
+    gaussians.push_back(GaussianClassModel::fit(features.cast<double>(), labels, classes));
   }
 
   result.contrast_search = searchParameters(labelled, classes, PairwiseEnergy::contrast, options.lambdas,

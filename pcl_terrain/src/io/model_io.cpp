@@ -4,6 +4,8 @@
 #include <pcl_terrain/io/atomic_file.h>
 #include <pcl_terrain/io/model_io.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -14,6 +16,7 @@ namespace {
 
 constexpr char magic[8] = {'P', 'C', 'L', 'T', 'F', 'R', 'S', 'T'};
 constexpr std::uint32_t max_count = 1u << 28; // guards allocations against corrupt counts
+constexpr const char* spatial_section = "spatial";
 
 std::uint64_t
 fnv1a(const char* data, std::size_t size)
@@ -119,11 +122,94 @@ private:
   const std::string& source_;
 };
 
+/** The spatial model as YAML, readable in the file with `strings`. */
+std::string
+spatialToYaml(const crf::SpatialModel& model)
+{
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap;
+  out << YAML::Key << "energy" << YAML::Value << (model.energy == crf::PairwiseEnergy::contrast ? "eq_5_1" : "eq_5_2");
+  out << YAML::Key << "appearance" << YAML::Value << crf::appearanceName(model.appearance);
+  out << YAML::Key << "neighbourhood" << YAML::Value << static_cast<int>(model.neighbourhood);
+  out << YAML::Key << "lambda" << YAML::Value << model.lambda;
+  out << YAML::Key << "beta" << YAML::Value << model.beta;
+  out << YAML::Key << "adjacency" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "conditional" << YAML::Value << YAML::BeginSeq;
+  for (Eigen::Index a = 0; a < model.adjacency.conditional.rows(); ++a) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (Eigen::Index b = 0; b < model.adjacency.conditional.cols(); ++b)
+      out << model.adjacency.conditional(a, b);
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndSeq << YAML::Key << "prior" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (Eigen::Index k = 0; k < model.adjacency.prior.size(); ++k)
+    out << model.adjacency.prior(k);
+  out << YAML::EndSeq << YAML::EndMap;
+  const crf::AnnealingParameters& annealing = model.annealing;
+  out << YAML::Key << "annealing" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "initial_temperature" << YAML::Value << annealing.initial_temperature;
+  out << YAML::Key << "cooling" << YAML::Value << annealing.cooling;
+  out << YAML::Key << "max_iterations" << YAML::Value << annealing.max_iterations;
+  out << YAML::Key << "threshold" << YAML::Value << annealing.threshold;
+  out << YAML::Key << "random_order" << YAML::Value << annealing.random_order;
+  out << YAML::Key << "seed" << YAML::Value << annealing.seed;
+  out << YAML::EndMap << YAML::EndMap;
+  return out.c_str();
+}
+
+crf::SpatialModel
+spatialFromYaml(const std::string& text, int classes, const std::string& source)
+{
+  try {
+    const YAML::Node root = YAML::Load(text);
+    crf::SpatialModel model;
+    const std::string energy = root["energy"].as<std::string>();
+    if (energy != "eq_5_1" && energy != "eq_5_2")
+      PCL_TERRAIN_THROW(InvalidInput, source << ": spatial section: energy '" << energy << "'; expected eq_5_1 or eq_5_2");
+    model.energy = energy == "eq_5_1" ? crf::PairwiseEnergy::contrast : crf::PairwiseEnergy::adjacency;
+    model.appearance = crf::appearanceFromName(root["appearance"].as<std::string>());
+    const int neighbourhood = root["neighbourhood"].as<int>();
+    if (neighbourhood != 4 && neighbourhood != 8)
+      PCL_TERRAIN_THROW(InvalidInput, source << ": spatial section: neighbourhood " << neighbourhood << "; expected 4 or 8");
+    model.neighbourhood = static_cast<crf::Neighbourhood>(neighbourhood);
+    model.lambda = root["lambda"].as<double>();
+    model.beta = root["beta"].as<double>();
+    const auto rows = root["adjacency"]["conditional"].as<std::vector<std::vector<double>>>();
+    const auto prior = root["adjacency"]["prior"].as<std::vector<double>>();
+    model.adjacency.conditional.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(prior.size()));
+    for (std::size_t a = 0; a < rows.size(); ++a) {
+      if (rows[a].size() != prior.size())
+        PCL_TERRAIN_THROW(InvalidInput, source << ": spatial section: adjacency row " << a << " has " << rows[a].size()
+                                               << " entries for " << prior.size() << " classes");
+      for (std::size_t b = 0; b < prior.size(); ++b)
+        model.adjacency.conditional(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = rows[a][b];
+    }
+    model.adjacency.prior = Eigen::Map<const Eigen::VectorXd>(prior.data(), static_cast<Eigen::Index>(prior.size()));
+    const YAML::Node annealing = root["annealing"];
+    model.annealing.initial_temperature = annealing["initial_temperature"].as<double>();
+    model.annealing.cooling = annealing["cooling"].as<double>();
+    model.annealing.max_iterations = annealing["max_iterations"].as<int>();
+    model.annealing.threshold = annealing["threshold"].as<double>();
+    model.annealing.random_order = annealing["random_order"].as<bool>();
+    model.annealing.seed = annealing["seed"].as<std::uint32_t>();
+    model.validate(classes);
+    return model;
+  }
+  catch (const YAML::Exception& error) {
+    PCL_TERRAIN_THROW(InvalidInput, source << ": corrupt spatial section: " << error.what());
+  }
+  catch (const InvalidParameter& error) {
+    PCL_TERRAIN_THROW(InvalidInput, source << ": invalid spatial section: " << error.message());
+  }
+}
+
 } // namespace
 
 std::string
-forestToBytes(const RandomForest& forest)
+modelToBytes(const TerrainModel& model)
 {
+  const RandomForest& forest = model.forest;
   Writer out;
   out.bytes().append(magic, sizeof(magic));
   out.put(forest_format_version);
@@ -139,12 +225,17 @@ forestToBytes(const RandomForest& forest)
     out.put(node.feature);
     out.put(node.right);
   }
+  out.put(static_cast<std::uint32_t>(model.spatial ? 1 : 0));
+  if (model.spatial) {
+    out.putString(spatial_section);
+    out.putString(spatialToYaml(*model.spatial));
+  }
   out.put(fnv1a(out.bytes().data(), out.bytes().size()));
   return std::move(out.bytes());
 }
 
-RandomForest
-forestFromBytes(const std::string& bytes, const std::string& source)
+TerrainModel
+modelFromBytes(const std::string& bytes, const std::string& source)
 {
   if (bytes.size() < sizeof(magic) || std::memcmp(bytes.data(), magic, sizeof(magic)) != 0)
     PCL_TERRAIN_THROW(InvalidInput, source << ": not a pcl_terrain model file (no PCLTFRST magic)");
@@ -152,8 +243,8 @@ forestFromBytes(const std::string& bytes, const std::string& source)
     PCL_TERRAIN_THROW(InvalidInput, source << ": model file truncated (" << bytes.size() << " bytes)");
   std::uint32_t version;
   std::memcpy(&version, bytes.data() + sizeof(magic), 4);
-  if (version != forest_format_version)
-    PCL_TERRAIN_THROW(InvalidInput, source << ": model format version " << version << "; this build reads version "
+  if (version != 1 && version != forest_format_version)
+    PCL_TERRAIN_THROW(InvalidInput, source << ": model format version " << version << "; this build reads versions 1 to "
                                            << forest_format_version << " (retrain or convert the model)");
   const std::size_t body = bytes.size() - 8;
   std::uint64_t stored;
@@ -177,20 +268,45 @@ forestFromBytes(const std::string& bytes, const std::string& source)
     node.feature = in.get<std::int32_t>("nodes");
     node.right = in.get<std::int32_t>("nodes");
   }
+  std::vector<std::pair<std::string, std::string>> sections(version == 1 ? 0 : in.count("sections"));
+  for (auto& [tag, payload] : sections) {
+    tag = in.getString("section tag");
+    payload = in.getString("section");
+  }
   if (in.position() != body)
     PCL_TERRAIN_THROW(InvalidInput, source << ": corrupt model file: " << body - in.position() << " unexpected bytes");
+  const int classes = static_cast<int>(schema.class_names.size());
+  std::optional<RandomForest> forest;
   try {
-    return RandomForest::fromNodes(std::move(nodes), std::move(offsets), std::move(schema));
+    forest = RandomForest::fromNodes(std::move(nodes), std::move(offsets), std::move(schema));
   }
   catch (const InvalidInput& error) {
     PCL_TERRAIN_THROW(InvalidInput, source << ": corrupt model file: " << error.message());
   }
+  TerrainModel model{std::move(*forest), std::nullopt};
+  for (const auto& [tag, payload] : sections)
+    if (tag == spatial_section)
+      model.spatial = spatialFromYaml(payload, classes, source);
+  // Sections of later minor additions are skipped: a reader uses what it knows.
+  return model;
+}
+
+std::string
+forestToBytes(const RandomForest& forest)
+{
+  return modelToBytes({forest, std::nullopt});
+}
+
+RandomForest
+forestFromBytes(const std::string& bytes, const std::string& source)
+{
+  return modelFromBytes(bytes, source).forest;
 }
 
 void
-writeForest(const std::string& path, const RandomForest& forest)
+writeModel(const std::string& path, const TerrainModel& model)
 {
-  const std::string bytes = forestToBytes(forest);
+  const std::string bytes = modelToBytes(model);
   writeAtomically(path, [&bytes](const std::string& temporary) {
     std::ofstream out(temporary, std::ios::binary);
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
@@ -200,8 +316,8 @@ writeForest(const std::string& path, const RandomForest& forest)
   });
 }
 
-RandomForest
-readForest(const std::string& path)
+TerrainModel
+readModel(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
   if (!in)
@@ -210,7 +326,19 @@ readForest(const std::string& path)
   buffer << in.rdbuf();
   if (in.bad())
     PCL_TERRAIN_THROW(IoError, path << ": cannot read the model file");
-  return forestFromBytes(buffer.str(), path);
+  return modelFromBytes(buffer.str(), path);
+}
+
+void
+writeForest(const std::string& path, const RandomForest& forest)
+{
+  writeModel(path, {forest, std::nullopt});
+}
+
+RandomForest
+readForest(const std::string& path)
+{
+  return readModel(path).forest;
 }
 
 } // namespace pcl_terrain::io

@@ -2,30 +2,21 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-#include <pcl_terrain/classification/random_forest.h>
 #include <pcl_terrain/common/confusion_matrix.h>
-#include <pcl_terrain/crf/parameter_search.h>
+#include <pcl_terrain/crf/spatial_model.h>
 
 #include <string>
 #include <vector>
 
 namespace pcl_terrain::crf {
 
-/** \brief The cells of one terrain grid (or of a tile of it) that take part in an evaluation. */
-struct CellTile {
-  GridGraph graph{0, 0, {}};
-  FeatureMatrix features;     ///< M × D classifier features (e.g. the 11 of Eq. 4.4)
-  Eigen::MatrixXd appearance; ///< M × A appearance vectors of Eq. 5.1
-  std::vector<int> truth;     ///< true class per variable
-};
-
 /** \brief What evaluateSpatial() tries. */
 struct SpatialEvaluationOptions {
   int folds{5};
   RandomForestParameters forest;
   std::vector<double> lambdas{0.25, 0.5, 1.0, 2.0};
-  std::vector<double> contrast_betas{0.5, 2.0, 8.0};
-  std::vector<double> adjacency_betas{0.25, 0.5, 1.0, 2.0};
+  std::vector<double> contrast_betas{defaultBetas(PairwiseEnergy::contrast)};
+  std::vector<double> adjacency_betas{defaultBetas(PairwiseEnergy::adjacency)};
   std::vector<double> potts_betas{0.05, 0.2, 0.5};
   AnnealingParameters annealing;
 };

@@ -1,0 +1,247 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+// The spatial part of a model: tiling sample sets, learning λ/β and the adjacency statistics,
+// classifying a grid, and storing it in the model file.
+#include "error_message.h"
+
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/common/terrain_classes.h>
+#include <pcl_terrain/crf/spatial_model.h>
+#include <pcl_terrain/io/model_io.h>
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+namespace {
+
+using namespace pcl_terrain;
+using namespace pcl_terrain::crf;
+using pcl_terrain_test::errorMessage;
+constexpr auto npos = std::string::npos;
+
+ModelSchema
+lidarSchema(int classes)
+{
+  ModelSchema schema{"lidar", {}, {}};
+  for (const char* name : {"h_max", "h_sigma", "i_min", "i_max", "i_range", "i_mean", "i_median", "i_sigma", "distance",
+                           "incidence_angle", "n_points"})
+    schema.feature_names.emplace_back(name);
+  for (int k = 0; k < classes; ++k)
+    schema.class_names.push_back("class" + std::to_string(k));
+  return schema;
+}
+
+/** `grids` grids of 6 × 8 cells, left half class 0, right half class 1; the features say the
+ * class through i_mean with noise that makes ~15 % of cells look like the other class. */
+SampleSet
+twoRegionGrids(int grids, std::mt19937& rng)
+{
+  std::normal_distribution<float> noise(0.0f, 1.0f);
+  SampleSet samples;
+  samples.schema = lidarSchema(2);
+  const int rows = 6, cols = 8;
+  samples.values.resize(grids * rows * cols, 11);
+  for (int g = 0; g < grids; ++g) {
+    samples.group_names.push_back("grid" + std::to_string(g));
+    for (int cell = 0; cell < rows * cols; ++cell) {
+      const int row = g * rows * cols + cell, truth = cell % cols < cols / 2 ? 0 : 1;
+      samples.values.row(row).setConstant(0.0f);
+      samples.values(row, 5) = static_cast<float>(truth) + 0.5f * noise(rng); // i_mean
+      samples.values(row, 0) = 0.1f * noise(rng);                              // h_max
+      samples.labels.push_back(truth);
+      samples.groups.push_back(g);
+      samples.cells.push_back(cell);
+    }
+  }
+  return samples;
+}
+
+TEST(TilesFromSamples, CutsEachGridIntoSquareTilesWithTheLidarAppearance)
+{
+  std::mt19937 rng{1};
+  const SampleSet samples = twoRegionGrids(2, rng);
+  const std::vector<CellTile> tiles = tilesFromSamples(samples, 6, 8, 4);
+  // 6 × 8 cells in tiles of 4: rows 0–3 / 4–5 × cols 0–3 / 4–7 = 4 tiles per grid.
+  ASSERT_EQ(tiles.size(), 8u);
+  EXPECT_EQ(tiles[0].graph.size(), 16);
+  EXPECT_EQ(tiles[2].graph.size(), 8); // rows 4–5, cols 0–3
+  EXPECT_EQ(tiles[0].group, "grid0");
+  EXPECT_EQ(tiles[4].group, "grid1");
+  // Tile 1 (rows 0–3, cols 4–7) is all class 1; its first variable is grid cell 4.
+  EXPECT_EQ(tiles[1].truth, std::vector<int>(16, 1));
+  EXPECT_FLOAT_EQ(tiles[1].features(0, 5), samples.values(4, 5));
+  EXPECT_DOUBLE_EQ(tiles[1].appearance(0, 0), samples.values(4, 5)); // I_mean
+  EXPECT_DOUBLE_EQ(tiles[1].appearance(0, 2), samples.values(4, 0)); // h_max
+  // A whole-grid tile has the 8-neighbourhood: an inner cell has 8 neighbours.
+  const std::vector<CellTile> whole = tilesFromSamples(samples, 6, 8, 0);
+  ASSERT_EQ(whole.size(), 2u);
+  EXPECT_EQ(whole[0].graph.degree(whole[0].graph.variableOf(9)), 8);
+}
+
+TEST(TilesFromSamples, MeanRgbKeepsTheCellsTheCameraSaw)
+{
+  std::mt19937 rng{2};
+  const SampleSet samples = twoRegionGrids(1, rng);
+  SampleSet rgb;
+  rgb.schema = ModelSchema{"mean_rgb", {"r", "g", "b"}, samples.schema.class_names};
+  rgb.group_names = {"grid0"};
+  rgb.values.resize(3, 3);
+  for (int i = 0; i < 3; ++i) {
+    rgb.values.row(i) << 10.0f * static_cast<float>(i), 1.0f, 2.0f;
+    rgb.labels.push_back(0);
+    rgb.groups.push_back(0);
+    rgb.cells.push_back(i == 2 ? 9 : i); // cells 0, 1 and 9
+  }
+  const std::vector<CellTile> tiles = tilesFromSamples(samples, 6, 8, 0, Appearance::mean_rgb, &rgb);
+  ASSERT_EQ(tiles.size(), 1u);
+  EXPECT_EQ(tiles[0].graph.size(), 3);
+  EXPECT_EQ(tiles[0].graph.cell(2), 9);
+  EXPECT_DOUBLE_EQ(tiles[0].appearance(2, 0), 20.0);
+  EXPECT_NE(errorMessage<InvalidParameter>([&] { tilesFromSamples(samples, 6, 8, 0, Appearance::mean_rgb); })
+                .find("needs the mean_rgb samples"),
+            npos);
+  EXPECT_NE(errorMessage<InvalidParameter>([&] { tilesFromSamples(samples, 4, 8, 0); }).find("outside the 4 x 8 grid"),
+            npos);
+}
+
+TEST(SpatialModel, LearnsParametersThatRepairNoisyCellsAndCountsAdjacency)
+{
+  std::mt19937 rng{3};
+  const SampleSet training = twoRegionGrids(10, rng);
+  const std::vector<CellTile> tiles = tilesFromSamples(training, 6, 8, 0);
+  SpatialLearningOptions options;
+  options.folds = 5;
+  options.forest.tree_count = 20;
+  const SpatialModel model = learnSpatialModel(tiles, lidarSchema(2), SpatialModel{}, options);
+  EXPECT_EQ(model.energy, PairwiseEnergy::adjacency);
+  EXPECT_GT(model.lambda, 0.0);
+  EXPECT_NE(std::find(options.lambdas.begin(), options.lambdas.end(), model.lambda), options.lambdas.end());
+  const std::vector<double> betas = defaultBetas(PairwiseEnergy::adjacency);
+  EXPECT_NE(std::find(betas.begin(), betas.end(), model.beta), betas.end());
+  // Adjacency counted on the true labels: two halves, so same-class neighbours dominate, and the
+  // prior is one half each (with the Laplace pseudo-count).
+  ASSERT_EQ(model.adjacency.conditional.rows(), 2);
+  EXPECT_GT(model.adjacency.conditional(0, 0), 0.7);
+  EXPECT_NEAR(model.adjacency.conditional.row(1).sum(), 1.0, 1e-12);
+  EXPECT_NEAR(model.adjacency.prior(0), 0.5, 1e-9);
+
+  // On a new grid the CRF corrects cell-wise mistakes: the left half is class 0 with two cells
+  // shown as class 1 by the forest.
+  const int rows = 6, cols = 8;
+  const GridGraph graph(rows, cols, std::vector<bool>(rows * cols, true));
+  Eigen::MatrixXd p(rows * cols, 2);
+  for (int i = 0; i < rows * cols; ++i) {
+    const int truth = i % cols < cols / 2 ? 0 : 1;
+    p.row(i) << (truth == 0 ? 0.8 : 0.2), (truth == 0 ? 0.2 : 0.8);
+  }
+  p.row(9) << 0.4, 0.6;  // row 1, col 1: inside the class-0 half
+  p.row(26) << 0.45, 0.55; // row 3, col 2
+  const SpatialClassification result = classifySpatially(model, graph, p, Eigen::MatrixXd());
+  EXPECT_EQ(result.cellwise[9], 1);
+  EXPECT_EQ(result.inference.labels[9], 0);
+  EXPECT_EQ(result.inference.labels[26], 0);
+  EXPECT_EQ(result.inference.labels[4], 1);
+  EXPECT_LE(result.inference.energy, result.inference.initial_energy);
+  for (int i = 0; i < rows * cols; ++i)
+    EXPECT_NEAR(result.probabilities.row(i).sum(), 1.0, 1e-9);
+  EXPECT_GT(result.probabilities(9, 0), 0.5); // Eq. 6.7 follows the repaired label
+}
+
+TEST(SpatialModel, BadParametersAreRejected)
+{
+  SpatialModel model;
+  model.adjacency.conditional = Eigen::MatrixXd::Constant(2, 2, 0.5);
+  model.adjacency.prior = Eigen::VectorXd::Constant(2, 0.5);
+  model.validate(2);
+  model.lambda = 0.0;
+  EXPECT_NE(errorMessage<InvalidParameter>([&] { model.validate(2); }).find("lambda = 0"), npos);
+  model.lambda = 1.0;
+  model.annealing.cooling = 1.0;
+  EXPECT_NE(errorMessage<InvalidParameter>([&] { model.validate(2); }).find("cooling"), npos);
+  model.annealing.cooling = 0.98;
+  EXPECT_THROW(model.validate(3), InvalidParameter); // adjacency of 2 classes
+  EXPECT_THROW(appearanceFromName("hsv"), InvalidParameter);
+}
+
+/** FNV-1a 64 as the model file's checksum. */
+std::uint64_t
+fnv1a(const std::string& bytes)
+{
+  std::uint64_t hash = 14695981039346656037ull;
+  for (const char c : bytes) {
+    hash ^= static_cast<std::uint8_t>(c);
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
+class SpatialModelFile : public ::testing::Test {
+protected:
+  void
+  SetUp() override
+  {
+    std::mt19937 rng{4};
+    const SampleSet samples = twoRegionGrids(2, rng);
+    RandomForestParameters parameters;
+    parameters.tree_count = 5;
+    forest_.emplace(RandomForest::train(samples.values, samples.labels, samples.schema, parameters));
+    spatial_.energy = PairwiseEnergy::contrast;
+    spatial_.appearance = Appearance::mean_rgb;
+    spatial_.neighbourhood = Neighbourhood::four;
+    spatial_.lambda = 0.5;
+    spatial_.beta = 1.0 / 3.0;
+    spatial_.adjacency.conditional.resize(2, 2);
+    spatial_.adjacency.conditional << 0.9, 0.1, 0.3, 0.7;
+    spatial_.adjacency.prior.resize(2);
+    spatial_.adjacency.prior << 0.4, 0.6;
+    spatial_.annealing.seed = 7;
+    spatial_.annealing.random_order = true;
+  }
+  std::optional<RandomForest> forest_;
+  SpatialModel spatial_;
+};
+
+TEST_F(SpatialModelFile, RoundTripKeepsEveryParameterExactly)
+{
+  const io::TerrainModel loaded = io::modelFromBytes(io::modelToBytes({*forest_, spatial_}), "m.forest");
+  ASSERT_TRUE(loaded.spatial.has_value());
+  const SpatialModel& s = *loaded.spatial;
+  EXPECT_EQ(s.energy, PairwiseEnergy::contrast);
+  EXPECT_EQ(s.appearance, Appearance::mean_rgb);
+  EXPECT_EQ(s.neighbourhood, Neighbourhood::four);
+  EXPECT_EQ(s.lambda, 0.5);
+  EXPECT_EQ(s.beta, 1.0 / 3.0);
+  EXPECT_EQ(s.adjacency.conditional, spatial_.adjacency.conditional);
+  EXPECT_EQ(s.adjacency.prior, spatial_.adjacency.prior);
+  EXPECT_EQ(s.annealing.seed, 7u);
+  EXPECT_TRUE(s.annealing.random_order);
+  EXPECT_EQ(s.annealing.max_iterations, 100);
+  EXPECT_EQ(loaded.forest.treeCount(), 5);
+  EXPECT_FALSE(io::modelFromBytes(io::forestToBytes(*forest_)).spatial.has_value());
+}
+
+TEST_F(SpatialModelFile, VersionOneFilesStillLoad)
+{
+  // Version 1 had no section count: drop it, set the version, re-checksum.
+  std::string bytes = io::forestToBytes(*forest_);
+  std::string body = bytes.substr(0, bytes.size() - 8 - 4);
+  const std::uint32_t one = 1;
+  std::memcpy(body.data() + 8, &one, 4);
+  const std::uint64_t sum = fnv1a(body);
+  body.append(reinterpret_cast<const char*>(&sum), 8);
+  const io::TerrainModel loaded = io::modelFromBytes(body, "old.forest");
+  EXPECT_FALSE(loaded.spatial.has_value());
+  EXPECT_EQ(loaded.forest.treeCount(), 5);
+}
+
+TEST_F(SpatialModelFile, AnInvalidSpatialSectionIsAClearError)
+{
+  spatial_.adjacency.prior << 0.4, 0.7; // does not sum to 1
+  const std::string bytes = io::modelToBytes({*forest_, spatial_});
+  EXPECT_NE(errorMessage<InvalidInput>([&] { io::modelFromBytes(bytes, "m.forest"); }).find("m.forest: invalid spatial section"),
+            npos);
+}
+
+} // namespace
