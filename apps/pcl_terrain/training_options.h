@@ -38,6 +38,8 @@ addTrainingDataOptions(CLI::App* command, TrainingOptions& options)
   command->add_option("--tsurf-scale", options.data.image.tsurf_scale, "TSURF scale sigma, pixels (window 20 sigma)")
       ->capture_default_str()
       ->check(CLI::Range(0.5f, 1000.0f));
+  command->add_flag("--tsurf-isolated", options.data.image.tsurf_isolated,
+                    "TSURF of the cell patch alone: pixels outside the cell count as its mean grey (Tab. 4.4)");
   command->add_option("--classes", options.data.classes,
                       "Classes in model order, comma-separated (default: all found but obstacle, sorted)")
       ->delimiter(',');

@@ -135,6 +135,89 @@ TEST(TsurfDescriptor, GaussianWeightingIsSymmetricAndFlatImageGivesZeros)
     EXPECT_EQ(v, 0.0f);
 }
 
+/** 200 × 200 image of uniform noise (seeded), the context around a patch. */
+cv::Mat
+noise(unsigned seed)
+{
+  std::mt19937 rng{seed};
+  std::uniform_int_distribution<int> grey(0, 255);
+  cv::Mat image(200, 200, CV_8U);
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x)
+      image.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(grey(rng));
+  return image;
+}
+
+/** TSURF of one patch (centre at its middle) through the extractor. */
+Eigen::VectorXf
+tsurfOfPatch(const cv::Mat& grey, const cv::Rect& bounds, float sigma, bool isolated)
+{
+  pcl_terrain::ImageFeatureParameters parameters;
+  parameters.type = pcl_terrain::ImageFeatureType::tsurf;
+  parameters.tsurf_scale = sigma;
+  parameters.tsurf_gaussian = false;
+  parameters.tsurf_isolated = isolated;
+  pcl_terrain::CellPatch patch;
+  patch.bounds = bounds;
+  patch.centre = {bounds.x + 0.5f * bounds.width, bounds.y + 0.5f * bounds.height};
+  return pcl_terrain::ImageCellFeatureExtractor(parameters).computePatches(grey, {patch}).row(0).transpose();
+}
+
+TEST(TsurfDescriptor, IsolatedFlatPatchGivesZerosWhateverSurroundsIt)
+{
+  // A flat patch of grey 60 in noise: cut out, the image is flat (fill = its mean 60), so every
+  // wavelet gives 0; with its context the noise and the patch border respond.
+  const cv::Rect square(80, 80, 40, 40);
+  for (const unsigned seed : {1u, 2u}) {
+    cv::Mat grey = noise(seed);
+    grey(square).setTo(60);
+    EXPECT_TRUE(tsurfOfPatch(grey, square, 3.0f, true).isZero());
+    EXPECT_GT(tsurfOfPatch(grey, square, 3.0f, false).norm(), 0.99f);
+  }
+  cv::Mat grey = noise(3);
+  grey(square).setTo(60);
+  const cv::Mat isolated = pcl_terrain::isolatedPatchImage(grey, square, cv::Mat());
+  EXPECT_EQ(cv::countNonZero(isolated != 60), 0);
+  EXPECT_EQ(pcl_terrain::imageFeatureSetName({pcl_terrain::ImageFeatureType::tsurf, 9, 30.0f, true, true}),
+            "tsurf sigma=30 isolated");
+  EXPECT_EQ(pcl_terrain::imageFeatureSetName({pcl_terrain::ImageFeatureType::tsurf, 9, 30.0f, false, true}),
+            "tsurf sigma=30 flat isolated");
+}
+
+TEST(TsurfDescriptor, IsolatedStepEdgeHandComputed)
+{
+  // Patch [90, 110)², left half 0, right half 200, in noise. σ = 1: samples at x, y ∈
+  // {91 … 100, 100 … 109} (offsets (2j − 19)/2 truncated), wavelets [x − 1, x + 1) all inside the
+  // patch. Only the samples at x = 100 (j = 9, 10) straddle the step: dx = 2·200 − 2·0 = 400, dy = 0.
+  // Subregion columns 1 (j = 9) and 2 (j = 10) of each of the 4 subregion rows get 5 such samples:
+  // Σdx = Σ|dx| = 2000, 16 equal values → 1/√16 = 0.25 each after scaling, the rest 0.
+  const cv::Rect square(90, 90, 20, 20);
+  cv::Mat grey = noise(4);
+  grey(cv::Rect(90, 90, 10, 20)).setTo(0);
+  grey(cv::Rect(100, 90, 10, 20)).setTo(200);
+  const Eigen::VectorXf d = tsurfOfPatch(grey, square, 1.0f, true);
+  for (int r = 0; r < 16; ++r) {
+    const bool step = r % 4 == 1 || r % 4 == 2;
+    EXPECT_NEAR(d[4 * r + 0], step ? 0.25f : 0.0f, 1e-6f) << r;
+    EXPECT_NEAR(d[4 * r + 1], 0.0f, 1e-6f) << r;
+    EXPECT_NEAR(d[4 * r + 2], step ? 0.25f : 0.0f, 1e-6f) << r;
+    EXPECT_NEAR(d[4 * r + 3], 0.0f, 1e-6f) << r;
+  }
+  // Inside the patch the context does not matter even without isolation.
+  EXPECT_TRUE(tsurfOfPatch(grey, square, 1.0f, false).isApprox(d));
+  // σ = 3: the window (60 px) reaches far beyond the patch. Isolated, two different contexts give
+  // the same descriptor, equal to TSURF on the image filled with the patch's mean 100 by hand;
+  // with the context they differ.
+  cv::Mat other = noise(5);
+  grey(square).copyTo(other(square));
+  const Eigen::VectorXf a = tsurfOfPatch(grey, square, 3.0f, true), b = tsurfOfPatch(other, square, 3.0f, true);
+  EXPECT_EQ(a, b);
+  cv::Mat by_hand(200, 200, CV_8U, cv::Scalar(100));
+  grey(square).copyTo(by_hand(square));
+  EXPECT_TRUE(tsurfOfPatch(by_hand, square, 3.0f, false).isApprox(a));
+  EXPECT_FALSE(tsurfOfPatch(grey, square, 3.0f, false).isApprox(tsurfOfPatch(other, square, 3.0f, false), 1e-3f));
+}
+
 TEST(MeanRgb, AveragesMaskedPixelsAsRgb)
 {
   cv::Mat bgr(4, 4, CV_8UC3, cv::Scalar(10, 20, 30)); // B, G, R

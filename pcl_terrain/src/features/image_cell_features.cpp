@@ -215,7 +215,8 @@ imageFeatureSetName(const ImageFeatureParameters& parameters)
     return "ltp k=" + std::to_string(parameters.ltp_threshold);
   case ImageFeatureType::tsurf: {
     std::ostringstream name;
-    name << "tsurf sigma=" << parameters.tsurf_scale << (parameters.tsurf_gaussian ? "" : " flat");
+    name << "tsurf sigma=" << parameters.tsurf_scale << (parameters.tsurf_gaussian ? "" : " flat")
+         << (parameters.tsurf_isolated ? " isolated" : "");
     return name.str();
   }
   default:
@@ -344,6 +345,19 @@ tsurfDescriptor(const cv::Mat& integral, const Eigen::Vector2f& centre, float si
     descriptor[i] = static_cast<float>(values[i] * scale);
 }
 
+cv::Mat
+isolatedPatchImage(const cv::Mat& grey, const cv::Rect& bounds, const cv::Mat& mask)
+{
+  const cv::Mat region = grey(bounds);
+  const double mean = mask.empty() ? cv::mean(region)[0] : cv::mean(region, mask)[0];
+  cv::Mat isolated(grey.size(), CV_8U, cv::Scalar(static_cast<double>(std::lround(mean))));
+  if (mask.empty())
+    region.copyTo(isolated(bounds));
+  else
+    region.copyTo(isolated(bounds), mask);
+  return isolated;
+}
+
 void
 meanRgb(const cv::Mat& bgr, const cv::Rect& bounds, const cv::Mat& mask, float* rgb)
 {
@@ -412,7 +426,14 @@ ImageCellFeatureExtractor::describe(const cv::Mat& bgr,
     ltpHistogram(grey, patch.bounds, patch.mask, parameters_.ltp_threshold, out);
     break;
   case ImageFeatureType::tsurf:
-    tsurfDescriptor(integral, patch.centre, parameters_.tsurf_scale, parameters_.tsurf_gaussian, out);
+    if (parameters_.tsurf_isolated) {
+      cv::Mat isolated_integral;
+      cv::integral(isolatedPatchImage(grey, patch.bounds, patch.mask), isolated_integral, CV_32S);
+      tsurfDescriptor(isolated_integral, patch.centre, parameters_.tsurf_scale, parameters_.tsurf_gaussian, out);
+    }
+    else {
+      tsurfDescriptor(integral, patch.centre, parameters_.tsurf_scale, parameters_.tsurf_gaussian, out);
+    }
     break;
   case ImageFeatureType::mean_rgb:
     meanRgb(bgr, patch.bounds, patch.mask, out);
@@ -435,7 +456,7 @@ ImageCellFeatureExtractor::computePatches(const cv::Mat& image, const std::vecto
       PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::ImageCellFeatureExtractor::computePatches] mask of cell "
                                           << patch.cell << " does not match its bounds");
   }
-  if (parameters_.type == ImageFeatureType::tsurf)
+  if (parameters_.type == ImageFeatureType::tsurf && !parameters_.tsurf_isolated)
     cv::integral(grey, integral, CV_32S);
   FeatureMatrix values(static_cast<Eigen::Index>(patches.size()), imageFeatureLength(parameters_.type));
   for (std::size_t i = 0; i < patches.size(); ++i)
@@ -475,7 +496,7 @@ ImageCellFeatureExtractor::computeImage(const cv::Mat& image) const
     cv::extractChannel(image, patch.mask, 3);
   patch.centre = Eigen::Vector2f(0.5f * static_cast<float>(image.cols), 0.5f * static_cast<float>(image.rows));
   cv::Mat integral;
-  if (parameters_.type == ImageFeatureType::tsurf)
+  if (parameters_.type == ImageFeatureType::tsurf && !parameters_.tsurf_isolated)
     cv::integral(grey, integral, CV_32S);
   Eigen::VectorXf values(imageFeatureLength(parameters_.type));
   describe(bgr, grey, integral, patch, values.data());

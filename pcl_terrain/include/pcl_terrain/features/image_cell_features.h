@@ -77,6 +77,11 @@ struct ImageFeatureParameters {
   int ltp_threshold{9};      ///< k of Eq. 2.5 (9 was best in §4.6), grey levels
   float tsurf_scale{30.0f};  ///< σ of TSURF (30 was best in §4.6), pixels: the window is 20σ
   bool tsurf_gaussian{true}; ///< weight wavelet responses by a Gaussian (σ = 3.3 s) as SURF does
+  /** TSURF of the cell patch alone, without the image around it (Tab. 4.4, "TSURF (isolated
+   * patches)"): before the integral image, every pixel outside the patch's mask is set to the
+   * patch's mean grey (isolatedPatchImage()), so the cut edge adds no response and wavelets that
+   * see only the fill give 0. Costs one full-image integral per patch instead of one per image. */
+  bool tsurf_isolated{false};
 
   /** \brief Throws InvalidParameter naming the first invalid field (prefix + name). */
   void
@@ -96,7 +101,8 @@ imageFeatureLength(ImageFeatureType type);
 std::vector<std::string>
 imageFeatureNames(ImageFeatureType type);
 /** \brief The feature-set name a model records, with the parameters that change the features:
- * `lbp`, `ltp k=9`, `tsurf sigma=30`, `mean_rgb`. */
+ * `lbp`, `ltp k=9`, `tsurf sigma=30`, `tsurf sigma=30 flat` (no Gaussian), `tsurf sigma=30
+ * isolated` (tsurf_isolated), `tsurf sigma=30 flat isolated`, `mean_rgb`. */
 std::string
 imageFeatureSetName(const ImageFeatureParameters& parameters);
 
@@ -134,6 +140,18 @@ ltpHistogram(const cv::Mat& grey, const cv::Rect& bounds, const cv::Mat& mask, i
  */
 void
 tsurfDescriptor(const cv::Mat& integral, const Eigen::Vector2f& centre, float sigma, bool gaussian, float* descriptor);
+
+/** \brief The grey image with everything but one patch replaced by the patch's mean grey: the
+ * input of TSURF on isolated patches (ImageFeatureParameters::tsurf_isolated).
+ * \details The fill is the rounded mean of the masked pixels of `bounds`, so a flat patch gives a
+ * flat image and hence a zero TSURF descriptor whatever surrounds it.
+ * \param[in] grey CV_8U image
+ * \param[in] bounds the patch, inside the image; mask has its size (empty mask = the whole region)
+ * \return a CV_8U image of grey's size
+ * \ingroup features
+ */
+cv::Mat
+isolatedPatchImage(const cv::Mat& grey, const cv::Rect& bounds, const cv::Mat& mask);
 
 /** \brief Mean R, G, B (0–255) of the masked pixels of a BGR image; 0 when no pixel counts.
  * \param[out] rgb 3 values \ingroup features */
