@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <future>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -34,6 +35,7 @@ struct SimulateOptions {
   double speed_mps{0.0};
   double map_resolution_m{0.05};
   std::size_t image_every{1};
+  unsigned threads{2};
   bool no_camera{false};
 };
 
@@ -91,6 +93,7 @@ runSimulate(const SimulateOptions& options)
   parameters.with_camera = !options.no_camera;
   parameters.image_every = options.image_every;
   parameters.lighting = lighting;
+  parameters.camera_threads = options.threads;
   parameters.seed = options.seed;
   parameters.frames = options.frames;
   if (options.duration_s > 0.0)
@@ -127,8 +130,13 @@ runSimulate(const SimulateOptions& options)
             << std::flush;
   const auto start = std::chrono::steady_clock::now();
   std::size_t valid_points = 0;
-  while (!simulator.done()) {
-    simulation::SimulatedFrame frame = simulator.next();
+  // The next frame is simulated while the current one is written (PNG encoding is about a third
+  // of the time with images): one more thread, the same bytes.
+  std::future<simulation::SimulatedFrame> pending = std::async(std::launch::async, [&] { return simulator.next(); });
+  for (std::size_t k = 0; k < count; ++k) {
+    simulation::SimulatedFrame frame = pending.get();
+    if (!simulator.done())
+      pending = std::async(std::launch::async, [&] { return simulator.next(); });
     io::DriveFrame out;
     out.record.index = frame.index;
     out.record.stamp_s = frame.robot.stamp_s;
@@ -149,7 +157,9 @@ runSimulate(const SimulateOptions& options)
                 << ") m, odometry error " << std::setprecision(2)
                 << std::hypot(frame.robot.odometry.x - frame.robot.true_pose.x,
                               frame.robot.odometry.y - frame.robot.true_pose.y)
-                << " m; " << std::setprecision(1) << (frame.index + 1) / std::max(elapsed, 1e-9) << " frames/s\n"
+                << " m; " << std::setprecision(1) << (frame.index + 1) / std::max(elapsed, 1e-9) << " frames/s, "
+                << std::setprecision(2) << elapsed / std::max(frame.robot.stamp_s + 1.0 / options.rate_hz, 1e-9)
+                << " x real time\n"
                 << std::defaultfloat << std::flush;
     }
   }
@@ -190,6 +200,10 @@ setupSimulate(CLI::App& app)
                   "Write the camera image of every n-th frame only (smaller drives; others have no image)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  sim->add_option("--threads", options->threads,
+                  "Threads rendering each camera image (the images do not depend on it); writing runs on one more")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 64u));
   sim->add_flag("--no-camera", options->no_camera, "LiDAR only: no images (over 100x faster, see docs/simulation.md)");
   sim->footer(R"(Writes DRIVE/drive.yaml (classes, calibration, setting, seed), frames.csv (true pose and
 odometry per frame), frames/NNNNNN.pcd (29 x 59 organized cloud with the true class per point),

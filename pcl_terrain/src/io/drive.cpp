@@ -129,7 +129,9 @@ void
 writePng(const std::string& path, const cv::Mat& image)
 {
   writeAtomically(path, [&](const std::string& temporary) {
-    if (!cv::imwrite(temporary, image, {cv::IMWRITE_PNG_COMPRESSION, 3}))
+    // Run-length strategy (zlib level 1): a camera image in 10 ms instead of 31 ms at level 3,
+    // for 20 % more bytes; label images and the terrain map come out smaller than at level 3.
+    if (!cv::imwrite(temporary, image, {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_RLE}))
       PCL_TERRAIN_THROW(IoError, path << ": cannot write the PNG");
   });
 }

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
+#include <exception>
+#include <mutex>
+#include <thread>
 
 namespace pcl_terrain::simulation {
 
@@ -13,6 +15,8 @@ namespace {
 
 constexpr float deg = 3.14159265358979f / 180.0f;
 constexpr float max_distance_m = 60.0f;
+// World::occluded() stops a shadow ray once it is above the tallest obstacle anyway.
+constexpr float shadow_length_m = 80.0f;
 constexpr float lamp_spacing_m = 12.0f;
 constexpr float lamp_height_m = 5.0f;
 
@@ -78,7 +82,51 @@ cell(float value)
   return static_cast<std::uint32_t>(static_cast<std::int32_t>(std::floor(value)));
 }
 
+constexpr float mask_cell_m = 0.5f;
+
 } // namespace
+
+CameraRenderer::OcclusionMask
+CameraRenderer::occlusionMask(const Eigen::Vector3f& toward_light) const
+{
+  OcclusionMask mask;
+  const Eigen::Vector2f lo = world_.map_min, hi = world_.map_max;
+  mask.origin = lo;
+  mask.cols = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / mask_cell_m)));
+  mask.rows = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / mask_cell_m)));
+  mask.cells.assign(static_cast<std::size_t>(mask.cols) * static_cast<std::size_t>(mask.rows), 0);
+  if (!(toward_light.z() > 0.0f))
+    return mask;
+  const float ground_z = 0.0f;
+  for (const Obstacle& ob : world_.obstacles) {
+    // The obstacle's bounds, swept along the light's cast onto the ground in steps of half a
+    // cell: every ground point whose ray toward the light meets the obstacle lies in the sweep.
+    const float radius = (ob.shape == Shape::box ? 0.5f * ob.size.norm() : ob.size.x()) + 0.5f * mask_cell_m;
+    const float reach = std::max(ob.z_max_m - ground_z, 0.0f) / toward_light.z();
+    const Eigen::Vector2f cast = -reach * toward_light.head<2>();
+    const int steps = static_cast<int>(std::ceil(cast.norm() / (0.5f * mask_cell_m)));
+    for (int k = 0; k <= steps; ++k) {
+      const Eigen::Vector2f centre = ob.centre + (steps > 0 ? static_cast<float>(k) / static_cast<float>(steps) : 0.0f) * cast;
+      const int c0 = std::max(0, static_cast<int>(std::floor((centre.x() - radius - lo.x()) / mask_cell_m)));
+      const int c1 = std::min(mask.cols - 1, static_cast<int>(std::floor((centre.x() + radius - lo.x()) / mask_cell_m)));
+      const int r0 = std::max(0, static_cast<int>(std::floor((centre.y() - radius - lo.y()) / mask_cell_m)));
+      const int r1 = std::min(mask.rows - 1, static_cast<int>(std::floor((centre.y() + radius - lo.y()) / mask_cell_m)));
+      for (int r = r0; r <= r1; ++r)
+        for (int c = c0; c <= c1; ++c)
+          mask.cells[static_cast<std::size_t>(r * mask.cols + c)] = 1;
+    }
+  }
+  return mask;
+}
+
+bool
+CameraRenderer::OcclusionMask::mayBeOccluded(float x, float y) const
+{
+  const float gx = (x - origin.x()) / mask_cell_m, gy = (y - origin.y()) / mask_cell_m;
+  if (!(gx >= 0.0f && gy >= 0.0f && gx < static_cast<float>(cols) && gy < static_cast<float>(rows)))
+    return true; // outside the map: no shortcut
+  return cells[static_cast<std::size_t>(static_cast<int>(gy) * cols + static_cast<int>(gx))] != 0;
+}
 
 std::string
 lightingName(Lighting lighting)
@@ -110,6 +158,19 @@ CameraRenderer::CameraRenderer(const World& world, const CameraModel& camera, Li
 : world_(world), camera_(camera), lighting_(lighting)
 {
   camera_.validate();
+  sky_mask_ = occlusionMask(Eigen::Vector3f::UnitZ());
+  sun_mask_ = occlusionMask(lightFor(lighting_, 0.0).sun_direction);
+  // Patches of one class differ in brightness and hue: one base colour per region (index region + 1).
+  const std::uint32_t seed = world_.texture_seed;
+  for (int region = -1; region < static_cast<int>(world_.regions.size()); ++region) {
+    const int class_index = region < 0 ? world_.default_class : world_.regions[static_cast<std::size_t>(region)].class_index;
+    const auto r = static_cast<std::uint32_t>(region + 1);
+    Eigen::Vector3f base = toLinear(world_.materials[static_cast<std::size_t>(class_index)].colour) *
+                           (1.0f + 0.24f * (hashUnit(seed, r, 21u) - 0.5f));
+    base += 0.06f * Eigen::Vector3f(hashUnit(seed, r, 22u) - 0.5f, hashUnit(seed, r, 23u) - 0.5f,
+                                    hashUnit(seed, r, 24u) - 0.5f);
+    patch_colours_.push_back(base);
+  }
   rays_camera_.reserve(static_cast<std::size_t>(camera_.width) * static_cast<std::size_t>(camera_.height));
   for (int v = 0; v < camera_.height; ++v)
     for (int u = 0; u < camera_.width; ++u)
@@ -120,13 +181,8 @@ Eigen::Vector3f
 CameraRenderer::groundColour(int class_index, int region, float x, float y) const
 {
   const Material& m = world_.materials[static_cast<std::size_t>(class_index)];
-  const auto r = static_cast<std::uint32_t>(region + 1);
-  const std::uint32_t seed = world_.texture_seed;
   const float var = m.colour_variation;
-  // Patches of one class differ in brightness and hue.
-  Eigen::Vector3f base = toLinear(m.colour) * (1.0f + 0.24f * (hashUnit(seed, r, 21u) - 0.5f));
-  base += 0.06f * Eigen::Vector3f(hashUnit(seed, r, 22u) - 0.5f, hashUnit(seed, r, 23u) - 0.5f,
-                                  hashUnit(seed, r, 24u) - 0.5f);
+  Eigen::Vector3f base = patch_colours_[static_cast<std::size_t>(region + 1)];
   float g = 1.0f;
   const float s = m.scale_m;
   switch (m.relief) {
@@ -172,25 +228,59 @@ CameraRenderer::groundColour(int class_index, int region, float x, float y) cons
 CameraImage
 CameraRenderer::render(const Eigen::Isometry3d& world_T_camera, double stamp_s, std::uint32_t seed) const
 {
-  const Light light = lightFor(lighting_, stamp_s);
   CameraImage out;
   out.image.create(camera_.height, camera_.width, CV_8UC3);
   out.labels.create(camera_.height, camera_.width, CV_8UC1);
+  const unsigned threads = std::min(threads_, static_cast<unsigned>(camera_.height));
+  if (threads <= 1) {
+    renderRows(world_T_camera, stamp_s, seed, 0, camera_.height, out);
+    return out;
+  }
+  // Bands of rows: each pixel's noise depends only on (seed, pixel), so the bands are independent.
+  std::vector<std::thread> workers;
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  for (unsigned k = 0; k < threads; ++k) {
+    const int v0 = camera_.height * static_cast<int>(k) / static_cast<int>(threads);
+    const int v1 = camera_.height * static_cast<int>(k + 1) / static_cast<int>(threads);
+    workers.emplace_back([&, v0, v1] {
+      try {
+        renderRows(world_T_camera, stamp_s, seed, v0, v1, out);
+      }
+      catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        failure = std::current_exception();
+      }
+    });
+  }
+  for (std::thread& worker : workers)
+    worker.join();
+  if (failure)
+    std::rethrow_exception(failure);
+  return out;
+}
+
+void
+CameraRenderer::setThreads(unsigned threads)
+{
+  if (threads == 0)
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::simulation::CameraRenderer::setThreads] threads = 0; expected >= 1");
+  threads_ = threads;
+}
+
+void
+CameraRenderer::renderRows(const Eigen::Isometry3d& world_T_camera, double stamp_s, std::uint32_t seed, int v0,
+                           int v1, CameraImage& out) const
+{
+  const Light light = lightFor(lighting_, stamp_s);
   const Eigen::Matrix3f world_R_camera = world_T_camera.linear().cast<float>();
   const Eigen::Vector3f origin = world_T_camera.translation().cast<float>();
-  std::mt19937 rng(seed);
-  std::normal_distribution<float> normal(0.0f, 1.0f);
   const bool sun = light.sun_colour.squaredNorm() > 0.0f;
-  // A shadow ray need not go farther than where it passes above the tallest obstacle.
-  float top = 0.0f;
-  for (const Obstacle& ob : world_.obstacles)
-    top = std::max(top, ob.z_max_m);
-  const float shadow_length = sun ? std::min(80.0f, top / std::max(light.sun_direction.z(), 0.05f) + 0.1f) : 0.0f;
 
-  std::size_t i = 0;
-  for (int v = 0; v < camera_.height; ++v) {
+  for (int v = v0; v < v1; ++v) {
     auto* bgr = out.image.ptr<cv::Vec3b>(v);
     auto* label = out.labels.ptr<std::uint8_t>(v);
+    std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(camera_.width);
     for (int u = 0; u < camera_.width; ++u, ++i) {
       const Eigen::Vector3f ray = world_R_camera * rays_camera_[i];
       const WorldHit hit = world_.castRay(origin, ray, max_distance_m);
@@ -224,11 +314,17 @@ CameraRenderer::render(const Eigen::Isometry3d& world_T_camera, double stamp_s, 
         }
         const Eigen::Vector3f lift = hit.point + 0.01f * hit.normal;
         // Sky visibility: under a roof only light from the sides arrives.
-        const float sky_view = world_.occluded(lift, Eigen::Vector3f::UnitZ(), 20.0f) ? 0.45f : 1.0f;
+        // Ground points far from every obstacle skip the occlusion rays (the masks).
+        const bool on_ground = hit.obstacle < 0;
+        const float sky_view = (!on_ground || sky_mask_.mayBeOccluded(hit.point.x(), hit.point.y())) &&
+                                       world_.occluded(lift, Eigen::Vector3f::UnitZ(), 20.0f)
+                                   ? 0.45f
+                                   : 1.0f;
         Eigen::Vector3f irradiance = light.ambient * sky_view * (0.75f + 0.25f * std::max(hit.normal.z(), 0.0f));
         if (sun) {
           const float n_dot_l = hit.normal.dot(light.sun_direction);
-          if (n_dot_l > 0.0f && !world_.occluded(lift, light.sun_direction, shadow_length))
+          if (n_dot_l > 0.0f && !((!on_ground || sun_mask_.mayBeOccluded(hit.point.x(), hit.point.y())) &&
+                                  world_.occluded(lift, light.sun_direction, shadow_length_m)))
             irradiance += light.sun_colour * n_dot_l;
         }
         if (light.lamps) {
@@ -246,14 +342,16 @@ CameraRenderer::render(const Eigen::Isometry3d& world_T_camera, double stamp_s, 
         colour = albedo.cwiseProduct(irradiance);
         label[u] = static_cast<std::uint8_t>(hit.label);
       }
-      const float n = light.noise * normal(rng);
+      // Sensor noise, approximately normal (Irwin–Hall of three hashes, variance 1), per pixel.
+      const auto pixel = static_cast<std::uint32_t>(i);
+      const float n = light.noise * 2.0f *
+                      (hashUnit(seed, pixel, 51u) + hashUnit(seed, pixel, 52u) + hashUnit(seed, pixel, 53u) - 1.5f);
       for (int c = 0; c < 3; ++c) {
         const float value = std::clamp(colour[c] + n, 0.0f, 1.0f);
-        bgr[u][2 - c] = static_cast<std::uint8_t>(std::lround(255.0f * value));
+        bgr[u][2 - c] = static_cast<std::uint8_t>(255.0f * value + 0.5f);
       }
     }
   }
-  return out;
 }
 
 } // namespace pcl_terrain::simulation

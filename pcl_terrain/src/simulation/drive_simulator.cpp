@@ -43,8 +43,10 @@ DriveSimulator::DriveSimulator(const World& world, Trajectory trajectory, DriveS
   if (parameters_.image_every == 0)
     PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::simulation::DriveSimulator] image_every = 0; expected >= 1");
   parameters_.camera.camera_T_lidar = parameters_.rig.cameraTLidar();
-  if (parameters_.with_camera)
+  if (parameters_.with_camera) {
     renderer_ = std::make_unique<CameraRenderer>(world_, parameters_.camera, parameters_.lighting);
+    renderer_->setThreads(parameters_.camera_threads);
+  }
   if (parameters_.frames > 0) {
     frame_count_ = parameters_.frames;
   }

@@ -136,19 +136,6 @@ intersectObstacle(const Obstacle& obstacle, const Eigen::Vector2f& cos_sin, cons
 } // namespace
 
 float
-hashUnit(std::uint32_t a, std::uint32_t b, std::uint32_t c)
-{
-  // Three rounds of a murmur-style finaliser over the mixed inputs.
-  std::uint32_t h = a * 0x9E3779B1u ^ (b + 0x7F4A7C15u) * 0x85EBCA77u ^ (c + 0x165667B1u) * 0xC2B2AE3Du;
-  h ^= h >> 16;
-  h *= 0x7FEB352Du;
-  h ^= h >> 15;
-  h *= 0x846CA68Bu;
-  h ^= h >> 16;
-  return static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
-}
-
-float
 valueNoise(float x, float y, std::uint32_t salt)
 {
   const float fx = std::floor(x), fy = std::floor(y);
@@ -210,12 +197,75 @@ World::classNames() const
 namespace {
 constexpr float obstacle_cell_m = 2.0f;
 
-float
-boundingRadius(const Obstacle& obstacle)
+/** Half the extent in x and y of the obstacle's footprint (a long wall covers few cells). */
+Eigen::Vector2f
+halfExtent(const Obstacle& obstacle, const Eigen::Vector2f& cos_sin)
 {
-  return obstacle.shape == Shape::box ? 0.5f * obstacle.size.norm() : obstacle.size.x();
+  if (obstacle.shape == Shape::cylinder)
+    return Eigen::Vector2f::Constant(obstacle.size.x());
+  const float c = std::abs(cos_sin.x()), s = std::abs(cos_sin.y());
+  const Eigen::Vector2f h = 0.5f * obstacle.size;
+  return {c * h.x() + s * h.y(), s * h.x() + c * h.y()};
+}
+
+constexpr float region_cell_m = 1.0f;
+
+/** Whether the closed square [lo, lo + side]² lies inside the polygon: its corners are inside and
+ * no polygon edge touches its sides (conservative: a polygon edge on a side gives false). */
+bool
+squareInPolygon(const std::vector<Eigen::Vector2f>& polygon, const Eigen::Vector2f& lo, float side)
+{
+  const Eigen::Vector2f corners[4] = {lo, lo + Eigen::Vector2f(side, 0.0f), lo + Eigen::Vector2f(side, side),
+                                      lo + Eigen::Vector2f(0.0f, side)};
+  for (const Eigen::Vector2f& c : corners)
+    if (!pointInPolygon(polygon, c.x(), c.y()))
+      return false;
+  for (std::size_t i = 0; i < polygon.size(); ++i)
+    for (int k = 0; k < 4; ++k)
+      if (segmentsIntersect(polygon[i], polygon[(i + 1) % polygon.size()], corners[k], corners[(k + 1) % 4]))
+        return false;
+  return true;
 }
 } // namespace
+
+void
+World::buildRegionGrid()
+{
+  region_cells_.clear();
+  region_cell_covered_.clear();
+  region_grid_cols_ = region_grid_rows_ = 0;
+  if (regions.empty())
+    return;
+  Eigen::Vector2f lo(infinity, infinity), hi(-infinity, -infinity);
+  for (const Eigen::Vector4f& b : region_bounds_) {
+    lo = lo.cwiseMin(b.head<2>());
+    hi = hi.cwiseMax(b.tail<2>());
+  }
+  region_grid_origin_ = lo;
+  region_grid_cols_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / region_cell_m)));
+  region_grid_rows_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / region_cell_m)));
+  const std::size_t cells = static_cast<std::size_t>(region_grid_cols_) * static_cast<std::size_t>(region_grid_rows_);
+  region_cells_.assign(cells, {});
+  region_cell_covered_.assign(cells, 0);
+  for (int row = 0; row < region_grid_rows_; ++row)
+    for (int col = 0; col < region_grid_cols_; ++col) {
+      const Eigen::Vector2f cell_lo = lo + region_cell_m * Eigen::Vector2f(static_cast<float>(col), static_cast<float>(row));
+      const Eigen::Vector2f cell_hi = cell_lo + Eigen::Vector2f::Constant(region_cell_m);
+      const std::size_t index = static_cast<std::size_t>(row * region_grid_cols_ + col);
+      std::vector<int>& candidates = region_cells_[index];
+      // From the top (painted last) down: once a region covers the whole cell, those below never show.
+      for (std::size_t r = regions.size(); r-- > 0;) {
+        const Eigen::Vector4f& b = region_bounds_[r];
+        if (b[0] > cell_hi.x() || b[1] > cell_hi.y() || b[2] < cell_lo.x() || b[3] < cell_lo.y())
+          continue;
+        candidates.push_back(static_cast<int>(r));
+        if (squareInPolygon(regions[r].polygon, cell_lo, region_cell_m)) {
+          region_cell_covered_[index] = 1;
+          break;
+        }
+      }
+    }
+}
 
 void
 World::buildObstacleGrid()
@@ -223,15 +273,18 @@ World::buildObstacleGrid()
   grid_cells_.clear();
   grid_cols_ = grid_rows_ = 0;
   yaw_cos_sin_.clear();
-  for (const Obstacle& ob : obstacles)
+  obstacle_top_ = -infinity;
+  for (const Obstacle& ob : obstacles) {
     yaw_cos_sin_.emplace_back(std::cos(ob.yaw_rad), std::sin(ob.yaw_rad));
+    obstacle_top_ = std::max(obstacle_top_, ob.z_max_m);
+  }
   if (obstacles.empty())
     return;
   Eigen::Vector2f lo(infinity, infinity), hi(-infinity, -infinity);
-  for (const Obstacle& ob : obstacles) {
-    const float r = boundingRadius(ob);
-    lo = lo.cwiseMin(ob.centre - Eigen::Vector2f::Constant(r));
-    hi = hi.cwiseMax(ob.centre + Eigen::Vector2f::Constant(r));
+  for (std::size_t o = 0; o < obstacles.size(); ++o) {
+    const Eigen::Vector2f h = halfExtent(obstacles[o], yaw_cos_sin_[o]);
+    lo = lo.cwiseMin(obstacles[o].centre - h);
+    hi = hi.cwiseMax(obstacles[o].centre + h);
   }
   grid_origin_ = lo;
   grid_cols_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / obstacle_cell_m)));
@@ -239,15 +292,22 @@ World::buildObstacleGrid()
   grid_cells_.assign(static_cast<std::size_t>(grid_cols_) * static_cast<std::size_t>(grid_rows_), {});
   for (std::size_t o = 0; o < obstacles.size(); ++o) {
     const Obstacle& ob = obstacles[o];
-    const float r = boundingRadius(ob);
-    const int c0 = std::clamp(static_cast<int>(std::floor((ob.centre.x() - r - lo.x()) / obstacle_cell_m)), 0, grid_cols_ - 1);
-    const int c1 = std::clamp(static_cast<int>(std::floor((ob.centre.x() + r - lo.x()) / obstacle_cell_m)), 0, grid_cols_ - 1);
-    const int r0 = std::clamp(static_cast<int>(std::floor((ob.centre.y() - r - lo.y()) / obstacle_cell_m)), 0, grid_rows_ - 1);
-    const int r1 = std::clamp(static_cast<int>(std::floor((ob.centre.y() + r - lo.y()) / obstacle_cell_m)), 0, grid_rows_ - 1);
+    const Eigen::Vector2f h = halfExtent(ob, yaw_cos_sin_[o]);
+    const int c0 = std::clamp(static_cast<int>(std::floor((ob.centre.x() - h.x() - lo.x()) / obstacle_cell_m)), 0, grid_cols_ - 1);
+    const int c1 = std::clamp(static_cast<int>(std::floor((ob.centre.x() + h.x() - lo.x()) / obstacle_cell_m)), 0, grid_cols_ - 1);
+    const int r0 = std::clamp(static_cast<int>(std::floor((ob.centre.y() - h.y() - lo.y()) / obstacle_cell_m)), 0, grid_rows_ - 1);
+    const int r1 = std::clamp(static_cast<int>(std::floor((ob.centre.y() + h.y() - lo.y()) / obstacle_cell_m)), 0, grid_rows_ - 1);
     for (int row = r0; row <= r1; ++row)
       for (int col = c0; col <= c1; ++col)
         grid_cells_[static_cast<std::size_t>(row * grid_cols_ + col)].push_back(static_cast<int>(o));
   }
+}
+
+float
+World::aboveObstacles(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction) const
+{
+  // A rising ray above the tallest obstacle meets none further on.
+  return direction.z() > 0.0f ? std::max(0.0f, (obstacle_top_ - origin.z()) / direction.z()) : infinity;
 }
 
 template <typename Visit>
@@ -350,6 +410,7 @@ World::finalize()
     const float z = std::sqrt(-2.0f * std::log(u1)) * std::cos(6.2831853f * u2);
     patch_reflectance_.push_back(std::clamp(m.reflectance_mean + m.patch_sigma * z, 0.01f, 0.99f));
   }
+  buildRegionGrid();
   for (std::size_t o = 0; o < obstacles.size(); ++o) {
     const Obstacle& ob = obstacles[o];
     const std::string p = "obstacles[" + std::to_string(o) + "].";
@@ -386,10 +447,19 @@ World::finalize()
 int
 World::regionAt(float x, float y) const
 {
-  for (std::size_t r = regions.size(); r-- > 0;) {
+  const float gx = (x - region_grid_origin_.x()) / region_cell_m, gy = (y - region_grid_origin_.y()) / region_cell_m;
+  // Outside the grid no region can contain the point (the grid spans every region's bounds).
+  if (!(gx >= 0.0f && gy >= 0.0f && gx < static_cast<float>(region_grid_cols_) && gy < static_cast<float>(region_grid_rows_)))
+    return -1;
+  const std::size_t index = static_cast<std::size_t>(static_cast<int>(gy) * region_grid_cols_ + static_cast<int>(gx));
+  const std::vector<int>& candidates = region_cells_[index];
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const auto r = static_cast<std::size_t>(candidates[k]);
+    if (k + 1 == candidates.size() && region_cell_covered_[index])
+      return candidates[k];
     const Eigen::Vector4f& b = region_bounds_[r];
     if (x >= b[0] && y >= b[1] && x <= b[2] && y <= b[3] && pointInPolygon(regions[r].polygon, x, y))
-      return static_cast<int>(r);
+      return candidates[k];
   }
   return -1;
 }
@@ -440,11 +510,19 @@ World::castRay(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, 
 {
   WorldHit hit;
   hit.range = infinity;
-  traverse(origin, direction, max_range_m, [&](const std::vector<int>& candidates) {
+  // The ground first: obstacles behind it need not be tested, which spares most of the grid walk.
+  float ground = infinity;
+  if (direction.z() < 0.0f && origin.z() > 0.0f) {
+    const float t = -origin.z() / direction.z();
+    if (t <= max_range_m)
+      ground = t;
+  }
+  const float limit = std::min({max_range_m, ground, aboveObstacles(origin, direction)});
+  traverse(origin, direction, limit, [&](const std::vector<int>& candidates) {
     for (const int o : candidates) {
       Eigen::Vector3f normal;
       const float t = intersectObstacle(obstacles[static_cast<std::size_t>(o)], yaw_cos_sin_[static_cast<std::size_t>(o)], origin, direction, normal);
-      if (t < hit.range && t <= max_range_m) {
+      if (t < hit.range && t <= limit) {
         hit.range = t;
         hit.obstacle = o;
         hit.normal = normal;
@@ -452,16 +530,12 @@ World::castRay(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, 
     }
     return hit.range;
   });
-  if (direction.z() < 0.0f && origin.z() > 0.0f) {
-    const float t = -origin.z() / direction.z();
-    if (t < hit.range && t <= max_range_m) {
-      hit.range = t;
-      hit.obstacle = -1;
-      hit.normal = Eigen::Vector3f::UnitZ();
-    }
+  if (hit.obstacle < 0) {
+    if (ground == infinity)
+      return hit;
+    hit.range = ground;
+    hit.normal = Eigen::Vector3f::UnitZ();
   }
-  if (hit.range == infinity)
-    return hit;
   hit.point = origin + hit.range * direction;
   if (hit.obstacle >= 0) {
     hit.label = obstacleLabel();
@@ -478,10 +552,11 @@ bool
 World::occluded(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float max_range_m) const
 {
   bool blocked = false;
-  traverse(origin, direction, max_range_m, [&](const std::vector<int>& candidates) {
+  const float limit = std::min(max_range_m, aboveObstacles(origin, direction));
+  traverse(origin, direction, limit, [&](const std::vector<int>& candidates) {
     Eigen::Vector3f normal;
     for (const int o : candidates)
-      if (intersectObstacle(obstacles[static_cast<std::size_t>(o)], yaw_cos_sin_[static_cast<std::size_t>(o)], origin, direction, normal) < max_range_m) {
+      if (intersectObstacle(obstacles[static_cast<std::size_t>(o)], yaw_cos_sin_[static_cast<std::size_t>(o)], origin, direction, normal) < limit) {
         blocked = true;
         return 0.0f;
       }

@@ -33,11 +33,8 @@ loop()
 
 /** Frames of a lap, simulated one after another (the simulator restarts after a lap). */
 void
-simulateDrive(benchmark::State& state, bool camera, Lighting lighting)
+simulateDrive(benchmark::State& state, DriveSimulationParameters p)
 {
-  DriveSimulationParameters p;
-  p.with_camera = camera;
-  p.lighting = lighting;
   auto simulator = std::make_unique<DriveSimulator>(campus(), loop(), p);
   for (auto _ : state) {
     if (simulator->done())
@@ -48,21 +45,45 @@ simulateDrive(benchmark::State& state, bool camera, Lighting lighting)
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  // Seconds of computing per second of driving: below 1 the simulation is faster than the drive.
+  state.counters["x_real_time"] = benchmark::Counter(static_cast<double>(state.iterations()) / p.robot.rate_hz,
+                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+DriveSimulationParameters
+parameters(bool camera, Lighting lighting)
+{
+  DriveSimulationParameters p;
+  p.with_camera = camera;
+  p.lighting = lighting;
+  return p;
 }
 
 void
 BM_LidarOnly(benchmark::State& state)
 {
-  simulateDrive(state, false, Lighting::midday);
+  simulateDrive(state, parameters(false, Lighting::midday));
 }
 BENCHMARK(BM_LidarOnly)->Unit(benchmark::kMicrosecond);
 
 void
 BM_LidarAndCamera(benchmark::State& state)
 {
-  simulateDrive(state, true, static_cast<Lighting>(state.range(0)));
+  simulateDrive(state, parameters(true, static_cast<Lighting>(state.range(0))));
 }
 BENCHMARK(BM_LidarAndCamera)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->ArgName("lighting")->Unit(benchmark::kMillisecond);
+
+/** The FX6 at 16 Hz with the camera at 8 Hz (every 2nd frame), midday, on `threads` render threads. */
+void
+BM_Fx6At16HzCameraAt8Hz(benchmark::State& state)
+{
+  DriveSimulationParameters p = parameters(true, Lighting::midday);
+  p.robot.rate_hz = 16.0;
+  p.image_every = 2;
+  p.camera_threads = static_cast<unsigned>(state.range(0));
+  simulateDrive(state, p);
+}
+BENCHMARK(BM_Fx6At16HzCameraAt8Hz)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void
 BM_ScanSceneFlat(benchmark::State& state)

@@ -70,16 +70,52 @@ public:
   CameraImage
   render(const Eigen::Isometry3d& world_T_camera, double stamp_s, std::uint32_t seed) const;
 
+  /** \brief Renders with `threads` threads, each a band of rows (default 1: the caller's thread).
+   * \details The image is the same for any number of threads (the noise is per pixel). On a
+   * shared machine more threads than free cores gain nothing.
+   * \throws InvalidParameter for 0 */
+  void
+  setThreads(unsigned threads);
+
+  /** \brief Threads render() uses. */
+  unsigned
+  getThreads() const noexcept
+  {
+    return threads_;
+  }
+
   /** \brief The texture colour (linear RGB in [0, 1]) of class `class_index` of region `region`
    * at world (x, y), before lighting. */
   Eigen::Vector3f
   groundColour(int class_index, int region, float x, float y) const;
 
 private:
+  /** Cells of the map (0.5 m) where a ground point's ray toward a light may meet an obstacle. */
+  struct OcclusionMask {
+    Eigen::Vector2f origin{0.0f, 0.0f};
+    int cols{0};
+    int rows{0};
+    std::vector<std::uint8_t> cells;
+
+    bool
+    mayBeOccluded(float x, float y) const;
+  };
+
+  OcclusionMask
+  occlusionMask(const Eigen::Vector3f& toward_light) const;
+
+  void
+  renderRows(const Eigen::Isometry3d& world_T_camera, double stamp_s, std::uint32_t seed, int v0, int v1,
+             CameraImage& out) const;
+
   const World& world_;
   CameraModel camera_;
   Lighting lighting_;
+  unsigned threads_{1};
   std::vector<Eigen::Vector3f> rays_camera_;
+  std::vector<Eigen::Vector3f> patch_colours_; // per region + 1 (0 = the default ground), before texture
+  OcclusionMask sky_mask_;
+  OcclusionMask sun_mask_;
 };
 
 } // namespace pcl_terrain::simulation

@@ -27,6 +27,7 @@ struct DriveSimulationParameters {
   bool with_camera{true};               ///< render images
   std::size_t image_every{1};           ///< render only every n-th frame (the others have empty images)
   Lighting lighting{Lighting::midday};  ///< §4.6 setting
+  unsigned camera_threads{1};           ///< threads of CameraRenderer::render() (the images do not depend on it)
   std::uint32_t seed{1};                ///< seed of every random draw
   /** \brief Frames to simulate; 0 = the whole trajectory (one lap of a closed one). */
   std::size_t frames{0};

@@ -188,20 +188,35 @@ private:
   void
   buildObstacleGrid();
 
+  void
+  buildRegionGrid();
+
   /** Calls visit(obstacle index) for the obstacles of the grid cells the ray's ground track
    * crosses, nearest cell first, until visit returns a hit range within the current cell. */
+  /** Range beyond which a ray is above every obstacle (infinity unless it rises). */
+  float
+  aboveObstacles(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction) const;
+
   template <typename Visit>
   void
   traverse(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float max_range_m, Visit&& visit) const;
 
   std::vector<Eigen::Vector4f> region_bounds_; // min x, min y, max x, max y
   std::vector<float> patch_reflectance_;
+  // Regions by 1 m cells: the candidates of a cell, topmost first; when covered, the last one
+  // fills the whole cell, so regionAt() needs no polygon test for it.
+  Eigen::Vector2f region_grid_origin_{0.0f, 0.0f};
+  int region_grid_cols_{0};
+  int region_grid_rows_{0};
+  std::vector<std::vector<int>> region_cells_;
+  std::vector<std::uint8_t> region_cell_covered_;
   // Obstacles by 2 m cells of their bounding circles, so that a ray tests only those near its path.
   Eigen::Vector2f grid_origin_{0.0f, 0.0f};
   int grid_cols_{0};
   int grid_rows_{0};
   std::vector<std::vector<int>> grid_cells_;
   std::vector<Eigen::Vector2f> yaw_cos_sin_;
+  float obstacle_top_{0.0f};
 };
 
 /** \brief Whether a closed polygon is simple (no two non-adjacent edges intersect, no repeated
@@ -216,9 +231,20 @@ bool
 pointInPolygon(const std::vector<Eigen::Vector2f>& polygon, float x, float y);
 
 /** \brief A deterministic hash of integers to [0, 1): the noise source of textures and relief.
+ * \details Inline: the renderer calls it several times per pixel.
  * \ingroup simulation */
-float
-hashUnit(std::uint32_t a, std::uint32_t b, std::uint32_t c);
+inline float
+hashUnit(std::uint32_t a, std::uint32_t b, std::uint32_t c)
+{
+  // Three rounds of a murmur-style finaliser over the mixed inputs.
+  std::uint32_t h = a * 0x9E3779B1u ^ (b + 0x7F4A7C15u) * 0x85EBCA77u ^ (c + 0x165667B1u) * 0xC2B2AE3Du;
+  h ^= h >> 16;
+  h *= 0x7FEB352Du;
+  h ^= h >> 15;
+  h *= 0x846CA68Bu;
+  h ^= h >> 16;
+  return static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
+}
 
 /** \brief Smooth value noise in [0, 1] on the unit lattice (smoothstep-interpolated hashUnit).
  * \ingroup simulation */
