@@ -96,6 +96,22 @@ TEST(CameraRenderer, DeterministicAndDarkerAtNight)
   EXPECT_NE(errorMessage<InvalidParameter>([] { parseLighting("noon"); }).find("setting = 'noon'"), std::string::npos);
 }
 
+TEST(CameraRenderer, ThreadsRenderTheSameImage)
+{
+  const World world = io::readWorld(std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/campus_loop.yaml");
+  Eigen::Isometry3d pose = cameraPose(0.7, 25.0);
+  pose.translation() += Eigen::Vector3d(25.0, 19.0, 0.0);
+  CameraRenderer renderer(world, pinhole(), Lighting::midday);
+  const CameraImage one = renderer.render(pose, 0.0, 4);
+  renderer.setThreads(3);
+  EXPECT_EQ(renderer.getThreads(), 3u);
+  const CameraImage three = renderer.render(pose, 0.0, 4);
+  EXPECT_EQ(cv::countNonZero(one.image.reshape(1) != three.image.reshape(1)), 0);
+  EXPECT_EQ(cv::countNonZero(one.labels != three.labels), 0);
+  EXPECT_NE(errorMessage<InvalidParameter>([&] { renderer.setThreads(0); }).find("threads = 0; expected >= 1"),
+            std::string::npos);
+}
+
 TEST(CameraRenderer, RoofCastsAHardShadowAtMidday)
 {
   // Flat asphalt, a roof over x in [2.5, 4] at 2.4 m: its ground is darker than the open ground

@@ -51,10 +51,10 @@ flatReliefWorld(World world)
 }
 
 Eigen::Isometry3f
-poseAt(float x, float y, float yaw, const Eigen::Isometry3d& robot_T_lidar)
+poseAt(float x, float y, float yaw, const Eigen::Isometry3d& robot_T_lidar, float z = 0.0f)
 {
   Eigen::Isometry3d world_T_robot = Eigen::Isometry3d::Identity();
-  world_T_robot.translation() = Eigen::Vector3d(x, y, 0.0);
+  world_T_robot.translation() = Eigen::Vector3d(x, y, z);
   world_T_robot.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return (world_T_robot * robot_T_lidar).cast<float>();
 }
@@ -93,7 +93,8 @@ TEST(LidarSimulator, LabelsAreTheWorldsClassUnderEachPoint)
   int terrain = 0, obstacles = 0;
   for (const Eigen::Vector3f& pose : {Eigen::Vector3f(14.0f, 0.0f, 0.0f), Eigen::Vector3f(40.0f, 9.0f, 1.57f),
                                      Eigen::Vector3f(27.0f, 20.0f, 3.14f), Eigen::Vector3f(9.0f, -3.0f, -1.57f)}) {
-    const Eigen::Isometry3f world_T_lidar = poseAt(pose.x(), pose.y(), pose.z(), rig.robot_T_lidar);
+    const Eigen::Isometry3f world_T_lidar =
+        poseAt(pose.x(), pose.y(), pose.z(), rig.robot_T_lidar, world.groundHeight(pose.x(), pose.y()));
     const LidarScan scan = lidar.scan(world_T_lidar, 3);
     for (std::size_t i = 0; i < scan.labels.size(); ++i) {
       if (scan.labels[i] == no_class)
@@ -108,14 +109,58 @@ TEST(LidarSimulator, LabelsAreTheWorldsClassUnderEachPoint)
         ++obstacles;
       }
       else {
-        EXPECT_NEAR(p.z(), 0.0f, 1e-4f);
-        EXPECT_EQ(scan.labels[i], world.classAt(p.x(), p.y())) << "at " << p.transpose();
+        // On the ground (the loop has a ramp, a plateau and a kerb): at its height, or on a step's face.
+        const Eigen::Vector3f origin = world_T_lidar.translation();
+        const WorldHit hit = world.castRay(origin, (p - origin).normalized());
+        EXPECT_EQ(hit.obstacle, -1);
+        EXPECT_NEAR(hit.range, (p - origin).norm(), 1e-3f);
+        if (hit.normal.z() > 0.5f) {
+          EXPECT_NEAR(p.z(), world.groundHeight(p.x(), p.y()), 1e-4f);
+          EXPECT_EQ(scan.labels[i], world.classAt(p.x(), p.y())) << "at " << p.transpose();
+        }
         ++terrain;
       }
     }
   }
   EXPECT_GT(terrain, 4000);
   EXPECT_GT(obstacles, 50);
+}
+
+TEST(LidarSimulator, PointsOnAKerbTopHaveTheKerbHeight)
+{
+  // Road z = 0, a sidewalk 12 cm high from x = 2 m on (beyond the LiDAR's reach); the LiDAR
+  // 0.5 m above the road at x = 0, looking east and down.
+  World world = World::flat(0);
+  Elevation sidewalk;
+  sidewalk.polygon = {{2, -20}, {20, -20}, {20, 20}, {2, 20}};
+  sidewalk.height_m = 0.12f;
+  world.elevations = {sidewalk};
+  world = flatReliefWorld(world);
+  const LidarSimulator lidar(world, exactModel(LidarModel::angularGrid()));
+  const Eigen::Isometry3f world_T_lidar = poseAt(0.0f, 0.0f, 0.0f, SensorRig().robot_T_lidar);
+  const LidarScan scan = lidar.scan(world_T_lidar, 5);
+  int on_top = 0, on_road = 0, on_face = 0;
+  for (std::size_t i = 0; i < scan.labels.size(); ++i) {
+    if (scan.kinds[i] != ReturnKind::valid)
+      continue;
+    const Eigen::Vector3f p = world_T_lidar * scan.cloud[i].getVector3fMap();
+    if (p.x() > 2.0f + 1e-3f) {
+      EXPECT_NEAR(p.z(), 0.12f, 1e-4f) << p.transpose();
+      ++on_top;
+    }
+    else if (p.x() < 2.0f - 1e-3f) {
+      EXPECT_NEAR(p.z(), 0.0f, 1e-4f) << p.transpose();
+      ++on_road;
+    }
+    else {
+      EXPECT_GE(p.z(), -1e-4f);
+      EXPECT_LE(p.z(), 0.12f + 1e-4f);
+      ++on_face;
+    }
+  }
+  EXPECT_GT(on_top, 200);
+  EXPECT_GT(on_road, 200);
+  EXPECT_GT(on_face, 0);
 }
 
 TEST(LidarSimulator, DeterministicForASeed)

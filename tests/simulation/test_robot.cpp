@@ -105,6 +105,25 @@ TEST(RobotSimulator, ShakesHarderOnCobblestonesThanOnAsphalt)
   EXPECT_NEAR(asphalt, RobotParameters{}.shake_pitch_rad, 0.4 * RobotParameters{}.shake_pitch_rad);
 }
 
+TEST(RobotSimulator, StandsOnASlopeWithItsNoseUp)
+{
+  World world = World::flat(0);
+  Elevation ramp;
+  ramp.polygon = {{-20, -20}, {20, -20}, {20, 20}, {-20, 20}};
+  ramp.slope = {0.1f, 0.0f};
+  world.elevations = {ramp};
+  world.finalize();
+  RobotParameters still;
+  still.shake_pitch_rad = still.shake_roll_rad = 0.0;
+  RobotSimulator robot(world, Trajectory({{5.0, 0.0}, {15.0, 0.0}}, false), still, 1);
+  const Eigen::Isometry3d& pose = robot.state().world_T_robot;
+  EXPECT_NEAR(pose.translation().z(), 0.5, 1e-6);
+  // Driving east up a 10 % grade: the forward axis rises by atan(0.1), the left axis stays level.
+  const Eigen::Vector3d forward = pose.linear().col(0), left = pose.linear().col(1);
+  EXPECT_NEAR(forward.z(), std::sin(std::atan(0.1)), 1e-6);
+  EXPECT_NEAR(left.z(), 0.0, 1e-6);
+}
+
 TEST(RobotSimulator, DeterministicForASeed)
 {
   const World world = World::flat(0);

@@ -122,6 +122,17 @@ INSTANTIATE_TEST_SUITE_P(
                  4, "unknown obstacle type 'dragon'"},
         BadWorld{"bad_point", "default_class: asphalt\nregions:\n  - class: grass\n    polygon: [[0, 0], [1], [1, 1]]\n",
                  4, "is not a point; expected [x, y]"},
+        BadWorld{"elevation_height", "default_class: asphalt\nregions: []\nelevations:\n  - rectangle: [0, 0, 1, 1]\n"
+                                     "    height: high\n",
+                 5, "elevations[0].height = 'high' is not a number"},
+        BadWorld{"elevation_missing_height", "default_class: asphalt\nregions: []\nelevations:\n  - {rectangle: [0, 0, 1, 1]}\n",
+                 4, "missing key 'height' in elevations[0]"},
+        BadWorld{"elevation_steep", "default_class: asphalt\nregions: []\nelevations:\n  - rectangle: [0, 0, 1, 1]\n"
+                                    "    height: 0\n    slope: [2, 0]\n",
+                 6, "elevations[0].slope has a grade of 2"},
+        BadWorld{"elevation_key", "default_class: asphalt\nregions: []\nelevations:\n  - {rectangle: [0, 0, 1, 1], height: 0, "
+                                  "tilt: 3}\n",
+                 4, "unknown key 'tilt' in elevations[0]"},
         BadWorld{"syntax", "default_class: asphalt\nregions: [\n", 3, ""}),
     [](const auto& test_info) { return std::string(test_info.param.name); });
 
@@ -151,6 +162,82 @@ TEST(WorldCastRay, GroundAtTheAnalyticRange)
   EXPECT_NEAR(hit.point.x(), 0.5f / std::tan(angle), 1e-5f);
   EXPECT_EQ(hit.label, 0);
   EXPECT_EQ(hit.obstacle, -1);
+}
+
+/** A flat asphalt world with one elevation. */
+World
+elevated(const Elevation& elevation)
+{
+  World world = World::flat(0);
+  world.elevations = {elevation};
+  world.finalize();
+  return world;
+}
+
+TEST(WorldCastRay, SlopeAtTheAnalyticRange)
+{
+  // z = 0.1 · x over x in [0, 20]: a 10 % grade rising east from the origin.
+  Elevation ramp;
+  ramp.polygon = {{0, -10}, {20, -10}, {20, 10}, {0, 10}};
+  ramp.slope = {0.1f, 0.0f};
+  const World world = elevated(ramp);
+  EXPECT_FLOAT_EQ(world.groundHeight(5.0f, 3.0f), 0.5f);
+  // Level at 1 m: meets the ramp where 0.1 x = 1.
+  const WorldHit level = world.castRay({0.0f, 0.0f, 1.0f}, Eigen::Vector3f::UnitX());
+  EXPECT_NEAR(level.range, 10.0f, 1e-4f);
+  EXPECT_NEAR(level.point.z(), 1.0f, 1e-4f);
+  const Eigen::Vector3f up = Eigen::Vector3f(-0.1f, 0.0f, 1.0f).normalized();
+  EXPECT_NEAR(level.normal.dot(up), 1.0f, 1e-5f);
+  // 25° down from 0.5 m at x = 1: 0.5 + 0.1 − t sin a = 0.1 (1 + t cos a)  ⇒  t = 0.5 / (sin a + 0.1 cos a).
+  const float a = 25.0f * 3.14159265f / 180.0f;
+  const WorldHit down = world.castRay({1.0f, 0.0f, 0.6f}, {std::cos(a), 0.0f, -std::sin(a)});
+  EXPECT_NEAR(down.range, 0.5f / (std::sin(a) + 0.1f * std::cos(a)), 1e-4f);
+  EXPECT_EQ(down.label, 0);
+}
+
+TEST(WorldCastRay, KerbTopHasItsHeightAndItsFaceStopsLowRays)
+{
+  // A sidewalk 12 cm above the road for x in [2, 10].
+  Elevation sidewalk;
+  sidewalk.polygon = {{2, -5}, {10, -5}, {10, 5}, {2, 5}};
+  sidewalk.height_m = 0.12f;
+  const World world = elevated(sidewalk);
+  EXPECT_FLOAT_EQ(world.groundHeight(5.0f, 0.0f), 0.12f);
+  EXPECT_FLOAT_EQ(world.groundHeight(1.0f, 0.0f), 0.0f);
+  const WorldHit top = world.castRay({5.0f, 0.0f, 1.0f}, -Eigen::Vector3f::UnitZ());
+  EXPECT_NEAR(top.range, 0.88f, 1e-5f);
+  EXPECT_NEAR(top.point.z(), 0.12f, 1e-5f);
+  // Level at 6 cm from the road: the kerb's face at x = 2, facing back along the ray.
+  const WorldHit face = world.castRay({0.0f, 0.0f, 0.06f}, Eigen::Vector3f::UnitX());
+  EXPECT_NEAR(face.range, 2.0f, 1e-5f);
+  EXPECT_NEAR(face.normal.x(), -1.0f, 1e-6f);
+  EXPECT_EQ(face.obstacle, -1);
+  // Above the kerb it flies on; down onto the road before the kerb it meets z = 0.
+  EXPECT_EQ(world.castRay({0.0f, 0.0f, 0.2f}, Eigen::Vector3f::UnitX()).label, no_class);
+  const WorldHit road = world.castRay({0.0f, 0.0f, 0.5f}, Eigen::Vector3f(1.0f, 0.0f, -1.0f).normalized());
+  EXPECT_NEAR(road.range, 0.5f * std::sqrt(2.0f), 1e-5f);
+}
+
+TEST(WorldReader, ElevationsAndObstaclesStandOnTheGround)
+{
+  const std::string path = writeWorld("elevations", R"(default_class: asphalt
+regions: []
+elevations:
+  - {rectangle: [0, -5, 10, 5], height: 0, slope: [0.05, 0], origin: [0, 0]}
+  - {rectangle: [10, -5, 20, 5], height: 0.5}
+obstacles:
+  - {type: bench, centre: [15, 0]}
+)");
+  const World world = io::readWorld(path);
+  ASSERT_EQ(world.elevations.size(), 2u);
+  EXPECT_FLOAT_EQ(world.groundHeight(4.0f, 0.0f), 0.2f);
+  EXPECT_FLOAT_EQ(world.groundHeight(15.0f, 0.0f), 0.5f);
+  EXPECT_FLOAT_EQ(world.obstacles[0].z_min_m, 0.5f);
+  EXPECT_FLOAT_EQ(world.obstacles[0].z_max_m, 0.95f);
+  // The ramp meets the plateau without a step: a level ray at 0.49 m grazes onto it, no face.
+  const WorldHit hit = world.castRay({0.0f, 0.0f, 0.49f}, Eigen::Vector3f::UnitX());
+  EXPECT_NEAR(hit.range, 9.8f, 1e-3f);
+  EXPECT_GT(hit.normal.z(), 0.99f);
 }
 
 TEST(WorldCastRay, RotatedBoxAndCylinder)

@@ -234,12 +234,10 @@ public:
     fail(node, "unknown class '" + cls + "'; expected one of " + list);
   }
 
-  void
-  region(const YAML::Node& node, std::size_t index, World& world) const
+  /** The area of a region or elevation: one polygon, or one rectangle per segment of a path. */
+  std::vector<std::vector<Eigen::Vector2f>>
+  area(const YAML::Node& node, const std::string& what) const
   {
-    const std::string what = "regions[" + std::to_string(index) + "]";
-    keys(node, what, {"class", "polygon", "rectangle", "path", "width"});
-    const int cls = classIndex(required(node, "class", what), world, what + ".class");
     const int shapes = (node["polygon"] ? 1 : 0) + (node["rectangle"] ? 1 : 0) + (node["path"] ? 1 : 0);
     if (shapes != 1)
       fail(node, what + " needs exactly one of polygon, rectangle or path (with width)");
@@ -249,9 +247,9 @@ public:
         fail(node["polygon"], what + ".polygon has " + std::to_string(polygon.size()) + " vertices; expected at least 3");
       if (!simulation::isSimplePolygon(polygon))
         fail(node["polygon"], what + ".polygon is self-intersecting or degenerate; expected a simple polygon");
-      world.regions.push_back({cls, std::move(polygon)});
+      return {std::move(polygon)};
     }
-    else if (node["rectangle"]) {
+    if (node["rectangle"]) {
       const YAML::Node r = node["rectangle"];
       if (!r.IsSequence() || r.size() != 4)
         fail(r, what + ".rectangle is not [x_min, y_min, x_max, y_max]");
@@ -259,26 +257,58 @@ public:
       const float x1 = number(r[2], what + ".rectangle"), y1 = number(r[3], what + ".rectangle");
       if (!(x1 > x0 && y1 > y0))
         fail(r, what + ".rectangle is empty; expected x_max > x_min and y_max > y_min");
-      world.regions.push_back({cls, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}});
+      return {{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
     }
-    else {
-      const std::vector<Eigen::Vector2f> path = points(node["path"], what + ".path");
-      if (path.size() < 2)
-        fail(node["path"], what + ".path has " + std::to_string(path.size()) + " points; expected at least 2");
-      const float width = number(required(node, "width", what), what + ".width");
-      if (!(width > 0.0f))
-        fail(node["width"], what + ".width = " + std::to_string(width) + "; expected > 0");
-      // One rectangle per segment, lengthened by half the width at both ends so that corners are covered.
-      for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-        Eigen::Vector2f along = path[i + 1] - path[i];
-        if (along.norm() < 1e-6f)
-          fail(node["path"], what + ".path repeats a point");
-        along.normalize();
-        const Eigen::Vector2f half_along = 0.5f * width * along;
-        const Eigen::Vector2f half_across(-half_along.y(), half_along.x());
-        const Eigen::Vector2f a = path[i] - half_along, b = path[i + 1] + half_along;
-        world.regions.push_back({cls, {a - half_across, b - half_across, b + half_across, a + half_across}});
-      }
+    const std::vector<Eigen::Vector2f> path = points(node["path"], what + ".path");
+    if (path.size() < 2)
+      fail(node["path"], what + ".path has " + std::to_string(path.size()) + " points; expected at least 2");
+    const float width = number(required(node, "width", what), what + ".width");
+    if (!(width > 0.0f))
+      fail(node["width"], what + ".width = " + std::to_string(width) + "; expected > 0");
+    // One rectangle per segment, lengthened by half the width at both ends so that corners are covered.
+    std::vector<std::vector<Eigen::Vector2f>> rectangles;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      Eigen::Vector2f along = path[i + 1] - path[i];
+      if (along.norm() < 1e-6f)
+        fail(node["path"], what + ".path repeats a point");
+      along.normalize();
+      const Eigen::Vector2f half_along = 0.5f * width * along;
+      const Eigen::Vector2f half_across(-half_along.y(), half_along.x());
+      const Eigen::Vector2f a = path[i] - half_along, b = path[i + 1] + half_along;
+      rectangles.push_back({a - half_across, b - half_across, b + half_across, a + half_across});
+    }
+    return rectangles;
+  }
+
+  void
+  region(const YAML::Node& node, std::size_t index, World& world) const
+  {
+    const std::string what = "regions[" + std::to_string(index) + "]";
+    keys(node, what, {"class", "polygon", "rectangle", "path", "width"});
+    const int cls = classIndex(required(node, "class", what), world, what + ".class");
+    for (std::vector<Eigen::Vector2f>& polygon : area(node, what))
+      world.regions.push_back({cls, std::move(polygon)});
+  }
+
+  void
+  elevation(const YAML::Node& node, std::size_t index, World& world) const
+  {
+    const std::string what = "elevations[" + std::to_string(index) + "]";
+    keys(node, what, {"polygon", "rectangle", "path", "width", "height", "slope", "origin"});
+    simulation::Elevation elevation;
+    elevation.height_m = number(required(node, "height", what), what + ".height");
+    if (node["slope"])
+      elevation.slope = point(node["slope"], what + ".slope");
+    if (node["origin"])
+      elevation.origin = point(node["origin"], what + ".origin");
+    if (!(std::abs(elevation.height_m) <= 10.0f))
+      fail(node["height"], what + ".height = " + std::to_string(elevation.height_m) + "; expected within ±10 m");
+    if (!(elevation.slope.norm() <= 1.0f))
+      fail(node["slope"], what + ".slope has a grade of " + std::to_string(elevation.slope.norm()) +
+                              "; expected at most 1 (45°)");
+    for (std::vector<Eigen::Vector2f>& polygon : area(node, what)) {
+      elevation.polygon = std::move(polygon);
+      world.elevations.push_back(elevation);
     }
   }
 
@@ -366,8 +396,8 @@ public:
   {
     if (!root.IsMap())
       fail(root, "a world file is a mapping; expected keys classes, default_class, regions, obstacles, trajectory");
-    keys(root, "the world", {"name", "classes", "default_class", "regions", "obstacles", "trajectory", "map",
-                             "texture_seed"});
+    keys(root, "the world", {"name", "classes", "default_class", "regions", "elevations", "obstacles", "trajectory",
+                             "map", "texture_seed"});
     World w;
     const std::vector<Material> defaults = World::defaultMaterials();
     if (root["classes"]) {
@@ -392,6 +422,13 @@ public:
       fail(regions, "regions is not a list");
     for (std::size_t i = 0; i < regions.size(); ++i)
       region(regions[i], i, w);
+    if (root["elevations"]) {
+      const YAML::Node elevations = root["elevations"];
+      if (!elevations.IsSequence())
+        fail(elevations, "elevations is not a list");
+      for (std::size_t i = 0; i < elevations.size(); ++i)
+        elevation(elevations[i], i, w);
+    }
     if (root["obstacles"]) {
       const YAML::Node obstacles = root["obstacles"];
       if (!obstacles.IsSequence())
@@ -427,6 +464,15 @@ public:
     }
     try {
       w.finalize();
+      // Obstacle heights in the file are above the ground under the obstacle's centre.
+      if (!w.elevations.empty()) {
+        for (Obstacle& ob : w.obstacles) {
+          const float ground = w.groundHeight(ob.centre.x(), ob.centre.y());
+          ob.z_min_m += ground;
+          ob.z_max_m += ground;
+        }
+        w.finalize();
+      }
     }
     catch (const InvalidParameter& e) {
       fail(root, e.message());

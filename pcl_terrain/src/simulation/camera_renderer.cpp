@@ -97,7 +97,7 @@ CameraRenderer::occlusionMask(const Eigen::Vector3f& toward_light) const
   mask.cells.assign(static_cast<std::size_t>(mask.cols) * static_cast<std::size_t>(mask.rows), 0);
   if (!(toward_light.z() > 0.0f))
     return mask;
-  const float ground_z = 0.0f;
+  const float ground_z = world_.lowestGround();
   for (const Obstacle& ob : world_.obstacles) {
     // The obstacle's bounds, swept along the light's cast onto the ground in steps of half a
     // cell: every ground point whose ray toward the light meets the obstacle lies in the sweep.

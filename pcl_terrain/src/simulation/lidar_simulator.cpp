@@ -107,9 +107,13 @@ LidarSimulator::scan(const Eigen::Isometry3f& world_T_lidar, std::uint32_t seed)
     }
     else {
       const Material& mat = world_.materials[static_cast<std::size_t>(hit.label)];
-      const float sin_grazing = std::max(-ray.z(), 0.05f);
-      Eigen::Vector3f surface_normal = Eigen::Vector3f::UnitZ();
-      if (mat.relief == Relief::grass) {
+      // Grazing angle against the ground plane (tilted on a slope).
+      const float sin_grazing = std::max(-ray.dot(hit.normal), 0.05f);
+      if (hit.normal.z() < 0.5f) {
+        // A kerb's face: the class's reflectance without its relief.
+        cos_incidence = std::max(0.0f, -ray.dot(hit.normal));
+      }
+      else if (mat.relief == Relief::grass) {
         // The blade layer stops the beam after an exponential free path; the path through the
         // layer grows as the beam gets flatter, so grass looks rougher far away.
         const float layer_path = mat.amplitude_m / sin_grazing;
@@ -130,7 +134,7 @@ LidarSimulator::scan(const Eigen::Isometry3f& world_T_lidar, std::uint32_t seed)
         constexpr float step = 0.01f;
         const float dx = world_.reliefHeight(hit.label, q.x() + step, q.y()) - world_.reliefHeight(hit.label, q.x() - step, q.y());
         const float dy = world_.reliefHeight(hit.label, q.x(), q.y() + step) - world_.reliefHeight(hit.label, q.x(), q.y() - step);
-        surface_normal = Eigen::Vector3f(-dx / (2.0f * step), -dy / (2.0f * step), 1.0f).normalized();
+        const Eigen::Vector3f surface_normal = (hit.normal + Eigen::Vector3f(-dx / (2.0f * step), -dy / (2.0f * step), 0.0f)).normalized();
         cos_incidence = std::max(0.0f, -ray.dot(surface_normal));
       }
       const float rho = world_.patchReflectance(hit.region) + mat.reflectance_sigma * n_reflect;

@@ -126,6 +126,8 @@ RobotParameters::validate() const
   check::atLeast(where, "wheel_noise_m_per_sqrt_m", wheel_noise_m_per_sqrt_m, 0.0);
   check::atLeast(where, "compass_bias_rad", compass_bias_rad, 0.0);
   check::atLeast(where, "compass_noise_rad", compass_noise_rad, 0.0);
+  check::greater(where, "wheel_base_m", wheel_base_m, 0.0);
+  check::greater(where, "track_m", track_m, 0.0);
 }
 
 Eigen::Isometry3d
@@ -164,10 +166,23 @@ void
 RobotSimulator::updateBody()
 {
   const Pose2& p = state_.true_pose;
+  // The ground under the four wheels: front/rear along the heading, left/right across it.
+  const double c = std::cos(p.yaw), s = std::sin(p.yaw);
+  const double f = 0.5 * parameters_.wheel_base_m, w = 0.5 * parameters_.track_m;
+  auto ground = [&](double forward, double left) {
+    return static_cast<double>(world_.groundHeight(static_cast<float>(p.x + c * forward - s * left),
+                                                   static_cast<float>(p.y + s * forward + c * left)));
+  };
+  const double front_left = ground(f, w), front_right = ground(f, -w);
+  const double rear_left = ground(-f, w), rear_right = ground(-f, -w);
+  // Rotation about y by +pitch lowers the nose; about x by +roll raises the left side.
+  const double ground_pitch = std::atan2(0.5 * (rear_left + rear_right - front_left - front_right), 2.0 * f);
+  const double ground_roll = std::atan2(0.5 * (front_left + rear_left - front_right - rear_right), 2.0 * w);
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(p.x, p.y, 0.0);
-  t.linear() = (Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch_, Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(roll_, Eigen::Vector3d::UnitX()))
+  t.translation() = Eigen::Vector3d(p.x, p.y, 0.25 * (front_left + front_right + rear_left + rear_right));
+  t.linear() = (Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(ground_pitch + pitch_, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(ground_roll + roll_, Eigen::Vector3d::UnitX()))
                    .toRotationMatrix();
   state_.world_T_robot = t;
 }

@@ -13,6 +13,8 @@ namespace pcl_terrain::simulation {
 namespace {
 
 constexpr float infinity = std::numeric_limits<float>::infinity();
+// Steps lower than this between elevations are rounding, not faces.
+constexpr float step_tolerance_m = 1e-4f;
 
 float
 cross2(const Eigen::Vector2f& a, const Eigen::Vector2f& b)
@@ -34,6 +36,17 @@ segmentsIntersect(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eige
   };
   return (d1 == 0 && on_segment(a, b, c)) || (d2 == 0 && on_segment(a, b, d)) || (d3 == 0 && on_segment(c, d, a)) ||
          (d4 == 0 && on_segment(c, d, b));
+}
+
+/** min x, min y, max x, max y of a polygon. */
+Eigen::Vector4f
+polygonBounds(const std::vector<Eigen::Vector2f>& polygon)
+{
+  Eigen::Vector4f bounds(infinity, infinity, -infinity, -infinity);
+  for (const Eigen::Vector2f& v : polygon)
+    bounds = Eigen::Vector4f(std::min(bounds[0], v.x()), std::min(bounds[1], v.y()), std::max(bounds[2], v.x()),
+                             std::max(bounds[3], v.y()));
+  return bounds;
 }
 
 std::uint32_t
@@ -373,6 +386,12 @@ void
 World::finalize()
 {
   constexpr const char* where = "pcl_terrain::simulation::World::finalize";
+  auto checkSimple = [&](const std::vector<Eigen::Vector2f>& polygon, const char* what, std::size_t index) {
+    if (!isSimplePolygon(polygon))
+      PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] " << what << " " << index
+                                              << ": the polygon is self-intersecting or degenerate; expected a "
+                                                 "simple polygon of at least 3 distinct vertices");
+  };
   if (materials.empty())
     PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] the world has no terrain classes; expected at least one");
   check::inRange(where, "default_class", default_class, 0, static_cast<int>(materials.size()) - 1);
@@ -394,15 +413,8 @@ World::finalize()
     const Region& region = regions[r];
     check::inRange(where, "regions[" + std::to_string(r) + "].class", region.class_index, 0,
                    static_cast<int>(materials.size()) - 1);
-    if (!isSimplePolygon(region.polygon))
-      PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] region " << r
-                                              << ": the polygon is self-intersecting or degenerate; expected a "
-                                                 "simple polygon of at least 3 distinct vertices");
-    Eigen::Vector4f bounds(infinity, infinity, -infinity, -infinity);
-    for (const Eigen::Vector2f& v : region.polygon)
-      bounds = Eigen::Vector4f(std::min(bounds[0], v.x()), std::min(bounds[1], v.y()), std::max(bounds[2], v.x()),
-                               std::max(bounds[3], v.y()));
-    region_bounds_.push_back(bounds);
+    checkSimple(region.polygon, "region", r);
+    region_bounds_.push_back(polygonBounds(region.polygon));
     const Material& m = materials[static_cast<std::size_t>(region.class_index)];
     // A deterministic normal draw (Box–Muller on two hashes) per region.
     const float u1 = std::max(hashUnit(texture_seed, static_cast<std::uint32_t>(r), 11u), 1e-6f);
@@ -411,6 +423,18 @@ World::finalize()
     patch_reflectance_.push_back(std::clamp(m.reflectance_mean + m.patch_sigma * z, 0.01f, 0.99f));
   }
   buildRegionGrid();
+  elevation_bounds_.clear();
+  ground_min_ = ground_max_ = 0.0f;
+  for (std::size_t e = 0; e < elevations.size(); ++e) {
+    const Elevation& elevation = elevations[e];
+    checkSimple(elevation.polygon, "elevation", e);
+    for (const Eigen::Vector2f& v : elevation.polygon) {
+      // A plane over a polygon has its extremes at the vertices.
+      ground_min_ = std::min(ground_min_, elevation.heightAt(v.x(), v.y()));
+      ground_max_ = std::max(ground_max_, elevation.heightAt(v.x(), v.y()));
+    }
+    elevation_bounds_.push_back(polygonBounds(elevation.polygon));
+  }
   for (std::size_t o = 0; o < obstacles.size(); ++o) {
     const Obstacle& ob = obstacles[o];
     const std::string p = "obstacles[" + std::to_string(o) + "].";
@@ -505,18 +529,118 @@ World::reliefHeight(int class_index, float x, float y) const
   return 0.0f;
 }
 
+int
+World::elevationAt(float x, float y) const
+{
+  for (std::size_t e = elevations.size(); e-- > 0;) {
+    const Eigen::Vector4f& b = elevation_bounds_[e];
+    if (x >= b[0] && y >= b[1] && x <= b[2] && y <= b[3] && pointInPolygon(elevations[e].polygon, x, y))
+      return static_cast<int>(e);
+  }
+  return -1;
+}
+
+float
+World::intersectGround(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float max_range_m,
+                       Eigen::Vector3f& normal) const
+{
+  normal = Eigen::Vector3f::UnitZ();
+  if (elevations.empty()) {
+    if (direction.z() < 0.0f && origin.z() > 0.0f) {
+      const float t = -origin.z() / direction.z();
+      if (t <= max_range_m)
+        return t;
+    }
+    return infinity;
+  }
+  // Only where the ray is between the lowest and the highest ground can it meet the ground.
+  // (With a margin, so that rounding cannot put a hit on the highest ground just outside.)
+  const float top = ground_max_ + 0.01f, bottom = ground_min_ - 0.01f;
+  float t0 = 0.0f, t1 = max_range_m;
+  if (direction.z() < 0.0f) {
+    t0 = std::max(t0, (origin.z() - top) / -direction.z());
+    t1 = std::min(t1, (origin.z() - bottom) / -direction.z());
+  }
+  else if (direction.z() > 0.0f) {
+    t1 = std::min(t1, (top - origin.z()) / direction.z());
+  }
+  if (!(t1 >= t0))
+    return infinity;
+  // The ground along the ray is piecewise planar between crossings of elevation edges: collect
+  // them, then solve plane by plane; a crossing into ground above the ray is a step's face.
+  const Eigen::Vector2f o = origin.head<2>(), d = direction.head<2>();
+  const Eigen::Vector2f p0 = o + t0 * d, p1 = o + t1 * d;
+  const Eigen::Vector2f seg_lo = p0.cwiseMin(p1), seg_hi = p0.cwiseMax(p1);
+  struct Crossing {
+    float t;
+    Eigen::Vector2f edge_normal;
+  };
+  std::vector<Crossing> crossings;
+  for (std::size_t e = 0; e < elevations.size(); ++e) {
+    const Eigen::Vector4f& b = elevation_bounds_[e];
+    if (b[0] > seg_hi.x() || b[1] > seg_hi.y() || b[2] < seg_lo.x() || b[3] < seg_lo.y())
+      continue;
+    const std::vector<Eigen::Vector2f>& polygon = elevations[e].polygon;
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+      const Eigen::Vector2f a = polygon[i], edge = polygon[(i + 1) % polygon.size()] - a;
+      const float denominator = cross2(d, edge);
+      if (std::abs(denominator) < 1e-12f)
+        continue;
+      const float t = cross2(a - o, edge) / denominator;
+      const float u = cross2(a - o, d) / denominator;
+      if (t > t0 && t < t1 && u >= 0.0f && u <= 1.0f)
+        crossings.push_back({t, Eigen::Vector2f(edge.y(), -edge.x()).normalized()});
+    }
+  }
+  std::sort(crossings.begin(), crossings.end(), [](const Crossing& a, const Crossing& b) { return a.t < b.t; });
+  auto plane = [&](float t, float& height, Eigen::Vector2f& slope) {
+    const Eigen::Vector2f p = o + t * d;
+    const int e = elevationAt(p.x(), p.y());
+    height = e < 0 ? 0.0f : elevations[static_cast<std::size_t>(e)].heightAt(p.x(), p.y());
+    slope = e < 0 ? Eigen::Vector2f::Zero() : elevations[static_cast<std::size_t>(e)].slope;
+  };
+  float a = t0;
+  for (std::size_t k = 0; k <= crossings.size(); ++k) {
+    const float b = k < crossings.size() ? crossings[k].t : t1;
+    float height;
+    Eigen::Vector2f slope;
+    plane(0.5f * (a + b), height, slope);
+    // Height of the ray above this piece's plane, linear in t: f(t) = f_mid + rate · (t − mid).
+    const float mid = 0.5f * (a + b);
+    const float f_mid = origin.z() + mid * direction.z() - height;
+    const float rate = direction.z() - slope.dot(d);
+    const float f_a = f_mid + rate * (a - mid);
+    if (k > 0 && f_a < -step_tolerance_m) {
+      // Entering ground that is above the ray: the vertical face of a step.
+      const Eigen::Vector2f n = crossings[k - 1].edge_normal;
+      normal = Eigen::Vector3f(n.x(), n.y(), 0.0f) * (n.dot(d) > 0.0f ? -1.0f : 1.0f);
+      return a;
+    }
+    if (k > 0 && f_a <= 0.0f) {
+      // Onto a joint without a step (a ramp meeting a plateau), within rounding.
+      normal = Eigen::Vector3f(-slope.x(), -slope.y(), 1.0f).normalized();
+      return a;
+    }
+    if (rate < 0.0f && f_a >= 0.0f) {
+      const float t = mid - f_mid / rate;
+      if (t <= b) {
+        normal = Eigen::Vector3f(-slope.x(), -slope.y(), 1.0f).normalized();
+        return std::max(t, a);
+      }
+    }
+    a = b;
+  }
+  return infinity;
+}
+
 WorldHit
 World::castRay(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float max_range_m) const
 {
   WorldHit hit;
   hit.range = infinity;
   // The ground first: obstacles behind it need not be tested, which spares most of the grid walk.
-  float ground = infinity;
-  if (direction.z() < 0.0f && origin.z() > 0.0f) {
-    const float t = -origin.z() / direction.z();
-    if (t <= max_range_m)
-      ground = t;
-  }
+  Eigen::Vector3f ground_normal = Eigen::Vector3f::UnitZ();
+  const float ground = intersectGround(origin, direction, max_range_m, ground_normal);
   const float limit = std::min({max_range_m, ground, aboveObstacles(origin, direction)});
   traverse(origin, direction, limit, [&](const std::vector<int>& candidates) {
     for (const int o : candidates) {
@@ -534,15 +658,17 @@ World::castRay(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, 
     if (ground == infinity)
       return hit;
     hit.range = ground;
-    hit.normal = Eigen::Vector3f::UnitZ();
+    hit.normal = ground_normal;
   }
   hit.point = origin + hit.range * direction;
   if (hit.obstacle >= 0) {
     hit.label = obstacleLabel();
   }
   else {
-    hit.point.z() = 0.0f;
-    hit.region = regionAt(hit.point.x(), hit.point.y());
+    // On a step's face the class is that of the raised side, just behind the face.
+    const Eigen::Vector2f at = hit.normal.z() < 0.5f ? Eigen::Vector2f(hit.point.head<2>() - 0.005f * hit.normal.head<2>())
+                                                     : Eigen::Vector2f(hit.point.head<2>());
+    hit.region = regionAt(at.x(), at.y());
     hit.label = hit.region < 0 ? default_class : regions[static_cast<std::size_t>(hit.region)].class_index;
   }
   return hit;

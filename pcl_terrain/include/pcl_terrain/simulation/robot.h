@@ -85,6 +85,9 @@ private:
  * `compass_noise_rad`. Dead reckoning integrates both, so the position error grows with the
  * distance driven: along the track by about wheel_scale_sigma · distance, across by about
  * compass_bias · distance.
+ * Ground: the robot stands on World::groundHeight() — its frame's z is the mean of the heights
+ * under its four wheels (wheel_base_m × track_m around the centre), pitch and roll follow their
+ * differences (a slope tilts it, a kerb under the front wheels lifts the nose), shaking comes on top.
  * \ingroup simulation
  */
 struct RobotParameters {
@@ -97,6 +100,8 @@ struct RobotParameters {
   double wheel_noise_m_per_sqrt_m{0.005}; ///< wheel-encoder random walk
   double compass_bias_rad{0.015};       ///< compass bias standard deviation
   double compass_noise_rad{0.01};       ///< compass white noise
+  double wheel_base_m{0.6};             ///< distance between front and rear wheels
+  double track_m{0.5};                  ///< distance between left and right wheels
 
   /** \brief Throws InvalidParameter naming the first invalid field. */
   void

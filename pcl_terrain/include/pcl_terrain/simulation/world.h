@@ -50,7 +50,7 @@ struct Material {
   float colour_variation{0.15f};   ///< relative brightness spread of the texture
 };
 
-/** \brief A terrain region: a simple polygon of one class on the ground z = 0 (world frame, metres).
+/** \brief A terrain region: a simple polygon of one class on the ground (world frame, metres).
  * \details Regions are painted in order: where regions overlap, the later one wins; ground outside
  * every region has World::default_class.
  * \ingroup simulation
@@ -58,6 +58,27 @@ struct Material {
 struct Region {
   int class_index{0};                  ///< index into World::materials
   std::vector<Eigen::Vector2f> polygon; ///< vertices, either orientation, at least 3, not self-intersecting
+};
+
+/** \brief Ground elevation over a simple polygon: the plane z = height_m + slope · ((x, y) − origin).
+ * \details Elevations are painted in order like regions (the later wins) and are independent of
+ * the terrain classes; outside every elevation the ground is at z = 0. A step between neighbouring
+ * elevations is a vertical face (a kerb); equal heights along a shared edge join smoothly (a ramp
+ * onto a plateau).
+ * \ingroup simulation
+ */
+struct Elevation {
+  std::vector<Eigen::Vector2f> polygon;      ///< vertices, at least 3, not self-intersecting
+  float height_m{0.0f};                      ///< ground height at `origin`, metres
+  Eigen::Vector2f slope{0.0f, 0.0f};         ///< dz/dx, dz/dy (0.05 = 5 % grade)
+  Eigen::Vector2f origin{0.0f, 0.0f};        ///< where the plane has height_m, metres
+
+  /** \brief The plane's height at (x, y), inside the polygon or not. */
+  float
+  heightAt(float x, float y) const noexcept
+  {
+    return height_m + slope.x() * (x - origin.x()) + slope.y() * (y - origin.y());
+  }
 };
 
 /** \brief An obstacle shape.
@@ -98,7 +119,8 @@ struct WorldHit {
 };
 
 /** \brief A simulated world: terrain regions with materials, and obstacles (issue 4).
- * \details World frame: x east, y north, z up, metres, ground at z = 0 (micro-relief aside). Point
+ * \details World frame: x east, y north, z up, metres, ground at z = 0 except where
+ * `elevations` raise or tilt it (micro-relief aside). Point
  * labels are terrain class indices 0…K−1 (K = materials.size()) and obstacleLabel() = K for
  * every obstacle, as in the `fx6sim` label map. Read from YAML with io::readWorld().
  * \note Thread safety: const member functions may be called concurrently after finalize().
@@ -112,7 +134,8 @@ struct World {
   std::vector<Material> materials;          ///< one per terrain class; the index is the class index
   int default_class{0};                     ///< class of the ground outside every region
   std::vector<Region> regions;              ///< painted in order
-  std::vector<Obstacle> obstacles;          ///< solids
+  std::vector<Elevation> elevations;        ///< ground relief, painted in order (empty: flat ground z = 0)
+  std::vector<Obstacle> obstacles;          ///< solids; z_min_m, z_max_m are world heights
   std::vector<std::string> object_classes;  ///< the obstacles' classes (§6.6), in order of first use
   std::vector<Eigen::Vector2f> waypoints;   ///< default robot trajectory (may be empty)
   bool closed_loop{false};                  ///< whether the trajectory returns to its first waypoint
@@ -152,6 +175,25 @@ struct World {
     return region < 0 ? default_class : regions[static_cast<std::size_t>(region)].class_index;
   }
 
+  /** \brief The elevation painted last at (x, y), or -1 where the ground is at z = 0. */
+  int
+  elevationAt(float x, float y) const;
+
+  /** \brief Height of the ground at (x, y) without micro-relief, metres (0 outside every elevation). */
+  float
+  groundHeight(float x, float y) const
+  {
+    const int e = elevationAt(x, y);
+    return e < 0 ? 0.0f : elevations[static_cast<std::size_t>(e)].heightAt(x, y);
+  }
+
+  /** \brief The lowest ground height of the world (≤ 0; set by finalize()). */
+  float
+  lowestGround() const noexcept
+  {
+    return ground_min_;
+  }
+
   /** \brief The reflectance mean of a region's patch (material mean plus the patch offset). */
   float
   patchReflectance(int region) const;
@@ -161,7 +203,10 @@ struct World {
   float
   reliefHeight(int class_index, float x, float y) const;
 
-  /** \brief Casts a ray against the flat ground z = 0 and the obstacles (no micro-relief).
+  /** \brief Casts a ray against the ground (elevation planes and their vertical steps, no
+   * micro-relief) and the obstacles.
+   * \details A hit on a step's face has a horizontal normal facing the ray; its label is the class
+   * just behind the face. The ray must start above the ground.
    * \param[in] origin world frame, metres
    * \param[in] direction unit vector, world frame
    * \param[in] max_range_m rays are not followed further
@@ -193,6 +238,11 @@ private:
 
   /** Calls visit(obstacle index) for the obstacles of the grid cells the ray's ground track
    * crosses, nearest cell first, until visit returns a hit range within the current cell. */
+  /** Nearest ground hit within max_range_m (range, normal); infinity for none. */
+  float
+  intersectGround(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float max_range_m,
+                  Eigen::Vector3f& normal) const;
+
   /** Range beyond which a ray is above every obstacle (infinity unless it rises). */
   float
   aboveObstacles(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction) const;
@@ -202,6 +252,9 @@ private:
   traverse(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float max_range_m, Visit&& visit) const;
 
   std::vector<Eigen::Vector4f> region_bounds_; // min x, min y, max x, max y
+  std::vector<Eigen::Vector4f> elevation_bounds_;
+  float ground_min_{0.0f}; // lowest and highest ground height
+  float ground_max_{0.0f};
   std::vector<float> patch_reflectance_;
   // Regions by 1 m cells: the candidates of a cell, topmost first; when covered, the last one
   // fills the whole cell, so regionAt() needs no polygon test for it.
