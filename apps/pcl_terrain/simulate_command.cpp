@@ -144,6 +144,7 @@ runSimulate(const SimulateOptions& options)
     out.record.odometry = Eigen::Vector3d(frame.robot.odometry.x, frame.robot.odometry.y, frame.robot.odometry.yaw);
     out.cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZI>>(std::move(frame.scan.cloud));
     out.labels = std::move(frame.scan.labels);
+    out.objects = std::move(frame.scan.objects);
     out.image = frame.camera.image; // empty between every image_every-th frame
     out.label_image = frame.camera.labels;
     writer.writeFrame(out);

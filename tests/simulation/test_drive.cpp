@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -105,6 +106,7 @@ writeShortDrive(const std::string& name)
     f.record.odometry = {frame.robot.odometry.x, frame.robot.odometry.y, frame.robot.odometry.yaw};
     f.cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZI>>(frame.scan.cloud);
     f.labels = frame.scan.labels;
+    f.objects = frame.scan.objects;
     f.image = frame.camera.image;
     f.label_image = frame.camera.labels;
     writer.writeFrame(f);
@@ -144,6 +146,7 @@ TEST(Drive, ReadBackEqualsWhatWasSimulated)
       EXPECT_EQ(a.intensity, b.intensity);
     }
     EXPECT_EQ(f.labels, s.scan.labels);
+    EXPECT_EQ(f.objects, s.scan.objects);
     EXPECT_TRUE(sameImage(f.image, s.camera.image));
     EXPECT_TRUE(sameImage(f.label_image, s.camera.labels));
     EXPECT_TRUE(f.record.world_T_robot.isApprox(s.robot.world_T_robot, 1e-7));
@@ -189,6 +192,19 @@ TEST(Drive, IncompleteOrCorruptDrivesAreRejected)
   broken.replace(broken.find("rate_hz:"), 8, "rate_Hz:");
   std::ofstream(yaml) << broken;
   EXPECT_NE(errorMessage<InvalidInput>([&] { io::readDriveInfo(written.dir.string()); }).find("missing key 'rate_hz'"),
+            std::string::npos);
+  // An object class the drive does not have.
+  std::string no_objects = header;
+  no_objects.replace(no_objects.find("object_classes: [stone]"), 23, "object_classes: []");
+  std::ofstream(yaml) << no_objects;
+  const io::DriveInfo info = io::readDriveInfo(written.dir.string());
+  const std::size_t obstacle_frame = static_cast<std::size_t>(
+      std::find_if(written.frames.begin(), written.frames.end(),
+                   [](const SimulatedFrame& f) { return *std::max_element(f.scan.objects.begin(), f.scan.objects.end()) >= 0; }) -
+      written.frames.begin());
+  ASSERT_LT(obstacle_frame, written.frames.size()) << "the short drive sees its box";
+  EXPECT_NE(errorMessage<InvalidInput>([&] { io::readDriveFrame(info, obstacle_frame); })
+                .find("has object 0; the drive has 0 object classes"),
             std::string::npos);
   std::ofstream(yaml) << header;
   std::ofstream(written.dir / "frames.csv", std::ios::app) << "7,0,0,0,0,1,0,0,0,0,0,0,x.pcd,,\n";

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -91,6 +92,7 @@ TEST(LidarSimulator, LabelsAreTheWorldsClassUnderEachPoint)
   const LidarSimulator lidar(world, exactModel(LidarModel::angularGrid()));
   const SensorRig rig;
   int terrain = 0, obstacles = 0;
+  std::vector<bool> object_seen(world.object_classes.size(), false);
   for (const Eigen::Vector3f& pose : {Eigen::Vector3f(14.0f, 0.0f, 0.0f), Eigen::Vector3f(40.0f, 9.0f, 1.57f),
                                      Eigen::Vector3f(27.0f, 20.0f, 3.14f), Eigen::Vector3f(9.0f, -3.0f, -1.57f)}) {
     const Eigen::Isometry3f world_T_lidar =
@@ -106,6 +108,11 @@ TEST(LidarSimulator, LabelsAreTheWorldsClassUnderEachPoint)
         const WorldHit hit = world.castRay(origin, (p - origin).normalized());
         EXPECT_GE(hit.obstacle, 0);
         EXPECT_NEAR(hit.range, (p - origin).norm(), 1e-3f);
+        // … and the point carries that obstacle's object class (wall, bench, tree, …).
+        ASSERT_GE(scan.objects[i], 0);
+        EXPECT_EQ(world.object_classes[static_cast<std::size_t>(scan.objects[i])],
+                  world.obstacles[static_cast<std::size_t>(hit.obstacle)].object_class);
+        object_seen[static_cast<std::size_t>(scan.objects[i])] = true;
         ++obstacles;
       }
       else {
@@ -113,6 +120,7 @@ TEST(LidarSimulator, LabelsAreTheWorldsClassUnderEachPoint)
         const Eigen::Vector3f origin = world_T_lidar.translation();
         const WorldHit hit = world.castRay(origin, (p - origin).normalized());
         EXPECT_EQ(hit.obstacle, -1);
+        EXPECT_EQ(scan.objects[i], no_class);
         EXPECT_NEAR(hit.range, (p - origin).norm(), 1e-3f);
         if (hit.normal.z() > 0.5f) {
           EXPECT_NEAR(p.z(), world.groundHeight(p.x(), p.y()), 1e-4f);
@@ -124,6 +132,7 @@ TEST(LidarSimulator, LabelsAreTheWorldsClassUnderEachPoint)
   }
   EXPECT_GT(terrain, 4000);
   EXPECT_GT(obstacles, 50);
+  EXPECT_GE(std::count(object_seen.begin(), object_seen.end(), true), 2);
 }
 
 TEST(LidarSimulator, PointsOnAKerbTopHaveTheKerbHeight)

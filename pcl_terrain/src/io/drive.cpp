@@ -5,12 +5,16 @@
 #include <pcl_terrain/io/atomic_file.h>
 #include <pcl_terrain/io/cloud_reader.h>
 #include <pcl_terrain/io/drive.h>
-#include <pcl_terrain/io/grid_output.h>
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/io/pcd_io.h>
 
 #include <opencv2/imgcodecs.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -23,6 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int drive_format_version = 1;
+constexpr const char* object_field = "object";
 constexpr const char* frames_header =
     "index,stamp_s,x,y,z,qw,qx,qy,qz,odom_x,odom_y,odom_yaw,cloud,image,label_image";
 
@@ -134,6 +139,70 @@ writePng(const std::string& path, const cv::Mat& image)
     if (!cv::imwrite(temporary, image, {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_RLE}))
       PCL_TERRAIN_THROW(IoError, path << ": cannot write the PNG");
   });
+}
+
+/** A drive frame's PCD: x y z intensity (float32), label and object (uint32, drive_no_label = none). */
+void
+writeFramePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZI>& cloud, const std::vector<int>& labels,
+              const std::vector<int>& objects)
+{
+  pcl::PCLPointCloud2 blob;
+  blob.width = cloud.width;
+  blob.height = cloud.height;
+  blob.is_dense = cloud.is_dense;
+  const char* const names[] = {"x", "y", "z", "intensity", "label", object_field};
+  for (std::uint32_t k = 0; k < 6; ++k) {
+    pcl::PCLPointField field;
+    field.name = names[k];
+    field.offset = 4 * k;
+    field.datatype = k < 4 ? pcl::PCLPointField::FLOAT32 : pcl::PCLPointField::UINT32;
+    field.count = 1;
+    blob.fields.push_back(field);
+  }
+  blob.point_step = 24;
+  blob.row_step = blob.point_step * blob.width;
+  blob.data.resize(static_cast<std::size_t>(blob.row_step) * blob.height);
+  auto raw = [](int value) { return value < 0 ? std::uint32_t{drive_no_label} : static_cast<std::uint32_t>(value); };
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const pcl::PointXYZI& p = cloud[i];
+    const float xyzi[4] = {p.x, p.y, p.z, p.intensity};
+    const std::uint32_t ids[2] = {raw(labels[i]), raw(objects[i])};
+    std::uint8_t* out = blob.data.data() + i * blob.point_step;
+    std::memcpy(out, xyzi, sizeof(xyzi));
+    std::memcpy(out + 16, ids, sizeof(ids));
+  }
+  writeAtomically(path, [&](const std::string& temporary) {
+    pcl::PCDWriter writer;
+    if (writer.writeBinary(temporary, blob) != 0)
+      PCL_TERRAIN_THROW(IoError, path << ": cannot write the PCD file");
+  });
+}
+
+/** The `object` field of a drive frame's PCD, one per point; all no_class if the field is absent. */
+std::vector<int>
+readObjectField(const std::string& path, std::size_t points, std::size_t object_classes)
+{
+  std::vector<int> objects(points, no_class);
+  pcl::PCLPointCloud2 blob;
+  if (pcl::io::loadPCDFile(path, blob) != 0)
+    PCL_TERRAIN_THROW(InvalidInput, path << ": not a readable PCD file");
+  const auto field = std::find_if(blob.fields.begin(), blob.fields.end(),
+                                  [](const pcl::PCLPointField& f) { return f.name == object_field; });
+  if (field == blob.fields.end())
+    return objects;
+  if (field->datatype != pcl::PCLPointField::UINT32 || field->count != 1)
+    PCL_TERRAIN_THROW(InvalidInput, path << ": field '" << object_field << "' is not one uint32");
+  for (std::size_t i = 0; i < points; ++i) {
+    std::uint32_t value;
+    std::memcpy(&value, blob.data.data() + i * blob.point_step + field->offset, sizeof(value));
+    if (value == drive_no_label)
+      continue;
+    if (value >= object_classes)
+      PCL_TERRAIN_THROW(InvalidInput, path << ": point " << i << " has object " << value << "; the drive has "
+                                           << object_classes << " object classes");
+    objects[i] = static_cast<int>(value);
+  }
+  return objects;
 }
 
 cv::Mat
@@ -308,6 +377,7 @@ readDriveFrame(const DriveInfo& info, std::size_t index, bool load_images)
     PCL_TERRAIN_THROW(InvalidInput, cloud_path << ": no label field");
   frame.cloud = labeled.cloud;
   frame.labels = std::move(labeled.labels);
+  frame.objects = readObjectField(cloud_path, frame.labels.size(), info.object_classes.size());
   frame.world_T_lidar = frame.record.world_T_robot * c.robot_T_lidar;
   if (load_images && c.has_camera && !frame.record.image_file.empty()) {
     frame.image = readPng((dir / frame.record.image_file).string(), cv::IMREAD_COLOR, CV_8UC3);
@@ -398,14 +468,15 @@ DriveWriter::writeFrame(const DriveFrame& frame)
   if (!frame.cloud || frame.labels.size() != frame.cloud->size())
     PCL_TERRAIN_THROW(InvalidParameter, "[" << where_name << "] labels = " << frame.labels.size()
                                             << "; expected one per point");
+  if (!frame.objects.empty() && frame.objects.size() != frame.cloud->size())
+    PCL_TERRAIN_THROW(InvalidParameter, "[" << where_name << "] objects = " << frame.objects.size()
+                                            << "; expected one per point or none");
   const fs::path dir = info_.directory;
   DriveFrameRecord record = frame.record;
   const std::string stem = frameName(record.index);
   record.cloud_file = stem + ".pcd";
-  std::vector<std::uint32_t> raw(frame.labels.size());
-  for (std::size_t i = 0; i < raw.size(); ++i)
-    raw[i] = frame.labels[i] < 0 ? drive_no_label : static_cast<std::uint32_t>(frame.labels[i]);
-  writeLabeledPcd((dir / record.cloud_file).string(), *frame.cloud, raw);
+  writeFramePcd((dir / record.cloud_file).string(), *frame.cloud, frame.labels,
+                frame.objects.empty() ? std::vector<int>(frame.labels.size(), no_class) : frame.objects);
   if (info_.calibration.has_camera && !frame.image.empty()) {
     const CameraModel& camera = info_.calibration.camera;
     if (frame.image.type() != CV_8UC3 || frame.label_image.type() != CV_8UC1 || frame.image.cols != camera.width ||

@@ -70,6 +70,7 @@ LidarSimulator::scan(const Eigen::Isometry3f& world_T_lidar, std::uint32_t seed)
   scan.cloud.is_dense = false;
   const std::size_t n = scan.cloud.size();
   scan.labels.assign(n, no_class);
+  scan.objects.assign(n, no_class);
   scan.kinds.assign(n, ReturnKind::no_return);
 
   std::mt19937 rng(seed);
@@ -167,6 +168,7 @@ LidarSimulator::scan(const Eigen::Isometry3f& world_T_lidar, std::uint32_t seed)
     point.getVector3fMap() = range * d_lidar;
     point.intensity = std::clamp(std::floor(intensity * levels), 1.0f, levels - 1.0f) / levels;
     scan.labels[i] = kind == ReturnKind::valid ? hit.label : no_class;
+    scan.objects[i] = kind == ReturnKind::valid ? hit.object_class : no_class;
   }
   return scan;
 }

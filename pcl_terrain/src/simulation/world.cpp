@@ -435,6 +435,7 @@ World::finalize()
     }
     elevation_bounds_.push_back(polygonBounds(elevation.polygon));
   }
+  obstacle_object_class_.clear();
   for (std::size_t o = 0; o < obstacles.size(); ++o) {
     const Obstacle& ob = obstacles[o];
     const std::string p = "obstacles[" + std::to_string(o) + "].";
@@ -443,8 +444,10 @@ World::finalize()
       check::greater(where, p + "size", ob.size.y(), 0.0f);
     check::greater(where, p + "z_max", ob.z_max_m, ob.z_min_m);
     check::inRange(where, p + "reflectance", ob.reflectance, 0.001f, 0.999f);
-    if (std::find(object_classes.begin(), object_classes.end(), ob.object_class) == object_classes.end())
-      object_classes.push_back(ob.object_class);
+    auto it = std::find(object_classes.begin(), object_classes.end(), ob.object_class);
+    if (it == object_classes.end())
+      it = object_classes.insert(object_classes.end(), ob.object_class);
+    obstacle_object_class_.push_back(static_cast<int>(it - object_classes.begin()));
   }
   buildObstacleGrid();
   check::greater(where, "speed_mps", speed_mps, 0.0f);
@@ -663,6 +666,7 @@ World::castRay(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, 
   hit.point = origin + hit.range * direction;
   if (hit.obstacle >= 0) {
     hit.label = obstacleLabel();
+    hit.object_class = objectClassOf(hit.obstacle);
   }
   else {
     // On a step's face the class is that of the raised side, just behind the face.

@@ -17,7 +17,7 @@
 namespace pcl_terrain::io {
 
 /** \brief The label value of "no class" in a drive's label images and terrain map (uint8) and
- * in the `label` field of its PCDs (as in the `fx6sim` label map).
+ * in the `label` and `object` fields of its PCDs (as in the `fx6sim` label map).
  * \ingroup io
  */
 inline constexpr std::uint8_t drive_no_label = 255;
@@ -78,6 +78,9 @@ struct DriveFrame {
   DriveFrameRecord record;                            ///< index, stamp, poses, file names
   pcl::PointCloud<pcl::PointXYZI>::Ptr cloud;         ///< organized rows × columns, laser3d; NaN = no return
   std::vector<int> labels;                            ///< true class per point (index into class_names) or no_class
+  /** \brief Object class per point (index into DriveInfo::object_classes) for obstacle points,
+   * no_class otherwise; all no_class for a drive written without the `object` field. */
+  std::vector<int> objects;
   cv::Mat image;                                      ///< CV_8UC3 BGR; empty without camera, for a frame without image, or when not loaded
   cv::Mat label_image;                                ///< CV_8UC1 true class per pixel, drive_no_label for sky/none
   Eigen::Isometry3d world_T_lidar{Eigen::Isometry3d::Identity()}; ///< record.world_T_robot · robot_T_lidar
@@ -112,7 +115,8 @@ DriveInfo
 readDriveInfo(const std::string& directory);
 
 /** \brief Loads frame `index` of a drive: cloud and labels (through io::readCloud and the
- * drive's `label_map.yaml`), and the images if `load_images` and the drive has a camera.
+ * drive's `label_map.yaml`), the object classes of the PCD's `object` field (if it has one), and
+ * the images if `load_images` and the drive has a camera.
  * \throws InvalidParameter if index >= info.frames.size()
  * \throws IoError, InvalidInput for missing or corrupt frame files (naming the file); a cloud
  * of another size than the calibration's rows × columns is InvalidInput
@@ -181,9 +185,10 @@ public:
   /** \brief Writes one frame's files; frames must come in order 0, 1, 2, …
    * \details frame.record.index and stamp are used; file names are assigned
    * (`frames/NNNNNN.pcd`, `.png`, `_labels.png`). A frame with an empty image has no image
-   * files (a drive may carry images only every n-th frame).
-   * \throws InvalidParameter for an index out of order, labels not one per point, or images of
-   * the wrong type or size
+   * files (a drive may carry images only every n-th frame). The PCD carries `label` and
+   * `object` (frame.objects, or none if it is empty).
+   * \throws InvalidParameter for an index out of order, labels not one per point, objects neither
+   * empty nor one per point, or images of the wrong type or size
    * \throws IoError on write failure */
   void
   writeFrame(const DriveFrame& frame);

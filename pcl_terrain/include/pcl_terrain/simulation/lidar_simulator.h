@@ -66,6 +66,9 @@ struct LidarScan {
   pcl::PointCloud<pcl::PointXYZI> cloud;
   /** \brief True class per point (World labels), no_class for invalid returns and outliers. */
   std::vector<int> labels;
+  /** \brief Object class per obstacle point (index into World::object_classes: wall, bench,
+   * tree, …, §6.6), no_class for terrain, invalid returns and outliers. */
+  std::vector<int> objects;
   /** \brief What each pixel is. */
   std::vector<ReturnKind> kinds;
 };

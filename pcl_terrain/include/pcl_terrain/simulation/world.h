@@ -114,6 +114,7 @@ struct WorldHit {
   int label{no_class};                     ///< terrain class, World::obstacleLabel() for an obstacle, no_class for none
   int region{-1};                          ///< region index for terrain (-1 = default ground)
   int obstacle{-1};                        ///< obstacle index, -1 for terrain
+  int object_class{no_class};              ///< obstacle: index into World::object_classes; no_class for terrain
   Eigen::Vector3f point{0.0f, 0.0f, 0.0f}; ///< hit point, world frame
   Eigen::Vector3f normal{0.0f, 0.0f, 1.0f}; ///< unit surface normal at the hit, world frame
 };
@@ -136,7 +137,7 @@ struct World {
   std::vector<Region> regions;              ///< painted in order
   std::vector<Elevation> elevations;        ///< ground relief, painted in order (empty: flat ground z = 0)
   std::vector<Obstacle> obstacles;          ///< solids; z_min_m, z_max_m are world heights
-  std::vector<std::string> object_classes;  ///< the obstacles' classes (§6.6), in order of first use
+  std::vector<std::string> object_classes;  ///< the obstacles' classes (§6.6), in order of first use (finalize())
   std::vector<Eigen::Vector2f> waypoints;   ///< default robot trajectory (may be empty)
   bool closed_loop{false};                  ///< whether the trajectory returns to its first waypoint
   float speed_mps{1.0f};                    ///< default robot speed
@@ -147,6 +148,13 @@ struct World {
   /** \brief The terrain class names followed by `obstacle` (the label map of the points). */
   std::vector<std::string>
   classNames() const;
+
+  /** \brief The object class of obstacle `obstacle`: its index in object_classes (after finalize()). */
+  int
+  objectClassOf(int obstacle) const
+  {
+    return obstacle_object_class_[static_cast<std::size_t>(obstacle)];
+  }
 
   /** \brief The label of obstacle points: materials.size(). */
   int
@@ -270,6 +278,7 @@ private:
   std::vector<std::vector<int>> grid_cells_;
   std::vector<Eigen::Vector2f> yaw_cos_sin_;
   float obstacle_top_{0.0f};
+  std::vector<int> obstacle_object_class_;
 };
 
 /** \brief Whether a closed polygon is simple (no two non-adjacent edges intersect, no repeated
