@@ -39,18 +39,24 @@ struct SimulateOptions {
   bool no_camera{false};
 };
 
-/** The FX6's 29 × 59 beam directions in laser3d, from the grabber's mirror model (frame 0). */
+/** The FX6's 29 × 59 beam directions in laser3d, from the grabber's mirror model: XY pattern 0,
+ * and pattern 1 that the sensor alternates with it frame by frame. */
 simulation::LidarModel
 fx6LidarModel()
 {
   const fx6::ScanGeometry geometry;
-  const fx6::ScanPattern pattern(geometry, 0, geometry.synthesizeXyRecords(0));
   simulation::LidarModel model;
   model.rows = static_cast<int>(fx6::rows);
   model.columns = static_cast<int>(fx6::columns);
-  model.directions.assign(static_cast<std::size_t>(model.rows * model.columns), Eigen::Vector3f::UnitX());
-  for (std::size_t i = 0; i < pattern.cells().size(); ++i)
-    model.directions[pattern.cells()[i]] = pattern.directions()[i].normalized();
+  auto directions = [&](unsigned frame_index) {
+    const fx6::ScanPattern pattern(geometry, frame_index, geometry.synthesizeXyRecords(frame_index));
+    std::vector<Eigen::Vector3f> by_cell(static_cast<std::size_t>(model.rows * model.columns), Eigen::Vector3f::UnitX());
+    for (std::size_t i = 0; i < pattern.cells().size(); ++i)
+      by_cell[pattern.cells()[i]] = pattern.directions()[i].normalized();
+    return by_cell;
+  };
+  model.directions = directions(0);
+  model.extra_patterns = {directions(1)};
   return model;
 }
 
@@ -142,6 +148,7 @@ runSimulate(const SimulateOptions& options)
     out.record.stamp_s = frame.robot.stamp_s;
     out.record.world_T_robot = frame.robot.world_T_robot;
     out.record.odometry = Eigen::Vector3d(frame.robot.odometry.x, frame.robot.odometry.y, frame.robot.odometry.yaw);
+    out.record.scan_pattern = frame.scan_pattern;
     out.cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZI>>(std::move(frame.scan.cloud));
     out.labels = std::move(frame.scan.labels);
     out.objects = std::move(frame.scan.objects);

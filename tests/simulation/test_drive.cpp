@@ -57,6 +57,20 @@ treeBytes(const fs::path& dir)
   return files;
 }
 
+/** A LiDAR with two scan patterns like the FX6's: the regular grid and its rows mirrored. */
+LidarModel
+twoPatternLidar()
+{
+  LidarModel model = LidarModel::angularGrid();
+  std::vector<Eigen::Vector3f> mirrored(model.directions.size());
+  for (int row = 0; row < model.rows; ++row)
+    for (int col = 0; col < model.columns; ++col)
+      mirrored[static_cast<std::size_t>(row * model.columns + col)] =
+          model.directions[static_cast<std::size_t>((model.rows - 1 - row) * model.columns + col)];
+  model.extra_patterns = {mirrored};
+  return model;
+}
+
 /** A short drive simulated in memory and written with DriveWriter. */
 struct WrittenDrive {
   fs::path dir;
@@ -73,6 +87,7 @@ writeShortDrive(const std::string& name)
   out.world = io::readWorld(worlds_dir + "two_patches.yaml");
   out.parameters.frames = 4;
   out.parameters.seed = 11;
+  out.parameters.lidar = twoPatternLidar();
   out.parameters.camera.width = 160;
   out.parameters.camera.height = 120;
   out.parameters.camera.fx = out.parameters.camera.fy = 125.0;
@@ -104,6 +119,7 @@ writeShortDrive(const std::string& name)
     f.record.stamp_s = frame.robot.stamp_s;
     f.record.world_T_robot = frame.robot.world_T_robot;
     f.record.odometry = {frame.robot.odometry.x, frame.robot.odometry.y, frame.robot.odometry.yaw};
+    f.record.scan_pattern = frame.scan_pattern;
     f.cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZI>>(frame.scan.cloud);
     f.labels = frame.scan.labels;
     f.objects = frame.scan.objects;
@@ -150,6 +166,7 @@ TEST(Drive, ReadBackEqualsWhatWasSimulated)
     EXPECT_TRUE(sameImage(f.image, s.camera.image));
     EXPECT_TRUE(sameImage(f.label_image, s.camera.labels));
     EXPECT_TRUE(f.record.world_T_robot.isApprox(s.robot.world_T_robot, 1e-7));
+    EXPECT_EQ(f.record.scan_pattern, k % 2);
     EXPECT_NEAR(f.record.odometry.x(), s.robot.odometry.x, 1e-7);
     EXPECT_TRUE(f.world_T_lidar.isApprox(s.world_T_lidar, 1e-7));
   }
@@ -207,9 +224,46 @@ TEST(Drive, IncompleteOrCorruptDrivesAreRejected)
                 .find("has object 0; the drive has 0 object classes"),
             std::string::npos);
   std::ofstream(yaml) << header;
-  std::ofstream(written.dir / "frames.csv", std::ios::app) << "7,0,0,0,0,1,0,0,0,0,0,0,x.pcd,,\n";
+  std::ofstream(written.dir / "frames.csv", std::ios::app) << "7,0,0,0,0,1,0,0,0,0,0,0,x.pcd,,,0\n";
   EXPECT_NE(errorMessage<InvalidInput>([&] { io::readDriveInfo(written.dir.string()); }).find("frames.csv:6: frame index 7; expected 4"),
             std::string::npos);
+}
+
+TEST(DriveSimulator, AlternatesScanPatternsFrameByFrame)
+{
+  const World world = io::readWorld(worlds_dir + "two_patches.yaml");
+  DriveSimulationParameters parameters;
+  parameters.frames = 4;
+  parameters.with_camera = false;
+  parameters.lidar = twoPatternLidar();
+  DriveSimulator simulator(world, Trajectory({{0.0, 0.0}, {5.0, 0.0}}, false), parameters);
+  const LidarSimulator lidar(world, parameters.lidar);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const SimulatedFrame frame = simulator.next();
+    EXPECT_EQ(frame.scan_pattern, k % 2);
+    // The same scan as the LiDAR alone with that pattern, pose and seed.
+    const LidarScan alone = lidar.scan(frame.world_T_lidar.cast<float>(), deriveSeed(parameters.seed, k, 2), k % 2);
+    EXPECT_EQ(std::memcmp(frame.scan.cloud.points.data(), alone.cloud.points.data(),
+                          alone.cloud.size() * sizeof(pcl::PointXYZI)),
+              0);
+  }
+  EXPECT_NE(errorMessage<InvalidParameter>([&] { lidar.scan(Eigen::Isometry3f::Identity(), 1, 2); })
+                .find("pattern = 2; expected < 2"),
+            std::string::npos);
+}
+
+TEST(Drive, FrameTableWithoutScanPatternsReadsAsPatternZero)
+{
+  const WrittenDrive written = writeShortDrive("old_frames_csv");
+  std::istringstream table(fileBytes(written.dir / "frames.csv"));
+  std::ostringstream old;
+  for (std::string line; std::getline(table, line);)
+    old << line.substr(0, line.rfind(',')) << "\n"; // drop the last column
+  std::ofstream(written.dir / "frames.csv") << old.str();
+  const io::DriveInfo info = io::readDriveInfo(written.dir.string());
+  ASSERT_EQ(info.frames.size(), 4u);
+  for (const io::DriveFrameRecord& r : info.frames)
+    EXPECT_EQ(r.scan_pattern, 0u);
 }
 
 TEST(SimulateCommand, TwoRunsWithTheSameSeedAreByteIdentical)

@@ -29,6 +29,9 @@ namespace fs = std::filesystem;
 constexpr int drive_format_version = 1;
 constexpr const char* object_field = "object";
 constexpr const char* frames_header =
+    "index,stamp_s,x,y,z,qw,qx,qy,qz,odom_x,odom_y,odom_yaw,cloud,image,label_image,scan_pattern";
+// Drives written before the scan pattern was recorded: every frame pattern 0.
+constexpr const char* frames_header_without_pattern =
     "index,stamp_s,x,y,z,qw,qx,qy,qz,odom_x,odom_y,odom_yaw,cloud,image,label_image";
 
 std::string
@@ -309,8 +312,9 @@ readDriveInfo(const std::string& directory)
   if (!in)
     PCL_TERRAIN_THROW(IoError, table << ": cannot open");
   std::string line;
-  if (!std::getline(in, line) || line != frames_header)
+  if (!std::getline(in, line) || (line != frames_header && line != frames_header_without_pattern))
     PCL_TERRAIN_THROW(InvalidInput, table << ":1: header is not '" << frames_header << "'");
+  const std::size_t columns = line == frames_header ? 16 : 15;
   std::size_t line_number = 1;
   while (std::getline(in, line)) {
     ++line_number;
@@ -322,9 +326,9 @@ readDriveInfo(const std::string& directory)
       fields.push_back(field);
     if (!line.empty() && line.back() == ',')
       fields.emplace_back();
-    if (fields.size() != 15)
+    if (fields.size() != columns)
       PCL_TERRAIN_THROW(InvalidInput, table << ":" << line_number << ": " << fields.size()
-                                            << " fields; expected 15");
+                                            << " fields; expected " << columns);
     double values[12];
     for (int k = 0; k < 12; ++k) {
       char* end = nullptr;
@@ -347,6 +351,13 @@ readDriveInfo(const std::string& directory)
     record.cloud_file = fields[12];
     record.image_file = fields[13];
     record.label_image_file = fields[14];
+    if (columns == 16) {
+      const std::string& pattern = fields[15];
+      if (pattern.empty() || pattern.find_first_not_of("0123456789") != std::string::npos || pattern.size() > 3)
+        PCL_TERRAIN_THROW(InvalidInput, table << ":" << line_number << ": scan_pattern '" << pattern
+                                              << "' is not a pattern index (0, 1, …)");
+      record.scan_pattern = std::stoul(pattern);
+    }
     info.frames.push_back(record);
   }
   if (info.frames.size() != frame_count)
@@ -508,7 +519,7 @@ DriveWriter::finish()
           << number(t.z()) << "," << number(q.w()) << "," << number(q.x()) << "," << number(q.y()) << ","
           << number(q.z()) << "," << number(r.odometry.x()) << "," << number(r.odometry.y()) << ","
           << number(r.odometry.z()) << "," << r.cloud_file << "," << r.image_file << "," << r.label_image_file
-          << "\n";
+          << "," << r.scan_pattern << "\n";
   }
   writeTextAtomically((dir / "frames.csv").string(), table.str());
 

@@ -70,7 +70,9 @@ DriveSimulator::next()
     robot_.step();
   frame.robot = robot_.state();
   frame.world_T_lidar = frame.robot.world_T_robot * parameters_.rig.robot_T_lidar;
-  frame.scan = lidar_.scan(frame.world_T_lidar.cast<float>(), deriveSeed(parameters_.seed, frame.index, 2));
+  frame.scan_pattern = frame.index % parameters_.lidar.patternCount();
+  frame.scan = lidar_.scan(frame.world_T_lidar.cast<float>(), deriveSeed(parameters_.seed, frame.index, 2),
+                           frame.scan_pattern);
   if (renderer_ && frame.index % parameters_.image_every == 0)
     frame.camera = renderer_->render(frame.robot.world_T_robot * parameters_.rig.robot_T_camera, frame.robot.stamp_s,
                                      deriveSeed(parameters_.seed, frame.index, 3));

@@ -39,12 +39,17 @@ LidarModel::validate() const
   constexpr const char* where = "pcl_terrain::simulation::LidarModel";
   check::atLeast(where, "rows", rows, 1);
   check::atLeast(where, "columns", columns, 1);
-  if (directions.size() != static_cast<std::size_t>(rows) * static_cast<std::size_t>(columns))
-    PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] directions = " << directions.size() << "; expected rows x columns = "
-                                            << rows * columns);
-  for (const Eigen::Vector3f& d : directions)
-    if (!(std::abs(d.norm() - 1.0f) < 1e-3f))
-      PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] a direction has norm " << d.norm() << "; expected unit vectors");
+  for (std::size_t p = 0; p < patternCount(); ++p) {
+    const std::vector<Eigen::Vector3f>& list = pattern(p);
+    const std::string name = p == 0 ? std::string("directions") : "extra_patterns[" + std::to_string(p - 1) + "]";
+    if (list.size() != static_cast<std::size_t>(rows) * static_cast<std::size_t>(columns))
+      PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] " << name << " = " << list.size()
+                                              << "; expected rows x columns = " << rows * columns);
+    for (const Eigen::Vector3f& d : list)
+      if (!(std::abs(d.norm() - 1.0f) < 1e-3f))
+        PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] a direction of " << name << " has norm " << d.norm()
+                                                << "; expected unit vectors");
+  }
   check::greater(where, "min_range_m", min_range_m, 0.0f);
   check::greater(where, "max_range_m", max_range_m, min_range_m);
   check::atLeast(where, "range_noise_m", range_noise_m, 0.0f);
@@ -62,9 +67,13 @@ LidarSimulator::LidarSimulator(const World& world, LidarModel model) : world_(wo
 }
 
 LidarScan
-LidarSimulator::scan(const Eigen::Isometry3f& world_T_lidar, std::uint32_t seed) const
+LidarSimulator::scan(const Eigen::Isometry3f& world_T_lidar, std::uint32_t seed, std::size_t pattern) const
 {
   const LidarModel& m = model_;
+  if (pattern >= m.patternCount())
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::simulation::LidarSimulator::scan] pattern = "
+                                            << pattern << "; expected < " << m.patternCount());
+  const std::vector<Eigen::Vector3f>& directions = m.pattern(pattern);
   LidarScan scan;
   scan.cloud.resize(static_cast<std::uint32_t>(m.columns), static_cast<std::uint32_t>(m.rows));
   scan.cloud.is_dense = false;
@@ -89,7 +98,7 @@ LidarSimulator::scan(const Eigen::Isometry3f& world_T_lidar, std::uint32_t seed)
     pcl::PointXYZI& point = scan.cloud[i];
     point.x = point.y = point.z = nan;
     point.intensity = 0.0f;
-    const Eigen::Vector3f& d_lidar = m.directions[i];
+    const Eigen::Vector3f& d_lidar = directions[i];
     const Eigen::Vector3f ray = world_R_lidar * d_lidar;
     const WorldHit hit = world_.castRay(origin, ray, m.max_range_m * 1.05f);
     if (!(hit.range <= m.max_range_m) || hit.range < m.min_range_m)

@@ -49,6 +49,7 @@ struct DriveFrameRecord {
   /** \brief Odometry (wheel encoders + compass): x, y in metres and yaw in radians, in the
    * odometry frame, which coincides with the world frame at the first frame. */
   Eigen::Vector3d odometry{0.0, 0.0, 0.0};
+  std::size_t scan_pattern{0};            ///< the LiDAR's scan pattern (FX6: XY pattern 0 or 1, alternating)
   std::string cloud_file;                 ///< relative to the drive directory
   std::string image_file;                 ///< relative; empty without camera or for a frame without image
   std::string label_image_file;           ///< relative; empty when image_file is
@@ -106,6 +107,7 @@ struct TerrainRaster {
 };
 
 /** \brief Reads `drive.yaml` and `frames.csv` of a drive directory (no frame data).
+ * \details frames.csv without the `scan_pattern` column (older drives) reads as pattern 0.
  * \throws IoError if the directory or a file is missing or unreadable
  * \throws InvalidInput naming FILE:LINE for a malformed header or frame table (missing key,
  * wrong type, unsupported format version, non-consecutive frame indices)

@@ -44,12 +44,14 @@ struct SimulatedFrame {
   std::size_t index{0};                                            ///< 0-based
   RobotState robot;                                                ///< true pose, odometry, stamp
   Eigen::Isometry3d world_T_lidar{Eigen::Isometry3d::Identity()};  ///< true LiDAR pose
+  std::size_t scan_pattern{0};                                     ///< LidarModel pattern of this scan: index mod patternCount()
   LidarScan scan;                                                  ///< cloud, labels, return kinds
   CameraImage camera;                                              ///< empty mats without camera
 };
 
 /** \brief Drives a robot through a world and simulates its LiDAR and camera, frame by frame.
- * \details Deterministic: the random streams of the robot, of each scan and of each image are
+ * \details Scan patterns alternate like the sensor's: frame k is scanned with pattern
+ * k mod LidarModel::patternCount(). Deterministic: the random streams of the robot, of each scan and of each image are
  * derived from the seed and the frame index, so frame k is the same whichever frames were
  * simulated before.
  * \code

@@ -26,6 +26,10 @@ struct LidarModel {
   /** \brief Unit beam direction per point in laser3d (x fwd, y left, z up), row-major
    * (index = row · columns + column), rows × columns entries. */
   std::vector<Eigen::Vector3f> directions;
+  /** \brief Further scan patterns, each a direction list like `directions` (which is pattern 0):
+   * the FX6 alternates two XY patterns frame by frame (FX6_PROTOCOL.md), so its model has one
+   * here. Empty: one pattern. */
+  std::vector<std::vector<Eigen::Vector3f>> extra_patterns;
   float min_range_m{0.1f};                    ///< FX6: 0.1 m
   float max_range_m{16.0f};                   ///< FX6: 16 m; farther surfaces give no return
   float range_noise_m{0.008f};                ///< standard deviation of the range noise
@@ -39,6 +43,20 @@ struct LidarModel {
   /** \brief A regular angular grid like scanScene(): column 0 looks left, row 0 up. */
   static LidarModel
   angularGrid(int rows = 59, int columns = 29, float horizontal_fov_deg = 50.0f, float vertical_fov_deg = 60.0f);
+
+  /** \brief Number of scan patterns: 1 + extra_patterns.size(). */
+  std::size_t
+  patternCount() const noexcept
+  {
+    return 1 + extra_patterns.size();
+  }
+
+  /** \brief The directions of pattern `index` (0 = `directions`); index < patternCount(). */
+  const std::vector<Eigen::Vector3f>&
+  pattern(std::size_t index) const
+  {
+    return index == 0 ? directions : extra_patterns[index - 1];
+  }
 
   /** \brief Throws InvalidParameter naming the first invalid field. */
   void
@@ -94,9 +112,10 @@ public:
    * \throws InvalidParameter if the model is invalid */
   LidarSimulator(const World& world, LidarModel model);
 
-  /** \brief Simulates one scan from the pose `world_T_lidar`. */
+  /** \brief Simulates one scan from the pose `world_T_lidar` with scan pattern `pattern`.
+   * \throws InvalidParameter if pattern >= model().patternCount() */
   LidarScan
-  scan(const Eigen::Isometry3f& world_T_lidar, std::uint32_t seed) const;
+  scan(const Eigen::Isometry3f& world_T_lidar, std::uint32_t seed, std::size_t pattern = 0) const;
 
   /** \brief The model. */
   const LidarModel&
