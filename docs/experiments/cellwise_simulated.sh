@@ -130,11 +130,16 @@ settings = ["morning", "midday", "dusk", "night", "general"]
 reports = os.path.join(out, "reports")
 
 def load(name):
-    with open(os.path.join(reports, name + ".json")) as f:
+    path = os.path.join(reports, name + ".json")
+    if not os.path.exists(path):  # a run that failed or was not reached: "–" in the tables
+        return None
+    with open(path) as f:
         return json.load(f)
 
 def rate(name, key=None):
     r = load(name)
+    if r is None:
+        return "–"
     if key:
         r = r[key]
     return "%.1f" % (100.0 * r["classification_rate"])
@@ -170,10 +175,16 @@ print("| samples | %s | total |" % " | ".join(classes))
 print("| --- |" + " ---: |" * (len(classes) + 1))
 for label, name in [("LiDAR cells, 20 cm", "t41_20_general"), ("LiDAR cells, 35 cm", "t41_35_general"),
                     ("LiDAR cells, 50 cm", "t41_50_general"), ("camera patches, 20 cm", "t44_ltp_general")]:
+    if load(name) is None:
+        continue
     c = counts(load(name))
     print("| %s | %s | %d |" % (label, " | ".join(str(c.get(k, 0)) for k in classes), sum(c.values())))
-r = load("t44_fusionw_general")
-print("\nFusion: %d camera cells, %d of them also classified by the LiDAR.\n" % (r["cells"], r["cells_with_lidar"]))
+print()
+for s in settings:
+    r = load("t44_fusionw_" + s)
+    if r is not None:
+        print("Fusion, %s: %d camera cells, %d of them also classified by the LiDAR." % (s, r["cells"], r["cells_with_lidar"]))
+print()
 
 table("Tab. 4.1 analogue: LiDAR, five classes, forest of 100 trees, %s-fold CV over %s m world tiles, rate %%"
       % (lidar_folds, tile), "cell size \\ setting",
@@ -206,6 +217,8 @@ for label, name, key in [("LiDAR 20 cm, forest 100", "t41_20_general", None), ("
                          ("TSURF", "t44_tsurf_general", None), ("TSURF isolated", "t44_tsurfiso_general", None),
                          ("Fusion, weighted sum", "t44_fusionw_general", "fused")]:
     r = load(name)
+    if r is None:
+        continue
     if key:
         r = r[key]
     per = r["per_class_rates"]
@@ -214,7 +227,7 @@ for label, name, key in [("LiDAR 20 cm, forest 100", "t41_20_general", None), ("
 print()
 times = [l.rstrip("\n").split("\t") for l in open(os.path.join(out, "times.tsv"))][1:]
 total = sum(int(t) for n, t in times if n != "total_this_run")
-print("Wall time of all runs: %d s (%.1f min): simulation %d s, evaluations %d s." % (
+print("Time of all runs added up: %d s (%.1f min): simulation %d s, evaluations %d s." % (
     total, total / 60.0, sum(int(t) for n, t in times if n.startswith("simulate")),
     sum(int(t) for n, t in times if n.startswith("t4"))))
 EOF
