@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 
 namespace {
@@ -106,27 +107,123 @@ TEST(RandomForest, ProbabilitiesAreVoteFractionsSummingToOne)
   }
 }
 
-TEST(RandomForest, FlattenedTreesVoteExactlyAsOpenCv)
+/** Entries of the vote matrices of `forest` and of OpenCV's `trees` that differ on `test`; also
+ * checks the single-sample votes() against the batch. */
+int
+votesDifferingFromOpenCv(const cv::ml::RTrees& trees, const RandomForest& forest, FeatureMatrix test)
 {
+  const int classes = forest.classCount();
+  cv::Mat samples(static_cast<int>(test.rows()), static_cast<int>(test.cols()), CV_32F, test.data());
+  cv::Mat cv_votes;
+  trees.getVotes(samples, cv_votes, 0);
+  EXPECT_EQ(cv_votes.rows, test.rows() + 1);
+  for (int k = 0; k < classes; ++k)
+    EXPECT_EQ(cv_votes.at<int>(0, k), k); // header row: class labels in ascending order
+  const Eigen::MatrixXi votes = forest.votes(test);
+  std::vector<int> one(static_cast<std::size_t>(classes));
+  int differing = 0;
+  for (int i = 0; i < test.rows(); ++i) {
+    forest.votes(test.row(i).data(), one.data());
+    for (int k = 0; k < classes; ++k) {
+      differing += votes(i, k) != cv_votes.at<int>(i + 1, k);
+      differing += one[static_cast<std::size_t>(k)] != votes(i, k);
+    }
+  }
+  return differing;
+}
+
+/** Forests of several shapes: the inference layout packs the feature index into as few bits as
+ * the feature count needs (none for one feature) and puts one sink per class in every tree. */
+struct ForestShape {
+  int features;
+  int classes;
+};
+
+class FlattenedForest : public ::testing::TestWithParam<ForestShape> {};
+
+TEST_P(FlattenedForest, VotesExactlyAsOpenCv)
+{
+  const auto [features, classes] = GetParam();
   FeatureMatrix x, test;
   std::vector<int> y, unused;
-  noisyClasses(1500, 11, 5, 3, x, y);
-  noisyClasses(5000, 11, 5, 4, test, unused);
-  const auto schema = schemaFor(11, 5);
+  noisyClasses(1500, features, classes, 3, x, y);
+  noisyClasses(5003, features, classes, 4, test, unused); // not a multiple of the 8 lanes
+  const auto schema = schemaFor(features, classes);
   const auto trees = pcl_terrain::trainOpenCvForest(x, y, schema);
   const auto forest = pcl_terrain::flattenOpenCvForest(*trees, schema);
-  cv::Mat samples(static_cast<int>(test.rows()), 11, CV_32F, test.data());
-  cv::Mat cv_votes;
-  trees->getVotes(samples, cv_votes, 0);
-  ASSERT_EQ(cv_votes.rows, test.rows() + 1);
-  for (int k = 0; k < 5; ++k)
-    ASSERT_EQ(cv_votes.at<int>(0, k), k); // header row: class labels in ascending order
-  const Eigen::MatrixXi votes = forest.votes(test);
-  int differing = 0;
+  EXPECT_GT(forest.nodes().size(), 100u * 50u); // deep trees on overlapping classes
+  EXPECT_EQ(votesDifferingFromOpenCv(*trees, forest, test), 0);
+}
+
+TEST_P(FlattenedForest, VotesAsOpenCvOnThresholdsTheirNeighboursNanAndInfinity)
+{
+  const auto [features, classes] = GetParam();
+  FeatureMatrix x;
+  std::vector<int> y;
+  noisyClasses(1500, features, classes, 5, x, y);
+  const auto schema = schemaFor(features, classes);
+  const auto trees = pcl_terrain::trainOpenCvForest(x, y, schema);
+  const auto forest = pcl_terrain::flattenOpenCvForest(*trees, schema);
+  // Each value is a split threshold of its feature (which must go left), the float just above or
+  // below it, NaN (right, as OpenCV's `val <= c` is false), −∞ or +∞.
+  std::vector<std::vector<float>> thresholds(static_cast<std::size_t>(features));
+  for (const auto& node : forest.nodes())
+    if (node.feature >= 0)
+      thresholds[static_cast<std::size_t>(node.feature)].push_back(node.threshold);
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  std::mt19937 rng{42};
+  std::uniform_int_distribution<int> kind(0, 9);
+  FeatureMatrix test(2001, features);
+  int ties = 0;
   for (int i = 0; i < test.rows(); ++i)
-    for (int k = 0; k < 5; ++k)
-      differing += votes(i, k) != cv_votes.at<int>(i + 1, k);
-  EXPECT_EQ(differing, 0);
+    for (int j = 0; j < features; ++j) {
+      const auto& candidates = thresholds[static_cast<std::size_t>(j)];
+      const float c = candidates.empty() ? 0.0f : candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng)];
+      const int which = kind(rng);
+      ties += which < 5;
+      test(i, j) = which < 5    ? c
+                   : which == 5 ? std::nextafter(c, inf)
+                   : which == 6 ? std::nextafter(c, -inf)
+                   : which == 7 ? std::numeric_limits<float>::quiet_NaN()
+                   : which == 8 ? -inf
+                                : inf;
+    }
+  ASSERT_GT(ties, test.size() / 3);
+  EXPECT_EQ(votesDifferingFromOpenCv(*trees, forest, test), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes,
+                         FlattenedForest,
+                         ::testing::Values(ForestShape{11, 5}, ForestShape{1, 3}, ForestShape{2, 7}, ForestShape{40, 2}),
+                         [](const auto& shape) {
+                           return std::to_string(shape.param.features) + "features" +
+                                  std::to_string(shape.param.classes) + "classes";
+                         });
+
+TEST(RandomForest, TreeDeeperThanTheInferenceIndexAllowsIsRejectedAndOneAtTheLimitWorks)
+{
+  // 2^20 features leave 12 bits of a slot's word for the child pair: 4096 slots per tree, two of
+  // them the sinks of the two classes. A chain of n inner nodes, inner j splitting feature j at 0
+  // with a leaf of class 1 on the left (x <= 0) and the next inner node on the right, ends in a
+  // leaf of class 0: 2n + 1 nodes.
+  const auto schema = schemaFor(1 << 20, 2);
+  const auto chain = [](std::int32_t inner) {
+    std::vector<RandomForest::Node> nodes;
+    for (std::int32_t j = 0; j < inner; ++j) {
+      nodes.push_back({0.0f, j, 2 * j + 2});
+      nodes.push_back({0.0f, -1, 1});
+    }
+    nodes.push_back({0.0f, -1, 0});
+    return nodes;
+  };
+  EXPECT_NE(errorMessage<InvalidInput>([&] { RandomForest::fromNodes(chain(2047), {0, 4095}, schema); })
+                .find("tree 0 has 4095 nodes; with 1048576 features inference holds at most 4094 per tree"),
+            npos);
+  const auto forest = RandomForest::fromNodes(chain(2046), {0, 4093}, schema);
+  FeatureMatrix test = FeatureMatrix::Ones(3, 1 << 20);
+  test(1, 0) = 0.0f;    // left at the root
+  test(2, 2045) = -1.0f; // left at the last inner node, the deepest pair
+  EXPECT_EQ(forest.predict(test), (std::vector<int>{0, 1, 1}));
 }
 
 TEST(RandomForest, RejectsEmptyTrainingSetAndClassWithoutSamples)

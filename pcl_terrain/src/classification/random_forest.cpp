@@ -164,20 +164,35 @@ RandomForest::fromNodes(std::vector<Node> nodes, std::vector<std::int32_t> tree_
   if (tree_offsets.size() < 2 || tree_offsets.front() != 0 ||
       tree_offsets.back() != static_cast<std::int32_t>(nodes.size()))
     PCL_TERRAIN_THROW(InvalidInput, "forest: tree offsets do not cover the " << nodes.size() << " nodes");
-  std::vector<int> depths;
+  RandomForest forest;
+  while ((std::int64_t{1} << forest.feature_bits_) < features)
+    ++forest.feature_bits_;
+  const std::int64_t max_slots = std::int64_t{1} << (32 - forest.feature_bits_);
+  const std::uint32_t bits = forest.feature_bits_;
+  constexpr float leaf_threshold = std::numeric_limits<float>::quiet_NaN();
+  std::vector<Slot>& slots = forest.slots_;
+  slots.reserve(nodes.size() + (tree_offsets.size() - 1) * static_cast<std::size_t>(classes));
   for (std::size_t t = 0; t + 1 < tree_offsets.size(); ++t) {
     const std::int32_t first = tree_offsets[t], last = tree_offsets[t + 1];
     if (last <= first)
       PCL_TERRAIN_THROW(InvalidInput, "forest: tree " << t << " is empty");
+    if (classes + std::int64_t{last - first} > max_slots)
+      PCL_TERRAIN_THROW(InvalidInput, "forest: tree " << t << " has " << last - first << " nodes; with " << features
+                                                      << " features inference holds at most " << max_slots - classes
+                                                      << " per tree");
+    const std::size_t start = slots.size();
+    forest.tree_starts_.push_back(start);
+    for (std::int32_t k = 0; k < classes; ++k)
+      slots.push_back({leaf_threshold, static_cast<std::uint32_t>(k) << bits});
+    slots.emplace_back(); // the root, at local slot `classes`
     // A valid pre-order tree: every inner node's right child lies after its left subtree and
-    // inside the tree; walking it visits every node exactly once.
-    std::vector<std::pair<std::int32_t, int>> stack{{first, 0}}; // node, depth
+    // inside the tree; walking it visits every node exactly once. The walk also lays out the
+    // slots, each child pair right after its parent's, the left subtree first.
+    std::vector<std::pair<std::int32_t, std::uint32_t>> stack{{first, static_cast<std::uint32_t>(classes)}}; // node, slot
     std::int32_t expected = first;
-    int depth = 0;
     while (!stack.empty()) {
-      const auto [i, level] = stack.back();
+      const auto [i, slot] = stack.back();
       stack.pop_back();
-      depth = std::max(depth, level);
       if (i != expected)
         PCL_TERRAIN_THROW(InvalidInput, "forest: tree " << t << " is not in pre-order at node " << i);
       ++expected;
@@ -186,6 +201,7 @@ RandomForest::fromNodes(std::vector<Node> nodes, std::vector<std::int32_t> tree_
         if (node.feature != -1 || node.right < 0 || node.right >= classes)
           PCL_TERRAIN_THROW(InvalidInput, "forest: leaf " << i << " of tree " << t << " votes for class " << node.right
                                                           << "; expected [0, " << classes << ")");
+        slots[start + slot] = {leaf_threshold, static_cast<std::uint32_t>(node.right) << bits}; // on to its sink
         continue;
       }
       if (node.feature >= features || !std::isfinite(node.threshold))
@@ -195,41 +211,46 @@ RandomForest::fromNodes(std::vector<Node> nodes, std::vector<std::int32_t> tree_
       if (node.right <= i + 1 || node.right >= last)
         PCL_TERRAIN_THROW(InvalidInput, "forest: node " << i << " of tree " << t << " has right child " << node.right
                                                         << "; expected in (" << i + 1 << ", " << last << ")");
-      stack.emplace_back(node.right, level + 1);
-      stack.emplace_back(i + 1, level + 1);
+      const auto pair = static_cast<std::uint32_t>(slots.size() - start);
+      slots[start + slot] = {node.threshold, (pair << bits) | static_cast<std::uint32_t>(node.feature)};
+      slots.resize(slots.size() + 2);
+      stack.emplace_back(node.right, pair);
+      stack.emplace_back(i + 1, pair + 1);
     }
-    depths.push_back(depth);
     if (expected != last)
       PCL_TERRAIN_THROW(InvalidInput, "forest: tree " << t << " reaches " << expected - first << " of its "
                                                       << last - first << " nodes");
   }
-  RandomForest forest;
-  forest.search_ = nodes;
-  forest.leaf_classes_.assign(nodes.size(), 0);
-  for (std::size_t i = 0; i < nodes.size(); ++i)
-    if (nodes[i].feature < 0) {
-      forest.leaf_classes_[i] = nodes[i].right;
-      forest.search_[i] = {-std::numeric_limits<float>::infinity(), 0, static_cast<std::int32_t>(i)};
-    }
-  forest.tree_depths_ = std::move(depths);
   forest.nodes_ = std::move(nodes);
   forest.tree_offsets_ = std::move(tree_offsets);
   forest.schema_ = std::move(schema);
   return forest;
 }
 
+inline std::uint32_t
+RandomForest::next(const Slot* tree, std::uint32_t at, const float* sample) const
+{
+  const Slot slot = tree[at];
+  const std::uint32_t feature = slot.word & ((std::uint32_t{1} << feature_bits_) - 1);
+  return (slot.word >> feature_bits_) + static_cast<std::uint32_t>(sample[feature] <= slot.threshold);
+}
+
+inline std::uint32_t
+RandomForest::descend(const Slot* tree, const float* sample) const
+{
+  const auto sinks = static_cast<std::uint32_t>(classCount());
+  std::uint32_t at = sinks; // the root
+  while (at >= sinks)
+    at = next(tree, at, sample);
+  return at; // the sink's index is the class
+}
+
 void
 RandomForest::votes(const float* sample, int* votes) const
 {
   std::fill(votes, votes + classCount(), 0);
-  const Node* nodes = nodes_.data();
-  const std::size_t trees = tree_offsets_.empty() ? 0 : tree_offsets_.size() - 1;
-  for (std::size_t t = 0; t < trees; ++t) {
-    const Node* node = nodes + tree_offsets_[t];
-    while (node->feature >= 0)
-      node = sample[node->feature] <= node->threshold ? node + 1 : nodes + node->right;
-    ++votes[node->right];
-  }
+  for (const std::size_t start : tree_starts_)
+    ++votes[descend(slots_.data() + start, sample)];
 }
 
 void
@@ -246,47 +267,40 @@ RandomForest::requireColumns(const FeatureMatrix& samples, const char* where) co
 void
 RandomForest::countVotes(const FeatureMatrix& samples, int* votes) const
 {
-  // Tree by tree, so that one tree's nodes stay in cache while every sample descends it, and
-  // eight samples at a time, stepping each tree's depth without a branch: a leaf of the search
-  // layout sends every value to itself, so lanes that arrive early simply wait.
+  // Tree by tree, so that one tree's slots stay in cache while every sample descends it, and
+  // eight samples at a time, so that their loads overlap. A sink sends every value to itself, so
+  // lanes that arrive early wait without a branch until all eight sit on a sink.
   const auto rows = static_cast<std::size_t>(samples.rows());
   const auto columns = static_cast<std::size_t>(samples.cols());
-  const std::size_t classes = static_cast<std::size_t>(classCount());
+  const auto classes = static_cast<std::uint32_t>(classCount());
   std::fill(votes, votes + rows * classes, 0);
   constexpr std::size_t lanes = 8;
+  // Checked every fourth level: at most three idle steps on a sink (an L1 hit) per lane, instead
+  // of a reduction over the lanes after every level.
+  constexpr int levels_per_check = 4;
   const float* data = samples.data();
-  const Node* base = search_.data();
-  for (std::size_t t = 0; t + 1 < tree_offsets_.size(); ++t) {
-    const Node* root = base + tree_offsets_[t];
-    const int depth = tree_depths_[t];
+  for (const std::size_t start : tree_starts_) {
+    const Slot* tree = slots_.data() + start;
     std::size_t i = 0;
     for (; i + lanes <= rows; i += lanes) {
-      const Node* node[lanes];
-      for (std::size_t l = 0; l < lanes; ++l)
-        node[l] = root;
-      // Four branch-free levels at a time, then stop once every lane sits on a leaf.
-      for (int level = 0; level < depth; level += 4) {
-        for (int step = 0; step < 4; ++step)
-          for (std::size_t l = 0; l < lanes; ++l) {
-            const Node* n = node[l];
-            node[l] = data[(i + l) * columns + static_cast<std::size_t>(n->feature)] <= n->threshold ? n + 1 : base + n->right;
-          }
-        bool all_leaves = true;
-        for (std::size_t l = 0; l < lanes; ++l)
-          all_leaves &= node[l]->right == node[l] - base;
-        if (all_leaves)
-          break;
+      const float* sample[lanes];
+      std::uint32_t at[lanes];
+      for (std::size_t l = 0; l < lanes; ++l) {
+        sample[l] = data + (i + l) * columns;
+        at[l] = classes; // the root
       }
+      bool arrived;
+      do {
+        for (int level = 0; level < levels_per_check; ++level)
+          for (std::size_t l = 0; l < lanes; ++l)
+            at[l] = next(tree, at[l], sample[l]);
+        arrived = *std::max_element(at, at + lanes) < classes; // every lane on a sink
+      } while (!arrived);
       for (std::size_t l = 0; l < lanes; ++l)
-        ++votes[(i + l) * classes + static_cast<std::size_t>(leaf_classes_[static_cast<std::size_t>(node[l] - base)])];
+        ++votes[(i + l) * classes + at[l]];
     }
-    for (; i < rows; ++i) {
-      const float* sample = data + i * columns;
-      const Node* node = root;
-      for (int level = 0; level < depth; ++level)
-        node = sample[node->feature] <= node->threshold ? node + 1 : base + node->right;
-      ++votes[i * classes + static_cast<std::size_t>(leaf_classes_[static_cast<std::size_t>(node - base)])];
-    }
+    for (; i < rows; ++i)
+      ++votes[i * classes + descend(tree, data + i * columns)];
   }
 }
 

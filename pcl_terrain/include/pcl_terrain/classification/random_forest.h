@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -41,11 +42,17 @@ struct ModelSchema {
 
 /** \brief A random forest classifier over fixed-length feature vectors (Breiman 2001, §2.3).
  * \details Trained with OpenCV's `cv::ml::RTrees` (bootstrap samples, Gini impurity,
- * √D candidate features per split) and then flattened into one compact array per forest: nodes of
- * a tree in pre-order, so a node's left child is the next node and only the right child's index is
- * stored; a leaf stores its class. p(y|x) is the fraction of trees voting for y (Eq. 2.9).
- * Inference gives exactly the votes of `RTrees::getVotes` (tested) and is about an order of
- * magnitude faster.
+ * √D candidate features per split) and then flattened into one array of nodes per forest, trees
+ * in pre-order (nodes(), the model file's form). p(y|x) is the fraction of trees voting for y
+ * (Eq. 2.9). Inference gives exactly the votes of `RTrees::getVotes` (tested, NaN included: it goes
+ * to the right child as in OpenCV) and is about 20× faster on the FX6 frame's cells
+ * (docs/performance.md).
+ *
+ * For inference, fromNodes() builds a second, compact layout: 8-byte slots (threshold; feature
+ * index and child pair in one word) whose two children are adjacent, so one comparison picks the
+ * next slot without a branch, and per tree one sink slot per class that every leaf leads to.
+ * Batch inference walks the trees one after the other, eight samples in lockstep: one tree's
+ * slots stay in cache and the eight descents overlap their memory latency.
  *
  * OpenCV's RTrees seeds its generator with a fixed value, so training is deterministic for given
  * data and parameters.
@@ -54,13 +61,15 @@ struct ModelSchema {
  * const auto forest = pcl_terrain::RandomForest::train(samples, labels, schema);
  * const pcl_terrain::FeatureMatrix p = forest.probabilities(test_samples); // rows sum to 1
  * \endcode
+ * \note A feature value of exactly FLT_MAX, which `RTrees` reads as "missing", goes to the right
+ * child here like any value above the threshold.
  * \note Thread safety: a trained forest is immutable; its const methods may be called from any
  * number of threads.
  * \ingroup classification
  */
 class RandomForest {
 public:
-  /** \brief One node of the flattened forest (12 bytes).
+  /** \brief One node of the flattened forest as stored (nodes(), the model file).
    * \details Inner node: `feature` >= 0; samples with value <= threshold go to the left child
    * (the next node), the others to node `right` (index into nodes()). Leaf: `feature` = -1 and
    * `right` is the class index voted for. */
@@ -92,7 +101,9 @@ public:
   /** \brief A forest from flattened nodes (the model reader's way in).
    * \param[in] tree_offsets T + 1 ascending offsets: tree t is nodes [offsets[t], offsets[t+1])
    * \throws InvalidInput if a node's feature, child or class is out of range or the trees are not
-   * in pre-order (so that a corrupt file can never make inference read out of bounds)
+   * in pre-order (so that a corrupt file can never make inference read out of bounds), or if a
+   * tree has more than 2^(32 − ⌈log2 featureCount()⌉) − classCount() nodes (the inference
+   * layout's index width: 268 million for 11 features, 4 million for 1024)
    */
   static RandomForest
   fromNodes(std::vector<Node> nodes, std::vector<std::int32_t> tree_offsets, ModelSchema schema);
@@ -156,6 +167,18 @@ public:
   }
 
 private:
+  /** Inference layout: per tree, classCount() sinks, the root, then child pairs depth-first. */
+  struct Slot {
+    float threshold;    // NaN in leaves and sinks, so that every comparison is false
+    std::uint32_t word; // (pair << feature_bits_) | feature; the pair's slots are at pair (value >
+                        // threshold or NaN) and pair + 1 (value <= threshold); a leaf's pair is the
+                        // sink of its class, a sink's pair is itself
+  };
+
+  std::uint32_t
+  next(const Slot* tree, std::uint32_t at, const float* sample) const;
+  std::uint32_t
+  descend(const Slot* tree, const float* sample) const;
   void
   countVotes(const FeatureMatrix& samples, int* votes) const;
   void
@@ -163,11 +186,9 @@ private:
 
   std::vector<Node> nodes_;
   std::vector<std::int32_t> tree_offsets_;
-  // Search layout for batch inference: nodes_ with every leaf turned into a node that sends any
-  // value to itself (threshold −∞, right = itself), its class in leaf_classes_; depth per tree.
-  std::vector<Node> search_;
-  std::vector<std::int32_t> leaf_classes_;
-  std::vector<int> tree_depths_;
+  std::vector<Slot> slots_;
+  std::vector<std::size_t> tree_starts_; // first slot of each tree in slots_
+  std::uint32_t feature_bits_{0};
   ModelSchema schema_;
 };
 
