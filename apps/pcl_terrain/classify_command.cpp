@@ -1,28 +1,28 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
-// `pcl_terrain classify`: point clouds → cell-wise class probabilities with a trained forest (§4.3.4).
+// `pcl_terrain classify`: point clouds or drives → cell-wise class probabilities with a trained
+// forest (§4.3.4), fused with a camera forest (§4.5), refined by the model's CRF (§5.3).
 
 #include "command.h"
 #include "input_files.h"
+#include "model_features.h"
 
-#include <pcl_terrain/classification/random_forest.h>
 #include <pcl_terrain/common/confusion_matrix.h>
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/common/terrain_classes.h>
 #include <pcl_terrain/grid/cell_labels.h>
 #include <pcl_terrain/io/atomic_file.h>
 #include <pcl_terrain/io/cloud_reader.h>
+#include <pcl_terrain/io/drive.h>
 #include <pcl_terrain/io/grid_output.h>
 #include <pcl_terrain/io/model_io.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
-#include <pcl_terrain/io/training_data.h>
-#include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
+#include <pcl_terrain/pipeline/terrain_classifier.h>
 #include <pcl_terrain/visualization/grid_image.h>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -38,6 +38,10 @@ namespace fs = std::filesystem;
 struct ClassifyOptions {
   std::vector<std::string> inputs;
   std::string model_file;
+  std::string camera_model_file;
+  std::string fusion{"weighted"};
+  float fusion_k{0.5f};
+  bool spatial{false};
   std::string output_dir{"classify_output"};
   std::string config_file;
   std::string report_file;
@@ -47,113 +51,216 @@ struct ClassifyOptions {
   bool save_cloud{false};
 };
 
-nlohmann::json
-processInput(const std::string& input,
-             const std::string& stem,
-             const ClassifyOptions& options,
-             const RandomForest& forest,
-             LidarGridPipeline& pipeline)
+/** One frame to classify: a cloud file, or a frame of a drive (with its image and calibration). */
+struct FrameSource {
+  std::string name; ///< for messages and the report
+  std::string stem; ///< output file names
+  std::string file; ///< a cloud file, or empty for a drive frame
+  std::shared_ptr<const io::DriveInfo> drive;
+  std::size_t frame{0};
+};
+
+std::vector<FrameSource>
+frameSources(const std::vector<std::string>& inputs)
 {
-  const io::LabeledCloud labelled = io::readCloud(input, options.read);
-  const LidarGridFrame frame = pipeline.process(labelled.cloud);
+  std::vector<FrameSource> sources;
+  std::vector<std::string> files;
+  for (const auto& input : inputs) {
+    if (!fs::is_regular_file(fs::path(input) / "drive.yaml")) {
+      files.push_back(input);
+      continue;
+    }
+    const auto drive = std::make_shared<const io::DriveInfo>(io::readDriveInfo(input));
+    for (std::size_t f = 0; f < drive->frames.size(); ++f) {
+      std::ostringstream stem;
+      stem << fs::path(input).filename().string() << "_" << std::setw(6) << std::setfill('0') << f;
+      sources.push_back({input + "#" + std::to_string(f), stem.str(), "", drive, f});
+    }
+  }
+  const std::vector<std::string> clouds = files.empty() ? files : expandInputs(files, {".pcd", ".bin"});
+  const std::vector<std::string> stems = uniqueStems(clouds);
+  for (std::size_t i = 0; i < clouds.size(); ++i)
+    sources.push_back({clouds[i], stems[i], clouds[i], nullptr, 0});
+  return sources;
+}
+
+/** A frame's cloud with labels, and its image where the drive has one. */
+struct LoadedFrame {
+  io::LabeledCloud cloud;
+  cv::Mat image;
+  const CameraModel* camera{nullptr};
+};
+
+LoadedFrame
+loadFrame(const FrameSource& source, const ClassifyOptions& options, bool want_image)
+{
+  LoadedFrame loaded;
+  if (!source.drive) {
+    loaded.cloud = io::readCloud(source.file, options.read);
+    return loaded;
+  }
+  io::DriveFrame frame = io::readDriveFrame(*source.drive, source.frame, want_image);
+  loaded.cloud.cloud = frame.cloud;
+  loaded.cloud.labels = std::move(frame.labels);
+  loaded.cloud.class_names = source.drive->class_names;
+  loaded.cloud.source = source.name;
+  loaded.image = frame.image;
+  loaded.camera = &source.drive->calibration.camera;
+  return loaded;
+}
+
+/** The cells' true classes among `display_classes` (no_class where unlabelled or another class). */
+std::vector<int>
+truthCells(const TerrainGrid& grid, const io::LabeledCloud& cloud, const std::vector<std::string>& display_classes)
+{
+  const std::vector<int> truth = majorityCellLabels(grid, cloud.labels, static_cast<int>(cloud.class_names.size()));
+  std::vector<int> cells(truth.size(), no_class);
+  for (std::size_t c = 0; c < truth.size(); ++c)
+    if (truth[c] != no_class) {
+      const auto it = std::find(display_classes.begin(), display_classes.end(), cloud.class_names[static_cast<std::size_t>(truth[c])]);
+      if (it != display_classes.end())
+        cells[c] = static_cast<int>(it - display_classes.begin());
+    }
+  return cells;
+}
+
+/** The classification rate of `predicted` on the cells with a truth among the model's k classes. */
+nlohmann::json
+rateAgainst(const std::vector<int>& truth, const std::vector<int>& predicted, int k)
+{
+  ConfusionMatrix confusion(k);
+  for (std::size_t c = 0; c < truth.size(); ++c)
+    if (truth[c] != no_class && truth[c] < k && predicted[c] != no_class && predicted[c] < k)
+      confusion.add(truth[c], predicted[c]);
+  return confusion.counts().sum() > 0 ? nlohmann::json(confusion.classificationRate()) : nlohmann::json(nullptr);
+}
+
+std::string
+probabilityTable(const TerrainGrid& grid, const TerrainClassification& result, const std::vector<std::string>& classes)
+{
+  const bool spatial = !result.spatial.empty();
+  std::ostringstream csv;
+  csv << "cell,row,col,x,y,predicted";
+  if (spatial)
+    csv << ",spatial";
+  for (const auto& name : classes)
+    csv << ",p_" << name;
+  if (spatial)
+    for (const auto& name : classes)
+      csv << ",p_crf_" << name;
+  csv << "\n" << std::setprecision(6);
+  for (int cell = 0; cell < grid.size(); ++cell) {
+    const int predicted = result.cellwise[static_cast<std::size_t>(cell)];
+    if (predicted == no_class)
+      continue;
+    const Eigen::Vector3f centre = grid.cellCentre(cell);
+    csv << cell << ',' << cell / grid.cols() << ',' << cell % grid.cols() << ',' << centre.x() << ',' << centre.y() << ','
+        << classes[static_cast<std::size_t>(predicted)];
+    if (spatial)
+      csv << ',' << classes[static_cast<std::size_t>(result.spatial[static_cast<std::size_t>(cell)])];
+    for (std::size_t k = 0; k < classes.size(); ++k)
+      csv << ',' << result.probabilities.values(cell, static_cast<Eigen::Index>(k));
+    if (spatial)
+      for (std::size_t k = 0; k < classes.size(); ++k)
+        csv << ',' << result.spatial_probabilities(cell, static_cast<Eigen::Index>(k));
+    csv << '\n';
+  }
+  return csv.str();
+}
+
+nlohmann::json
+processFrame(const FrameSource& source,
+             const ClassifyOptions& options,
+             const TerrainClassifier& classifier,
+             LidarGridPipeline& pipeline,
+             bool wants_image)
+{
+  const LoadedFrame loaded = loadFrame(source, options, wants_image);
+  const LidarGridFrame frame = pipeline.process(loaded.cloud.cloud);
   const TerrainGrid& grid = frame.grid;
-  const auto& classes = forest.schema().class_names;
+  const TerrainClassification result =
+      loaded.camera ? classifier.classify(frame, loaded.image, *loaded.camera) : classifier.classify(frame);
+  const auto& classes = classifier.lidarForest().schema().class_names;
   const int k = static_cast<int>(classes.size());
 
-  // Classify the classifiable cells; obstacle cells get the display class "obstacle".
-  std::vector<int> rows;
-  for (std::size_t i = 0; i < frame.features.cells.size(); ++i)
-    if (grid.isClassifiable(frame.features.cells[i]))
-      rows.push_back(static_cast<int>(i));
-  FeatureMatrix samples(static_cast<Eigen::Index>(rows.size()), lidar_feature_count);
-  for (std::size_t r = 0; r < rows.size(); ++r)
-    samples.row(static_cast<Eigen::Index>(r)) = frame.features.values.row(rows[r]);
-  const auto start = std::chrono::steady_clock::now();
-  const FeatureMatrix probabilities = rows.empty() ? FeatureMatrix(0, k) : forest.probabilities(samples);
-  const double classify_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-
+  // Obstacle cells are shown as the display class "obstacle".
   std::vector<std::string> display_classes = classes;
   auto obstacle = std::find(display_classes.begin(), display_classes.end(), obstacle_class_name);
   if (obstacle == display_classes.end())
     obstacle = display_classes.insert(display_classes.end(), obstacle_class_name);
   const int obstacle_index = static_cast<int>(obstacle - display_classes.begin());
-  std::vector<int> predicted(static_cast<std::size_t>(grid.size()), no_class);
-  for (int c = 0; c < grid.size(); ++c)
-    if (grid.isObstacle(c))
-      predicted[static_cast<std::size_t>(c)] = obstacle_index;
+  const auto display = [&](std::vector<int> cells) {
+    for (int c = 0; c < grid.size(); ++c)
+      if (grid.isObstacle(c))
+        cells[static_cast<std::size_t>(c)] = obstacle_index;
+    return cells;
+  };
+  const std::vector<int> cellwise = display(result.cellwise);
+  const std::vector<int> spatial = result.spatial.empty() ? std::vector<int>() : display(result.spatial);
+  const std::vector<int>& final_classes = spatial.empty() ? cellwise : spatial;
 
-  std::ostringstream csv;
-  csv << "cell,row,col,x,y,predicted";
-  for (const auto& name : classes)
-    csv << ",p_" << name;
-  csv << "\n" << std::setprecision(6);
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    const int cell = frame.features.cells[static_cast<std::size_t>(rows[r])];
-    Eigen::Index best = 0;
-    probabilities.row(static_cast<Eigen::Index>(r)).maxCoeff(&best);
-    predicted[static_cast<std::size_t>(cell)] = static_cast<int>(best);
-    const Eigen::Vector3f centre = grid.cellCentre(cell);
-    csv << cell << ',' << cell / grid.cols() << ',' << cell % grid.cols() << ',' << centre.x() << ',' << centre.y() << ','
-        << classes[static_cast<std::size_t>(best)];
-    for (int j = 0; j < k; ++j)
-      csv << ',' << probabilities(static_cast<Eigen::Index>(r), j);
-    csv << '\n';
-  }
   const fs::path out = options.output_dir;
   nlohmann::json outputs;
-  const std::string csv_path = (out / (stem + ".probabilities.csv")).string();
-  io::writeTextAtomically(csv_path, csv.str());
+  const std::string csv_path = (out / (source.stem + ".probabilities.csv")).string();
+  io::writeTextAtomically(csv_path, probabilityTable(grid, result, classes));
   outputs["probabilities_csv"] = csv_path;
 
-  // Ground truth in the model's classes, when the cloud has labels.
-  nlohmann::json report{{"input", input}, {"status", "ok"}, {"classified_cells", rows.size()}, {"classify_ms", classify_ms}};
-  std::vector<int> truth_cells;
-  if (!labelled.labels.empty()) {
-    const std::vector<int> truth = majorityCellLabels(grid, labelled.labels, static_cast<int>(labelled.class_names.size()));
-    truth_cells.assign(truth.size(), no_class);
-    for (std::size_t c = 0; c < truth.size(); ++c)
-      if (truth[c] != no_class) {
-        const auto& name = labelled.class_names[static_cast<std::size_t>(truth[c])];
-        const auto it = std::find(display_classes.begin(), display_classes.end(), name);
-        if (it != display_classes.end())
-          truth_cells[c] = static_cast<int>(it - display_classes.begin());
-      }
-    ConfusionMatrix confusion(k);
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      const auto cell = static_cast<std::size_t>(frame.features.cells[static_cast<std::size_t>(rows[r])]);
-      if (truth_cells[cell] != no_class && truth_cells[cell] < k)
-        confusion.add(truth_cells[cell], predicted[cell]);
-    }
-    if (confusion.counts().sum() > 0) {
-      report["classification_rate"] = confusion.classificationRate();
-      report["accuracy"] = confusion.accuracy();
-    }
+  nlohmann::json report{{"input", source.name},
+                        {"status", "ok"},
+                        {"lidar_cells", result.lidar_cells},
+                        {"camera_cells", result.camera_cells},
+                        {"lidar_ms", result.lidar_ms},
+                        {"camera_ms", result.camera_ms}};
+  if (!spatial.empty())
+    report["crf"] = {{"variables", result.crf_variables},
+                     {"crf_ms", result.crf_ms},
+                     {"initial_energy", result.inference.initial_energy},
+                     {"energy", result.inference.energy},
+                     {"iterations", result.inference.iterations}};
+  std::vector<int> truth;
+  if (!loaded.cloud.labels.empty()) {
+    truth = truthCells(grid, loaded.cloud, display_classes);
+    report["classification_rate"] = rateAgainst(truth, final_classes, k);
+    if (!spatial.empty())
+      report["cellwise_classification_rate"] = rateAgainst(truth, cellwise, k);
   }
   if (!options.no_png) {
     GridImageOptions image_options;
     image_options.pixels_per_cell = std::clamp(1000 / std::max(grid.rows(), grid.cols()), 1, 8);
-    std::vector<cv::Mat> panels{grid_image::classes(grid, predicted, display_classes, "predicted", image_options)};
-    if (!truth_cells.empty())
-      panels.push_back(grid_image::classes(grid, truth_cells, display_classes, "ground truth", image_options));
-    const std::string png_path = (out / (stem + ".classes.png")).string();
+    std::vector<cv::Mat> panels{grid_image::classes(grid, cellwise, display_classes, "cell-wise", image_options)};
+    if (!spatial.empty())
+      panels.push_back(grid_image::classes(grid, spatial, display_classes, "CRF", image_options));
+    if (!truth.empty())
+      panels.push_back(grid_image::classes(grid, truth, display_classes, "ground truth", image_options));
+    const std::string png_path = (out / (source.stem + ".classes.png")).string();
     grid_image::writePng(png_path, grid_image::composePanels(panels));
     outputs["png"] = png_path;
+    if (!loaded.image.empty() && !result.patches.empty()) {
+      const std::string overlay_path = (out / (source.stem + ".camera.png")).string();
+      grid_image::writePng(overlay_path, grid_image::cameraOverlay(loaded.image, result.patches, final_classes,
+                                                                   display_classes, spatial.empty() ? "cell-wise" : "CRF"));
+      outputs["camera_png"] = overlay_path;
+    }
   }
   if (options.save_cloud) {
-    // Every point carries the class predicted for its cell (-1: not classified).
-    std::vector<int> point_classes(labelled.cloud->size(), no_class);
+    // Every point carries the class of its cell (-1: not classified).
+    std::vector<int> point_classes(loaded.cloud.cloud->size(), no_class);
     for (int c = 0; c < grid.size(); ++c)
       for (const auto index : grid.pointIndices(c))
-        point_classes[static_cast<std::size_t>(index)] = predicted[static_cast<std::size_t>(c)];
-    const std::string cloud_path = (out / (stem + ".classified.pcd")).string();
-    io::writeGridCloud(cloud_path, *labelled.cloud, frame.kept, grid, point_classes);
+        point_classes[static_cast<std::size_t>(index)] = final_classes[static_cast<std::size_t>(c)];
+    const std::string cloud_path = (out / (source.stem + ".classified.pcd")).string();
+    io::writeGridCloud(cloud_path, *loaded.cloud.cloud, frame.kept, grid, point_classes);
     outputs["cloud_pcd"] = cloud_path;
   }
   report["outputs"] = outputs;
-  std::cout << "  " << rows.size() << " cells classified in " << std::fixed << std::setprecision(3) << classify_ms << " ms";
-  if (report.contains("classification_rate"))
+  std::cout << "  " << result.lidar_cells << " LiDAR cells in " << std::fixed << std::setprecision(3) << result.lidar_ms << " ms";
+  if (result.camera_cells > 0)
+    std::cout << ", " << result.camera_cells << " camera cells in " << result.camera_ms << " ms";
+  if (!spatial.empty())
+    std::cout << ", CRF over " << result.crf_variables << " cells in " << result.crf_ms << " ms";
+  if (report.contains("classification_rate") && !report["classification_rate"].is_null())
     std::cout << "; classification rate " << std::setprecision(1) << 100.0 * report["classification_rate"].get<double>()
-              << " % against the cloud's labels";
+              << " % against the labels";
   std::cout << "\n";
   return report;
 }
@@ -161,64 +268,105 @@ processInput(const std::string& input,
 void
 runClassify(const ClassifyOptions& options)
 {
-  const RandomForest forest = io::readForest(options.model_file);
-  forest.requireFeatures(io::lidar_feature_set,
-                         std::vector<std::string>(lidar_feature_names.begin(), lidar_feature_names.end()));
+  const io::TerrainModel model = io::readModel(options.model_file);
+  TerrainClassifier classifier(model.forest);
+  if (options.spatial) {
+    if (!model.spatial)
+      PCL_TERRAIN_THROW(InvalidInput, options.model_file
+                                          << ": the model has no spatial part; train it with `pcl_terrain train --spatial`");
+    classifier.setSpatialModel(*model.spatial);
+  }
+  if (!options.camera_model_file.empty()) {
+    RandomForest camera = io::readForest(options.camera_model_file);
+    const ImageFeatureParameters features = imageFeatureParameters(camera.schema().feature_set, options.camera_model_file);
+    classifier.setCamera({std::move(camera), features,
+                          options.fusion == "max" ? FusionMethod::maximum : FusionMethod::weighted_sum, options.fusion_k});
+  }
+  const bool wants_image =
+      !options.camera_model_file.empty() || (options.spatial && model.spatial->appearance == crf::Appearance::mean_rgb);
   const PipelineConfig config = options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
-  const std::vector<std::string> inputs = expandInputs(options.inputs, {".pcd", ".bin"});
+  const std::vector<FrameSource> sources = frameSources(options.inputs);
+  std::vector<std::string> names;
+  for (const auto& source : sources)
+    names.push_back(source.name);
   createOutputDirectory(options.output_dir);
   LidarGridPipeline pipeline(config);
-  const std::vector<std::string> stems = uniqueStems(inputs);
   nlohmann::json entries = nlohmann::json::array();
   const std::size_t failed = processEachInput(
-      inputs,
+      names,
       [&](std::size_t i) {
-        if (!options.sequence)
+        // A drive's frames are consecutive: the ground plane is tracked along them.
+        if (!options.sequence && !sources[i].drive)
           pipeline.reset();
-        entries.push_back(processInput(inputs[i], stems[i], options, forest, pipeline));
+        entries.push_back(processFrame(sources[i], options, classifier, pipeline, wants_image));
       },
       [&](std::size_t i, const std::string& message) {
-        entries.push_back({{"input", inputs[i]}, {"status", "failed"}, {"error", message}});
+        entries.push_back({{"input", names[i]}, {"status", "failed"}, {"error", message}});
       });
   const std::string report_path =
       options.report_file.empty() ? (fs::path(options.output_dir) / "report.json").string() : options.report_file;
-  const nlohmann::json report{{"command", "classify"},       {"model", options.model_file},
-                              {"classes", forest.schema().class_names}, {"inputs", inputs.size()},
-                              {"failed", failed},            {"frames", entries}};
+  nlohmann::json report{{"command", "classify"},
+                        {"model", options.model_file},
+                        {"classes", model.forest.schema().class_names},
+                        {"spatial", options.spatial},
+                        {"inputs", names.size()},
+                        {"failed", failed},
+                        {"frames", entries}};
+  if (!options.camera_model_file.empty())
+    report["camera_model"] = {{"file", options.camera_model_file}, {"fusion", options.fusion}, {"k", options.fusion_k}};
   io::writeTextAtomically(report_path, report.dump(2) + "\n");
-  std::cout << "Classified " << inputs.size() - failed << " of " << inputs.size() << " clouds into " << options.output_dir
+  std::cout << "Classified " << names.size() - failed << " of " << names.size() << " frames into " << options.output_dir
             << "/; report: " << report_path << "\n";
   if (failed > 0)
-    PCL_TERRAIN_THROW(InvalidInput, failed << " of " << inputs.size() << " inputs failed (listed above); the others were written");
+    PCL_TERRAIN_THROW(InvalidInput, failed << " of " << names.size() << " inputs failed (listed above); the others were written");
 }
 
 void
 setupClassify(CLI::App& app)
 {
   auto options = std::make_shared<ClassifyOptions>();
-  CLI::App* classify = app.add_subcommand("classify", "Point clouds → per-cell class probabilities with a LiDAR forest (§4.3.4)");
-  classify->add_option("inputs", options->inputs, "PCD or .bin files, or folders of them")->required()->check(CLI::ExistingPath);
-  classify->add_option("-m,--model", options->model_file, "Model of `pcl_terrain train -f lidar`")
+  CLI::App* classify = app.add_subcommand(
+      "classify", "Clouds or drives → per-cell class probabilities: LiDAR forest, camera fusion (§4.5), CRF (§5.3)");
+  classify->add_option("inputs", options->inputs, "PCD or .bin files, folders of them, or drive directories")
+      ->required()
+      ->check(CLI::ExistingPath);
+  classify->add_option("-m,--model", options->model_file, "Model of `pcl_terrain train -f lidar` (with --spatial for the CRF)")
       ->required()
       ->check(CLI::ExistingFile);
+  classify->add_option("--camera-model", options->camera_model_file,
+                       "Camera model of `pcl_terrain train -f lbp|ltp|tsurf` on the same classes: fused with the LiDAR "
+                       "where a drive frame has an image")
+      ->check(CLI::ExistingFile);
+  classify->add_option("--fusion", options->fusion, "weighted (Eq. 4.11) or max (Eq. 4.12)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"weighted", "max"}));
+  classify->add_option("--fusion-k", options->fusion_k, "Camera weight k of the weighted sum")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0f, 1.0f));
+  classify->add_flag("--spatial", options->spatial, "Refine the cells with the model's CRF (train --spatial)");
   classify->add_option("-o,--output", options->output_dir, "Output folder (created if missing)")->capture_default_str();
   classify->add_option("-c,--config", options->config_file, "Pipeline parameters (YAML)");
   classify->add_option("--labels", options->read.label_map, "Label map of the clouds' labels (for the rate)");
   classify->add_option("--intensity-scale", options->read.intensity_scale, "Multiply intensities by this")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  classify->add_flag("--sequence", options->sequence, "Inputs are consecutive frames: track the ground plane");
-  classify->add_flag("--save-cloud", options->save_cloud, "Also write the cloud with each point's predicted class (.classified.pcd)");
-  classify->add_flag("--no-png", options->no_png, "Do not draw the bird's-eye PNG");
+  classify->add_flag("--sequence", options->sequence,
+                     "Cloud files are consecutive frames: track the ground plane (always so along a drive)");
+  classify->add_flag("--save-cloud", options->save_cloud, "Also write the cloud with each point's class (.classified.pcd)");
+  classify->add_flag("--no-png", options->no_png, "Do not draw the PNGs");
   classify->add_option("--report", options->report_file, "JSON summary (default: OUTPUT/report.json)");
-  classify->footer(R"(Outputs, per input STEM: STEM.probabilities.csv (one row per classifiable cell: centre,
-predicted class, p(y|x) per class), STEM.classes.png (predicted classes from above, beside the
-ground truth when the cloud has labels), optionally STEM.classified.pcd (field `label` = the
-class index predicted for the point's cell, -1 none); report.json with the classification rate
-against the clouds' labels where they have them.
+  classify->footer(R"(Outputs, per frame STEM (a cloud's file stem, or DRIVE_NNNNNN): STEM.probabilities.csv (one row
+per classified cell: centre, predicted class, p(y|x) per class; with --spatial also the CRF's
+class and the Eq. 6.7 probabilities p_crf_*), STEM.classes.png (from above: cell-wise, CRF,
+ground truth where labelled), STEM.camera.png (the classes over the camera image, for drive
+frames with an image), optionally STEM.classified.pcd (field `label` = the class index of the
+point's cell, -1 none); report.json with, per frame, the classification rate against the
+labels (after the CRF with --spatial, and cellwise_classification_rate before it).
 
 Examples:
   pcl_terrain classify samples/data/fx6_campus_frame.pcd -m campus.forest -o out/classified
+  pcl_terrain classify out/drive -m lidar.forest --camera-model ltp.forest --fusion weighted -o out/fused
+  pcl_terrain classify out/drive -m campus_crf.forest --spatial -c samples/config/fx6_dataset2.yaml -o out/crf
   pcl_terrain classify ../shared/data/semantickitti-00-mini/velodyne -m kitti.forest \
       -c samples/config/semantickitti.yaml --sequence --save-cloud -o out/kitti_classified)");
   classify->callback([options] { runClassify(*options); });

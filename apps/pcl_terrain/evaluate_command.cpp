@@ -6,10 +6,13 @@
 #include "command.h"
 #include "confusion_report.h"
 #include "input_files.h"
+#include "model_features.h"
+#include "spatial_data.h"
 #include "training_options.h"
 
 #include <pcl_terrain/classification/baseline_classifiers.h>
 #include <pcl_terrain/classification/evaluation.h>
+#include <pcl_terrain/crf/spatial_evaluation.h>
 #include <pcl_terrain/io/atomic_file.h>
 #include <pcl_terrain/io/model_io.h>
 #include <pcl_terrain/visualization/confusion_image.h>
@@ -17,11 +20,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <algorithm>
 #include <filesystem>
+#include <iomanip>
 #include <memory>
+#include <sstream>
 
 namespace pcl_terrain::apps {
 
@@ -42,8 +47,178 @@ struct EvaluateOptions {
   std::string fusion;
   float fusion_k{0.5f};
   std::string image_features{"ltp"};
+  bool spatial{false};
+  SpatialDataOptions spatial_data;
+  std::string markdown_file;
   TrainingOptions training;
 };
+
+std::string
+percent(double rate)
+{
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(1) << 100.0 * rate;
+  return text.str();
+}
+
+/** A Markdown table of classification rates, a row per method, a column per class. */
+std::string
+ratesTable(const std::vector<std::pair<std::string, const ConfusionMatrix*>>& rows, const std::vector<std::string>& classes)
+{
+  std::string table = "| method | classification rate (%) |", separator = "|---|---:|";
+  for (const auto& name : classes) {
+    table += " " + name + " (%) |";
+    separator += "---:|";
+  }
+  table += "\n" + separator + "\n";
+  for (const auto& [name, confusion] : rows) {
+    table += "| " + name + " | " + percent(confusion->classificationRate()) + " |";
+    for (std::size_t k = 0; k < classes.size(); ++k)
+      table += " " + percent(confusion->truePositiveRate(static_cast<int>(k))) + " |";
+    table += "\n";
+  }
+  return table;
+}
+
+std::string
+parameterText(double lambda, double beta)
+{
+  std::ostringstream text;
+  text << "lambda " << lambda << ", beta " << beta;
+  return text.str();
+}
+
+std::string
+betaText(double beta)
+{
+  std::ostringstream text;
+  text << "beta " << beta;
+  return text.str();
+}
+
+/** Writes the table (--markdown, or OUTPUT/spatial.md), the CRF's confusion PNG (OUTPUT) and the report. */
+void
+writeSpatialOutputs(const EvaluateOptions& options, const std::string& table, const ConfusionMatrix& crf,
+                    const std::vector<std::string>& classes, nlohmann::json& report)
+{
+  std::cout << "\n" << table;
+  if (!options.output_dir.empty()) {
+    createOutputDirectory(options.output_dir);
+    const std::string md_path = (fs::path(options.output_dir) / "spatial.md").string();
+    const std::string png_path = (fs::path(options.output_dir) / "confusion.png").string();
+    io::writeTextAtomically(md_path, table);
+    grid_image::writePng(png_path, confusionImage(crf, classes, options.title.empty() ? "CRF" : options.title));
+    report["outputs"] = {{"markdown", md_path}, {"png", png_path}};
+    std::cout << "Wrote " << md_path << " and " << png_path << "\n";
+  }
+  if (!options.markdown_file.empty())
+    io::writeTextAtomically(options.markdown_file, table);
+  if (!options.report_file.empty())
+    io::writeTextAtomically(options.report_file, report.dump(2) + "\n");
+}
+
+/** `--spatial` over INPUTS: cross-validated cell-wise vs CRF (Eq. 5.1, 5.2) vs MRF on the same cells. */
+void
+runSpatialCrossValidation(const EvaluateOptions& options)
+{
+  const SpatialSamples samples = loadSpatialSamples(options.inputs, options.training.data, options.spatial_data);
+  const std::vector<crf::CellTile> tiles =
+      spatialTiles(samples, options.training.data, options.spatial_data, options.spatial_data.tile_cells);
+  const std::vector<std::string>& classes = samples.lidar.schema.class_names;
+  std::size_t cells = 0;
+  for (const auto& tile : tiles)
+    cells += static_cast<std::size_t>(tile.graph.size());
+  const int side = options.spatial_data.tile_cells;
+  std::cout << "Cross-validating over " << tiles.size()
+            << (side > 0 ? " tiles of " + std::to_string(side) + " x " + std::to_string(side) + " cells" : std::string(" grids"))
+            << " (" << cells << " cells, appearance " << options.spatial_data.appearance << ", " << options.folds << " folds)\n"
+            << std::flush;
+
+  crf::SpatialEvaluationOptions evaluation;
+  evaluation.folds = options.folds;
+  evaluation.forest = options.training.forest;
+  evaluation.annealing.seed = static_cast<std::uint32_t>(options.seed);
+  const crf::SpatialEvaluation result = crf::evaluateSpatial(tiles, samples.lidar.schema, evaluation);
+  const std::string table = ratesTable(
+      {{"Cell-wise classification (random forest)", &result.cellwise},
+       {"CRF with Eq. 5.1 (" + parameterText(result.contrast_search.lambda, result.contrast_search.beta) + ")", &result.contrast},
+       {"CRF with Eq. 5.2 (" + parameterText(result.adjacency_search.lambda, result.adjacency_search.beta) + ")", &result.adjacency},
+       {"MRF cell-wise (per-class Gaussians, Eq. 2.44)", &result.mrf_cellwise},
+       {"MRF (Eq. 2.44 + 2.49, " + betaText(result.potts_beta) + ")", &result.mrf}},
+      classes);
+  nlohmann::json report{
+      {"command", "evaluate"},
+      {"mode", "spatial_cross_validation"},
+      {"inputs", options.inputs},
+      {"tiles", tiles.size()},
+      {"cells", cells},
+      {"folds", options.folds},
+      {"appearance", options.spatial_data.appearance},
+      {"classes", classes},
+      {"cellwise_classification_rate", result.cellwise.classificationRate()},
+      {"classification_rate", result.adjacency.classificationRate()},
+      {"cellwise", confusionReport(result.cellwise, classes)},
+      {"crf_eq_5_1", confusionReport(result.contrast, classes)},
+      {"crf_eq_5_2", confusionReport(result.adjacency, classes)},
+      {"mrf_cellwise", confusionReport(result.mrf_cellwise, classes)},
+      {"mrf", confusionReport(result.mrf, classes)},
+      {"parameters",
+       {{"eq_5_1", {{"lambda", result.contrast_search.lambda}, {"beta", result.contrast_search.beta}}},
+        {"eq_5_2", {{"lambda", result.adjacency_search.lambda}, {"beta", result.adjacency_search.beta}}},
+        {"mrf", {{"beta", result.potts_beta}}}}},
+      {"inputs_skipped", samples.failed}};
+  writeSpatialOutputs(options, table, result.adjacency, classes, report);
+  if (samples.failed > 0)
+    PCL_TERRAIN_THROW(InvalidInput, samples.failed << " inputs failed (listed above); the evaluation used the others");
+}
+
+/** `--spatial --model M --test DATA`: the model's forest and CRF on whole test grids. */
+void
+runSpatialModelTest(const EvaluateOptions& options)
+{
+  const io::TerrainModel model = io::readModel(options.model_file);
+  if (!model.spatial)
+    PCL_TERRAIN_THROW(InvalidInput, options.model_file << ": the model has no spatial part; train it with `pcl_terrain train --spatial`");
+  io::TrainingDataOptions data = options.training.data;
+  data.classes = model.forest.schema().class_names;
+  SpatialDataOptions spatial_data = options.spatial_data;
+  spatial_data.appearance = crf::appearanceName(model.spatial->appearance);
+  spatial_data.neighbourhood = static_cast<int>(model.spatial->neighbourhood);
+  const SpatialSamples samples = loadSpatialSamples(options.test_inputs, data, spatial_data);
+  model.forest.requireFeatures(samples.lidar.schema.feature_set, samples.lidar.schema.feature_names);
+  const std::vector<crf::CellTile> grids = spatialTiles(samples, data, spatial_data, 0);
+  const std::vector<std::string>& classes = model.forest.schema().class_names;
+  const int k = static_cast<int>(classes.size());
+  ConfusionMatrix cellwise(k), spatial(k);
+  for (const auto& grid : grids) {
+    const crf::SpatialClassification result = crf::classifySpatially(
+        *model.spatial, grid.graph, model.forest.probabilities(grid.features).cast<double>(), grid.appearance);
+    cellwise.add(grid.truth, result.cellwise);
+    spatial.add(grid.truth, result.inference.labels);
+  }
+  const std::string energy = model.spatial->energy == crf::PairwiseEnergy::contrast ? "Eq. 5.1" : "Eq. 5.2";
+  const std::string table =
+      ratesTable({{"Cell-wise classification (random forest)", &cellwise},
+                  {"CRF with " + energy + " (" + parameterText(model.spatial->lambda, model.spatial->beta) + ")", &spatial}},
+                 classes);
+  nlohmann::json report{{"command", "evaluate"},
+                        {"mode", "spatial_model"},
+                        {"model", options.model_file},
+                        {"test", options.test_inputs},
+                        {"grids", grids.size()},
+                        {"classes", classes},
+                        {"energy", energy},
+                        {"lambda", model.spatial->lambda},
+                        {"beta", model.spatial->beta},
+                        {"cellwise_classification_rate", cellwise.classificationRate()},
+                        {"classification_rate", spatial.classificationRate()},
+                        {"cellwise", confusionReport(cellwise, classes)},
+                        {"crf", confusionReport(spatial, classes)},
+                        {"inputs_skipped", samples.failed}};
+  writeSpatialOutputs(options, table, spatial, classes, report);
+  if (samples.failed > 0)
+    PCL_TERRAIN_THROW(InvalidInput, samples.failed << " inputs failed (listed above); the evaluation used the others");
+}
 
 /** Re-indexes a sample set's labels onto `classes` (a superset of its own). */
 void
@@ -113,6 +288,13 @@ runEvaluate(EvaluateOptions& options)
     throw CLI::ValidationError("evaluate", "give either INPUTS (cross-validation) or --model M --test DATA");
   if (with_model && options.test_inputs.empty())
     throw CLI::ValidationError("--model", "needs --test DATA");
+  if (options.spatial) {
+    if (with_model)
+      runSpatialModelTest(options);
+    else
+      runSpatialCrossValidation(options);
+    return;
+  }
 
   std::size_t failed = 0;
   std::vector<std::string> class_names;
@@ -124,17 +306,9 @@ runEvaluate(EvaluateOptions& options)
     io::TrainingDataOptions data = options.training.data;
     // The test data are described by the model's feature set: "lidar", "ltp k=9", "tsurf sigma=30".
     const std::string& set = forest.schema().feature_set;
-    std::istringstream words(set);
-    words >> data.features;
-    std::string parameter;
-    while (words >> parameter) {
-      if (parameter.rfind("k=", 0) == 0)
-        data.image.ltp_threshold = std::stoi(parameter.substr(2));
-      else if (parameter.rfind("sigma=", 0) == 0)
-        data.image.tsurf_scale = std::stof(parameter.substr(6));
-      else if (parameter == "flat")
-        data.image.tsurf_gaussian = false;
-    }
+    data.features = featureKind(set);
+    if (data.features != io::lidar_feature_set)
+      data.image = imageFeatureParameters(set, options.model_file);
     data.classes = forest.schema().class_names;
     const SampleSet test = loadSamplesWithProgress(options.test_inputs, data, failed);
     forest.requireFeatures(test.schema.feature_set, test.schema.feature_names);
@@ -216,6 +390,11 @@ setupEvaluate(CLI::App& app)
   evaluate->add_option("--image-features", options->image_features, "Camera features for --fusion")
       ->capture_default_str()
       ->check(CLI::IsMember({"lbp", "ltp", "tsurf"}));
+  evaluate->add_flag("--spatial", options->spatial,
+                     "Spatial classification (§5.3): cell-wise vs CRF Eq. 5.1 / 5.2 vs MRF on the same cells, or with "
+                     "--model the model's CRF (train --spatial)");
+  addSpatialDataOptions(evaluate, options->spatial_data);
+  evaluate->add_option("--markdown", options->markdown_file, "With --spatial: the results table as Markdown");
   evaluate->footer(R"(Folds split whole groups — grids (one per cell table or cloud), images, or with
 --tile-size spatial tiles — never the cells of one grid (§4.6). The classification rate is the
 mean per-class true-positive rate.
@@ -224,7 +403,14 @@ Examples:
   pcl_terrain evaluate ../shared/data/deep-pavements/images -f ltp -k 5 -o out/eval_ltp --report out/ltp.json
   pcl_terrain evaluate out/kitti/*.cells.csv --tile-size 10 --classes road,sidewalk,parking,terrain,vegetation
   pcl_terrain evaluate --model kitti.forest --test out/kitti_test/*.cells.csv --report test.json
-  pcl_terrain evaluate samples/drives/campus_default --fusion weighted --fusion-k 0.5 -k 4 --report fusion.json)");
+  pcl_terrain evaluate samples/drives/campus_default --fusion weighted --fusion-k 0.5 -k 4 --report fusion.json
+  pcl_terrain evaluate ../shared/data/semantickitti-00-mini/velodyne/00000{0,1}.bin -c samples/config/semantickitti.yaml \
+      --classes road,sidewalk,parking,terrain,vegetation --spatial --report spatial_kitti.json --markdown spatial_kitti.md
+  pcl_terrain evaluate --spatial --model campus_crf.forest --test out/drive_test -c samples/config/fx6_dataset2.yaml
+
+With --spatial, the JSON report holds classification_rate after the CRF (Eq. 5.2, or the model's
+energy) and cellwise_classification_rate before it, on the same cells; --tile-cells cuts each grid
+into square tiles, the units of the folds.)");
   evaluate->callback([options] { runEvaluate(*options); });
 }
 

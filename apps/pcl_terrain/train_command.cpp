@@ -3,6 +3,7 @@
 // `pcl_terrain train`: labelled data → a random-forest model file (§2.3, §4.3.4, §4.4).
 
 #include "command.h"
+#include "spatial_data.h"
 #include "training_options.h"
 
 #include <pcl_terrain/io/atomic_file.h>
@@ -23,22 +24,58 @@ struct TrainCommandOptions {
   std::string model_file{"model.forest"};
   std::string report_file;
   TrainingOptions training;
+  bool spatial{false};
+  std::string pairwise{"eq_5_2"};
+  int spatial_folds{5};
+  SpatialDataOptions spatial_data;
 };
+
+/** The model's spatial part: λ and β by cross-validation over tiles of the training grids (§5.4). */
+crf::SpatialModel
+learnSpatialPart(const TrainCommandOptions& options, const SpatialSamples& samples)
+{
+  const std::vector<crf::CellTile> tiles =
+      spatialTiles(samples, options.training.data, options.spatial_data, options.spatial_data.tile_cells);
+  crf::SpatialModel model;
+  model.energy = options.pairwise == "eq_5_1" ? crf::PairwiseEnergy::contrast : crf::PairwiseEnergy::adjacency;
+  model.appearance = crf::appearanceFromName(options.spatial_data.appearance);
+  model.neighbourhood = static_cast<crf::Neighbourhood>(options.spatial_data.neighbourhood);
+  crf::SpatialLearningOptions learning;
+  learning.folds = options.spatial_folds;
+  learning.forest = options.training.forest;
+  std::cout << "Choosing lambda and beta of " << options.pairwise << " by " << learning.folds << "-fold cross-validation over "
+            << tiles.size() << " tiles\n"
+            << std::flush;
+  model = crf::learnSpatialModel(tiles, samples.lidar.schema, model, learning);
+  std::cout << "  lambda " << model.lambda << ", beta " << model.beta << "\n";
+  return model;
+}
 
 void
 runTrain(TrainCommandOptions& options)
 {
   resolveClassMap(options.training);
   options.training.forest.validate();
+  if (options.spatial && options.training.data.features != io::lidar_feature_set)
+    throw CLI::ValidationError("--spatial", "the CRF refines the LiDAR forest: use -f lidar");
   std::size_t failed = 0;
-  const SampleSet samples = loadSamplesWithProgress(options.inputs, options.training.data, failed);
+  SpatialSamples spatial_samples;
+  if (options.spatial)
+    spatial_samples = loadSpatialSamples(options.inputs, options.training.data, options.spatial_data);
+  const SampleSet samples = options.spatial ? spatial_samples.lidar
+                                            : loadSamplesWithProgress(options.inputs, options.training.data, failed);
+  failed += spatial_samples.failed;
   const auto start = std::chrono::steady_clock::now();
-  const RandomForest forest = RandomForest::train(samples.values, samples.labels, samples.schema, options.training.forest);
+  io::TerrainModel model{RandomForest::train(samples.values, samples.labels, samples.schema, options.training.forest),
+                         std::nullopt};
+  if (options.spatial)
+    model.spatial = learnSpatialPart(options, spatial_samples);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const RandomForest& forest = model.forest;
   const auto directory = std::filesystem::path(options.model_file).parent_path();
   if (!directory.empty())
     std::filesystem::create_directories(directory);
-  io::writeForest(options.model_file, forest);
+  io::writeModel(options.model_file, model);
   std::cout << "Trained " << forest.treeCount() << " trees (" << forest.nodes().size() << " nodes) in " << seconds
             << " s; model: " << options.model_file << "\n";
   if (!options.report_file.empty()) {
@@ -52,6 +89,11 @@ runTrain(TrainCommandOptions& options)
                           {"nodes", forest.nodes().size()},
                           {"training_seconds", seconds},
                           {"inputs_skipped", failed}};
+    if (model.spatial)
+      report["spatial"] = {{"energy", options.pairwise},
+                           {"appearance", options.spatial_data.appearance},
+                           {"lambda", model.spatial->lambda},
+                           {"beta", model.spatial->beta}};
     io::writeTextAtomically(options.report_file, report.dump(2) + "\n");
   }
   if (failed > 0)
@@ -71,6 +113,16 @@ setupTrain(CLI::App& app)
   addTrainingDataOptions(train, options->training);
   addForestOptions(train, options->training);
   train->add_option("--report", options->report_file, "JSON summary");
+  train->add_flag("--spatial", options->spatial,
+                  "Also learn the CRF (§5.3): lambda and beta by cross-validation over tiles, adjacency statistics "
+                  "from the labels; stored in the model for classify/evaluate --spatial");
+  train->add_option("--pairwise", options->pairwise, "With --spatial: the pairwise energy, eq_5_1 or eq_5_2")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"eq_5_1", "eq_5_2"}));
+  train->add_option("--spatial-folds", options->spatial_folds, "With --spatial: folds of the lambda/beta search")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 100));
+  addSpatialDataOptions(train, options->spatial_data);
   train->footer(R"(The model file records the feature set, the feature names and the classes
 (docs/classification.md): classify and evaluate refuse data of other features.
 A failing input is reported and skipped; the exit code is then 1.
@@ -79,7 +131,8 @@ Examples:
   pcl_terrain train out/kitti/*.cells.csv --classes road,sidewalk,parking,terrain,vegetation -o kitti.forest
   pcl_terrain train ../shared/data/semantickitti-00-mini/velodyne/000000.bin -c samples/config/semantickitti.yaml \
       --classes road,sidewalk,parking,terrain,vegetation -o kitti.forest
-  pcl_terrain train ../shared/data/deep-pavements/images -f ltp --ltp-threshold 9 -o pavements_ltp.forest)");
+  pcl_terrain train ../shared/data/deep-pavements/images -f ltp --ltp-threshold 9 -o pavements_ltp.forest
+  pcl_terrain train out/campus_drive -c samples/config/fx6_dataset2.yaml --spatial -o campus_crf.forest)");
   train->callback([options] { runTrain(*options); });
 }
 

@@ -124,4 +124,65 @@ TEST_F(ClassificationTool, BadInputsExitWithClearMessages)
   EXPECT_EQ(usage.exit_code, 2) << usage.output;
 }
 
+TEST_F(ClassificationTool, ClassifiesADriveWithTheCameraFusedAndShowsItOverTheImage)
+{
+  const std::string drive = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/drives/campus_default";
+  const std::string config = " -c " + std::string(PCL_TERRAIN_SAMPLES_DIR) + "/config/fx6_dataset2.yaml";
+  const std::string lidar = (dir_ / "lidar.forest").string(), camera = (dir_ / "ltp.forest").string();
+  const std::string classes = " --classes asphalt,cobblestones --trees 10";
+  ASSERT_EQ(runTool("train " + drive + config + classes + " -o " + lidar).exit_code, 0);
+  const auto train_camera = runTool("train " + drive + config + classes + " -f ltp -o " + camera);
+  ASSERT_EQ(train_camera.exit_code, 0) << train_camera.output;
+
+  const fs::path out = dir_ / "fused";
+  const auto classify = runTool("classify " + drive + " -m " + lidar + " --camera-model " + camera + config +
+                                " --fusion max -o " + out.string());
+  ASSERT_EQ(classify.exit_code, 0) << classify.output;
+  std::ifstream in(out / "report.json");
+  const auto report = nlohmann::json::parse(in);
+  EXPECT_EQ(report["camera_model"]["fusion"], "max");
+  int with_image = 0;
+  for (const auto& frame : report["frames"]) {
+    ASSERT_EQ(frame["status"], "ok") << frame.dump();
+    if (frame["outputs"].contains("camera_png")) {
+      ++with_image;
+      EXPECT_GT(frame["camera_cells"].get<int>(), 50) << frame["input"];
+      const cv::Mat overlay = cv::imread(frame["outputs"]["camera_png"].get<std::string>());
+      EXPECT_EQ(overlay.cols, 640);
+      EXPECT_GT(overlay.rows, 480); // the image below a title bar, above the legend
+    }
+    else
+      EXPECT_EQ(frame["camera_cells"].get<int>(), 0);
+  }
+  std::ifstream frames_csv(drive + "/frames.csv");
+  int images = 0;
+  for (std::string line; std::getline(frames_csv, line);)
+    images += line.find(".png") != npos ? 1 : 0;
+  EXPECT_EQ(with_image, images);
+
+  // A camera model of other classes cannot be fused.
+  const std::string three = (dir_ / "three.forest").string();
+  ASSERT_EQ(runTool("train " + drive + config + " --classes asphalt,cobblestones,grass --trees 5 -f ltp -o " + three).exit_code, 0);
+  const auto other_classes = runTool("classify " + drive + " -m " + lidar + " --camera-model " + three + " -o " + out.string());
+  EXPECT_EQ(other_classes.exit_code, 1);
+  EXPECT_NE(other_classes.output.find("the camera model's classes differ"), npos) << other_classes.output;
+  const auto lidar_as_camera = runTool("classify " + drive + " -m " + lidar + " --camera-model " + lidar + " -o " + out.string());
+  EXPECT_EQ(lidar_as_camera.exit_code, 1);
+  EXPECT_NE(lidar_as_camera.output.find("not of camera features"), npos) << lidar_as_camera.output;
+
+  // An image of another size than the calibration fails its frame only.
+  const fs::path copy = dir_ / "drive";
+  fs::copy(drive, copy, fs::copy_options::recursive);
+  cv::imwrite((copy / "frames" / "000000.png").string(), cv::Mat(240, 320, CV_8UC3, cv::Scalar::all(90)));
+  const auto small = runTool("classify " + copy.string() + " -m " + lidar + " --camera-model " + camera + config +
+                             " --no-png -o " + out.string() + " --report " + (dir_ / "small.json").string());
+  EXPECT_EQ(small.exit_code, 1);
+  EXPECT_NE(small.output.find("320"), npos) << small.output;
+  std::ifstream small_in(dir_ / "small.json");
+  const auto small_report = nlohmann::json::parse(small_in);
+  EXPECT_EQ(small_report["failed"], 1);
+  EXPECT_EQ(small_report["frames"][0]["status"], "failed");
+  EXPECT_EQ(small_report["frames"][1]["status"], "ok");
+}
+
 } // namespace

@@ -36,6 +36,17 @@ struct LegendEntry {
   cv::Scalar colour;
 };
 
+/** Draws the legend's rows from y downwards. */
+void
+drawLegend(cv::Mat& image, int y0, const std::vector<LegendEntry>& legend)
+{
+  for (std::size_t i = 0; i < legend.size(); ++i) {
+    const int y = y0 + static_cast<int>(i) * legend_row_height;
+    cv::rectangle(image, cv::Rect(4, y + 2, 12, 12), legend[i].colour, cv::FILLED);
+    cv::putText(image, legend[i].text, {22, y + 13}, cv::FONT_HERSHEY_SIMPLEX, 0.42, text_colour, 1, cv::LINE_AA);
+  }
+}
+
 /** Draws the cells with `colourOf` (nullopt-like: return false to leave a cell black), a title
  * bar above and the legend below. */
 cv::Mat
@@ -77,12 +88,7 @@ drawGrid(const TerrainGrid& grid,
                  title_height + grid_height - 1));
   cv::drawMarker(image, origin, {255, 255, 255}, cv::MARKER_TRIANGLE_UP, 10, 2);
 
-  for (std::size_t i = 0; i < legend.size(); ++i) {
-    const int y = title_height + grid_height + 4 + static_cast<int>(i) * legend_row_height;
-    cv::rectangle(image, cv::Rect(4, y + 2, 12, 12), legend[i].colour, cv::FILLED);
-    cv::putText(image, legend[i].text, {22, y + 13}, cv::FONT_HERSHEY_SIMPLEX, 0.42, text_colour,
-                1, cv::LINE_AA);
-  }
+  drawLegend(image, title_height + grid_height + 4, legend);
   return image;
 }
 
@@ -175,6 +181,49 @@ classes(const TerrainGrid& grid,
         return true;
       },
       legend);
+}
+
+cv::Mat
+cameraOverlay(const cv::Mat& image,
+              const std::vector<CellPatch>& patches,
+              const std::vector<int>& cell_classes,
+              const std::vector<std::string>& class_names,
+              const std::string& title)
+{
+  constexpr const char* where = "pcl_terrain::grid_image::cameraOverlay";
+  if (image.empty() || image.type() != CV_8UC3)
+    PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] needs a non-empty 8-bit BGR image");
+  cv::Mat tinted = image.clone(), outlines(image.size(), CV_8UC1, cv::Scalar(0));
+  std::vector<bool> present(class_names.size(), false);
+  for (const auto& patch : patches) {
+    if (!patch.usable || patch.cell < 0 || static_cast<std::size_t>(patch.cell) >= cell_classes.size())
+      continue;
+    const int c = cell_classes[static_cast<std::size_t>(patch.cell)];
+    if (c == no_class)
+      continue;
+    if (c < 0 || c >= static_cast<int>(class_names.size()))
+      PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] cell " << patch.cell << " has class " << c << " of "
+                                              << class_names.size());
+    present[static_cast<std::size_t>(c)] = true;
+    tinted(patch.bounds).setTo(bgr(classColour(class_names[static_cast<std::size_t>(c)], c)), patch.mask);
+    // The patch's border: mask minus its erosion.
+    cv::Mat inner;
+    cv::erode(patch.mask, inner, cv::Mat());
+    outlines(patch.bounds).setTo(255, patch.mask - inner);
+  }
+  cv::Mat blended;
+  cv::addWeighted(image, 0.55, tinted, 0.45, 0.0, blended);
+  blended.setTo(border, outlines);
+  std::vector<LegendEntry> legend;
+  for (std::size_t i = 0; i < class_names.size(); ++i)
+    if (present[i])
+      legend.push_back({class_names[i], bgr(classColour(class_names[i], static_cast<int>(i)))});
+  const int height = title_height + blended.rows + legend_row_height * static_cast<int>(legend.size()) + 6;
+  cv::Mat out(height, blended.cols, CV_8UC3, background);
+  cv::putText(out, title, {4, 17}, cv::FONT_HERSHEY_SIMPLEX, 0.5, text_colour, 1, cv::LINE_AA);
+  blended.copyTo(out(cv::Rect(0, title_height, blended.cols, blended.rows)));
+  drawLegend(out, title_height + blended.rows + 4, legend);
+  return out;
 }
 
 cv::Mat

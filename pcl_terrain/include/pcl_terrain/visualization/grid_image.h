@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <pcl_terrain/features/image_cell_features.h>
 #include <pcl_terrain/grid/terrain_grid.h>
 
 #include <opencv2/core/mat.hpp>
@@ -46,6 +47,20 @@ classes(const TerrainGrid& grid,
         const std::vector<std::string>& class_names,
         const std::string& title,
         const GridImageOptions& options = {});
+
+/** \brief The grid over the camera image: each usable cell patch tinted with its class colour
+ * (half transparent) and outlined, with a title bar and the legend.
+ * \param[in] image CV_8UC3 BGR camera image
+ * \param[in] patches the cells' patches (ImageCellFeatures::patches); unusable ones are skipped
+ * \param[in] cell_classes a class index per grid cell (no_class: not drawn)
+ * \throws InvalidParameter for an empty or non-BGR image, or a class index out of range
+ */
+cv::Mat
+cameraOverlay(const cv::Mat& image,
+              const std::vector<CellPatch>& patches,
+              const std::vector<int>& cell_classes,
+              const std::vector<std::string>& class_names,
+              const std::string& title);
 
 /** \brief Places images side by side on a common height (shorter ones padded black). */
 cv::Mat
