@@ -46,7 +46,7 @@ skew(const Eigen::Vector3d& v)
 } // namespace
 
 ExtrinsicCalibration
-calibrateLidarCamera(const std::vector<BoardObservation>& observations, int max_iterations)
+calibrateLidarCamera(const std::vector<BoardObservation>& observations, int max_iterations, double min_normal_spread_deg)
 {
   if (observations.size() < 3)
     PCL_TERRAIN_THROW(InvalidInput, "calibrateLidarCamera: " << observations.size()
@@ -66,9 +66,20 @@ calibrateLidarCamera(const std::vector<BoardObservation>& observations, int max_
     normals_c += observations[i].camera_plane.normal * observations[i].camera_plane.normal.transpose();
   }
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  if (svd.singularValues()(2) < 1e-6 * svd.singularValues()(0) ||
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(normals_c).eigenvalues()(0) < 1e-6)
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> spread(normals_c);
+  if (svd.singularValues()(2) < 1e-6 * svd.singularValues()(0) || spread.eigenvalues()(0) < 1e-6)
     PCL_TERRAIN_THROW(InvalidInput, "calibrateLidarCamera: the board normals do not span 3-D; tilt the board differently");
+  // eigenvalue 0 / N = mean squared sine of the normals' angle to the plane they best fit.
+  const double normal_spread_deg =
+      std::asin(std::sqrt(spread.eigenvalues()(0) / static_cast<double>(observations.size()))) * 180.0 / M_PI;
+  if (normal_spread_deg < min_normal_spread_deg) {
+    const Eigen::Vector3d axis = spread.eigenvectors().col(0);
+    PCL_TERRAIN_THROW(InvalidInput, "calibrateLidarCamera: the board normals lie within "
+                                        << normal_spread_deg << " deg (RMS) of one plane; expected >= " << min_normal_spread_deg
+                                        << " deg: the translation along the camera axis (" << axis.x() << ", " << axis.y()
+                                        << ", " << axis.z()
+                                        << ") is not determined; tilt the boards (or the sensors) about a second axis");
+  }
   Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
   d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
   const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
@@ -83,6 +94,7 @@ calibrateLidarCamera(const std::vector<BoardObservation>& observations, int max_
     b += n * (observations[i].camera_plane.distance - sign * lidar_planes[i].distance);
   }
   ExtrinsicCalibration result;
+  result.normal_spread_deg = normal_spread_deg;
   result.first_stage.linear() = r;
   result.first_stage.translation() = a.ldlt().solve(b);
 

@@ -27,6 +27,9 @@ struct ExtrinsicCalibration {
   Eigen::Isometry3d first_stage{Eigen::Isometry3d::Identity()};    ///< closed-form estimate
   double rms_point_to_plane_m{0.0}; ///< RMS distance of the transformed LiDAR points to the camera planes
   int iterations{0};                ///< Gauss–Newton iterations of the second stage
+  /** \brief RMS angle of the camera-frame board normals out of their best-fitting plane, degrees:
+   * how well the translation across that plane is determined (0 for boards turned about one axis). */
+  double normal_spread_deg{0.0};
 };
 
 /** \brief Least-squares plane through points (smallest eigenvector of their covariance), oriented so
@@ -41,12 +44,18 @@ fitPlane(const std::vector<Eigen::Vector3d>& points);
  * distances from the camera origin to each plane). Stage 2: Gauss–Newton on SE(3) over all
  * point-to-plane residuals n_cᵀ (R p + t) − d_c, started at stage 1.
  * \note At least three boards with linearly independent normals are needed; a wider spread of
- * orientations gives a better-conditioned translation.
- * \throws InvalidInput for fewer than 3 observations, a board with fewer than 3 points, or
- * normals that do not span 3-D
+ * orientations gives a better-conditioned translation. Boards that only turn about one axis (upright
+ * boards turned about the vertical) leave the translation along that axis undetermined, however
+ * many there are: tilt the boards, or the sensors, about a second axis.
+ * \param[in] observations the boards, each seen by both sensors
+ * \param[in] max_iterations Gauss–Newton iterations at most
+ * \param[in] min_normal_spread_deg smallest accepted ExtrinsicCalibration::normal_spread_deg
+ * \throws InvalidInput for fewer than 3 observations, a board with fewer than 3 points, normals
+ * that do not span 3-D, or a normal spread below min_normal_spread_deg (naming the axis)
  * \ingroup calibration
  */
 ExtrinsicCalibration
-calibrateLidarCamera(const std::vector<BoardObservation>& observations, int max_iterations = 50);
+calibrateLidarCamera(const std::vector<BoardObservation>& observations, int max_iterations = 50,
+                     double min_normal_spread_deg = 2.0);
 
 } // namespace pcl_terrain
