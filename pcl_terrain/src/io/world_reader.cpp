@@ -391,6 +391,20 @@ public:
     }
   }
 
+  /** Calls parse(entry, index) for each entry of the list `key` of `map`, if present. */
+  template <typename Parse>
+  void
+  list(const YAML::Node& map, const char* key, Parse&& parse) const
+  {
+    const YAML::Node node = map[key];
+    if (!node)
+      return;
+    if (!node.IsSequence())
+      fail(node, std::string(key) + " is not a list");
+    for (std::size_t i = 0; i < node.size(); ++i)
+      parse(node[i], i);
+  }
+
   World
   world(const YAML::Node& root) const
   {
@@ -417,25 +431,10 @@ public:
       w.materials = defaults;
     }
     w.default_class = classIndex(required(root, "default_class", "the world"), w, "default_class");
-    const YAML::Node regions = required(root, "regions", "the world");
-    if (!regions.IsSequence())
-      fail(regions, "regions is not a list");
-    for (std::size_t i = 0; i < regions.size(); ++i)
-      region(regions[i], i, w);
-    if (root["elevations"]) {
-      const YAML::Node elevations = root["elevations"];
-      if (!elevations.IsSequence())
-        fail(elevations, "elevations is not a list");
-      for (std::size_t i = 0; i < elevations.size(); ++i)
-        elevation(elevations[i], i, w);
-    }
-    if (root["obstacles"]) {
-      const YAML::Node obstacles = root["obstacles"];
-      if (!obstacles.IsSequence())
-        fail(obstacles, "obstacles is not a list");
-      for (std::size_t i = 0; i < obstacles.size(); ++i)
-        obstacle(obstacles[i], i, w);
-    }
+    required(root, "regions", "the world");
+    list(root, "regions", [&](const YAML::Node& node, std::size_t i) { region(node, i, w); });
+    list(root, "elevations", [&](const YAML::Node& node, std::size_t i) { elevation(node, i, w); });
+    list(root, "obstacles", [&](const YAML::Node& node, std::size_t i) { obstacle(node, i, w); });
     if (root["trajectory"]) {
       const YAML::Node t = root["trajectory"];
       keys(t, "trajectory", {"waypoints", "closed", "speed_mps"});
