@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 #
 # A campus-like loop of 120 m (40 m x 20 m, driven counter-clockwise from 4 m east of the south-west corner)
-# with transitions between all five classes and a covered passage (§6.7). World frame: x east,
+# with transitions between all five classes, a covered passage (§6.7), a ramp and a kerb. World frame: x east,
 # y north, metres. Format: docs/simulation.md, "World files".
 name: campus_loop
 # The five classes of §4.6 with the default materials (docs/simulation.md, "Materials").
@@ -28,6 +28,15 @@ regions:
   - {class: cobblestones, polygon: [[14, 21.5], [24, 21.5], [22, 27], [17, 28], [13, 25]]}
   - {class: grass, rectangle: [-1.5, 7, 1.5, 9]}      # a lawn crossing on the asphalt path
   - {class: asphalt, path: [[1.5, 14], [8, 14], [8, 18.5]], width: 1.6}   # a side path to the north lawn
+  - {class: tiles, rectangle: [2, 1.5, 26, 3.5]}     # a sidewalk along the south side, behind a kerb
+
+# Ground relief (z = 0 elsewhere): the kerbed sidewalk, and the east part of the campus on a
+# plateau 0.35 m up, reached by a 5 % ramp that the loop climbs on its south side and descends on
+# its north side (through the covered passage).
+elevations:
+  - {rectangle: [2, 1.5, 26, 3.5], height: 0.12}                              # kerb, 12 cm
+  - {rectangle: [27, -12, 34, 32], height: 0, slope: [0.05, 0], origin: [27, 0]}  # ramp
+  - {rectangle: [34, -12, 52, 32], height: 0.35}                              # plateau
 
 obstacles:
   # The covered passage over the tiles of the north side: roof, pillars, a wall on its north.
