@@ -6,3 +6,9 @@ if(TARGET pcl_terrain_tool)
                        LIBS nlohmann_json::nlohmann_json pcl_io opencv_imgcodecs)
   add_dependencies(test_apps pcl_terrain_tool)
 endif()
+if(TARGET pcl_terrain_tool)
+  # `pcl_terrain calibrate` on drives simulated in the test (tests/calibration/calibration_scenes.h).
+  pcl_terrain_add_test(test_calibrate_command SOURCES test_calibrate_command.cpp
+                       LIBS nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc)
+  add_dependencies(test_calibrate_command pcl_terrain_tool)
+endif()
