@@ -98,7 +98,7 @@ TEST(TilesFromSamples, MeanRgbKeepsTheCellsTheCameraSaw)
   ASSERT_EQ(tiles.size(), 1u);
   EXPECT_EQ(tiles[0].graph.size(), 3);
   EXPECT_EQ(tiles[0].graph.cell(2), 9);
-  EXPECT_DOUBLE_EQ(tiles[0].appearance(2, 0), 20.0);
+  EXPECT_DOUBLE_EQ(tiles[0].appearance(2, 0), 20.0 / 255.0); // colours scaled to [0, 1]
   EXPECT_NE(errorMessage<InvalidParameter>([&] { tilesFromSamples(samples, 6, 8, 0, Appearance::mean_rgb); })
                 .find("needs the mean_rgb samples"),
             npos);

@@ -147,8 +147,9 @@ tilesFromSamples(const SampleSet& samples,
           const int sample = row_of_cell[cell];
           tile.features.row(row) = samples.values.row(sample);
           for (int a = 0; a < 3; ++a)
-            tile.appearance(row, a) = appearance == Appearance::mean_rgb ? rgb->values(appearance_row[cell], a)
-                                                                         : samples.values(sample, lidar_appearance_columns[a]);
+            tile.appearance(row, a) =
+                appearance == Appearance::mean_rgb ? mean_rgb_appearance_scale * rgb->values(appearance_row[cell], a)
+                                                   : samples.values(sample, lidar_appearance_columns[a]);
           tile.truth.push_back(samples.labels[static_cast<std::size_t>(sample)]);
         }
         tiles.push_back(std::move(tile));

@@ -149,7 +149,8 @@ TerrainClassifier::classify(const LidarGridFrame& frame, const cv::Mat& image, c
     probabilities.row(i) = result.probabilities.values.row(cell).cast<double>();
     const int row = appearance_row[static_cast<std::size_t>(cell)];
     for (int a = 0; a < 3; ++a)
-      appearance(i, a) = wants_rgb ? rgb(row, a) : frame.features.values(row, crf::lidar_appearance_columns[a]);
+      appearance(i, a) = wants_rgb ? crf::mean_rgb_appearance_scale * rgb(row, a)
+                                   : frame.features.values(row, crf::lidar_appearance_columns[a]);
   }
   result.spatial = result.cellwise;
   result.spatial_probabilities = result.probabilities.values;

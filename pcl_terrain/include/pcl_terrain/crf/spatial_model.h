@@ -20,6 +20,10 @@ enum class Appearance {
  * the appearance of Appearance::lidar. */
 inline constexpr int lidar_appearance_columns[3] = {5, 6, 0};
 
+/** \brief Appearance::mean_rgb takes the mean colour scaled to [0, 1] (from 0–255), so that the
+ * squared distances of Eq. 5.1 are of order 0.01–1 and β ranges as for the LiDAR appearance. */
+inline constexpr double mean_rgb_appearance_scale = 1.0 / 255.0;
+
 /** \brief `lidar` or `mean_rgb`. */
 const char*
 appearanceName(Appearance appearance);
@@ -87,7 +91,7 @@ struct CellTile {
  * \param[in] grid_rows, grid_cols the grids' shape, as the pipeline config gives it
  * \param[in] appearance Appearance::lidar takes (I_mean, I_median, h_max) from the LiDAR
  * features; Appearance::mean_rgb takes the rows of `rgb` (a mean_rgb sample set of the same inputs)
- * with the same group name and cell, and drops cells without one
+ * with the same group name and cell, times mean_rgb_appearance_scale, and drops cells without one
  * \throws InvalidParameter for samples without cells, a cell outside the grid, or mean_rgb
  * without `rgb`
  * \ingroup crf
