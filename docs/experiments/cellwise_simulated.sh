@@ -183,7 +183,7 @@ print()
 for s in settings:
     r = load("t44_fusionw_" + s)
     if r is not None:
-        print("Fusion, %s: %d camera cells, %d of them also classified by the LiDAR." % (s, r["cells"], r["cells_with_lidar"]))
+        print("- Fusion, %s: %d camera cells, %d of them also classified by the LiDAR." % (s, r["cells"], r["cells_with_lidar"]))
 print()
 
 table("Tab. 4.1 analogue: LiDAR, five classes, forest of 100 trees, %s-fold CV over %s m world tiles, rate %%"
