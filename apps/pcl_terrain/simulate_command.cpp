@@ -213,8 +213,9 @@ setupSimulate(CLI::App& app)
       ->capture_default_str()
       ->check(CLI::Range(1u, 64u));
   sim->add_flag("--no-camera", options->no_camera, "LiDAR only: no images (over 100x faster, see docs/simulation.md)");
-  sim->footer(R"(Writes DRIVE/drive.yaml (classes, calibration, setting, seed), frames.csv (true pose and
-odometry per frame), frames/NNNNNN.pcd (29 x 59 organized cloud with the true class per point),
+  sim->footer(R"(Writes DRIVE/drive.yaml (classes, calibration, setting, seed), frames.csv (true pose,
+odometry and scan pattern per frame), frames/NNNNNN.pcd (29 x 59 organized cloud with the true
+class and, for obstacle points, the object class per point),
 frames/NNNNNN.png + NNNNNN_labels.png (camera image and class per pixel), terrain_map.png/.yaml
 (the true terrain map), world.yaml and label_map.yaml. Format: docs/simulation.md, "Drive format".
 The same world, options and seed give byte-identical drives.
