@@ -160,10 +160,11 @@ TEST_F(ClassificationTool, ClassifiesADriveWithTheCameraFusedAndShowsItOverTheIm
     images += line.find(".png") != npos ? 1 : 0;
   EXPECT_EQ(with_image, images);
 
-  // A camera model of other classes cannot be fused.
-  const std::string three = (dir_ / "three.forest").string();
-  ASSERT_EQ(runTool("train " + drive + config + " --classes asphalt,cobblestones,grass --trees 5 -f ltp -o " + three).exit_code, 0);
-  const auto other_classes = runTool("classify " + drive + " -m " + lidar + " --camera-model " + three + " -o " + out.string());
+  // A camera model whose probability columns are other classes (here: the same in another order)
+  // cannot be fused.
+  const std::string swapped = (dir_ / "swapped.forest").string();
+  ASSERT_EQ(runTool("train " + drive + config + " --classes cobblestones,asphalt --trees 5 -f ltp -o " + swapped).exit_code, 0);
+  const auto other_classes = runTool("classify " + drive + " -m " + lidar + " --camera-model " + swapped + " -o " + out.string());
   EXPECT_EQ(other_classes.exit_code, 1);
   EXPECT_NE(other_classes.output.find("the camera model's classes differ"), npos) << other_classes.output;
   const auto lidar_as_camera = runTool("classify " + drive + " -m " + lidar + " --camera-model " + lidar + " -o " + out.string());
