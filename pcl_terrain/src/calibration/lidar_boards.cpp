@@ -3,6 +3,8 @@
 #include <pcl_terrain/calibration/lidar_boards.h>
 #include <pcl_terrain/common/error.h>
 
+#include "point_spread.h"
+
 #include <pcl/ModelCoefficients.h>
 #include <pcl/filters/extract_indices.h>
 #include <pcl/search/kdtree.h>
@@ -41,14 +43,7 @@ makeBoard(std::vector<Eigen::Vector3d> points)
 Eigen::Vector2d
 inPlaneExtents(const std::vector<Eigen::Vector3d>& points)
 {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : points)
-    mean += p;
-  mean /= static_cast<double>(points.size());
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const auto& p : points)
-    covariance += (p - mean) * (p - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  const auto [mean, solver] = calibration_detail::pointSpread(points);
   Eigen::Vector2d low = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector2d high = -low;
   for (const auto& p : points) {

@@ -3,6 +3,8 @@
 #include <pcl_terrain/calibration/lidar_camera_extrinsic.h>
 #include <pcl_terrain/common/error.h>
 
+#include "point_spread.h"
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
@@ -15,14 +17,7 @@ fitPlane(const std::vector<Eigen::Vector3d>& points)
 {
   if (points.size() < 3)
     PCL_TERRAIN_THROW(InvalidInput, "fitPlane: " << points.size() << " points; expected at least 3");
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : points)
-    mean += p;
-  mean /= static_cast<double>(points.size());
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const auto& p : points)
-    covariance += (p - mean) * (p - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  const auto [mean, solver] = calibration_detail::pointSpread(points);
   if (solver.eigenvalues()(1) <= 1e-12 * std::max(1.0, solver.eigenvalues()(2)))
     PCL_TERRAIN_THROW(InvalidInput, "fitPlane: the points are collinear");
   Plane3d plane;
