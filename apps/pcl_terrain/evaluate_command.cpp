@@ -96,25 +96,34 @@ betaText(double beta)
   return text.str();
 }
 
-/** Writes the table (--markdown, or OUTPUT/spatial.md), the CRF's confusion PNG (OUTPUT) and the report. */
+/** Writes OUTPUT/`markdown_name` and OUTPUT/confusion.png when -o is given, then the report. */
+void
+writeEvaluationOutputs(const EvaluateOptions& options, const std::string& markdown_name, const std::string& markdown,
+                       const ConfusionMatrix& confusion, const std::vector<std::string>& classes,
+                       const std::string& title, nlohmann::json& report)
+{
+  if (!options.output_dir.empty()) {
+    createOutputDirectory(options.output_dir);
+    const std::string md_path = (fs::path(options.output_dir) / markdown_name).string();
+    const std::string png_path = (fs::path(options.output_dir) / "confusion.png").string();
+    io::writeTextAtomically(md_path, markdown);
+    grid_image::writePng(png_path, confusionImage(confusion, classes, title));
+    report["outputs"] = {{"markdown", md_path}, {"png", png_path}};
+    std::cout << "Wrote " << md_path << " and " << png_path << "\n";
+  }
+  if (!options.report_file.empty())
+    io::writeTextAtomically(options.report_file, report.dump(2) + "\n");
+}
+
+/** Prints the table and writes it (--markdown, OUTPUT/spatial.md) with the CRF's confusion PNG and the report. */
 void
 writeSpatialOutputs(const EvaluateOptions& options, const std::string& table, const ConfusionMatrix& crf,
                     const std::vector<std::string>& classes, nlohmann::json& report)
 {
   std::cout << "\n" << table;
-  if (!options.output_dir.empty()) {
-    createOutputDirectory(options.output_dir);
-    const std::string md_path = (fs::path(options.output_dir) / "spatial.md").string();
-    const std::string png_path = (fs::path(options.output_dir) / "confusion.png").string();
-    io::writeTextAtomically(md_path, table);
-    grid_image::writePng(png_path, confusionImage(crf, classes, options.title.empty() ? "CRF" : options.title));
-    report["outputs"] = {{"markdown", md_path}, {"png", png_path}};
-    std::cout << "Wrote " << md_path << " and " << png_path << "\n";
-  }
   if (!options.markdown_file.empty())
     io::writeTextAtomically(options.markdown_file, table);
-  if (!options.report_file.empty())
-    io::writeTextAtomically(options.report_file, report.dump(2) + "\n");
+  writeEvaluationOutputs(options, "spatial.md", table, crf, classes, options.title.empty() ? "CRF" : options.title, report);
 }
 
 /** `--spatial` over INPUTS: cross-validated cell-wise vs CRF (Eq. 5.1, 5.2) vs MRF on the same cells. */
@@ -343,17 +352,7 @@ runEvaluate(EvaluateOptions& options)
                         {"seconds", seconds},
                         {"inputs_skipped", failed}};
   report.update(confusionReport(*confusion, class_names));
-  if (!options.output_dir.empty()) {
-    createOutputDirectory(options.output_dir);
-    const std::string md_path = (fs::path(options.output_dir) / "confusion.md").string();
-    const std::string png_path = (fs::path(options.output_dir) / "confusion.png").string();
-    io::writeTextAtomically(md_path, "# " + title + "\n\n" + markdown);
-    grid_image::writePng(png_path, confusionImage(*confusion, class_names, title));
-    report["outputs"] = {{"markdown", md_path}, {"png", png_path}};
-    std::cout << "Wrote " << md_path << " and " << png_path << "\n";
-  }
-  if (!options.report_file.empty())
-    io::writeTextAtomically(options.report_file, report.dump(2) + "\n");
+  writeEvaluationOutputs(options, "confusion.md", "# " + title + "\n\n" + markdown, *confusion, class_names, title, report);
   if (failed > 0)
     PCL_TERRAIN_THROW(InvalidInput, failed << " inputs failed (listed above); the evaluation used the others");
 }
