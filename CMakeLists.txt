@@ -15,8 +15,12 @@ option(PCL_TERRAIN_WERROR "Treat compiler warnings as errors (CI)" OFF)
 if(NOT CMAKE_CXX_COMPILER_LAUNCHER)
   find_program(PCL_TERRAIN_CCACHE ccache)
   if(PCL_TERRAIN_CCACHE)
-    set(CMAKE_C_COMPILER_LAUNCHER "${PCL_TERRAIN_CCACHE}")
-    set(CMAKE_CXX_COMPILER_LAUNCHER "${PCL_TERRAIN_CCACHE}")
+    # Without this sloppiness ccache recompiles every source that uses a precompiled header: the
+    # PCH is always newer than the compile's start in a fresh build directory.
+    set(PCL_TERRAIN_CCACHE_LAUNCHER ${CMAKE_COMMAND} -E env
+        CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${PCL_TERRAIN_CCACHE})
+    set(CMAKE_C_COMPILER_LAUNCHER ${PCL_TERRAIN_CCACHE_LAUNCHER})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${PCL_TERRAIN_CCACHE_LAUNCHER})
   endif()
 endif()
 
@@ -24,6 +28,8 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 include(PclTerrainWarnings)
+include(PclTerrainPrecompiledHeaders)
+include(PclTerrainSanitizers)
 
 set(PCL_TERRAIN_PCL_COMPONENTS common io filters search kdtree sample_consensus segmentation)
 find_package(MPI QUIET COMPONENTS C) # before VTK (through PCL): Debian's VTK config expects it

@@ -16,6 +16,7 @@ target_link_libraries(pcl_terrain
          Eigen3::Eigen opencv_core
   PRIVATE pcl_io yaml-cpp opencv_imgproc opencv_imgcodecs opencv_ml opencv_calib3d)
 pcl_terrain_set_warnings(pcl_terrain)
+pcl_terrain_precompile_headers(pcl_terrain LIBRARY)
 set_target_properties(pcl_terrain PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # The default label maps (dataset class → terrain class) are compiled in, so that
@@ -42,6 +43,7 @@ if(PCL_TERRAIN_WITH_VISUALIZATION)
   add_library(pcl_terrain::pcl_terrain_visualization ALIAS pcl_terrain_visualization)
   target_link_libraries(pcl_terrain_visualization PUBLIC pcl_terrain opencv_core PRIVATE opencv_imgproc opencv_imgcodecs)
   pcl_terrain_set_warnings(pcl_terrain_visualization)
+  pcl_terrain_precompile_headers(pcl_terrain_visualization LIBRARY)
   set_target_properties(pcl_terrain_visualization PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
   install(TARGETS pcl_terrain_visualization EXPORT pcl_terrainTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -18,6 +18,7 @@ function(pcl_terrain_add_test name)
     PCL_TERRAIN_SHARED_DATA_DIR="${PCL_TERRAIN_SHARED_DATA_DIR}"
     PCL_TERRAIN_TOOL="$<$<TARGET_EXISTS:pcl_terrain_tool>:$<TARGET_FILE:pcl_terrain_tool>>")
   pcl_terrain_set_warnings(${name})
+  pcl_terrain_precompile_headers(${name} TEST)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 

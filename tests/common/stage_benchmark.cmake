@@ -17,6 +17,7 @@ function(pcl_terrain_add_stage_benchmark name)
     PCL_TERRAIN_SAMPLES_DIR="${PCL_TERRAIN_SAMPLES_DIR}"
     PCL_TERRAIN_SHARED_DATA_DIR="${PCL_TERRAIN_SHARED_DATA_DIR}")
   pcl_terrain_set_warnings(${name})
+  pcl_terrain_precompile_headers(${name} EXECUTABLE)
   add_custom_target(run_${name}
     COMMAND taskset -c 0 $<TARGET_FILE:${name}> --benchmark_format=console
             --benchmark_out=${CMAKE_BINARY_DIR}/benchmarks/${name}.json --benchmark_out_format=json
