@@ -41,6 +41,7 @@ function(pcl_terrain_precompile_headers target kind)
       file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/${host}.cpp CONTENT "// The ${kind} PCH's host: no code of its own.\n")
       add_library(${host} OBJECT ${PROJECT_BINARY_DIR}/${host}.cpp)
       target_link_libraries(${host} PRIVATE pcl_terrain)
+      pcl_terrain_set_warnings(${host}) # -Wpedantic changes predefined macros: a PCH without it is refused
       if(kind STREQUAL "TEST")
         target_link_libraries(${host} PRIVATE GTest::gtest)
         list(APPEND headers <gtest/gtest.h>)

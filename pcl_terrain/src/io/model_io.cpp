@@ -18,17 +18,6 @@ constexpr char magic[8] = {'P', 'C', 'L', 'T', 'F', 'R', 'S', 'T'};
 constexpr std::uint32_t max_count = 1u << 28; // guards allocations against corrupt counts
 constexpr const char* spatial_section = "spatial";
 
-std::uint64_t
-fnv1a(const char* data, std::size_t size)
-{
-  std::uint64_t hash = 14695981039346656037ull;
-  for (std::size_t i = 0; i < size; ++i) {
-    hash ^= static_cast<std::uint8_t>(data[i]);
-    hash *= 1099511628211ull;
-  }
-  return hash;
-}
-
 class Writer {
 public:
   template <typename T>
@@ -206,6 +195,17 @@ spatialFromYaml(const std::string& text, int classes, const std::string& source)
 
 } // namespace
 
+std::uint64_t
+modelChecksum(const char* data, std::size_t size) noexcept
+{
+  std::uint64_t hash = 14695981039346656037ull; // FNV-1a 64-bit
+  for (std::size_t i = 0; i < size; ++i) {
+    hash ^= static_cast<std::uint8_t>(data[i]);
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
 std::string
 modelToBytes(const TerrainModel& model)
 {
@@ -230,7 +230,7 @@ modelToBytes(const TerrainModel& model)
     out.putString(spatial_section);
     out.putString(spatialToYaml(*model.spatial));
   }
-  out.put(fnv1a(out.bytes().data(), out.bytes().size()));
+  out.put(modelChecksum(out.bytes().data(), out.bytes().size()));
   return std::move(out.bytes());
 }
 
@@ -249,7 +249,7 @@ modelFromBytes(const std::string& bytes, const std::string& source)
   const std::size_t body = bytes.size() - 8;
   std::uint64_t stored;
   std::memcpy(&stored, bytes.data() + body, 8);
-  if (stored != fnv1a(bytes.data(), body))
+  if (stored != modelChecksum(bytes.data(), body))
     PCL_TERRAIN_THROW(InvalidInput, source << ": model file corrupt or truncated (checksum mismatch)");
 
   Reader in(bytes, body, source);

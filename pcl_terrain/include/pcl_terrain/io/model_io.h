@@ -5,6 +5,7 @@
 #include <pcl_terrain/classification/random_forest.h>
 #include <pcl_terrain/crf/spatial_model.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -23,6 +24,15 @@ struct TerrainModel {
   RandomForest forest;                       ///< cell-wise classifier
   std::optional<crf::SpatialModel> spatial;  ///< λ, β, adjacency statistics… (empty: cell-wise only)
 };
+
+/** \brief The model file's checksum, FNV-1a 64-bit of `size` bytes; the file stores it after
+ * them, little-endian (the fuzz target of the reader recomputes it to get past it).
+ * \param[in] data the bytes before the checksum \param[in] size how many
+ * \return the checksum
+ * \ingroup io
+ */
+std::uint64_t
+modelChecksum(const char* data, std::size_t size) noexcept;
 
 /** \brief Serializes a model into the model file format (little-endian binary):
  * magic `PCLTFRST`, format version, feature set, feature names, class names, tree offsets, nodes,
