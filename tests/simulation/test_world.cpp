@@ -142,16 +142,6 @@ TEST(WorldReader, MissingFileIsAnIoError)
             std::string::npos);
 }
 
-TEST(Polygon, SimpleAndSelfIntersecting)
-{
-  EXPECT_TRUE(isSimplePolygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}));
-  EXPECT_FALSE(isSimplePolygon({{0, 0}, {1, 1}, {1, 0}, {0, 1}})); // bow tie
-  EXPECT_FALSE(isSimplePolygon({{0, 0}, {1, 0}, {2, 0}}));         // no area
-  EXPECT_FALSE(isSimplePolygon({{0, 0}, {1, 0}}));
-  EXPECT_TRUE(pointInPolygon({{0, 0}, {4, 0}, {0, 4}}, 1.0f, 1.0f));
-  EXPECT_FALSE(pointInPolygon({{0, 0}, {4, 0}, {0, 4}}, 3.0f, 3.0f));
-}
-
 TEST(WorldCastRay, GroundAtTheAnalyticRange)
 {
   const World world = World::flat(0);

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <pcl_terrain/common/error.h>
+#include <pcl_terrain/common/polygon.h>
 #include <pcl_terrain/io/world_reader.h>
 
 #include <yaml-cpp/yaml.h>
@@ -245,7 +246,7 @@ public:
       std::vector<Eigen::Vector2f> polygon = points(node["polygon"], what + ".polygon");
       if (polygon.size() < 3)
         fail(node["polygon"], what + ".polygon has " + std::to_string(polygon.size()) + " vertices; expected at least 3");
-      if (!simulation::isSimplePolygon(polygon))
+      if (!isSimplePolygon(polygon))
         fail(node["polygon"], what + ".polygon is self-intersecting or degenerate; expected a simple polygon");
       return {std::move(polygon)};
     }

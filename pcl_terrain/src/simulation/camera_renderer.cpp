@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/simulation/camera_renderer.h>
+#include <pcl_terrain/simulation/noise.h>
 
 #include <algorithm>
 #include <cmath>
@@ -74,12 +75,6 @@ Eigen::Vector3f
 toLinear(const Rgb& c)
 {
   return Eigen::Vector3f(c[0], c[1], c[2]) / 255.0f;
-}
-
-std::uint32_t
-cell(float value)
-{
-  return static_cast<std::uint32_t>(static_cast<std::int32_t>(std::floor(value)));
 }
 
 constexpr float mask_cell_m = 0.5f;
@@ -187,15 +182,15 @@ CameraRenderer::groundColour(int class_index, int region, float x, float y) cons
   const float s = m.scale_m;
   switch (m.relief) {
   case Relief::smooth:
-    g = 1.0f + var * (1.2f * (hashUnit(cell(x * 150.0f), cell(y * 150.0f), 31u) - 0.5f) +
+    g = 1.0f + var * (1.2f * (hashUnit(latticeIndex(x * 150.0f), latticeIndex(y * 150.0f), 31u) - 0.5f) +
                       0.8f * (valueNoise(x / 0.5f, y / 0.5f, 32u) - 0.5f));
     break;
   case Relief::tiles: {
     const float u = x / s - std::floor(x / s), v = y / s - std::floor(y / s);
     const float joint = 0.012f / s;
     g = (u < joint || v < joint) ? 0.6f
-                                 : 1.0f + var * (2.0f * (hashUnit(cell(x / s), cell(y / s), 33u) - 0.5f) +
-                                                 0.3f * (hashUnit(cell(x * 200.0f), cell(y * 200.0f), 34u) - 0.5f));
+                                 : 1.0f + var * (2.0f * (hashUnit(latticeIndex(x / s), latticeIndex(y / s), 33u) - 0.5f) +
+                                                 0.3f * (hashUnit(latticeIndex(x * 200.0f), latticeIndex(y * 200.0f), 34u) - 0.5f));
     break;
   }
   case Relief::cobblestones: {
@@ -204,17 +199,17 @@ CameraRenderer::groundColour(int class_index, int region, float x, float y) cons
     const float u = shifted - std::floor(shifted), v = y / s - row;
     const float d = 2.0f * std::max(std::abs(u - 0.5f), std::abs(v - 0.5f));
     g = d > 0.8f ? 0.42f
-                 : (1.0f + var * 2.0f * (hashUnit(cell(shifted), cell(row), 35u) - 0.5f)) *
+                 : (1.0f + var * 2.0f * (hashUnit(latticeIndex(shifted), latticeIndex(row), 35u) - 0.5f)) *
                        (0.82f + 0.18f * (1.0f - d * d / 0.64f)) +
-                       0.08f * (hashUnit(cell(x * 200.0f), cell(y * 200.0f), 36u) - 0.5f);
+                       0.08f * (hashUnit(latticeIndex(x * 200.0f), latticeIndex(y * 200.0f), 36u) - 0.5f);
     break;
   }
   case Relief::gravel:
-    g = 1.0f + var * (2.4f * (hashUnit(cell(x * 70.0f), cell(y * 70.0f), 37u) - 0.5f) +
+    g = 1.0f + var * (2.4f * (hashUnit(latticeIndex(x * 70.0f), latticeIndex(y * 70.0f), 37u) - 0.5f) +
                       0.8f * (valueNoise(x / 0.3f, y / 0.3f, 38u) - 0.5f));
     break;
   case Relief::grass: {
-    const float blade = hashUnit(cell(x * 250.0f), cell(y * 50.0f), 39u);
+    const float blade = hashUnit(latticeIndex(x * 250.0f), latticeIndex(y * 50.0f), 39u);
     const float patch = valueNoise(x / 0.8f, y / 0.8f, 40u);
     g = 0.7f + 0.6f * blade * (1.0f - var) + var * (patch - 0.5f) * 2.0f * 0.5f;
     // Dry patches: toward yellow.
@@ -305,8 +300,8 @@ CameraRenderer::renderRows(const Eigen::Isometry3d& world_T_camera, double stamp
             albedo = ((a + b) & 1) ? Eigen::Vector3f(0.05f, 0.05f, 0.05f) : Eigen::Vector3f(0.92f, 0.92f, 0.92f);
           }
           else {
-            albedo *= 0.9f + 0.2f * hashUnit(cell(hit.point.x() * 20.0f + hit.point.z() * 7.0f),
-                                             cell(hit.point.y() * 20.0f + hit.point.z() * 13.0f), 41u);
+            albedo *= 0.9f + 0.2f * hashUnit(latticeIndex(hit.point.x() * 20.0f + hit.point.z() * 7.0f),
+                                             latticeIndex(hit.point.y() * 20.0f + hit.point.z() * 13.0f), 41u);
           }
         }
         else {

@@ -5,8 +5,10 @@
 #include <pcl_terrain/common/terrain_classes.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -244,8 +246,6 @@ private:
   void
   buildRegionGrid();
 
-  /** Calls visit(obstacle index) for the obstacles of the grid cells the ray's ground track
-   * crosses, nearest cell first, until visit returns a hit range within the current cell. */
   /** Nearest ground hit within max_range_m (range, normal); infinity for none. */
   float
   intersectGround(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float max_range_m,
@@ -255,12 +255,14 @@ private:
   float
   aboveObstacles(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction) const;
 
-  template <typename Visit>
+  /** Calls visit(obstacles of the cell) for the obstacle grid cells the ray's ground track
+   * crosses, nearest cell first, until visit returns a hit range within the current cell. */
   void
-  traverse(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float max_range_m, Visit&& visit) const;
+  traverse(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float max_range_m,
+           const std::function<float(const std::vector<int>&)>& visit) const;
 
-  std::vector<Eigen::Vector4f> region_bounds_; // min x, min y, max x, max y
-  std::vector<Eigen::Vector4f> elevation_bounds_;
+  std::vector<Eigen::AlignedBox2f> region_bounds_;
+  std::vector<Eigen::AlignedBox2f> elevation_bounds_;
   float ground_min_{0.0f}; // lowest and highest ground height
   float ground_max_{0.0f};
   std::vector<float> patch_reflectance_;
@@ -280,37 +282,5 @@ private:
   float obstacle_top_{0.0f};
   std::vector<int> obstacle_object_class_;
 };
-
-/** \brief Whether a closed polygon is simple (no two non-adjacent edges intersect, no repeated
- * vertex, non-zero area).
- * \ingroup simulation */
-bool
-isSimplePolygon(const std::vector<Eigen::Vector2f>& polygon);
-
-/** \brief Even–odd point-in-polygon test.
- * \ingroup simulation */
-bool
-pointInPolygon(const std::vector<Eigen::Vector2f>& polygon, float x, float y);
-
-/** \brief A deterministic hash of integers to [0, 1): the noise source of textures and relief.
- * \details Inline: the renderer calls it several times per pixel.
- * \ingroup simulation */
-inline float
-hashUnit(std::uint32_t a, std::uint32_t b, std::uint32_t c)
-{
-  // Three rounds of a murmur-style finaliser over the mixed inputs.
-  std::uint32_t h = a * 0x9E3779B1u ^ (b + 0x7F4A7C15u) * 0x85EBCA77u ^ (c + 0x165667B1u) * 0xC2B2AE3Du;
-  h ^= h >> 16;
-  h *= 0x7FEB352Du;
-  h ^= h >> 15;
-  h *= 0x846CA68Bu;
-  h ^= h >> 16;
-  return static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
-}
-
-/** \brief Smooth value noise in [0, 1] on the unit lattice (smoothstep-interpolated hashUnit).
- * \ingroup simulation */
-float
-valueNoise(float x, float y, std::uint32_t salt);
 
 } // namespace pcl_terrain::simulation
