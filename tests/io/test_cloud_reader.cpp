@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace {
@@ -587,6 +588,22 @@ const BadPcd bad_pcds[] = {
      ":11: '256' is not a value of type U 1 for field 'intensity'"},
     {"BinaryTruncated", xyziHeader(3, 1, "binary") + std::string(40, '\0'),
      ": binary data truncated: 40 bytes after the header; expected 48 (3 points x 16 bytes)"},
+    // Claims checked against the file before PCL sizes its buffer from them (issue 15).
+    {"PointsBillionInATinyBinaryFile", xyziHeader(1000000000, 1, "binary") + std::string(40, '\0'),
+     ": header claims 1000000000 points of 16 bytes: count 1000000000 needs at least 1.6e+10 bytes but only 40 "
+     "remain"},
+    {"PointsBillionInATinyAsciiFile", xyziHeader(1000000000, 1, "ascii") + "1 2 3 4\n",
+     ": header claims 1000000000 points of 4 values: count 1000000000 needs at least 8e+09 bytes"},
+    {"PointsBillionInATinyCompressedFile", xyziHeader(1000000000, 1, "binary_compressed") + std::string(40, '\0'),
+     ": header claims 1000000000 points of 16 bytes, and the 40 compressed bytes decompress to at most 3520: "
+     "count 1000000000 needs at least 1.6e+10 bytes"},
+    {"HugeFieldCount", replaced(xyziHeader(100000, 1, "binary"), "COUNT 1 1 1 1", "COUNT 1 1 1 1000000") +
+         std::string(64, '\0'),
+     ": header claims 100000 points of 4000012 bytes"},
+    {"PointsNegative", replaced(xyziHeader(1, 1, "ascii"), "POINTS 1", "POINTS -1") + "1 2 3 4\n",
+     ":9: POINTS '-1'; expected a non-negative integer"},
+    {"NoDataLineAfterAHugeClaim", replaced(xyziHeader(1000000000, 1, "ascii"), "DATA ascii\n", ""),
+     ": no DATA line in the header"},
 };
 
 /** Test names and failure messages show the case's name, not its bytes. */
@@ -622,6 +639,30 @@ TEST_F(CloudReaderTest, PcdBinaryCompressedTruncatedGivesFigures)
   const std::size_t body = bytes.find("DATA binary_compressed\n") + 23;
   const std::string path = write("cut.pcd", bytes.substr(0, body + 8 + 5));
   expectReadError<pcl_terrain::InvalidInput>(path, {}, {path, "binary_compressed data truncated"});
+}
+
+TEST_F(CloudReaderTest, FolderFifoAndDeviceNamedPcdAreIoErrorsNamingThePath)
+{
+  const fs::path folder = dir_ / "folder.pcd";
+  fs::create_directories(folder);
+  expectReadError<pcl_terrain::IoError>(folder.string(), {},
+                                        {folder.string() + ": cannot read cloud: is a directory; expected a regular file"});
+  const fs::path fifo = dir_ / "fifo.pcd";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  expectReadError<pcl_terrain::IoError>(fifo.string(), {},
+                                        {fifo.string() + ": cannot read cloud: is a FIFO; expected a regular file"});
+  const fs::path zero = dir_ / "zero.pcd";
+  fs::create_symlink("/dev/zero", zero);
+  expectReadError<pcl_terrain::IoError>(
+      zero.string(), {}, {zero.string() + ": cannot read cloud: is a character device; expected a regular file"});
+}
+
+TEST_F(CloudReaderTest, LabelPathBesideTheBinThatIsAFolderIsAnIoError)
+{
+  const std::string cloud = write("scan.bin", binRecords({{1, 2, 3, 4}}));
+  fs::create_directories(dir_ / "scan.label");
+  expectReadError<pcl_terrain::IoError>(
+      cloud, {}, {(dir_ / "scan.label").string() + ": cannot read label file: is a directory; expected a regular file"});
 }
 
 // ----------------------------------------------------------------------------------------------

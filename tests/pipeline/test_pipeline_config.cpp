@@ -3,9 +3,12 @@
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
 
+#include <error_message.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 namespace {
@@ -13,6 +16,7 @@ namespace {
 using pcl_terrain::InvalidParameter;
 using pcl_terrain::PipelineConfig;
 using pcl_terrain::io::parsePipelineConfig;
+using pcl_terrain_test::errorMessage;
 
 /** Expects parsing `yaml` to throw InvalidParameter whose message contains `expected`. */
 void
@@ -124,6 +128,44 @@ TEST(PipelineConfig, SyntaxErrorNamesLine)
 TEST(PipelineConfig, MissingFileIsAnIoError)
 {
   EXPECT_THROW(pcl_terrain::io::loadPipelineConfig("/nonexistent/config.yaml"), pcl_terrain::IoError);
+}
+
+TEST(PipelineConfig, CellSizeThatLeavesNoRowsNamesTheLine)
+{
+  // It passed validation and then divided by zero sizing the grid images (issue 15).
+  expectRejected("grid:\n  cell_size: 100000\n",
+                 "test.yaml:2: [pcl_terrain::GridGeometry] grid.cell_size = 100000 leaves 0 rows x 0 columns over x "
+                 "in [0, 8], y in [-4, 4]; expected a cell size up to the extent");
+}
+
+TEST(PipelineConfig, MaxIterationsHasAnUpperBound)
+{
+  expectRejected("ground:\n  max_iterations: 2000000000\n",
+                 "test.yaml:2: [pcl_terrain::GroundPlaneTrackerParameters] ground.max_iterations = 2000000000; "
+                 "expected in [1, 10000]");
+}
+
+TEST(PipelineConfig, NumbersBeyondTheTypesRangeSaySo)
+{
+  expectRejected("filter:\n  radius: 1e308\n",
+                 "test.yaml:2: filter.radius: expected a number within ±3.4e38 (32-bit float), got '1e308'");
+  expectRejected("filter:\n  min_neighbours: 99999999999\n",
+                 "test.yaml:2: filter.min_neighbours: expected an integer within ±2147483647, got '99999999999'");
+}
+
+TEST(PipelineConfig, DeepNestingNamesTheDepth)
+{
+  expectRejected("filter: " + std::string(5000, '[') + std::string(5000, ']') + "\n",
+                 "test.yaml:1: nested deeper than 499 levels; expected a config of a few levels");
+}
+
+TEST(PipelineConfig, FolderOrDeviceAsConfigIsAnIoErrorNamingIt)
+{
+  const std::string folder = std::filesystem::temp_directory_path().string();
+  const std::string message = errorMessage<pcl_terrain::IoError>([&] { pcl_terrain::io::loadPipelineConfig(folder); });
+  EXPECT_EQ(message, folder + ": cannot read the config file: is a directory; expected a regular file");
+  EXPECT_EQ(errorMessage<pcl_terrain::IoError>([] { pcl_terrain::io::loadPipelineConfig("/dev/zero"); }),
+            "/dev/zero: cannot read the config file: is a character device; expected a regular file");
 }
 
 } // namespace

@@ -21,6 +21,7 @@
 #include <sstream>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -208,7 +209,7 @@ TEST(Drive, IncompleteOrCorruptDrivesAreRejected)
   std::string broken = header;
   broken.replace(broken.find("rate_hz:"), 8, "rate_Hz:");
   std::ofstream(yaml) << broken;
-  EXPECT_NE(errorMessage<InvalidInput>([&] { io::readDriveInfo(written.dir.string()); }).find("missing key 'rate_hz'"),
+  EXPECT_NE(errorMessage<InvalidInput>([&] { io::readDriveInfo(written.dir.string()); }).find("unknown key 'rate_Hz'"),
             std::string::npos);
   // An object class the drive does not have.
   std::string no_objects = header;
@@ -226,6 +227,68 @@ TEST(Drive, IncompleteOrCorruptDrivesAreRejected)
   std::ofstream(yaml) << header;
   std::ofstream(written.dir / "frames.csv", std::ios::app) << "7,0,0,0,0,1,0,0,0,0,0,0,x.pcd,,,0\n";
   EXPECT_NE(errorMessage<InvalidInput>([&] { io::readDriveInfo(written.dir.string()); }).find("frames.csv:6: frame index 7; expected 4"),
+            std::string::npos);
+}
+
+namespace {
+
+/** readDriveInfo's message for the shipped drive's header and frame table with `from` replaced
+ * by `to` in one of them (issue 15: each was accepted although wrong). */
+std::string
+damagedDriveError(const std::string& file, const std::string& from, const std::string& to)
+{
+  const fs::path shipped = fs::path(PCL_TERRAIN_SAMPLES_DIR) / "drives" / "campus_default";
+  const fs::path dir = fs::temp_directory_path() / ("pcl_terrain_damaged_drive_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const char* name : {"drive.yaml", "frames.csv"}) {
+    std::string text = fileBytes(shipped / name);
+    if (file == name) {
+      const std::size_t at = text.find(from);
+      if (at == std::string::npos)
+        return "'" + from + "' not found in " + name;
+      text.replace(at, from.size(), to);
+    }
+    std::ofstream(dir / name, std::ios::binary) << text;
+  }
+  const std::string message = errorMessage<InvalidInput>([&] { io::readDriveInfo(dir.string()); });
+  fs::remove_all(dir);
+  return message;
+}
+
+} // namespace
+
+TEST(Drive, WrongValuesInTheHeaderAreRejectedNamingTheLine)
+{
+  EXPECT_NE(damagedDriveError("drive.yaml", "rate_hz: 8", "rate_hz: 0").find("drive.yaml:9: rate_hz = 0; expected a finite rate > 0"),
+            std::string::npos);
+  EXPECT_NE(damagedDriveError("drive.yaml", "rate_hz: 8", "rate_hz: .nan").find("rate_hz = nan; expected a finite rate > 0"),
+            std::string::npos);
+  EXPECT_NE(damagedDriveError("drive.yaml", "setting: midday", "setting: noon")
+                .find("drive.yaml:7: setting 'noon'; expected morning, midday, dusk or night"),
+            std::string::npos);
+  EXPECT_NE(damagedDriveError("drive.yaml", "min_range_m: 0.1", "min_range_m: -1")
+                .find("min_range_m = -1, max_range_m = 16; expected 0 <= min_range_m < max_range_m, finite"),
+            std::string::npos);
+  EXPECT_NE(damagedDriveError("drive.yaml", "translation: [0.3, 0, 0.5]", "translation: [.nan, 0, 0.5]")
+                .find("'robot_T_lidar' holds a NaN or infinite value; expected finite numbers"),
+            std::string::npos);
+  EXPECT_NE(damagedDriveError("drive.yaml", "seed: 1", "seed: 1\ncolour: red")
+                .find("drive.yaml:9: unknown key 'colour'; expected one of format_version, generator"),
+            std::string::npos);
+  EXPECT_NE(damagedDriveError("drive.yaml", "  rows: 59", "  rows: 59\n  range: 3")
+                .find("unknown key 'range'; expected one of rows, columns, min_range_m, max_range_m, robot_T_lidar"),
+            std::string::npos);
+}
+
+TEST(Drive, NonFiniteOrZeroPosesInTheFrameTableAreRejectedNamingTheLine)
+{
+  EXPECT_NE(damagedDriveError("frames.csv", "0,0,11,0,0,1,0,0,0", "0,0,nan,0,0,1,0,0,0")
+                .find("frames.csv:2: field 3 'nan' is not finite; expected a finite stamp, pose and odometry"),
+            std::string::npos);
+  EXPECT_NE(damagedDriveError("frames.csv", "0,0,11,0,0,1,0,0,0", "0,inf,11,0,0,1,0,0,0").find("frames.csv:2: field 2 'inf'"),
+            std::string::npos);
+  EXPECT_NE(damagedDriveError("frames.csv", "0,0,11,0,0,1,0,0,0", "0,0,11,0,0,0,0,0,0")
+                .find("frames.csv:2: orientation (qw qx qy qz) = (0 0 0 0) has norm 0; expected a unit quaternion"),
             std::string::npos);
 }
 

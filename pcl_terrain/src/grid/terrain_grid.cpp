@@ -4,6 +4,7 @@
 #include <pcl_terrain/grid/terrain_grid.h>
 
 #include <cmath>
+#include <sstream>
 
 namespace pcl_terrain {
 
@@ -17,6 +18,15 @@ GridGeometry::validate(const std::string& prefix) const
   // A grid of a million cells is a configuration mistake, not a terrain grid.
   const double cells = std::ceil((x_max - x_min) / cell_size) * std::ceil((y_max - y_min) / cell_size);
   check::inRange(where, prefix + "number of cells", cells, 1.0, 1e6);
+  // rows() and cols() round an extent within 1e-4 cells down, so a cell far larger than the
+  // extent leaves none (and the images sized from them would divide by zero).
+  if (rows() < 1 || cols() < 1) {
+    std::ostringstream message;
+    message << "[" << where << "] " << prefix << "cell_size = " << cell_size << " leaves " << rows() << " rows x "
+            << cols() << " columns over x in [" << x_min << ", " << x_max << "], y in [" << y_min << ", " << y_max
+            << "]; expected a cell size up to the extent";
+    throw InvalidParameter(message.str(), prefix + "cell_size", __FILE__, where, __LINE__);
+  }
 }
 
 int

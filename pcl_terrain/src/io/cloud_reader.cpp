@@ -3,6 +3,7 @@
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/common/parameter_check.h>
 #include <pcl_terrain/io/cloud_reader.h>
+#include <pcl_terrain/io/input_limits.h>
 #include <pcl_terrain/io/label_map.h>
 
 #include <pcl/PCLPointCloud2.h>
@@ -39,6 +40,8 @@ namespace fs = std::filesystem;
 constexpr const char* supported_extensions =
     ".pcd (x y z intensity [label]; ascii, binary or binary_compressed), "
     ".bin (KITTI float32 x y z intensity records, labels in a .label file)";
+constexpr const char* no_fields_line = ": not a PCD file: no FIELDS line in the header";
+constexpr const char* no_data_line = ": no DATA line in the header; expected DATA ascii, binary or binary_compressed";
 constexpr std::size_t bin_record_bytes = 16;
 constexpr std::size_t label_bytes = 4;
 constexpr std::uint32_t semantic_id_mask = 0xFFFFu;
@@ -54,9 +57,7 @@ struct RawCloud {
 std::vector<std::uint8_t>
 readBytes(const std::string& path, const char* what)
 {
-  std::error_code error;
-  if (fs::is_directory(path, error))
-    PCL_TERRAIN_THROW(IoError, path << ": cannot read " << what << ": is a directory; expected a file");
+  requireRegularFile(path, what);
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in)
     PCL_TERRAIN_THROW(IoError, path << ": cannot open " << what << " (" << std::strerror(errno) << ")");
@@ -159,8 +160,11 @@ findLabelFile(const std::string& cloud_path)
   const fs::path name = path.stem().string() + ".label";
   for (const fs::path& candidate : {path.parent_path() / name, path.parent_path() / ".." / "labels" / name}) {
     std::error_code error;
-    if (fs::is_regular_file(candidate, error))
+    if (fs::exists(candidate, error)) {
+      // A folder or device of that name is a mistake to report, not a cloud without labels.
+      requireRegularFile(candidate.string(), "label file");
       return candidate.string();
+    }
   }
   return {};
 }
@@ -284,6 +288,7 @@ parseToken(std::string_view token, std::uint8_t datatype, std::uint8_t* out)
 struct HeaderLine {
   int number{0};
   std::vector<std::string> tokens;
+  std::size_t end{0}; ///< offset just past the line
 };
 
 std::vector<std::string_view>
@@ -318,6 +323,7 @@ scanHeader(const std::vector<std::uint8_t>& bytes)
     HeaderLine& line = lines[std::string(tokens.front())];
     line.number = number;
     line.tokens.assign(tokens.begin() + 1, tokens.end());
+    line.end = std::min(pos, text.size());
     if (tokens.front() == "DATA")
       break;
   }
@@ -359,7 +365,7 @@ diagnoseHeader(const std::vector<std::uint8_t>& bytes)
     return reason.str();
   }
   if (lines.find("DATA") == lines.end())
-    return ": no DATA line in the header; expected DATA ascii, binary or binary_compressed";
+    return no_data_line;
   return ": malformed header (rejected by pcl::PCDReader::readHeader)";
 }
 
@@ -429,10 +435,71 @@ parseAsciiBody(const std::string& path,
                                          << " (truncated?)");
 }
 
+/** Rejects a header whose counts the file cannot hold, before pcl::PCDReader::readHeader sizes
+ * (and zero-fills) its buffer from them: a 200-byte file claiming POINTS 1e9 would take 16 GB.
+ * PCL's buffer is thus bounded by 1 MiB or a small multiple of the file's size. */
+void
+checkHeaderClaims(const std::string& path, const std::vector<std::uint8_t>& bytes)
+{
+  const auto header = scanHeader(bytes);
+  if (header.find("FIELDS") == header.end())
+    PCL_TERRAIN_THROW(InvalidInput, path << no_fields_line);
+  const auto data = header.find("DATA");
+  if (data == header.end())
+    PCL_TERRAIN_THROW(InvalidInput, path << no_data_line);
+  auto count = [&](const char* keyword) -> std::uint64_t {
+    const auto line = header.find(keyword);
+    if (line == header.end() || line->second.tokens.empty())
+      return 0;
+    const std::string& token = line->second.tokens[0];
+    std::uint64_t value = 0;
+    const auto result = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (result.ec != std::errc() || result.ptr != token.data() + token.size())
+      PCL_TERRAIN_THROW(InvalidInput, path << ":" << line->second.number << ": " << keyword << " '" << token
+                                           << "'; expected a non-negative integer");
+    return value;
+  };
+  const std::uint64_t points = std::max(count("POINTS"), count("WIDTH") * std::max<std::uint64_t>(count("HEIGHT"), 1));
+  // Bytes and values per point; entries that do not parse are left to PCL's own diagnosis.
+  std::uint64_t point_bytes = 0, values = 0;
+  const auto sizes = header.find("SIZE"), counts = header.find("COUNT");
+  if (sizes != header.end())
+    for (std::size_t f = 0; f < sizes->second.tokens.size(); ++f) {
+      std::uint64_t size = 0, elements = 1;
+      const std::string& s = sizes->second.tokens[f];
+      std::from_chars(s.data(), s.data() + s.size(), size);
+      if (counts != header.end() && f < counts->second.tokens.size()) {
+        const std::string& c = counts->second.tokens[f];
+        std::from_chars(c.data(), c.data() + c.size(), elements);
+      }
+      point_bytes += std::min<std::uint64_t>(size, 8) * std::min<std::uint64_t>(elements, 1u << 20);
+      values += std::min<std::uint64_t>(elements, 1u << 20);
+    }
+  // Small claims are left to the row counts and truncation figures further on.
+  constexpr std::uint64_t small_claim_bytes = 1u << 20;
+  if (points <= small_claim_bytes / std::max<std::uint64_t>(point_bytes, 1))
+    return;
+  const std::uint64_t available = bytes.size() - std::min(data->second.end, bytes.size());
+  const std::string kind = data->second.tokens.empty() ? "" : data->second.tokens[0];
+  // An ASCII value takes at least one character and a separator; LZF expands at most 88-fold
+  // (a 3-byte back-reference copies 264 bytes).
+  constexpr std::uint64_t lzf_max_expansion = 88;
+  const std::string claim = path + ": header claims " + std::to_string(points) + " points";
+  if (kind == "ascii")
+    requireCountFits(points, 2 * std::max<std::uint64_t>(values, 1), available + 1, claim + " of " + std::to_string(values) + " values");
+  else if (kind == "binary")
+    requireCountFits(points, std::max<std::uint64_t>(point_bytes, 1), available, claim + " of " + std::to_string(point_bytes) + " bytes");
+  else if (kind == "binary_compressed")
+    requireCountFits(points, std::max<std::uint64_t>(point_bytes, 1), available * lzf_max_expansion,
+                     claim + " of " + std::to_string(point_bytes) + " bytes, and the " + std::to_string(available) +
+                         " compressed bytes decompress to at most " + std::to_string(available * lzf_max_expansion));
+}
+
 RawCloud
 readPcd(const std::string& path)
 {
   const std::vector<std::uint8_t> bytes = readBytes(path, "cloud");
+  checkHeaderClaims(path, bytes);
   pcl::PCDReader reader;
   pcl::PCLPointCloud2 cloud;
   Eigen::Vector4f origin;
@@ -444,12 +511,11 @@ readPcd(const std::string& path)
     PCL_TERRAIN_THROW(InvalidInput, path << diagnoseHeader(bytes));
   // PCL accepts a header without FIELDS (any text file) and then crashes reading it.
   if (cloud.fields.empty())
-    PCL_TERRAIN_THROW(InvalidInput, path << ": not a PCD file: no FIELDS line in the header");
+    PCL_TERRAIN_THROW(InvalidInput, path << no_fields_line);
   const auto header = scanHeader(bytes);
   const auto data_line = header.find("DATA");
   if (data_line == header.end() || data_idx == 0)
-    PCL_TERRAIN_THROW(InvalidInput, path << ": no DATA line in the header; expected DATA ascii, "
-                                            "binary or binary_compressed");
+    PCL_TERRAIN_THROW(InvalidInput, path << no_data_line);
   const std::string kind = data_line->second.tokens.empty() ? "" : data_line->second.tokens[0];
   if (kind != "ascii" && kind != "binary" && kind != "binary_compressed")
     PCL_TERRAIN_THROW(InvalidInput, path << ":" << data_line->second.number << ": DATA '" << kind

@@ -5,6 +5,8 @@
 #include <pcl_terrain/io/atomic_file.h>
 #include <pcl_terrain/io/cloud_reader.h>
 #include <pcl_terrain/io/drive.h>
+#include <pcl_terrain/io/input_limits.h>
+#include <pcl_terrain/simulation/camera_renderer.h>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
@@ -13,6 +15,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
+#include <initializer_list>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -43,8 +47,7 @@ where(const std::string& file, const YAML::Node& node)
 YAML::Node
 loadYaml(const std::string& path)
 {
-  if (!fs::is_regular_file(path))
-    PCL_TERRAIN_THROW(IoError, path << ": no such file");
+  requireRegularFile(path, "YAML file");
   try {
     return YAML::LoadFile(path);
   }
@@ -65,6 +68,21 @@ required(const YAML::Node& map, const char* key, const std::string& file)
   if (!node)
     PCL_TERRAIN_THROW(InvalidInput, where(file, map) << ": missing key '" << key << "'");
   return node;
+}
+
+/** Rejects keys of `map` not in `known` (a misspelt key would otherwise be silently ignored). */
+void
+requireKnownKeys(const YAML::Node& map, std::initializer_list<const char*> known, const std::string& file)
+{
+  for (const auto& entry : map) {
+    const std::string key = entry.first.Scalar();
+    if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) {
+      std::string list;
+      for (const char* k : known)
+        list += (list.empty() ? "" : ", ") + std::string(k);
+      PCL_TERRAIN_THROW(InvalidInput, where(file, entry.first) << ": unknown key '" << key << "'; expected one of " << list);
+    }
+  }
 }
 
 template <typename T>
@@ -108,6 +126,9 @@ readTransform(const YAML::Node& map, const char* key, const std::string& file)
   if (t.size() != 3 || q.size() != 4)
     PCL_TERRAIN_THROW(InvalidInput, where(file, node) << ": '" << key
                                                       << "' needs translation (3 numbers) and rotation_wxyz (4)");
+  if (!std::all_of(t.begin(), t.end(), [](double v) { return std::isfinite(v); }) ||
+      !std::all_of(q.begin(), q.end(), [](double v) { return std::isfinite(v); }))
+    PCL_TERRAIN_THROW(InvalidInput, where(file, node) << ": '" << key << "' holds a NaN or infinite value; expected finite numbers");
   const Eigen::Quaterniond quaternion(q[0], q[1], q[2], q[3]);
   if (std::abs(quaternion.norm() - 1.0) > 1e-3)
     PCL_TERRAIN_THROW(InvalidInput, where(file, node) << ": '" << key << "' rotation is not a unit quaternion");
@@ -258,6 +279,11 @@ readDriveInfo(const std::string& directory)
   if (!fs::is_regular_file(file))
     PCL_TERRAIN_THROW(IoError, file << ": no such file (an incomplete drive: drive.yaml is written last)");
   const YAML::Node root = loadYaml(file);
+  if (!root.IsMap())
+    PCL_TERRAIN_THROW(InvalidInput, where(file, root) << ": expected a mapping (format_version, classes, lidar, …)");
+  requireKnownKeys(root, {"format_version", "generator", "classes", "object_classes", "world", "terrain_map", "setting",
+                          "seed", "rate_hz", "frame_count", "lidar", "camera"},
+                   file);
   DriveInfo info;
   info.directory = directory;
   info.format_version = get<int>(root, "format_version", file, "an integer");
@@ -270,18 +296,34 @@ readDriveInfo(const std::string& directory)
     info.object_classes = get<std::vector<std::string>>(root, "object_classes", file, "a list of names");
   info.world_file = get<std::string>(root, "world", file, "a file name");
   info.setting = get<std::string>(root, "setting", file, "a string");
+  try {
+    simulation::parseLighting(info.setting);
+  }
+  catch (const InvalidParameter&) {
+    PCL_TERRAIN_THROW(InvalidInput, where(file, root["setting"]) << ": setting '" << info.setting
+                                                                 << "'; expected morning, midday, dusk or night");
+  }
   info.seed = get<std::uint32_t>(root, "seed", file, "an unsigned integer");
   info.rate_hz = get<double>(root, "rate_hz", file, "a number");
+  if (!(info.rate_hz > 0.0 && std::isfinite(info.rate_hz)))
+    PCL_TERRAIN_THROW(InvalidInput, where(file, root["rate_hz"]) << ": rate_hz = " << info.rate_hz
+                                                                 << "; expected a finite rate > 0");
   if (root["generator"])
     info.generator = get<std::string>(root, "generator", file, "a string");
   const auto frame_count = get<std::size_t>(root, "frame_count", file, "an unsigned integer");
 
   const YAML::Node lidar = required(root, "lidar", file);
+  requireKnownKeys(lidar, {"rows", "columns", "min_range_m", "max_range_m", "robot_T_lidar"}, file);
   DriveCalibration& calibration = info.calibration;
   calibration.lidar_rows = get<int>(lidar, "rows", file, "an integer");
   calibration.lidar_columns = get<int>(lidar, "columns", file, "an integer");
   calibration.min_range_m = get<float>(lidar, "min_range_m", file, "a number");
   calibration.max_range_m = get<float>(lidar, "max_range_m", file, "a number");
+  if (!(calibration.min_range_m >= 0.0f && calibration.max_range_m > calibration.min_range_m &&
+        std::isfinite(calibration.max_range_m)))
+    PCL_TERRAIN_THROW(InvalidInput, where(file, lidar) << ": min_range_m = " << calibration.min_range_m
+                                                       << ", max_range_m = " << calibration.max_range_m
+                                                       << "; expected 0 <= min_range_m < max_range_m, finite");
   calibration.robot_T_lidar = readTransform(lidar, "robot_T_lidar", file);
   const YAML::Node camera = required(root, "camera", file);
   calibration.has_camera = !camera.IsNull();
@@ -308,6 +350,7 @@ readDriveInfo(const std::string& directory)
   }
 
   const std::string table = (fs::path(directory) / "frames.csv").string();
+  requireRegularFile(table, "the frame table");
   std::ifstream in(table);
   if (!in)
     PCL_TERRAIN_THROW(IoError, table << ": cannot open");
@@ -342,11 +385,20 @@ readDriveInfo(const std::string& directory)
     if (values[0] != static_cast<double>(info.frames.size()))
       PCL_TERRAIN_THROW(InvalidInput, table << ":" << line_number << ": frame index " << fields[0] << "; expected "
                                             << info.frames.size());
+    for (int k = 1; k < 12; ++k)
+      if (!std::isfinite(values[k]))
+        PCL_TERRAIN_THROW(InvalidInput, table << ":" << line_number << ": field " << k + 1 << " '"
+                                              << fields[static_cast<std::size_t>(k)]
+                                              << "' is not finite; expected a finite stamp, pose and odometry");
+    const Eigen::Quaterniond orientation(values[5], values[6], values[7], values[8]);
+    if (std::abs(orientation.norm() - 1.0) > 1e-3)
+      PCL_TERRAIN_THROW(InvalidInput, table << ":" << line_number << ": orientation (qw qx qy qz) = (" << values[5]
+                                            << " " << values[6] << " " << values[7] << " " << values[8]
+                                            << ") has norm " << orientation.norm() << "; expected a unit quaternion");
     record.stamp_s = values[1];
     record.world_T_robot = Eigen::Isometry3d::Identity();
     record.world_T_robot.translation() = Eigen::Vector3d(values[2], values[3], values[4]);
-    record.world_T_robot.linear() =
-        Eigen::Quaterniond(values[5], values[6], values[7], values[8]).normalized().toRotationMatrix();
+    record.world_T_robot.linear() = orientation.normalized().toRotationMatrix();
     record.odometry = Eigen::Vector3d(values[9], values[10], values[11]);
     record.cloud_file = fields[12];
     record.image_file = fields[13];

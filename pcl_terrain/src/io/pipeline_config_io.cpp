@@ -1,8 +1,10 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <pcl_terrain/common/error.h>
+#include <pcl_terrain/io/input_limits.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -103,8 +105,16 @@ assign(const Field& field, const YAML::Node& node, PipelineConfig& config, const
       [&](const auto& access) {
         using T = std::decay_t<decltype(access(config))>;
         T value{};
-        if (!YAML::convert<T>::decode(node, value))
+        if (!YAML::convert<T>::decode(node, value)) {
+          // A number that parses but does not fit says so, rather than "not a number".
+          double wide = 0.0;
+          const bool is_number = !std::is_same_v<T, bool> && YAML::convert<double>::decode(node, wide);
+          if (is_number && std::is_same_v<T, float>)
+            fail("a number within ±3.4e38 (32-bit float)");
+          if (is_number && std::is_same_v<T, int> && wide == std::floor(wide))
+            fail("an integer within ±2147483647");
           fail(std::is_same_v<T, bool> ? "true or false" : std::is_same_v<T, int> ? "an integer" : "a number");
+        }
         if constexpr (std::is_same_v<T, float>)
           access(config) = value * field.scale;
         else
@@ -159,6 +169,10 @@ parsePipelineConfig(const std::string& yaml_text, const std::string& source_name
   try {
     root = YAML::Load(yaml_text);
   }
+  catch (const YAML::DeepRecursion& e) {
+    PCL_TERRAIN_THROW(InvalidParameter, source_name << ":" << e.mark.line + 1 << ": nested deeper than "
+                                                    << e.depth() - 1 << " levels; expected a config of a few levels");
+  }
   catch (const YAML::Exception& e) {
     PCL_TERRAIN_THROW(InvalidParameter, source_name << ":" << e.mark.line + 1 << ": YAML syntax error: " << e.msg);
   }
@@ -181,6 +195,7 @@ parsePipelineConfig(const std::string& yaml_text, const std::string& source_name
 PipelineConfig
 loadPipelineConfig(const std::string& path)
 {
+  requireRegularFile(path, "the config file");
   std::ifstream in(path, std::ios::binary);
   if (!in)
     PCL_TERRAIN_THROW(IoError, path << ": cannot open the config file");

@@ -23,13 +23,19 @@ struct SensorMounting {
   float roll_rad{0.0f};
 };
 
+/** \brief The most MSAC iterations GroundPlaneTrackerParameters accepts: 100 times the
+ * dissertation's, far past where MSAC stops improving on a frame of a few thousand points;
+ * larger values are typos that stall the pipeline (2^31 iterations take hours per frame).
+ * \ingroup segmentation */
+constexpr int max_msac_iterations = 10000;
+
 /** \brief Parameters of GroundPlaneTracker; defaults are the dissertation's (§4.6) where it gives them. */
 struct GroundPlaneTrackerParameters {
   /** \brief d_min: only points this close to the reference plane are fitted, metres (0.1, §4.6). */
   float candidate_distance{0.1f};
   /** \brief MSAC inlier threshold, metres (0.1, §4.6). */
   float msac_distance{0.1f};
-  /** \brief MSAC iterations at most (100, §4.6). */
+  /** \brief MSAC iterations at most (100, §4.6), in [1, max_msac_iterations]. */
   int max_iterations{100};
   /** \brief m: the reference is updated only if |P̄|/|P| >= this. The dissertation gives no
    * value; 0.2 keeps frames dominated by obstacles from moving the reference. */
