@@ -21,29 +21,43 @@ namespace {
 
 using namespace pcl_terrain;
 
-/** The whole path of the calibration world once per head tilt, an image every 16th frame. */
+/** Drives along the whole path of the calibration world, one per head tilt, an image every 16th frame. */
 struct Scene {
   std::vector<simulation::SimulatedFrame> frames; // those with an image
   CameraModel camera;                             // the truth
 };
 
+Scene
+simulateScene(const std::vector<test::HeadTilt>& tilts)
+{
+  Scene s;
+  const simulation::World world = test::calibrationWorld();
+  for (const test::HeadTilt& tilt : tilts) {
+    simulation::DriveSimulator simulator(world, test::calibrationTrajectory(world), test::tiltedParameters(world, tilt, 0, 16));
+    s.camera = simulator.camera();
+    while (!simulator.done()) {
+      simulation::SimulatedFrame frame = simulator.next();
+      if (!frame.camera.image.empty())
+        s.frames.push_back(std::move(frame));
+    }
+  }
+  return s;
+}
+
+/** The drive of the level head alone: the tests of single frames need no more, and each test
+ * runs in a process of its own (gtest_discover_tests), which would simulate all six drives. */
+const Scene&
+levelScene()
+{
+  static const Scene scene = simulateScene({test::calibrationTilts().front()});
+  return scene;
+}
+
+/** The drives of every head tilt of test::calibrationTilts(), the level one first. */
 const Scene&
 tiltedScene()
 {
-  static const Scene scene = [] {
-    Scene s;
-    const simulation::World world = test::calibrationWorld();
-    for (const test::HeadTilt& tilt : test::calibrationTilts()) {
-      simulation::DriveSimulator simulator(world, test::calibrationTrajectory(world), test::tiltedParameters(world, tilt, 0, 16));
-      s.camera = simulator.camera();
-      while (!simulator.done()) {
-        simulation::SimulatedFrame frame = simulator.next();
-        if (!frame.camera.image.empty())
-          s.frames.push_back(std::move(frame));
-      }
-    }
-    return s;
-  }();
+  static const Scene scene = simulateScene(test::calibrationTilts());
   return scene;
 }
 
@@ -143,7 +157,7 @@ TEST(CalibrateIntrinsics, RecoversTheSimulatorsCameraWithin1Percent)
 
 TEST(CalibrateIntrinsics, ImagesOfDifferentSizesAndTooFewBoardsAreRejectedByName)
 {
-  const Scene& scene = tiltedScene();
+  const Scene& scene = levelScene();
   const auto corners = findCheckerboards(scene.frames.front().camera.image, CheckerboardPattern{});
   ASSERT_FALSE(corners.empty());
   std::vector<CalibrationImageCorners> images{{"a.png", {640, 480}, corners}, {"b.png", {320, 240}, corners}};
@@ -197,7 +211,7 @@ TEST(CalibrateFromBoardPairs, UprightBoardsOfALevelRigLeaveTheTranslationUndeter
 {
   // Only the level drive (its first frames): every board normal is horizontal in the world, so
   // the camera-frame normals lie in one plane up to the robot's shaking.
-  const Scene& scene = tiltedScene();
+  const Scene& scene = levelScene();
   EXPECT_NE(pcl_terrain_test::errorMessage<InvalidInput>([&] { calibrateFromBoardPairs(boardPairs(scene, scene.camera, 0, 4)); })
                 .find("tilt the boards (or the sensors) about a second axis"),
             std::string::npos);
@@ -205,7 +219,7 @@ TEST(CalibrateFromBoardPairs, UprightBoardsOfALevelRigLeaveTheTranslationUndeter
 
 TEST(FindLidarBoards, FindsTheBoardsAsPlanarSegmentsLeftToRightAndBoxesSelectOne)
 {
-  const Scene& scene = tiltedScene();
+  const Scene& scene = levelScene();
   const auto& frame = scene.frames.front(); // level rig, first frame
   const auto boards = findLidarBoards(frame.scan.cloud);
   ASSERT_GE(boards.size(), 3u);
