@@ -15,6 +15,7 @@
 #include <pcl_terrain/io/atomic_file.h>
 #include <pcl_terrain/io/cloud_reader.h>
 #include <pcl_terrain/io/drive.h>
+#include <pcl_terrain/io/frame_source.h>
 
 #include <nlohmann/json.hpp>
 
@@ -84,7 +85,7 @@ collectSamples(const CalibrateOptions& options, std::vector<std::unique_ptr<io::
   std::vector<Sample> samples;
   std::vector<std::string> others;
   for (const auto& input : options.inputs) {
-    if (fs::is_directory(input) && fs::exists(fs::path(input) / "drive.yaml")) {
+    if (io::isDriveDirectory(input)) {
       drives.push_back(std::make_unique<io::DriveInfo>(io::readDriveInfo(input)));
       const io::DriveInfo& info = *drives.back();
       if (!info.calibration.has_camera)

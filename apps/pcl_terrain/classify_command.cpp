@@ -5,15 +5,13 @@
 
 #include "command.h"
 #include "input_files.h"
-#include "model_features.h"
 
 #include <pcl_terrain/common/confusion_matrix.h>
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/common/terrain_classes.h>
 #include <pcl_terrain/grid/cell_labels.h>
 #include <pcl_terrain/io/atomic_file.h>
-#include <pcl_terrain/io/cloud_reader.h>
-#include <pcl_terrain/io/drive.h>
+#include <pcl_terrain/io/frame_source.h>
 #include <pcl_terrain/io/grid_output.h>
 #include <pcl_terrain/io/model_io.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
@@ -51,79 +49,6 @@ struct ClassifyOptions {
   bool save_cloud{false};
 };
 
-/** One frame to classify: a cloud file, or a frame of a drive (with its image and calibration). */
-struct FrameSource {
-  std::string name; ///< for messages and the report
-  std::string stem; ///< output file names
-  std::string file; ///< a cloud file, or empty for a drive frame
-  std::shared_ptr<const io::DriveInfo> drive;
-  std::size_t frame{0};
-};
-
-std::vector<FrameSource>
-frameSources(const std::vector<std::string>& inputs)
-{
-  std::vector<FrameSource> sources;
-  std::vector<std::string> files;
-  for (const auto& input : inputs) {
-    if (!fs::is_regular_file(fs::path(input) / "drive.yaml")) {
-      files.push_back(input);
-      continue;
-    }
-    const auto drive = std::make_shared<const io::DriveInfo>(io::readDriveInfo(input));
-    for (std::size_t f = 0; f < drive->frames.size(); ++f) {
-      std::ostringstream stem;
-      stem << fs::path(input).filename().string() << "_" << std::setw(6) << std::setfill('0') << f;
-      sources.push_back({input + "#" + std::to_string(f), stem.str(), "", drive, f});
-    }
-  }
-  const std::vector<std::string> clouds = files.empty() ? files : expandInputs(files, {".pcd", ".bin"});
-  const std::vector<std::string> stems = uniqueStems(clouds);
-  for (std::size_t i = 0; i < clouds.size(); ++i)
-    sources.push_back({clouds[i], stems[i], clouds[i], nullptr, 0});
-  return sources;
-}
-
-/** A frame's cloud with labels, and its image where the drive has one. */
-struct LoadedFrame {
-  io::LabeledCloud cloud;
-  cv::Mat image;
-  const CameraModel* camera{nullptr};
-};
-
-LoadedFrame
-loadFrame(const FrameSource& source, const ClassifyOptions& options, bool want_image)
-{
-  LoadedFrame loaded;
-  if (!source.drive) {
-    loaded.cloud = io::readCloud(source.file, options.read);
-    return loaded;
-  }
-  io::DriveFrame frame = io::readDriveFrame(*source.drive, source.frame, want_image);
-  loaded.cloud.cloud = frame.cloud;
-  loaded.cloud.labels = std::move(frame.labels);
-  loaded.cloud.class_names = source.drive->class_names;
-  loaded.cloud.source = source.name;
-  loaded.image = frame.image;
-  loaded.camera = &source.drive->calibration.camera;
-  return loaded;
-}
-
-/** The cells' true classes among `display_classes` (no_class where unlabelled or another class). */
-std::vector<int>
-truthCells(const TerrainGrid& grid, const io::LabeledCloud& cloud, const std::vector<std::string>& display_classes)
-{
-  const std::vector<int> truth = majorityCellLabels(grid, cloud.labels, static_cast<int>(cloud.class_names.size()));
-  std::vector<int> cells(truth.size(), no_class);
-  for (std::size_t c = 0; c < truth.size(); ++c)
-    if (truth[c] != no_class) {
-      const auto it = std::find(display_classes.begin(), display_classes.end(), cloud.class_names[static_cast<std::size_t>(truth[c])]);
-      if (it != display_classes.end())
-        cells[c] = static_cast<int>(it - display_classes.begin());
-    }
-  return cells;
-}
-
 /** The classification rate of `predicted` on the cells with a truth among the model's k classes. */
 nlohmann::json
 rateAgainst(const std::vector<int>& truth, const std::vector<int>& predicted, int k)
@@ -135,51 +60,13 @@ rateAgainst(const std::vector<int>& truth, const std::vector<int>& predicted, in
   return confusion.counts().sum() > 0 ? nlohmann::json(confusion.classificationRate()) : nlohmann::json(nullptr);
 }
 
-std::string
-probabilityTable(const TerrainGrid& grid, const TerrainClassification& result, const std::vector<std::string>& classes)
-{
-  const bool spatial = !result.spatial.empty();
-  std::ostringstream csv;
-  csv << "cell,row,col,x,y,predicted";
-  if (spatial)
-    csv << ",spatial";
-  for (const auto& name : classes)
-    csv << ",p_" << name;
-  if (spatial)
-    for (const auto& name : classes)
-      csv << ",p_crf_" << name;
-  csv << "\n" << std::setprecision(6);
-  for (int cell = 0; cell < grid.size(); ++cell) {
-    const int predicted = result.cellwise[static_cast<std::size_t>(cell)];
-    if (predicted == no_class)
-      continue;
-    const Eigen::Vector3f centre = grid.cellCentre(cell);
-    csv << cell << ',' << cell / grid.cols() << ',' << cell % grid.cols() << ',' << centre.x() << ',' << centre.y() << ','
-        << classes[static_cast<std::size_t>(predicted)];
-    if (spatial)
-      csv << ',' << classes[static_cast<std::size_t>(result.spatial[static_cast<std::size_t>(cell)])];
-    for (std::size_t k = 0; k < classes.size(); ++k)
-      csv << ',' << result.probabilities.values(cell, static_cast<Eigen::Index>(k));
-    if (spatial)
-      for (std::size_t k = 0; k < classes.size(); ++k)
-        csv << ',' << result.spatial_probabilities(cell, static_cast<Eigen::Index>(k));
-    csv << '\n';
-  }
-  return csv.str();
-}
-
 nlohmann::json
-processFrame(const FrameSource& source,
-             const ClassifyOptions& options,
-             const TerrainClassifier& classifier,
-             LidarGridPipeline& pipeline,
-             bool wants_image)
+processFrame(const SourceFrame& source, const ClassifyOptions& options, const TerrainClassifier& classifier, LidarGridPipeline& pipeline)
 {
-  const LoadedFrame loaded = loadFrame(source, options, wants_image);
-  const LidarGridFrame frame = pipeline.process(loaded.cloud.cloud);
+  const LidarGridFrame frame = pipeline.process(source.cloud);
   const TerrainGrid& grid = frame.grid;
   const TerrainClassification result =
-      loaded.camera ? classifier.classify(frame, loaded.image, *loaded.camera) : classifier.classify(frame);
+      source.camera ? classifier.classify(frame, source.image, *source.camera) : classifier.classify(frame);
   const auto& classes = classifier.lidarForest().schema().class_names;
   const int k = static_cast<int>(classes.size());
 
@@ -202,7 +89,8 @@ processFrame(const FrameSource& source,
   const fs::path out = options.output_dir;
   nlohmann::json outputs;
   const std::string csv_path = (out / (source.stem + ".probabilities.csv")).string();
-  io::writeTextAtomically(csv_path, probabilityTable(grid, result, classes));
+  io::writeTextAtomically(csv_path, io::probabilityTableCsv(grid, result.cellwise, result.probabilities.values, classes, result.spatial,
+                                                               result.spatial_probabilities));
   outputs["probabilities_csv"] = csv_path;
 
   nlohmann::json report{{"input", source.name},
@@ -218,8 +106,8 @@ processFrame(const FrameSource& source,
                      {"energy", result.inference.energy},
                      {"iterations", result.inference.iterations}};
   std::vector<int> truth;
-  if (!loaded.cloud.labels.empty()) {
-    truth = truthCells(grid, loaded.cloud, display_classes);
+  if (!source.labels.empty()) {
+    truth = majorityCellLabels(grid, source.labels, source.class_names, display_classes);
     report["classification_rate"] = rateAgainst(truth, final_classes, k);
     if (!spatial.empty())
       report["cellwise_classification_rate"] = rateAgainst(truth, cellwise, k);
@@ -235,21 +123,21 @@ processFrame(const FrameSource& source,
     const std::string png_path = (out / (source.stem + ".classes.png")).string();
     grid_image::writePng(png_path, grid_image::composePanels(panels));
     outputs["png"] = png_path;
-    if (!loaded.image.empty() && !result.patches.empty()) {
+    if (!source.image.empty() && !result.patches.empty()) {
       const std::string overlay_path = (out / (source.stem + ".camera.png")).string();
-      grid_image::writePng(overlay_path, grid_image::cameraOverlay(loaded.image, result.patches, final_classes,
+      grid_image::writePng(overlay_path, grid_image::cameraOverlay(source.image, result.patches, final_classes,
                                                                    display_classes, spatial.empty() ? "cell-wise" : "CRF"));
       outputs["camera_png"] = overlay_path;
     }
   }
   if (options.save_cloud) {
     // Every point carries the class of its cell (-1: not classified).
-    std::vector<int> point_classes(loaded.cloud.cloud->size(), no_class);
+    std::vector<int> point_classes(source.cloud->size(), no_class);
     for (int c = 0; c < grid.size(); ++c)
       for (const auto index : grid.pointIndices(c))
         point_classes[static_cast<std::size_t>(index)] = final_classes[static_cast<std::size_t>(c)];
     const std::string cloud_path = (out / (source.stem + ".classified.pcd")).string();
-    io::writeGridCloud(cloud_path, *loaded.cloud.cloud, frame.kept, grid, point_classes);
+    io::writeGridCloud(cloud_path, *source.cloud, frame.kept, grid, point_classes);
     outputs["cloud_pcd"] = cloud_path;
   }
   report["outputs"] = outputs;
@@ -278,27 +166,26 @@ runClassify(const ClassifyOptions& options)
   }
   if (!options.camera_model_file.empty()) {
     RandomForest camera = io::readForest(options.camera_model_file);
-    const ImageFeatureParameters features = imageFeatureParameters(camera.schema().feature_set, options.camera_model_file);
+    const ImageFeatureParameters features = imageFeatureSetParameters(camera.schema().feature_set, options.camera_model_file);
     classifier.setCamera({std::move(camera), features,
                           options.fusion == "max" ? FusionMethod::maximum : FusionMethod::weighted_sum, options.fusion_k});
   }
   const bool wants_image =
       !options.camera_model_file.empty() || (options.spatial && model.spatial->appearance == crf::Appearance::mean_rgb);
   const PipelineConfig config = options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
-  const std::vector<FrameSource> sources = frameSources(options.inputs);
-  std::vector<std::string> names;
-  for (const auto& source : sources)
-    names.push_back(source.name);
+  const FrameSource sources = io::openFrameSource(options.inputs, {options.read, wants_image, options.sequence});
+  const std::vector<std::string> names = sources.names();
   createOutputDirectory(options.output_dir);
   LidarGridPipeline pipeline(config);
   nlohmann::json entries = nlohmann::json::array();
   const std::size_t failed = processEachInput(
       names,
       [&](std::size_t i) {
-        // A drive's frames are consecutive: the ground plane is tracked along them.
-        if (!options.sequence && !sources[i].drive)
+        const SourceFrame frame = sources.read(i);
+        // The ground plane is tracked along a drive's frames (and cloud files with --sequence).
+        if (!frame.continues_previous)
           pipeline.reset();
-        entries.push_back(processFrame(sources[i], options, classifier, pipeline, wants_image));
+        entries.push_back(processFrame(frame, options, classifier, pipeline));
       },
       [&](std::size_t i, const std::string& message) {
         entries.push_back({{"input", names[i]}, {"status", "failed"}, {"error", message}});

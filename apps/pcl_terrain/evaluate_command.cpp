@@ -6,8 +6,6 @@
 #include "command.h"
 #include "confusion_report.h"
 #include "input_files.h"
-#include "model_features.h"
-#include "spatial_data.h"
 #include "training_options.h"
 
 #include <pcl_terrain/classification/baseline_classifiers.h>
@@ -48,37 +46,10 @@ struct EvaluateOptions {
   float fusion_k{0.5f};
   std::string image_features{"ltp"};
   bool spatial{false};
-  SpatialDataOptions spatial_data;
+  training::SpatialDataOptions spatial_data;
   std::string markdown_file;
   TrainingOptions training;
 };
-
-std::string
-percent(double rate)
-{
-  std::ostringstream text;
-  text << std::fixed << std::setprecision(1) << 100.0 * rate;
-  return text.str();
-}
-
-/** A Markdown table of classification rates, a row per method, a column per class. */
-std::string
-ratesTable(const std::vector<std::pair<std::string, const ConfusionMatrix*>>& rows, const std::vector<std::string>& classes)
-{
-  std::string table = "| method | classification rate (%) |", separator = "|---|---:|";
-  for (const auto& name : classes) {
-    table += " " + name + " (%) |";
-    separator += "---:|";
-  }
-  table += "\n" + separator + "\n";
-  for (const auto& [name, confusion] : rows) {
-    table += "| " + name + " | " + percent(confusion->classificationRate()) + " |";
-    for (std::size_t k = 0; k < classes.size(); ++k)
-      table += " " + percent(confusion->truePositiveRate(static_cast<int>(k))) + " |";
-    table += "\n";
-  }
-  return table;
-}
 
 std::string
 parameterText(double lambda, double beta)
@@ -130,9 +101,9 @@ writeSpatialOutputs(const EvaluateOptions& options, const std::string& table, co
 void
 runSpatialCrossValidation(const EvaluateOptions& options)
 {
-  const SpatialSamples samples = loadSpatialSamples(options.inputs, options.training.data, options.spatial_data);
+  const training::SpatialSamples samples = loadSpatialSamplesWithProgress(options.inputs, options.training.data, options.spatial_data);
   const std::vector<crf::CellTile> tiles =
-      spatialTiles(samples, options.training.data, options.spatial_data, options.spatial_data.tile_cells);
+      training::spatialTiles(samples, options.training.data, options.spatial_data, options.spatial_data.tile_cells);
   const std::vector<std::string>& classes = samples.lidar.schema.class_names;
   std::size_t cells = 0;
   for (const auto& tile : tiles)
@@ -140,7 +111,7 @@ runSpatialCrossValidation(const EvaluateOptions& options)
   const int side = options.spatial_data.tile_cells;
   std::cout << "Cross-validating over " << tiles.size()
             << (side > 0 ? " tiles of " + std::to_string(side) + " x " + std::to_string(side) + " cells" : std::string(" grids"))
-            << " (" << cells << " cells, appearance " << options.spatial_data.appearance << ", " << options.folds << " folds)\n"
+            << " (" << cells << " cells, appearance " << crf::appearanceName(options.spatial_data.appearance) << ", " << options.folds << " folds)\n"
             << std::flush;
 
   crf::SpatialEvaluationOptions evaluation;
@@ -148,7 +119,7 @@ runSpatialCrossValidation(const EvaluateOptions& options)
   evaluation.forest = options.training.forest;
   evaluation.annealing.seed = static_cast<std::uint32_t>(options.seed);
   const crf::SpatialEvaluation result = crf::evaluateSpatial(tiles, samples.lidar.schema, evaluation);
-  const std::string table = ratesTable(
+  const std::string table = ratesMarkdown(
       {{"Cell-wise classification (random forest)", &result.cellwise},
        {"CRF with Eq. 5.1 (" + parameterText(result.contrast_search.lambda, result.contrast_search.beta) + ")", &result.contrast},
        {"CRF with Eq. 5.2 (" + parameterText(result.adjacency_search.lambda, result.adjacency_search.beta) + ")", &result.adjacency},
@@ -162,7 +133,7 @@ runSpatialCrossValidation(const EvaluateOptions& options)
       {"tiles", tiles.size()},
       {"cells", cells},
       {"folds", options.folds},
-      {"appearance", options.spatial_data.appearance},
+      {"appearance", crf::appearanceName(options.spatial_data.appearance)},
       {"classes", classes},
       {"cellwise_classification_rate", result.cellwise.classificationRate()},
       {"classification_rate", result.adjacency.classificationRate()},
@@ -188,14 +159,14 @@ runSpatialModelTest(const EvaluateOptions& options)
   const io::TerrainModel model = io::readModel(options.model_file);
   if (!model.spatial)
     PCL_TERRAIN_THROW(InvalidInput, options.model_file << ": the model has no spatial part; train it with `pcl_terrain train --spatial`");
-  io::TrainingDataOptions data = options.training.data;
+  training::TrainingDataOptions data = options.training.data;
   data.classes = model.forest.schema().class_names;
-  SpatialDataOptions spatial_data = options.spatial_data;
-  spatial_data.appearance = crf::appearanceName(model.spatial->appearance);
-  spatial_data.neighbourhood = static_cast<int>(model.spatial->neighbourhood);
-  const SpatialSamples samples = loadSpatialSamples(options.test_inputs, data, spatial_data);
+  training::SpatialDataOptions spatial_data = options.spatial_data;
+  spatial_data.appearance = model.spatial->appearance;
+  spatial_data.neighbourhood = model.spatial->neighbourhood;
+  const training::SpatialSamples samples = loadSpatialSamplesWithProgress(options.test_inputs, data, spatial_data);
   model.forest.requireFeatures(samples.lidar.schema.feature_set, samples.lidar.schema.feature_names);
-  const std::vector<crf::CellTile> grids = spatialTiles(samples, data, spatial_data, 0);
+  const std::vector<crf::CellTile> grids = training::spatialTiles(samples, data, spatial_data, 0);
   const std::vector<std::string>& classes = model.forest.schema().class_names;
   const int k = static_cast<int>(classes.size());
   ConfusionMatrix cellwise(k), spatial(k);
@@ -207,7 +178,7 @@ runSpatialModelTest(const EvaluateOptions& options)
   }
   const std::string energy = model.spatial->energy == crf::PairwiseEnergy::contrast ? "Eq. 5.1" : "Eq. 5.2";
   const std::string table =
-      ratesTable({{"Cell-wise classification (random forest)", &cellwise},
+      ratesMarkdown({{"Cell-wise classification (random forest)", &cellwise},
                   {"CRF with " + energy + " (" + parameterText(model.spatial->lambda, model.spatial->beta) + ")", &spatial}},
                  classes);
   nlohmann::json report{{"command", "evaluate"},
@@ -229,35 +200,20 @@ runSpatialModelTest(const EvaluateOptions& options)
     PCL_TERRAIN_THROW(InvalidInput, samples.failed << " inputs failed (listed above); the evaluation used the others");
 }
 
-/** Re-indexes a sample set's labels onto `classes` (a superset of its own). */
-void
-useClasses(SampleSet& samples, const std::vector<std::string>& classes)
-{
-  for (int& label : samples.labels) {
-    const auto& name = samples.schema.class_names[static_cast<std::size_t>(label)];
-    label = static_cast<int>(std::find(classes.begin(), classes.end(), name) - classes.begin());
-  }
-  samples.schema.class_names = classes;
-}
-
 /** `--fusion`: LiDAR and camera forests per fold and their fusion on the camera's cells (§4.5). */
 void
 runFusion(EvaluateOptions& options)
 {
-  io::TrainingDataOptions lidar_options = options.training.data, image_options = options.training.data;
-  lidar_options.features = io::lidar_feature_set;
+  training::TrainingDataOptions lidar_options = options.training.data, image_options = options.training.data;
+  lidar_options.features = lidar_feature_set;
   lidar_options.tile_size_m = image_options.tile_size_m = 0.0f; // cells are matched per grid
   image_options.features = options.image_features;
   std::size_t failed_lidar = 0, failed_image = 0;
   SampleSet lidar = loadSamplesWithProgress(options.inputs, lidar_options, failed_lidar);
   SampleSet image = loadSamplesWithProgress(options.inputs, image_options, failed_image);
-  std::vector<std::string> classes = lidar.schema.class_names;
-  for (const auto& name : image.schema.class_names)
-    if (std::find(classes.begin(), classes.end(), name) == classes.end())
-      classes.push_back(name);
-  std::sort(classes.begin(), classes.end());
-  useClasses(lidar, classes);
-  useClasses(image, classes);
+  const std::vector<std::string> classes = classUnion(lidar.schema.class_names, image.schema.class_names);
+  relabelSamples(lidar, classes);
+  relabelSamples(image, classes);
   const bool weighted = options.fusion == "weighted";
   const FusionEvaluation result = crossValidateFusion(lidar, image, options.folds, options.training.forest, weighted,
                                                       options.fusion_k, static_cast<std::uint32_t>(options.seed));
@@ -312,12 +268,12 @@ runEvaluate(EvaluateOptions& options)
   const auto start = std::chrono::steady_clock::now();
   if (with_model) {
     const RandomForest forest = io::readForest(options.model_file);
-    io::TrainingDataOptions data = options.training.data;
+    training::TrainingDataOptions data = options.training.data;
     // The test data are described by the model's feature set: "lidar", "ltp k=9", "tsurf sigma=30".
     const std::string& set = forest.schema().feature_set;
-    data.features = featureKind(set);
-    if (data.features != io::lidar_feature_set)
-      data.image = imageFeatureParameters(set, options.model_file);
+    data.features = featureSetKind(set);
+    if (data.features != lidar_feature_set)
+      data.image = imageFeatureSetParameters(set, options.model_file);
     data.classes = forest.schema().class_names;
     const SampleSet test = loadSamplesWithProgress(options.test_inputs, data, failed);
     forest.requireFeatures(test.schema.feature_set, test.schema.feature_names);

@@ -9,7 +9,7 @@
 #include <pcl_terrain/common/terrain_classes.h>
 #include <pcl_terrain/grid/cell_labels.h>
 #include <pcl_terrain/io/atomic_file.h>
-#include <pcl_terrain/io/cloud_reader.h>
+#include <pcl_terrain/io/frame_source.h>
 #include <pcl_terrain/io/grid_output.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
 #include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
@@ -48,26 +48,23 @@ vectorJson(const Eigen::Vector3f& v)
   return json::array({v.x(), v.y(), v.z()});
 }
 
-/** Processes one input and writes its outputs; returns its report entry. */
+/** Processes one frame and writes its outputs; returns its report entry. */
 json
-processInput(const std::string& input,
-             const std::string& stem,
-             const GridOptions& options,
-             LidarGridPipeline& pipeline)
+processFrame(const SourceFrame& input, const GridOptions& options, LidarGridPipeline& pipeline)
 {
-  const io::LabeledCloud labeled = io::readCloud(input, options.read);
-  const LidarGridFrame frame = pipeline.process(labeled.cloud);
+  const std::string& stem = input.stem;
+  const LidarGridFrame frame = pipeline.process(input.cloud);
   const TerrainGrid& grid = frame.grid;
 
-  const bool has_labels = !labeled.labels.empty();
+  const bool has_labels = !input.labels.empty();
   const std::vector<int> cell_labels =
-      has_labels ? majorityCellLabels(grid, labeled.labels, static_cast<int>(labeled.class_names.size()))
+      has_labels ? majorityCellLabels(grid, input.labels, static_cast<int>(input.class_names.size()))
                  : std::vector<int>();
 
   const fs::path out = options.output_dir;
   json outputs;
   const std::string csv_path = (out / (stem + ".cells.csv")).string();
-  io::writeTextAtomically(csv_path, io::cellTableCsv(grid, frame.features, cell_labels, labeled.class_names));
+  io::writeTextAtomically(csv_path, io::cellTableCsv(grid, frame.features, cell_labels, input.class_names));
   outputs["cells_csv"] = csv_path;
   if (!options.no_png) {
     GridImageOptions image_options;
@@ -75,14 +72,14 @@ processInput(const std::string& input,
         options.pixels_per_cell > 0 ? options.pixels_per_cell : std::clamp(1000 / std::max(grid.rows(), grid.cols()), 1, 8);
     std::vector<cv::Mat> panels{grid_image::height(grid, image_options), grid_image::obstacles(grid, image_options)};
     if (has_labels)
-      panels.push_back(grid_image::classes(grid, cell_labels, labeled.class_names, "ground truth", image_options));
+      panels.push_back(grid_image::classes(grid, cell_labels, input.class_names, "ground truth", image_options));
     const std::string png_path = (out / (stem + ".grid.png")).string();
     grid_image::writePng(png_path, grid_image::composePanels(panels));
     outputs["png"] = png_path;
   }
   if (options.save_cloud) {
     const std::string cloud_path = (out / (stem + ".cloud.pcd")).string();
-    io::writeGridCloud(cloud_path, *labeled.cloud, frame.kept, grid, labeled.labels);
+    io::writeGridCloud(cloud_path, *input.cloud, frame.kept, grid, input.labels);
     outputs["cloud_pcd"] = cloud_path;
   }
 
@@ -92,7 +89,7 @@ processInput(const std::string& input,
     obstacle += grid.isObstacle(c);
     classifiable += grid.isClassifiable(c);
   }
-  json report{{"input", input},
+  json report{{"input", input.name},
               {"status", "ok"},
               {"points", {{"input", frame.input_points}, {"valid", frame.valid_points}, {"kept", frame.kept.size()},
                           {"in_grid", frame.kept.size() - grid.pointsOutside()}}},
@@ -111,13 +108,13 @@ processInput(const std::string& input,
                             {"total", frame.times.total()}}},
               {"outputs", outputs}};
   if (has_labels) {
-    std::vector<int> counts(labeled.class_names.size(), 0);
+    std::vector<int> counts(input.class_names.size(), 0);
     for (int c = 0; c < grid.size(); ++c)
       if (grid.pointCount(c) > 0 && cell_labels[static_cast<std::size_t>(c)] != no_class)
         ++counts[static_cast<std::size_t>(cell_labels[static_cast<std::size_t>(c)])];
     json by_class = json::object();
     for (std::size_t k = 0; k < counts.size(); ++k)
-      by_class[labeled.class_names[k]] = counts[k];
+      by_class[input.class_names[k]] = counts[k];
     report["ground_truth_cells"] = by_class;
   }
   std::cout << "  " << frame.input_points << " points, " << frame.valid_points << " valid, " << frame.kept.size()
@@ -129,25 +126,24 @@ processInput(const std::string& input,
 }
 
 void
-runGrid(GridOptions options)
+runGrid(const GridOptions& options)
 {
-  if (options.read.label_map.empty())
-    options.read.label_map = driveLabelMap(options.inputs);
   const PipelineConfig config =
       options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
-  const std::vector<std::string> inputs = expandInputs(options.inputs, {".pcd", ".bin"});
+  const FrameSource source = io::openFrameSource(options.inputs, {options.read, false, options.sequence});
+  const std::vector<std::string> inputs = source.names();
   createOutputDirectory(options.output_dir);
   io::writeTextAtomically((fs::path(options.output_dir) / "config.yaml").string(), io::pipelineConfigToYaml(config));
 
   LidarGridPipeline pipeline(config);
-  const std::vector<std::string> stems = uniqueStems(inputs);
   json entries = json::array();
   const std::size_t failed = processEachInput(
       inputs,
       [&](std::size_t i) {
-        if (!options.sequence)
+        const SourceFrame frame = source.read(i);
+        if (!frame.continues_previous)
           pipeline.reset();
-        entries.push_back(processInput(inputs[i], stems[i], options, pipeline));
+        entries.push_back(processFrame(frame, options, pipeline));
       },
       [&](std::size_t i, const std::string& message) {
         entries.push_back({{"input", inputs[i]}, {"status", "failed"}, {"error", message}});

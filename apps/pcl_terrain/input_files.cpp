@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
-#include <map>
 
 namespace pcl_terrain::apps {
 
@@ -17,12 +16,11 @@ std::vector<std::string>
 expandInputs(const std::vector<std::string>& paths, const std::vector<std::string>& extensions)
 {
   std::vector<std::string> files;
-  for (const auto& given : paths) {
-    if (!fs::is_directory(given)) {
-      files.push_back(given);
+  for (const auto& path : paths) {
+    if (!fs::is_directory(path)) {
+      files.push_back(path);
       continue;
     }
-    const std::string path = fs::exists(fs::path(given) / "drive.yaml") ? (fs::path(given) / "frames").string() : given;
     std::vector<std::string> found;
     for (const auto& entry : fs::directory_iterator(path))
       if (entry.is_regular_file() &&
@@ -38,28 +36,6 @@ expandInputs(const std::vector<std::string>& paths, const std::vector<std::strin
     files.insert(files.end(), found.begin(), found.end());
   }
   return files;
-}
-
-std::string
-driveLabelMap(const std::vector<std::string>& paths)
-{
-  for (const auto& path : paths)
-    if (fs::is_directory(path) && fs::exists(fs::path(path) / "drive.yaml"))
-      return (fs::path(path) / "label_map.yaml").string();
-  return {};
-}
-
-std::vector<std::string>
-uniqueStems(const std::vector<std::string>& inputs)
-{
-  std::map<std::string, int> seen;
-  std::vector<std::string> stems;
-  for (const auto& input : inputs) {
-    const std::string stem = fs::path(input).stem().string();
-    const int count = ++seen[stem];
-    stems.push_back(count == 1 ? stem : stem + "_" + std::to_string(count));
-  }
-  return stems;
 }
 
 void

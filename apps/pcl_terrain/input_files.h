@@ -10,22 +10,11 @@
 namespace pcl_terrain::apps {
 
 /** \brief Files named on the command line, with each folder replaced by its files whose
- * extension is one of `extensions`, sorted by name (frames of a drive in order). A drive
- * directory (one with a drive.yaml, docs/simulation.md) stands for its frames/ folder.
+ * extension is one of `extensions`, sorted by name (LiDAR frames come from io::openFrameSource()).
  * \throws InvalidInput if a folder holds no such file
  */
 std::vector<std::string>
 expandInputs(const std::vector<std::string>& paths, const std::vector<std::string>& extensions);
-
-/** \brief The label map of the first drive directory among `paths` (DRIVE/label_map.yaml), or
- * empty when none is a drive. */
-std::string
-driveLabelMap(const std::vector<std::string>& paths);
-
-/** \brief Output name stems for the inputs: the file stem, with `_2`, `_3`… appended where two
- * inputs share one, so that no output overwrites another. */
-std::vector<std::string>
-uniqueStems(const std::vector<std::string>& inputs);
 
 /** \brief Creates an output directory (and its parents) unless it exists.
  * \throws IoError naming the directory if it cannot be created

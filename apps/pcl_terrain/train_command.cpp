@@ -3,7 +3,6 @@
 // `pcl_terrain train`: labelled data → a random-forest model file (§2.3, §4.3.4, §4.4).
 
 #include "command.h"
-#include "spatial_data.h"
 #include "training_options.h"
 
 #include <pcl_terrain/io/atomic_file.h>
@@ -27,19 +26,19 @@ struct TrainCommandOptions {
   bool spatial{false};
   std::string pairwise{"eq_5_2"};
   int spatial_folds{5};
-  SpatialDataOptions spatial_data;
+  training::SpatialDataOptions spatial_data;
 };
 
 /** The model's spatial part: λ and β by cross-validation over tiles of the training grids (§5.4). */
 crf::SpatialModel
-learnSpatialPart(const TrainCommandOptions& options, const SpatialSamples& samples)
+learnSpatialPart(const TrainCommandOptions& options, const training::SpatialSamples& samples)
 {
   const std::vector<crf::CellTile> tiles =
-      spatialTiles(samples, options.training.data, options.spatial_data, options.spatial_data.tile_cells);
+      training::spatialTiles(samples, options.training.data, options.spatial_data, options.spatial_data.tile_cells);
   crf::SpatialModel model;
   model.energy = options.pairwise == "eq_5_1" ? crf::PairwiseEnergy::contrast : crf::PairwiseEnergy::adjacency;
-  model.appearance = crf::appearanceFromName(options.spatial_data.appearance);
-  model.neighbourhood = static_cast<crf::Neighbourhood>(options.spatial_data.neighbourhood);
+  model.appearance = options.spatial_data.appearance;
+  model.neighbourhood = options.spatial_data.neighbourhood;
   crf::SpatialLearningOptions learning;
   learning.folds = options.spatial_folds;
   learning.forest = options.training.forest;
@@ -56,12 +55,12 @@ runTrain(TrainCommandOptions& options)
 {
   resolveClassMap(options.training);
   options.training.forest.validate();
-  if (options.spatial && options.training.data.features != io::lidar_feature_set)
+  if (options.spatial && options.training.data.features != lidar_feature_set)
     throw CLI::ValidationError("--spatial", "the CRF refines the LiDAR forest: use -f lidar");
   std::size_t failed = 0;
-  SpatialSamples spatial_samples;
+  training::SpatialSamples spatial_samples;
   if (options.spatial)
-    spatial_samples = loadSpatialSamples(options.inputs, options.training.data, options.spatial_data);
+    spatial_samples = loadSpatialSamplesWithProgress(options.inputs, options.training.data, options.spatial_data);
   const SampleSet samples = options.spatial ? spatial_samples.lidar
                                             : loadSamplesWithProgress(options.inputs, options.training.data, failed);
   failed += spatial_samples.failed;
@@ -91,7 +90,7 @@ runTrain(TrainCommandOptions& options)
                           {"inputs_skipped", failed}};
     if (model.spatial)
       report["spatial"] = {{"energy", options.pairwise},
-                           {"appearance", options.spatial_data.appearance},
+                           {"appearance", crf::appearanceName(options.spatial_data.appearance)},
                            {"lambda", model.spatial->lambda},
                            {"beta", model.spatial->beta}};
     io::writeTextAtomically(options.report_file, report.dump(2) + "\n");

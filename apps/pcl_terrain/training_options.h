@@ -8,11 +8,13 @@
 
 #include <pcl_terrain/classification/random_forest.h>
 #include <pcl_terrain/common/error.h>
-#include <pcl_terrain/io/training_data.h>
+#include <pcl_terrain/training/spatial_data.h>
+#include <pcl_terrain/training/training_data.h>
 
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,7 +22,7 @@ namespace pcl_terrain::apps {
 
 /** \brief Options that say which samples to load and how to train a forest. */
 struct TrainingOptions {
-  io::TrainingDataOptions data;
+  training::TrainingDataOptions data;
   std::vector<std::string> class_map; // raw=class
   RandomForestParameters forest;
 };
@@ -83,22 +85,45 @@ resolveClassMap(TrainingOptions& options)
   }
 }
 
-/** \brief Loads samples with progress: one line per failing input, a dot line per hundred. */
-inline SampleSet
-loadSamplesWithProgress(const std::vector<std::string>& inputs, const io::TrainingDataOptions& options, std::size_t& failed)
+/** \brief Adds --tile-cells, --appearance and --neighbourhood to a subcommand. */
+inline void
+addSpatialDataOptions(CLI::App* command, training::SpatialDataOptions& options)
 {
-  std::size_t seen = 0;
-  failed = 0;
-  const SampleSet samples = io::loadTrainingData(inputs, options, [&](const std::string& input, int count, const std::string& error) {
+  command->add_option("--tile-cells", options.tile_cells,
+                      "Side of the square tiles the grids are cut into, cells (0: whole grids); the folds split whole tiles")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  const std::map<std::string, crf::Appearance> appearances{{"lidar", crf::Appearance::lidar},
+                                                           {"mean_rgb", crf::Appearance::mean_rgb}};
+  command->add_option("--appearance", options.appearance,
+                      "Appearance of Eq. 5.1: lidar (I_mean, I_median, h_max) or mean_rgb (camera cells only, drives with images)")
+      ->transform(CLI::CheckedTransformer(appearances))
+      ->default_str(crf::appearanceName(options.appearance));
+  const std::map<std::string, crf::Neighbourhood> neighbourhoods{{"4", crf::Neighbourhood::four},
+                                                                 {"8", crf::Neighbourhood::eight}};
+  command->add_option("--neighbourhood", options.neighbourhood, "4 or 8 neighbours per cell")
+      ->transform(CLI::CheckedTransformer(neighbourhoods))
+      ->default_str(std::to_string(static_cast<int>(options.neighbourhood)));
+}
+
+/** \brief The progress printer of loading: one line per failing input, and one per input for the
+ * first ten and every hundredth. */
+inline training::InputReport
+progressPrinter()
+{
+  return [seen = std::size_t{0}](const std::string& input, int count, const std::string& error) mutable {
     ++seen;
-    if (!error.empty()) {
+    if (!error.empty())
       std::cerr << "  skipped " << input << ": " << error << "\n";
-      ++failed;
-    }
-    else if (count > 0 && (seen <= 10 || seen % 100 == 0)) {
+    else if (count > 0 && (seen <= 10 || seen % 100 == 0))
       std::cout << "  [" << seen << "] " << input << ": " << count << " samples\n" << std::flush;
-    }
-  });
+  };
+}
+
+/** \brief Prints what was loaded: samples, features, groups and the count of each class. */
+inline void
+printSampleSummary(const SampleSet& samples, std::size_t failed)
+{
   std::vector<int> counts(samples.schema.class_names.size(), 0);
   for (const int label : samples.labels)
     ++counts[static_cast<std::size_t>(label)];
@@ -107,6 +132,35 @@ loadSamplesWithProgress(const std::vector<std::string>& inputs, const io::Traini
   for (std::size_t k = 0; k < counts.size(); ++k)
     std::cout << " " << samples.schema.class_names[k] << " " << counts[k];
   std::cout << (failed > 0 ? "; " + std::to_string(failed) + " inputs skipped" : std::string()) << "\n";
+}
+
+/** \brief Loads samples with progress and a summary; `failed` counts the inputs skipped. */
+inline SampleSet
+loadSamplesWithProgress(const std::vector<std::string>& inputs, const training::TrainingDataOptions& options, std::size_t& failed)
+{
+  failed = 0;
+  const training::InputReport print = progressPrinter();
+  const SampleSet samples = training::loadTrainingData(inputs, options, [&](const std::string& input, int count, const std::string& error) {
+    failed += error.empty() ? 0 : 1;
+    print(input, count, error);
+  });
+  printSampleSummary(samples, failed);
+  return samples;
+}
+
+/** \brief Loads the CRF's samples with progress and a summary of each set.
+ * \throws CLI::ValidationError for --tile-size, a usage error here */
+inline training::SpatialSamples
+loadSpatialSamplesWithProgress(const std::vector<std::string>& inputs,
+                               const training::TrainingDataOptions& data,
+                               const training::SpatialDataOptions& options)
+{
+  if (data.tile_size_m > 0.0f)
+    throw CLI::ValidationError("--tile-size", "the CRF needs whole grids; use --tile-cells to cut them into tiles");
+  const training::SpatialSamples samples = training::loadSpatialSamples(inputs, data, options, progressPrinter());
+  printSampleSummary(samples.lidar, samples.failed);
+  if (options.appearance == crf::Appearance::mean_rgb)
+    printSampleSummary(samples.rgb, samples.failed);
   return samples;
 }
 

@@ -61,6 +61,63 @@ confusionMarkdown(const ConfusionMatrix& confusion, const std::vector<std::strin
   return out.str();
 }
 
+namespace {
+
+std::string
+percent(double rate)
+{
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(1) << 100.0 * rate;
+  return text.str();
+}
+
+} // namespace
+
+std::string
+ratesMarkdown(const std::vector<std::pair<std::string, const ConfusionMatrix*>>& rows, const std::vector<std::string>& class_names)
+{
+  std::string table = "| method | classification rate (%) |", separator = "|---|---:|";
+  for (const auto& name : class_names) {
+    table += " " + name + " (%) |";
+    separator += "---:|";
+  }
+  table += "\n" + separator + "\n";
+  for (const auto& [name, confusion] : rows) {
+    table += "| " + name + " | " + percent(confusion->classificationRate()) + " |";
+    for (std::size_t k = 0; k < class_names.size(); ++k)
+      table += " " + percent(confusion->truePositiveRate(static_cast<int>(k))) + " |";
+    table += "\n";
+  }
+  return table;
+}
+
+std::vector<std::string>
+classUnion(const std::vector<std::string>& a, const std::vector<std::string>& b)
+{
+  std::vector<std::string> classes = a;
+  for (const auto& name : b)
+    if (std::find(classes.begin(), classes.end(), name) == classes.end())
+      classes.push_back(name);
+  std::sort(classes.begin(), classes.end());
+  return classes;
+}
+
+void
+relabelSamples(SampleSet& samples, const std::vector<std::string>& class_names)
+{
+  std::vector<int> new_index;
+  for (const auto& name : samples.schema.class_names) {
+    const auto it = std::find(class_names.begin(), class_names.end(), name);
+    if (it == class_names.end())
+      PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::relabelSamples] class '" << name
+                                              << "' of the samples is not among the " << class_names.size() << " new classes");
+    new_index.push_back(static_cast<int>(it - class_names.begin()));
+  }
+  for (int& label : samples.labels)
+    label = new_index[static_cast<std::size_t>(label)];
+  samples.schema.class_names = class_names;
+}
+
 std::vector<int>
 groupFolds(int group_count, int k, std::uint32_t seed)
 {

@@ -19,7 +19,7 @@ appearanceName(Appearance appearance)
 Appearance
 appearanceFromName(const std::string& name)
 {
-  if (name == "lidar")
+  if (name == appearanceName(Appearance::lidar))
     return Appearance::lidar;
   if (name == "mean_rgb")
     return Appearance::mean_rgb;
@@ -92,7 +92,7 @@ tilesFromSamples(const SampleSet& samples,
     for (int r = 0; r < rgb->size(); ++r)
       rgb_row[{rgb->group_names[static_cast<std::size_t>(rgb->groups[static_cast<std::size_t>(r)])],
                rgb->cells[static_cast<std::size_t>(r)]}] = r;
-  if (appearance == Appearance::lidar && samples.schema.feature_set != "lidar")
+  if (appearance == Appearance::lidar && samples.schema.feature_set != lidar_feature_set)
     PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] the LiDAR appearance needs LiDAR samples, not "
                                             << samples.schema.feature_set);
 
@@ -149,7 +149,7 @@ tilesFromSamples(const SampleSet& samples,
           for (int a = 0; a < 3; ++a)
             tile.appearance(row, a) =
                 appearance == Appearance::mean_rgb ? mean_rgb_appearance_scale * rgb->values(appearance_row[cell], a)
-                                                   : samples.values(sample, lidar_appearance_columns[a]);
+                                                   : samples.values(sample, lidar_appearance_columns[static_cast<std::size_t>(a)]);
           tile.truth.push_back(samples.labels[static_cast<std::size_t>(sample)]);
         }
         tiles.push_back(std::move(tile));

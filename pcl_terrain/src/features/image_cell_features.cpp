@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <sstream>
 
 namespace pcl_terrain {
 
@@ -222,6 +223,43 @@ imageFeatureSetName(const ImageFeatureParameters& parameters)
   default:
     return imageFeatureTypeName(parameters.type);
   }
+}
+
+std::string
+featureSetKind(const std::string& feature_set)
+{
+  std::istringstream words(feature_set);
+  std::string kind;
+  words >> kind;
+  return kind;
+}
+
+ImageFeatureParameters
+imageFeatureSetParameters(const std::string& feature_set, const std::string& source)
+{
+  std::istringstream words(feature_set);
+  std::string kind, word;
+  words >> kind;
+  ImageFeatureParameters parameters;
+  try {
+    parameters.type = imageFeatureType(kind);
+  }
+  catch (const InvalidParameter&) {
+    PCL_TERRAIN_THROW(InvalidInput, source << ": a model of " << feature_set << " features, not of camera features");
+  }
+  while (words >> word) {
+    if (word.rfind("k=", 0) == 0)
+      parameters.ltp_threshold = std::stoi(word.substr(2));
+    else if (word.rfind("sigma=", 0) == 0)
+      parameters.tsurf_scale = std::stof(word.substr(6));
+    else if (word == "flat")
+      parameters.tsurf_gaussian = false;
+    else if (word == "isolated")
+      parameters.tsurf_isolated = true;
+    else
+      PCL_TERRAIN_THROW(InvalidInput, source << ": unknown word '" << word << "' in the feature set '" << feature_set << "'");
+  }
+  return parameters;
 }
 
 namespace {

@@ -34,4 +34,21 @@ majorityCellLabels(const TerrainGrid& grid, const std::vector<int>& point_labels
   return cell_labels;
 }
 
+std::vector<int>
+majorityCellLabels(const TerrainGrid& grid,
+                   const std::vector<int>& point_labels,
+                   const std::vector<std::string>& point_class_names,
+                   const std::vector<std::string>& classes)
+{
+  const std::vector<int> truth = majorityCellLabels(grid, point_labels, static_cast<int>(point_class_names.size()));
+  std::vector<int> cells(truth.size(), no_class);
+  for (std::size_t c = 0; c < truth.size(); ++c)
+    if (truth[c] != no_class) {
+      const auto it = std::find(classes.begin(), classes.end(), point_class_names[static_cast<std::size_t>(truth[c])]);
+      if (it != classes.end())
+        cells[c] = static_cast<int>(it - classes.begin());
+    }
+  return cells;
+}
+
 } // namespace pcl_terrain

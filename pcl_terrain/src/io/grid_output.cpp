@@ -10,9 +10,60 @@
 #include <pcl/io/pcd_io.h>
 
 #include <cstring>
+#include <iomanip>
 #include <sstream>
 
 namespace pcl_terrain::io {
+
+std::string
+probabilityTableCsv(const TerrainGrid& grid,
+                    const std::vector<int>& cellwise,
+                    const FeatureMatrix& probabilities,
+                    const std::vector<std::string>& classes,
+                    const std::vector<int>& spatial,
+                    const FeatureMatrix& spatial_probabilities)
+{
+  constexpr const char* where = "pcl_terrain::io::probabilityTableCsv";
+  const auto cells = static_cast<Eigen::Index>(grid.size());
+  const auto k = static_cast<Eigen::Index>(classes.size());
+  const bool has_spatial = !spatial.empty();
+  if (cellwise.size() != static_cast<std::size_t>(cells) || probabilities.rows() != cells || probabilities.cols() != k)
+    PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] " << cellwise.size() << " cell classes and " << probabilities.rows()
+                                            << " x " << probabilities.cols() << " probabilities; expected " << cells
+                                            << " and " << cells << " x " << k << " (grid cells x classes)");
+  if (has_spatial && (spatial.size() != static_cast<std::size_t>(cells) || spatial_probabilities.rows() != cells ||
+                      spatial_probabilities.cols() != k))
+    PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] " << spatial.size() << " CRF classes and "
+                                            << spatial_probabilities.rows() << " x " << spatial_probabilities.cols()
+                                            << " CRF probabilities; expected " << cells << " and " << cells << " x " << k);
+  std::ostringstream csv;
+  csv << "cell,row,col,x,y,predicted";
+  if (has_spatial)
+    csv << ",spatial";
+  for (const auto& name : classes)
+    csv << ",p_" << name;
+  if (has_spatial)
+    for (const auto& name : classes)
+      csv << ",p_crf_" << name;
+  csv << "\n" << std::setprecision(6);
+  for (int cell = 0; cell < grid.size(); ++cell) {
+    const int predicted = cellwise[static_cast<std::size_t>(cell)];
+    if (predicted == no_class)
+      continue;
+    const Eigen::Vector3f centre = grid.cellCentre(cell);
+    csv << cell << ',' << cell / grid.cols() << ',' << cell % grid.cols() << ',' << centre.x() << ',' << centre.y() << ','
+        << classes[static_cast<std::size_t>(predicted)];
+    if (has_spatial)
+      csv << ',' << classes[static_cast<std::size_t>(spatial[static_cast<std::size_t>(cell)])];
+    for (Eigen::Index c = 0; c < k; ++c)
+      csv << ',' << probabilities(cell, c);
+    if (has_spatial)
+      for (Eigen::Index c = 0; c < k; ++c)
+        csv << ',' << spatial_probabilities(cell, c);
+    csv << '\n';
+  }
+  return csv.str();
+}
 
 std::string
 cellTableCsv(const TerrainGrid& grid,

@@ -3,7 +3,6 @@
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/common/parameter_check.h>
 #include <pcl_terrain/common/terrain_classes.h>
-#include <pcl_terrain/io/training_data.h>
 #include <pcl_terrain/pipeline/terrain_classifier.h>
 
 #include <chrono>
@@ -52,7 +51,7 @@ usablePatches(const std::vector<CellPatch>& patches)
 
 TerrainClassifier::TerrainClassifier(RandomForest lidar) : lidar_(std::move(lidar))
 {
-  lidar_.requireFeatures(io::lidar_feature_set, std::vector<std::string>(lidar_feature_names.begin(), lidar_feature_names.end()));
+  lidar_.requireFeatures(lidar_feature_set, std::vector<std::string>(lidar_feature_names.begin(), lidar_feature_names.end()));
 }
 
 void
@@ -150,7 +149,7 @@ TerrainClassifier::classify(const LidarGridFrame& frame, const cv::Mat& image, c
     const int row = appearance_row[static_cast<std::size_t>(cell)];
     for (int a = 0; a < 3; ++a)
       appearance(i, a) = wants_rgb ? crf::mean_rgb_appearance_scale * rgb(row, a)
-                                   : frame.features.values(row, crf::lidar_appearance_columns[a]);
+                                   : frame.features.values(row, crf::lidar_appearance_columns[static_cast<std::size_t>(a)]);
   }
   result.spatial = result.cellwise;
   result.spatial_probabilities = result.probabilities.values;

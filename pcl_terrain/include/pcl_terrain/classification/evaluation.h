@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pcl_terrain {
@@ -44,6 +45,30 @@ struct SampleSet {
  */
 std::string
 confusionMarkdown(const ConfusionMatrix& confusion, const std::vector<std::string>& class_names);
+
+/** \brief A Markdown table of classification rates: a row per method (its name and confusion
+ * matrix), columns the classification rate and each class's true-positive rate, in percent with
+ * one decimal (NaN for a class without samples prints as `nan`).
+ * \code
+ * std::cout << pcl_terrain::ratesMarkdown({{"cell-wise", &cellwise}, {"CRF", &crf}}, classes);
+ * \endcode
+ * \ingroup classification
+ */
+std::string
+ratesMarkdown(const std::vector<std::pair<std::string, const ConfusionMatrix*>>& rows,
+              const std::vector<std::string>& class_names);
+
+/** \brief The classes of two sample sets together, sorted by name (e.g. a LiDAR and a camera
+ * set of the same drives, before relabelSamples()). \ingroup classification */
+std::vector<std::string>
+classUnion(const std::vector<std::string>& a, const std::vector<std::string>& b);
+
+/** \brief Re-indexes the labels of `samples` onto `class_names`, which must contain all of its
+ * own classes, and makes them its schema's classes.
+ * \throws InvalidParameter naming the first class of the samples that class_names lacks
+ * \ingroup classification */
+void
+relabelSamples(SampleSet& samples, const std::vector<std::string>& class_names);
 
 /** \brief Assigns each of `group_count` groups to one of k folds: a seeded random permutation of
  * the groups dealt round-robin, so fold sizes in groups differ by at most one.

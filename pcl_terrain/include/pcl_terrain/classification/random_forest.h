@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <pcl_terrain/common/feature_matrix.h>
+
 #include <Eigen/Core>
 
 #include <cstddef>
@@ -10,9 +12,6 @@
 #include <vector>
 
 namespace pcl_terrain {
-
-/** \brief Row-major sample matrix: one feature vector per row. */
-using FeatureMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 /** \brief Training parameters of RandomForest (§2.3), defaults as in the dissertation.
  * \ingroup classification

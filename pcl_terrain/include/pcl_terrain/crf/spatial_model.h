@@ -4,7 +4,9 @@
 
 #include <pcl_terrain/classification/evaluation.h>
 #include <pcl_terrain/crf/parameter_search.h>
+#include <pcl_terrain/features/lidar_cell_features.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -18,7 +20,10 @@ enum class Appearance {
 
 /** \brief Columns of (I_mean, I_median, h_max) among the LiDAR features (lidar_feature_names):
  * the appearance of Appearance::lidar. */
-inline constexpr int lidar_appearance_columns[3] = {5, 6, 0};
+inline constexpr std::array<int, 3> lidar_appearance_columns{
+    lidarFeatureColumn("i_mean"), lidarFeatureColumn("i_median"), lidarFeatureColumn("h_max")};
+static_assert(lidar_appearance_columns[0] >= 0 && lidar_appearance_columns[1] >= 0 && lidar_appearance_columns[2] >= 0,
+              "the LiDAR appearance names a feature that lidar_feature_names lacks");
 
 /** \brief Appearance::mean_rgb takes the mean colour scaled to [0, 1] (from 0–255), so that the
  * squared distances of Eq. 5.1 are of order 0.01–1 and β ranges as for the LiDAR appearance. */
@@ -85,7 +90,7 @@ struct CellTile {
 };
 
 /** \brief Cuts the grids of a sample set into square tiles of variables.
- * \details Every group of `samples` must be one grid (io::loadTrainingData() without tiles) whose
+ * \details Every group of `samples` must be one grid (training::loadTrainingData() without tiles) whose
  * rows are its cells (SampleSet::cells); each grid is cut into tiles of tile_cells × tile_cells
  * cells (0: the whole grid), and a tile with fewer than two variables is dropped.
  * \param[in] grid_rows, grid_cols the grids' shape, as the pipeline config gives it

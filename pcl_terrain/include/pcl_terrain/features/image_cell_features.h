@@ -3,7 +3,7 @@
 #pragma once
 
 #include <pcl_terrain/camera/camera_model.h>
-#include <pcl_terrain/classification/random_forest.h>
+#include <pcl_terrain/common/feature_matrix.h>
 #include <pcl_terrain/grid/terrain_grid.h>
 
 #include <Eigen/Core>
@@ -105,6 +105,21 @@ imageFeatureNames(ImageFeatureType type);
  * isolated` (tsurf_isolated), `tsurf sigma=30 flat isolated`, `mean_rgb`. */
 std::string
 imageFeatureSetName(const ImageFeatureParameters& parameters);
+
+/** \brief The image feature parameters a feature-set name says (the inverse of imageFeatureSetName()).
+ * \param[in] feature_set a model's feature set, e.g. `ltp k=9`, `tsurf sigma=30 flat isolated`
+ * \param[in] source where the name came from (a model file), for messages
+ * \throws InvalidInput naming `source` if the set is not an image feature set or has an unknown word
+ * \code
+ * const auto parameters = pcl_terrain::imageFeatureSetParameters(forest.schema().feature_set, "ltp.forest");
+ * \endcode
+ */
+ImageFeatureParameters
+imageFeatureSetParameters(const std::string& feature_set, const std::string& source);
+
+/** \brief The first word of a feature-set name: `lidar`, `lbp`, `ltp`, `tsurf` or `mean_rgb`. */
+std::string
+featureSetKind(const std::string& feature_set);
 
 /** \brief LBP histogram (Eq. 2.4) of the masked pixels of a grey image, normalized to sum 1.
  * \details Bit i of a pixel's pattern is s(c, p_i) for the neighbours p_0 … p_7 starting at the

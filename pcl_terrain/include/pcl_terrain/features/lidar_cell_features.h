@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <string_view>
 #include <vector>
 
 namespace pcl_terrain {
@@ -20,6 +21,20 @@ inline constexpr int lidar_feature_count = 11;
 inline constexpr std::array<const char*, lidar_feature_count> lidar_feature_names{
     "h_max", "h_sigma", "i_min", "i_max", "i_range", "i_mean",
     "i_median", "i_sigma", "distance", "incidence_angle", "n_points"};
+
+/** \brief Feature-set name of the 11 LiDAR cell features (ModelSchema::feature_set of a LiDAR model). */
+inline constexpr const char* lidar_feature_set = "lidar";
+
+/** \brief Column of the LiDAR feature called `name` (lidar_feature_names), -1 if there is none.
+ * \details constexpr, so that column constants follow the names instead of repeating indices. */
+constexpr int
+lidarFeatureColumn(std::string_view name)
+{
+  for (int column = 0; column < lidar_feature_count; ++column)
+    if (name == lidar_feature_names[static_cast<std::size_t>(column)])
+      return column;
+  return -1;
+}
 
 /** \brief The LiDAR features of the non-empty cells of one grid. */
 struct LidarCellFeatures {

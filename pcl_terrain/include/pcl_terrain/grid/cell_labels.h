@@ -4,6 +4,7 @@
 
 #include <pcl_terrain/grid/terrain_grid.h>
 
+#include <string>
 #include <vector>
 
 namespace pcl_terrain {
@@ -21,5 +22,20 @@ namespace pcl_terrain {
  */
 std::vector<int>
 majorityCellLabels(const TerrainGrid& grid, const std::vector<int>& point_labels, int class_count);
+
+/** \brief majorityCellLabels() in another class list: each cell's majority class, named by
+ * `point_class_names`, as its index in `classes`, or no_class where it is not among them.
+ * \details For comparing a model's predictions (indices into its classes) with ground truth
+ * labelled in a data set's own classes (e.g. a drive with `obstacle`, a model without it).
+ * \param[in] point_class_names the classes of point_labels
+ * \param[in] classes the class list to express the result in
+ * \throws InvalidInput as majorityCellLabels()
+ * \ingroup grid
+ */
+std::vector<int>
+majorityCellLabels(const TerrainGrid& grid,
+                   const std::vector<int>& point_labels,
+                   const std::vector<std::string>& point_class_names,
+                   const std::vector<std::string>& classes);
 
 } // namespace pcl_terrain

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <pcl_terrain/common/feature_matrix.h>
 #include <pcl_terrain/features/lidar_cell_features.h>
 #include <pcl_terrain/grid/terrain_grid.h>
 
@@ -25,6 +26,25 @@ cellTableCsv(const TerrainGrid& grid,
              const LidarCellFeatures& features,
              const std::vector<int>& cell_labels,
              const std::vector<std::string>& class_names);
+
+/** \brief The classified cells of a grid as CSV (docs/formats.md, `classify`): one row per cell
+ * with a class, `cell,row,col,x,y,predicted`, with a CRF result also `spatial`, then `p_<class>`
+ * per class and with a CRF result `p_crf_<class>` (Eq. 6.7).
+ * \param[in] cellwise the cell-wise class of each cell (no_class: not classified, no row)
+ * \param[in] probabilities grid.size() × K cell-wise p(y|x)
+ * \param[in] classes the K class names
+ * \param[in] spatial the CRF's class of each cell, or empty without a CRF
+ * \param[in] spatial_probabilities grid.size() × K Eq. 6.7 probabilities (ignored without `spatial`)
+ * \throws InvalidParameter if the sizes do not match the grid and the class list
+ * \ingroup io
+ */
+std::string
+probabilityTableCsv(const TerrainGrid& grid,
+                    const std::vector<int>& cellwise,
+                    const FeatureMatrix& probabilities,
+                    const std::vector<std::string>& classes,
+                    const std::vector<int>& spatial,
+                    const FeatureMatrix& spatial_probabilities);
 
 /** \brief What became of each point of a frame, as stored in the grid cloud's `status` field. */
 enum class PointStatus : std::uint8_t {

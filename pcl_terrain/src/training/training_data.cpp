@@ -4,12 +4,11 @@
 #include <pcl_terrain/common/terrain_classes.h>
 #include <pcl_terrain/features/lidar_cell_features.h>
 #include <pcl_terrain/grid/cell_labels.h>
-#include <pcl_terrain/io/drive.h>
+#include <pcl_terrain/io/frame_source.h>
+#include <pcl_terrain/io/image_io.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
-#include <pcl_terrain/io/training_data.h>
 #include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
-
-#include <opencv2/imgcodecs.hpp>
+#include <pcl_terrain/training/training_data.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +17,7 @@
 #include <set>
 #include <sstream>
 
-namespace pcl_terrain::io {
+namespace pcl_terrain::training {
 
 namespace {
 
@@ -117,10 +116,10 @@ readCellTable(const std::string& path, const TrainingDataOptions& options, std::
 void
 readLabelledCloud(const std::string& path, const TrainingDataOptions& options, std::vector<RawSample>& out)
 {
-  const LabeledCloud labelled = readCloud(path, options.read);
+  const io::LabeledCloud labelled = io::readCloud(path, options.read);
   if (labelled.labels.empty())
     PCL_TERRAIN_THROW(InvalidInput, path << ": the cloud has no point labels (a .label file or a PCD `label` field)");
-  LidarGridPipeline pipeline(options.config_file.empty() ? PipelineConfig() : loadPipelineConfig(options.config_file));
+  LidarGridPipeline pipeline(options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file));
   const LidarGridFrame frame = pipeline.process(labelled.cloud);
   const std::vector<int> cell_labels =
       majorityCellLabels(frame.grid, labelled.labels, static_cast<int>(labelled.class_names.size()));
@@ -164,29 +163,30 @@ readDriveSamples(const std::string& directory,
                  const ImageCellFeatureExtractor* extractor,
                  std::vector<RawSample>& out)
 {
-  const DriveInfo info = readDriveInfo(directory);
-  if (extractor && !info.calibration.has_camera)
-    PCL_TERRAIN_THROW(InvalidInput, directory << ": the drive has no camera; image features need one");
-  LidarGridPipeline pipeline(options.config_file.empty() ? PipelineConfig() : loadPipelineConfig(options.config_file));
-  const int classes = static_cast<int>(info.class_names.size());
-  for (std::size_t f = 0; f < info.frames.size(); ++f) {
+  io::FrameSourceOptions source_options;
+  source_options.load_images = extractor != nullptr;
+  const FrameSource source = io::openFrameSource({directory}, source_options);
+  LidarGridPipeline pipeline(options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file));
+  for (std::size_t f = 0; f < source.size(); ++f) {
     // Every frame goes through the pipeline, so that the ground plane is tracked along the drive.
-    const DriveFrame frame = readDriveFrame(info, f, extractor != nullptr && !info.frames[f].image_file.empty());
+    const SourceFrame frame = source.read(f);
+    if (extractor && !frame.camera)
+      PCL_TERRAIN_THROW(InvalidInput, directory << ": the drive has no camera; image features need one");
+    const int classes = static_cast<int>(frame.class_names.size());
     const LidarGridFrame grid_frame = pipeline.process(frame.cloud);
     const TerrainGrid& grid = grid_frame.grid;
     const Eigen::Isometry3f world_T_ground =
-        (frame.world_T_lidar * grid.groundFromSensor().inverse().cast<double>()).cast<float>();
-    std::ostringstream frame_name;
-    frame_name << directory << "#" << f;
+        (frame.world_T_lidar.value_or(Eigen::Isometry3d::Identity()) * grid.groundFromSensor().inverse().cast<double>())
+            .cast<float>();
     const auto add = [&](const float* values, int count, int label, int cell) {
       const Eigen::Vector3f centre = world_T_ground * grid.cellCentre(cell);
-      out.push_back({std::vector<float>(values, values + count), info.class_names[static_cast<std::size_t>(label)],
-                     groupOf(frame_name.str(), centre.x(), centre.y(), options.tile_size_m), cell});
+      out.push_back({std::vector<float>(values, values + count), frame.class_names[static_cast<std::size_t>(label)],
+                     groupOf(frame.name, centre.x(), centre.y(), options.tile_size_m), cell});
     };
     if (extractor) {
       if (frame.image.empty() || frame.label_image.empty())
         continue;
-      const ImageCellFeatures features = extractor->compute(frame.image, grid, info.calibration.camera);
+      const ImageCellFeatures features = extractor->compute(frame.image, grid, *frame.camera);
       std::size_t row = 0;
       for (const auto& patch : features.patches) {
         if (!patch.usable)
@@ -220,23 +220,6 @@ isImageFolderRoot(const fs::path& path)
 
 } // namespace
 
-cv::Mat
-readImage(const std::string& path)
-{
-  if (!fs::is_regular_file(path))
-    PCL_TERRAIN_THROW(IoError, path << ": no such image file");
-  cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED | cv::IMREAD_IGNORE_ORIENTATION);
-  if (image.empty())
-    PCL_TERRAIN_THROW(IoError, path << ": cannot decode the image (not PNG, JPEG, TIFF, … or corrupt)");
-  if (image.depth() == CV_16U)
-    image.convertTo(image, CV_8U, 1.0 / 256.0);
-  else if (image.depth() != CV_8U)
-    PCL_TERRAIN_THROW(IoError, path << ": unsupported pixel depth " << image.depth() << "; expected 8 or 16 bits");
-  if (image.channels() == 2)
-    PCL_TERRAIN_THROW(IoError, path << ": grey + alpha images are not supported");
-  return image;
-}
-
 SampleSet
 loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptions& options, const InputReport& report)
 {
@@ -250,7 +233,7 @@ loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptio
   std::vector<std::pair<std::string, std::string>> files; // (path, class folder or empty)
   for (const auto& input : inputs) {
     const fs::path path(input);
-    if (!fs::is_directory(path) || fs::exists(path / "drive.yaml")) {
+    if (!fs::is_directory(path) || io::isDriveDirectory(input)) {
       files.emplace_back(input, std::string());
       continue;
     }
@@ -296,7 +279,7 @@ loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptio
       else {
         if (class_folder.empty())
           PCL_TERRAIN_THROW(InvalidParameter, file << ": image features need a folder of class folders of images");
-        const Eigen::VectorXf values = extractor.computeImage(readImage(file));
+        const Eigen::VectorXf values = extractor.computeImage(io::readImage(file));
         raw.push_back({std::vector<float>(values.data(), values.data() + values.size()), class_folder, file, -1});
       }
       if (report)
@@ -363,4 +346,4 @@ loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptio
   return samples;
 }
 
-} // namespace pcl_terrain::io
+} // namespace pcl_terrain::training

@@ -4,7 +4,7 @@
 
 #include <pcl_terrain/classification/evaluation.h>
 #include <pcl_terrain/io/drive.h>
-#include <pcl_terrain/io/training_data.h>
+#include <pcl_terrain/training/training_data.h>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -53,7 +53,7 @@ TEST_F(TrainingData, CellTableRowsBecomeSamplesGroupedByFileOrTile)
                                            "2,0,2,0.1,0.5,0.5,0.01,5,9,4,7,7,1,1,0.5,12,1,0,obstacle",
                                            "3,0,3,0.1,0.7,0.03,0.01,5,9,4,7,7,1,1,0.5,12,0,1,"});
   const std::string b = writeCsv("b.csv", {"0,0,0,5.1,0.1,0.02,0.01,5,9,4,7,7,1,1,0.5,12,0,1,asphalt"});
-  const auto samples = pcl_terrain::io::loadTrainingData({a, b}, {});
+  const auto samples = pcl_terrain::training::loadTrainingData({a, b}, {});
   ASSERT_EQ(samples.size(), 3); // the obstacle and the unlabelled cell are left out
   EXPECT_EQ(samples.schema.feature_set, "lidar");
   EXPECT_EQ(samples.schema.class_names, (std::vector<std::string>{"asphalt", "grass"}));
@@ -61,33 +61,33 @@ TEST_F(TrainingData, CellTableRowsBecomeSamplesGroupedByFileOrTile)
   EXPECT_EQ(samples.groups, (std::vector<int>{0, 0, 1}));
   EXPECT_FLOAT_EQ(samples.values(1, 0), 0.03f);
   EXPECT_FLOAT_EQ(samples.values(0, 10), 12.0f);
-  pcl_terrain::io::TrainingDataOptions tiles;
+  pcl_terrain::training::TrainingDataOptions tiles;
   tiles.tile_size_m = 4.0f;
-  const auto tiled = pcl_terrain::io::loadTrainingData({a, b}, tiles);
+  const auto tiled = pcl_terrain::training::loadTrainingData({a, b}, tiles);
   EXPECT_EQ(tiled.group_names, (std::vector<std::string>{"tile(0,0)", "tile(1,0)"}));
 }
 
 TEST_F(TrainingData, EmptySetMissingClassAndCorruptRowsAreClearErrors)
 {
   const std::string empty = writeCsv("empty.csv", {"2,0,2,0.1,0.5,0.5,0.01,5,9,4,7,7,1,1,0.5,12,1,0,obstacle"});
-  EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::io::loadTrainingData({empty}, {}); }).find("empty training set"),
+  EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::training::loadTrainingData({empty}, {}); }).find("empty training set"),
             npos);
   const std::string one = writeCsv("one.csv", {"0,0,0,0.1,0.1,0.02,0.01,5,9,4,7,7,1,1,0.5,12,0,1,asphalt"});
-  pcl_terrain::io::TrainingDataOptions options;
+  pcl_terrain::training::TrainingDataOptions options;
   options.classes = {"asphalt", "gravel"};
-  EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::io::loadTrainingData({one}, options); })
+  EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::training::loadTrainingData({one}, options); })
                 .find("class 'gravel' has no samples"),
             npos);
   // A corrupt file is reported and skipped, naming file and line; the others still load.
   const std::string bad = writeCsv("bad.csv", {"0,0,0,0.1,0.1,abc,0.01,5,9,4,7,7,1,1,0.5,12,0,1,asphalt"});
   std::string reported;
-  const auto samples = pcl_terrain::io::loadTrainingData(
+  const auto samples = pcl_terrain::training::loadTrainingData(
       {bad, one}, {}, [&](const std::string&, int, const std::string& error) { reported += error; });
   EXPECT_EQ(samples.size(), 1);
   EXPECT_NE(reported.find("bad.csv:2: column 'h_max' = 'abc'; expected a finite number"), npos);
   std::ofstream(root_ / "foreign.csv") << "a,b,c\n1,2,3\n";
   reported.clear();
-  EXPECT_THROW(pcl_terrain::io::loadTrainingData({(root_ / "foreign.csv").string()}, {},
+  EXPECT_THROW(pcl_terrain::training::loadTrainingData({(root_ / "foreign.csv").string()}, {},
                                                  [&](const std::string&, int, const std::string& e) { reported += e; }),
                InvalidInput);
   EXPECT_NE(reported.find("no column 'h_max'"), npos);
@@ -107,11 +107,11 @@ TEST_F(TrainingData, ImageFoldersGiveOneSamplePerImageAndClassMapMergesFolders)
     }
   }
   std::ofstream(root_ / "images" / "grass" / "broken.png") << "not an image";
-  pcl_terrain::io::TrainingDataOptions options;
+  pcl_terrain::training::TrainingDataOptions options;
   options.features = "ltp";
   options.class_map = {{"sett", "cobblestones"}, {"cobblestone", "cobblestones"}};
   int failures = 0;
-  const auto samples = pcl_terrain::io::loadTrainingData(
+  const auto samples = pcl_terrain::training::loadTrainingData(
       {(root_ / "images").string()}, options,
       [&](const std::string&, int, const std::string& error) { failures += !error.empty(); });
   EXPECT_EQ(failures, 1);
@@ -121,7 +121,7 @@ TEST_F(TrainingData, ImageFoldersGiveOneSamplePerImageAndClassMapMergesFolders)
   EXPECT_EQ(samples.schema.class_names, (std::vector<std::string>{"cobblestones", "grass"}));
   EXPECT_EQ(samples.group_names.size(), 6u); // one group per image
   options.features = "lidar";
-  EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::io::loadTrainingData({(root_ / "images").string()}, options); })
+  EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::training::loadTrainingData({(root_ / "images").string()}, options); })
                 .find("no inputs for feature set 'lidar'"),
             npos);
 }
@@ -130,14 +130,14 @@ TEST(TrainingDataDrive, EmbeddedDriveGivesLidarCellsPerFrameAndImageCellsOfCamer
 {
   const std::string drive = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/drives/campus_default";
   const auto info = pcl_terrain::io::readDriveInfo(drive);
-  const auto lidar = pcl_terrain::io::loadTrainingData({drive}, {});
+  const auto lidar = pcl_terrain::training::loadTrainingData({drive}, {});
   EXPECT_GT(lidar.size(), 100);
   EXPECT_EQ(lidar.group_names.size(), info.frames.size()); // one group per frame
   for (const auto& name : lidar.schema.class_names)
     EXPECT_NE(std::find(info.class_names.begin(), info.class_names.end(), name), info.class_names.end());
-  pcl_terrain::io::TrainingDataOptions options;
+  pcl_terrain::training::TrainingDataOptions options;
   options.features = "ltp";
-  const auto image = pcl_terrain::io::loadTrainingData({drive}, options);
+  const auto image = pcl_terrain::training::loadTrainingData({drive}, options);
   std::size_t camera_frames = 0;
   for (const auto& frame : info.frames)
     camera_frames += !frame.image_file.empty();

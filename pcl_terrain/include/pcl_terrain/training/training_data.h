@@ -4,6 +4,7 @@
 
 #include <pcl_terrain/classification/evaluation.h>
 #include <pcl_terrain/features/image_cell_features.h>
+#include <pcl_terrain/features/lidar_cell_features.h>
 #include <pcl_terrain/io/cloud_reader.h>
 
 #include <functional>
@@ -11,13 +12,10 @@
 #include <string>
 #include <vector>
 
-namespace pcl_terrain::io {
-
-/** \brief Feature-set name of the 11 LiDAR cell features (Eq. 4.4). */
-inline constexpr const char* lidar_feature_set = "lidar";
+namespace pcl_terrain::training {
 
 /** \brief How loadTrainingData() turns inputs into labelled samples.
- * \ingroup io
+ * \ingroup training
  */
 struct TrainingDataOptions {
   /** \brief `lidar` (cells of clouds or feature CSVs) or an image descriptor `lbp`, `ltp`, `tsurf`,
@@ -29,7 +27,7 @@ struct TrainingDataOptions {
   std::vector<std::string> classes;
   /** \brief Renames ground-truth classes or class folders (raw → class), e.g. sett → cobblestones. */
   std::map<std::string, std::string> class_map;
-  CloudReadOptions read;             ///< label map and intensity scale for labelled clouds
+  io::CloudReadOptions read;         ///< label map and intensity scale for labelled clouds
   std::string config_file;           ///< pipeline config for labelled clouds (empty: defaults)
   /** \brief > 0: cells are grouped by square tiles of this side (metres, ground frame of each cloud)
    * shared by all inputs, so that cross-validation folds are spatially disjoint; 0 (default):
@@ -37,7 +35,9 @@ struct TrainingDataOptions {
   float tile_size_m{0.0f};
 };
 
-/** \brief Called once per input: its path, and the error message if it failed (then skipped). */
+/** \brief Progress of loadTrainingData(): called once per input with its path and its sample
+ * count, or with the error message if it failed (it is then skipped). Tools print it; the library
+ * itself writes nothing. */
 using InputReport = std::function<void(const std::string& input, int samples, const std::string& error)>;
 
 /** \brief Loads labelled samples from any mix of the input kinds of `pcl_terrain train`.
@@ -53,17 +53,11 @@ using InputReport = std::function<void(const std::string& input, int samples, co
  * \throws InvalidParameter for an unknown feature set or an input kind that does not fit it
  * \throws InvalidInput if no sample remains (empty training set), or with explicit `classes`
  * when the data have none of one class (the message names it)
- * \ingroup io
+ * \ingroup training
  */
 SampleSet
 loadTrainingData(const std::vector<std::string>& inputs,
                  const TrainingDataOptions& options,
                  const InputReport& report = InputReport());
 
-/** \brief Reads an image by content (PNG, JPEG, TIFF… whatever the extension says), 8 bits per
- * channel (16-bit scaled down), keeping an alpha channel.
- * \throws IoError if it cannot be opened or decoded \ingroup io */
-cv::Mat
-readImage(const std::string& path);
-
-} // namespace pcl_terrain::io
+} // namespace pcl_terrain::training

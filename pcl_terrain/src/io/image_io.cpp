@@ -1,0 +1,29 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/io/image_io.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+
+namespace pcl_terrain::io {
+
+cv::Mat
+readImage(const std::string& path)
+{
+  if (!std::filesystem::is_regular_file(path))
+    PCL_TERRAIN_THROW(IoError, path << ": no such image file");
+  cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED | cv::IMREAD_IGNORE_ORIENTATION);
+  if (image.empty())
+    PCL_TERRAIN_THROW(IoError, path << ": cannot decode the image (not PNG, JPEG, TIFF, … or corrupt)");
+  if (image.depth() == CV_16U)
+    image.convertTo(image, CV_8U, 1.0 / 256.0);
+  else if (image.depth() != CV_8U)
+    PCL_TERRAIN_THROW(IoError, path << ": unsupported pixel depth " << image.depth() << "; expected 8 or 16 bits");
+  if (image.channels() == 2)
+    PCL_TERRAIN_THROW(IoError, path << ": grey + alpha images are not supported");
+  return image;
+}
+
+} // namespace pcl_terrain::io

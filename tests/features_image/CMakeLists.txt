@@ -1,3 +1,0 @@
-# SPDX-FileCopyrightText: 2026 pcl_terrain contributors
-# SPDX-License-Identifier: BSD-3-Clause
-pcl_terrain_add_test(test_image_features SOURCES test_image_features.cpp LIBS opencv_core opencv_imgproc)
