@@ -7,6 +7,7 @@
 
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/grabber/fx6_grabber.h>
+#include <pcl_terrain/grabber/recording.h>
 #include <pcl_terrain/io/atomic_file.h>
 
 #include <pcl/io/pcd_io.h>
@@ -35,6 +36,7 @@ void
 runReplay(const ReplayOptions& options)
 {
   createOutputDirectory(options.output);
+  const fx6::RecordingInfo info = fx6::readRecordingInfo(options.recording);
   Fx6ReplayGrabber grabber(options.recording, options.realtime);
 
   std::mutex mutex;
@@ -76,6 +78,11 @@ runReplay(const ReplayOptions& options)
               static_cast<unsigned long long>(s.frames_dropped),
               static_cast<unsigned long long>(s.messages_corrupt), options.output.c_str());
   grabber.rethrowError();
+  // A recording that decodes to less than it says is damaged, even where no chunk is.
+  if (written == 0 || written < info.frames)
+    PCL_TERRAIN_THROW(InvalidInput, options.recording << ": replayed " << written << " frames but "
+                                                      << fx6::recording_info_file_name << " says " << info.frames
+                                                      << "; expected at least one frame and no fewer than recorded");
 }
 
 void

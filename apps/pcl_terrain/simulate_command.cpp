@@ -7,6 +7,7 @@
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/grabber/fx6_scan_geometry.h>
 #include <pcl_terrain/io/drive.h>
+#include <pcl_terrain/io/input_limits.h>
 #include <pcl_terrain/io/world_reader.h>
 #include <pcl_terrain/simulation/drive_simulator.h>
 
@@ -120,6 +121,11 @@ runSimulate(const SimulateOptions& options)
   info.calibration.robot_T_lidar = simulator.parameters().rig.robot_T_lidar;
   info.calibration.has_camera = parameters.with_camera;
   info.calibration.camera = simulator.camera();
+  // Before anything is written: a 1 km map at 1 cm would ask for 10 GB.
+  const Eigen::Vector2d map_size = (world.map_max - world.map_min).cast<double>() / options.map_resolution_m;
+  io::requireRasterBudget(std::ceil(map_size.x()), std::ceil(map_size.y()), 1, io::default_raster_budget_bytes,
+                          "--map-resolution " + std::to_string(options.map_resolution_m) + " over the map of " +
+                              options.world_file);
   io::DriveWriter writer(options.output_dir, info, readText(options.world_file));
 
   io::TerrainRaster raster;

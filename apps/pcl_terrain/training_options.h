@@ -54,6 +54,10 @@ addTrainingDataOptions(CLI::App* command, TrainingOptions& options)
   command->add_option("--tile-size", options.data.tile_size_m,
                       "Group cells by square tiles of this side (m) instead of by grid: spatially disjoint folds")
       ->check(CLI::NonNegativeNumber);
+  command->add_option("--max-image-pixels", options.data.max_image_pixels,
+                      "Refuse training images with more pixels than this (checked before decoding)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
 }
 
 /** \brief Adds the forest parameters. */

@@ -46,6 +46,11 @@ ScanGeometry::ScanGeometry(const Parameters& parameters) : parameters_(parameter
     if (!(value > 0.0 && value < 45.0))
       PCL_TERRAIN_THROW(InvalidParameter,
                         "[" << where << "] " << name << " = " << value << "; expected in (0, 45)");
+  for (const auto& [name, value] : {std::make_pair("alpha_deg", parameters.alpha_deg),
+                                    std::make_pair("gamma_deg", parameters.gamma_deg)})
+    if (!std::isfinite(value))
+      PCL_TERRAIN_THROW(InvalidParameter,
+                        "[" << where << "] " << name << " = " << value << "; expected a finite angle");
   const Eigen::Matrix3d& r = parameters.lidar_R_driver;
   if (!r.allFinite() || !(r * r.transpose()).isApprox(Eigen::Matrix3d::Identity(), 1e-6) ||
       std::abs(r.determinant() - 1.0) > 1e-6)

@@ -4,6 +4,7 @@
 #include <pcl_terrain/grabber/fx6_codec.h>
 #include <pcl_terrain/grabber/recording.h>
 #include <pcl_terrain/io/atomic_file.h>
+#include <pcl_terrain/io/input_limits.h>
 
 #include <pcl/console/print.h>
 
@@ -93,6 +94,7 @@ readRecordingInfo(const std::string& directory)
   if (!fs::exists(path))
     PCL_TERRAIN_THROW(IoError, path << ": missing; expected the description of an FX6 "
                                        "recording written by `pcl_terrain record`");
+  io::requireRegularFile(path, "the recording description");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -346,8 +348,20 @@ ReplayTransport::read(std::uint8_t* buffer, std::size_t capacity, std::chrono::m
     return result;
   }
   if (realtime_ && chunk_stamp_us_ > first_stamp_us_) {
-    const auto due = start_steady_ + std::chrono::microseconds(chunk_stamp_us_ - first_stamp_us_);
+    auto due = start_steady_ + std::chrono::microseconds(chunk_stamp_us_ - first_stamp_us_);
     const auto now = std::chrono::steady_clock::now();
+    if (due - now > max_realtime_wait) {
+      // A pause in the recording (the recorder stopped, the host clock jumped) is replayed as a
+      // short wait rather than slept through: the schedule of the later chunks moves with it.
+      const double gap_s = std::chrono::duration<double>(due - now).count();
+      PCL_WARN("[pcl_terrain::fx6::ReplayTransport] %s: a gap of %.1f s in the timestamps before byte %llu; "
+               "replayed as %.1f s\n",
+               path_.c_str(), gap_s, static_cast<unsigned long long>(offset_),
+               std::chrono::duration<double>(max_realtime_wait).count());
+      start_steady_ -= (due - now) - max_realtime_wait;
+      due = now + max_realtime_wait;
+      ++shortened_gaps_;
+    }
     if (now < due) {
       std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(due - now, timeout));
       if (std::chrono::steady_clock::now() < due)

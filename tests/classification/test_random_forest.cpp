@@ -8,10 +8,16 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <random>
+#include <string>
+
+#include <sys/resource.h>
 
 namespace {
 
@@ -105,6 +111,48 @@ TEST(RandomForest, ProbabilitiesAreVoteFractionsSummingToOne)
     for (int k = 0; k < 5; ++k)
       EXPECT_FLOAT_EQ(p(i, k), static_cast<float>(votes(i, k)) / 10.0f);
   }
+}
+
+/** The address space this process already uses, from /proc/self/status (VmSize, kB). */
+std::uint64_t
+addressSpaceBytes()
+{
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmSize:", 0) == 0)
+      return std::stoull(line.substr(7)) * 1024;
+  return 0;
+}
+
+/** In a death test's child: trains at the default depth with 1 GB of address space to spare and
+ * exits 3 after printing the InvalidParameter's message, 0 if training succeeded. */
+[[noreturn]] void
+trainWithLittleAddressSpace(const FeatureMatrix& x, const std::vector<int>& y, const pcl_terrain::ModelSchema& schema)
+{
+  const rlim_t bytes = addressSpaceBytes() + (rlim_t{1} << 30);
+  const rlimit limit{bytes, bytes};
+  setrlimit(RLIMIT_AS, &limit);
+  try {
+    RandomForest::train(x, y, schema, pcl_terrain::RandomForestParameters{});
+  }
+  catch (const pcl_terrain::InvalidParameter& e) {
+    std::fprintf(stderr, "%s\n", e.message().c_str());
+    std::_Exit(3);
+  }
+  std::_Exit(0);
+}
+
+TEST(RandomForestDeathTest, OutOfAddressSpaceAtTheDefaultDepthSaysWhatToDo)
+{
+  // As under `ulimit -v 4G`: OpenCV's 3.4 GB reservation for a depth-25 tree cannot be had.
+  FeatureMatrix x;
+  std::vector<int> y;
+  noisyClasses(200, 11, 5, 1, x, y);
+  const auto schema = schemaFor(11, 5);
+  EXPECT_EXIT(trainWithLittleAddressSpace(x, y, schema), ::testing::ExitedWithCode(3),
+              "max_depth = 25: OpenCV's RTrees reserves about 3.35544 GB of address space for a tree of that depth "
+              "and the allocation failed; expected a smaller max_depth \\(20 reserves 0.1 GB\\) or a larger "
+              "address-space limit \\(ulimit -v\\)");
 }
 
 /** Entries of the vote matrices of `forest` and of OpenCV's `trees` that differ on `test`; also
@@ -339,6 +387,13 @@ TEST_F(ModelFile, StructurallyInvalidTreesAreRejectedEvenWithAValidChecksum)
   nodes.front().feature = 6;
   EXPECT_NE(errorMessage<InvalidInput>([&] { RandomForest::fromNodes(nodes, forest_.treeOffsets(), forest_.schema()); })
                 .find("splits on feature 6"),
+            npos);
+  // A node whose feature index is neither a leaf's -1 nor a feature: the index is the fault.
+  nodes = forest_.nodes();
+  const auto leaf = std::find_if(nodes.begin(), nodes.end(), [](const auto& n) { return n.feature < 0; });
+  leaf->feature = -5;
+  EXPECT_NE(errorMessage<InvalidInput>([&] { RandomForest::fromNodes(nodes, forest_.treeOffsets(), forest_.schema()); })
+                .find("has feature index -5; expected -1 (a leaf) or a feature in [0, "),
             npos);
 }
 

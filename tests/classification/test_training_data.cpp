@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 namespace {
 
@@ -124,6 +125,27 @@ TEST_F(TrainingData, ImageFoldersGiveOneSamplePerImageAndClassMapMergesFolders)
   EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::io::loadTrainingData({(root_ / "images").string()}, options); })
                 .find("no inputs for feature set 'lidar'"),
             npos);
+}
+
+TEST_F(TrainingData, ImagesAboveThePixelBudgetAreRefusedBeforeDecoding)
+{
+  // A PNG and a JPEG header declaring 20000 x 20000 pixels: 1.2 GB decoded, refused from 33 bytes.
+  const unsigned char png[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
+                               0, 0, 0x4E, 0x20, 0, 0, 0x4E, 0x20, 8, 2, 0, 0, 0, 0, 0, 0, 0};
+  const unsigned char jpeg[] = {0xFF, 0xD8, 0xFF, 0xE0, 0, 4, 0, 0, 0xFF, 0xC0, 0, 17, 8, 0x4E, 0x20, 0x4E, 0x20, 3};
+  for (const auto& [name, bytes, size] :
+       {std::make_tuple("huge.png", png, sizeof(png)), std::make_tuple("huge.jpg", jpeg, sizeof(jpeg))}) {
+    const std::string path = (root_ / name).string();
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes), static_cast<std::streamsize>(size));
+    EXPECT_EQ(errorMessage<InvalidInput>([&] { pcl_terrain::io::readImage(path); }),
+              path + ": 20000 x 20000 = 400000000 pixels; expected at most 67108864 (raise max_image_pixels)");
+  }
+  // The budget is the caller's: a real 8 x 8 image against 50 pixels.
+  const std::string small = (root_ / "small.png").string();
+  cv::imwrite(small, cv::Mat(8, 8, CV_8UC3, cv::Scalar(1, 2, 3)));
+  EXPECT_EQ(pcl_terrain::io::readImage(small).cols, 8);
+  EXPECT_EQ(errorMessage<InvalidInput>([&] { pcl_terrain::io::readImage(small, 50); }),
+            small + ": 8 x 8 = 64 pixels; expected at most 50 (raise max_image_pixels)");
 }
 
 TEST(TrainingDataDrive, EmbeddedDriveGivesLidarCellsPerFrameAndImageCellsOfCameraFrames)

@@ -6,6 +6,7 @@
 
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/common/terrain_classes.h>
+#include <pcl_terrain/crf/spatial_evaluation.h>
 #include <pcl_terrain/crf/spatial_model.h>
 #include <pcl_terrain/io/model_io.h>
 
@@ -234,6 +235,89 @@ TEST_F(SpatialModelFile, VersionOneFilesStillLoad)
   const io::TerrainModel loaded = io::modelFromBytes(body, "old.forest");
   EXPECT_FALSE(loaded.spatial.has_value());
   EXPECT_EQ(loaded.forest.treeCount(), 5);
+}
+
+/** The model file `bytes` with `from` replaced by `to` in its spatial section, its length and
+ * checksum fixed: damage that only the section's reader can catch. */
+std::string
+withSpatialText(const std::string& bytes, const std::string& from, const std::string& to)
+{
+  const std::size_t section = bytes.find("energy:");
+  std::uint32_t length = 0;
+  std::memcpy(&length, bytes.data() + section - 4, 4);
+  std::string yaml = bytes.substr(section, length);
+  const std::size_t at = yaml.find(from);
+  if (at == std::string::npos)
+    return "'" + from + "' not in:\n" + yaml;
+  yaml.replace(at, from.size(), to);
+  const std::string after = bytes.substr(section + length, bytes.size() - 8 - section - length);
+  std::string body = bytes.substr(0, section - 4);
+  length = static_cast<std::uint32_t>(yaml.size());
+  body.append(reinterpret_cast<const char*>(&length), 4);
+  body += yaml + after;
+  const std::uint64_t sum = fnv1a(body);
+  body.append(reinterpret_cast<const char*>(&sum), 8);
+  return body;
+}
+
+TEST_F(SpatialModelFile, MistypedMissingOrUnknownKeysNameTheKey)
+{
+  // yaml-cpp alone said "bad conversion" or "invalid node" (issue 15).
+  const std::string bytes = io::modelToBytes({*forest_, spatial_});
+  auto message = [&](const std::string& from, const std::string& to) {
+    return errorMessage<InvalidInput>([&] { io::modelFromBytes(withSpatialText(bytes, from, to), "m.forest"); });
+  };
+  EXPECT_EQ(message("lambda: 0.5", "lambda: wide"), "m.forest: spatial section: 'lambda' is not a number");
+  EXPECT_EQ(message("energy: eq_5_1", "energie: eq_5_1"),
+            "m.forest: spatial section: unknown key 'energie' in the section");
+  EXPECT_EQ(message("seed: 7", "seed: 7\n  colour: red"), "m.forest: spatial section: unknown key 'colour' in annealing");
+  EXPECT_EQ(message("beta: ", "gamma: "), "m.forest: spatial section: unknown key 'gamma' in the section");
+  EXPECT_EQ(message("appearance: mean_rgb\n", ""), "m.forest: spatial section: missing key 'appearance'");
+  EXPECT_EQ(message("random_order: true", "random_order: perhaps"),
+            "m.forest: spatial section: 'random_order' is not true or false");
+}
+
+TEST_F(SpatialModelFile, DuplicateOrEmptyClassNamesAreCorrupt)
+{
+  ModelSchema schema = forest_->schema();
+  schema.class_names[1] = schema.class_names[0];
+  const RandomForest twins = RandomForest::fromNodes(forest_->nodes(), forest_->treeOffsets(), schema);
+  EXPECT_EQ(errorMessage<InvalidInput>([&] { io::modelFromBytes(io::forestToBytes(twins), "m.forest"); }),
+            "m.forest: corrupt model file: classes 0 and 1 are both named '" + schema.class_names[0] + "'");
+  schema.class_names[1].clear();
+  const RandomForest nameless = RandomForest::fromNodes(forest_->nodes(), forest_->treeOffsets(), schema);
+  EXPECT_EQ(errorMessage<InvalidInput>([&] { io::modelFromBytes(io::forestToBytes(nameless), "m.forest"); }),
+            "m.forest: corrupt model file: class 1 has an empty name");
+}
+
+TEST_F(SpatialModelFile, ACountLargerThanTheFileIsRefusedBeforeAllocating)
+{
+  // The node count of a valid file raised to 10^9, checksum fixed: 12 GB were it trusted.
+  // Without a spatial section the file ends: node count, 12 bytes a node, section count, checksum.
+  std::string bytes = io::forestToBytes(*forest_);
+  const std::size_t node_count_at = bytes.size() - 8 - 4 - 12 * forest_->nodes().size() - 4;
+  std::uint32_t nodes = 0;
+  std::memcpy(&nodes, bytes.data() + node_count_at, 4);
+  ASSERT_EQ(nodes, forest_->nodes().size());
+  const std::uint32_t huge = 1000000000u;
+  std::memcpy(bytes.data() + node_count_at, &huge, 4);
+  std::string body = bytes.substr(0, bytes.size() - 8);
+  const std::uint64_t sum = fnv1a(body);
+  body.append(reinterpret_cast<const char*>(&sum), 8);
+  const std::string message = errorMessage<InvalidInput>([&] { io::modelFromBytes(body, "m.forest"); });
+  EXPECT_NE(message.find("m.forest: corrupt model file: nodes: count 1000000000 needs at least 1.2e+10 bytes but only "),
+            npos)
+      << message;
+}
+
+TEST(EvaluateSpatial, FewerThanTwoTilesIsAnInputErrorNotAFoldRange)
+{
+  ModelSchema schema;
+  schema.feature_names = {"f"};
+  schema.class_names = {"a", "b"};
+  EXPECT_EQ(errorMessage<InvalidInput>([&] { evaluateSpatial({}, schema); }),
+            "[pcl_terrain::crf::evaluateSpatial] 0 tiles; expected at least 2 to cross-validate in 5 folds (more "
+            "frames or smaller tiles)");
 }
 
 TEST_F(SpatialModelFile, AnInvalidSpatialSectionIsAClearError)

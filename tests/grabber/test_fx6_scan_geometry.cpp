@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
@@ -196,6 +198,23 @@ TEST(Fx6ScanGeometry, RejectsInvalidParameters)
   catch (const InvalidParameter& e) {
     EXPECT_NE(e.message().find("lidar_R_driver is not a proper rotation"), std::string::npos);
   }
+}
+
+TEST(Fx6ScanGeometry, NanMirrorAnglesAreRejected)
+{
+  // alpha_deg: .nan in a recording.yaml replayed into frames without a valid point (issue 15).
+  ScanGeometry::Parameters p;
+  p.alpha_deg = std::numeric_limits<double>::quiet_NaN();
+  try {
+    ScanGeometry g(p);
+    FAIL() << "expected InvalidParameter";
+  }
+  catch (const InvalidParameter& e) {
+    EXPECT_NE(e.message().find("alpha_deg = nan; expected a finite angle"), std::string::npos) << e.message();
+  }
+  p = {};
+  p.gamma_deg = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(ScanGeometry{p}, InvalidParameter);
 }
 
 TEST(Fx6ScanPattern, RejectsImpossiblePatterns)

@@ -162,6 +162,51 @@ TEST_F(Fx6Tool, ATruncatedRecordingExitsWithTheOffset)
   EXPECT_TRUE(fs::exists(scratch_ / "pcds" / "index.csv")) << "frames before the damage kept";
 }
 
+TEST_F(Fx6Tool, ARecordingThatYieldsFewerFramesThanItSaysExitsWithOne)
+{
+  const fs::path recording = scratch_ / "rec";
+  ASSERT_EQ(runTool("record --source sim:flat --duration 0.5 -o '" + recording.string() + "'", scratch_).exit_code, 0);
+  std::string info = slurp(recording / "recording.yaml");
+  const std::size_t at = info.find("\nframes: ");
+  ASSERT_NE(at, std::string::npos) << info;
+  info.replace(at, info.find('\n', at + 1) - at, "\nframes: 1000");
+  std::ofstream(recording / "recording.yaml") << info;
+  const ToolRun fewer = runTool("replay '" + recording.string() + "' -o '" + (scratch_ / "a").string() + "'", scratch_);
+  EXPECT_EQ(fewer.exit_code, 1);
+  EXPECT_NE(fewer.err.find("recording.yaml says 1000; expected at least one frame and no fewer than recorded"),
+            std::string::npos)
+      << fewer.err;
+
+  // A stream of its header alone: no frames at all.
+  fs::resize_file(recording / "stream.fx6raw", 16);
+  const ToolRun none = runTool("replay '" + recording.string() + "' -o '" + (scratch_ / "b").string() + "'", scratch_);
+  EXPECT_EQ(none.exit_code, 1);
+  EXPECT_NE(none.err.find(": replayed 0 frames but recording.yaml says 1000"), std::string::npos) << none.err;
+}
+
+TEST_F(Fx6Tool, ANanMirrorAngleOrAFolderAsRecordingYamlExitsWithOne)
+{
+  const fs::path recording = scratch_ / "rec";
+  ASSERT_EQ(runTool("record --source sim:flat --duration 0.5 -o '" + recording.string() + "'", scratch_).exit_code, 0);
+  const std::string info = slurp(recording / "recording.yaml");
+  std::string nan_alpha = info;
+  const std::size_t at = nan_alpha.find("alpha_deg: ");
+  nan_alpha.replace(at, nan_alpha.find('\n', at) - at, "alpha_deg: .nan");
+  std::ofstream(recording / "recording.yaml") << nan_alpha;
+  const ToolRun nan = runTool("replay '" + recording.string() + "' -o '" + (scratch_ / "a").string() + "'", scratch_);
+  EXPECT_EQ(nan.exit_code, 1);
+  EXPECT_NE(nan.err.find("alpha_deg = nan; expected a finite angle"), std::string::npos) << nan.err;
+
+  fs::remove(recording / "recording.yaml");
+  fs::create_directory(recording / "recording.yaml");
+  const ToolRun folder = runTool("replay '" + recording.string() + "' -o '" + (scratch_ / "b").string() + "'", scratch_);
+  EXPECT_EQ(folder.exit_code, 1);
+  EXPECT_NE(folder.err.find("recording.yaml: cannot read the recording description: is a directory; expected a "
+                            "regular file"),
+            std::string::npos)
+      << folder.err;
+}
+
 TEST_F(Fx6Tool, BadSourcesAndUsageAreReported)
 {
   const ToolRun bad_source = runTool("record --source tcp:robot -o '" + (scratch_ / "r").string() + "'",

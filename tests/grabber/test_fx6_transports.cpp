@@ -257,6 +257,26 @@ TEST(Fx6SimulatedTransport, RejectsAnUnknownRateAndAClosedRead)
   EXPECT_THROW(sim.read(buffer, sizeof(buffer), milliseconds(1)), DeviceError);
 }
 
+namespace {
+
+/** A short recording of the simulated FX6, as virtual-time chunks. */
+void
+recordSimulatedChunks(const fs::path& path)
+{
+  SimulatedTransport::Parameters p;
+  p.realtime = false;
+  RecordingTransport recorder(std::make_unique<SimulatedTransport>(p), path.string());
+  recorder.open();
+  const auto start = encodeCommand(Command::start_ranging);
+  recorder.write(start.data(), start.size());
+  std::vector<std::uint8_t> buffer(4096);
+  for (int i = 0; i < 10; ++i)
+    recorder.read(buffer.data(), buffer.size(), milliseconds(1));
+  recorder.close();
+}
+
+} // namespace
+
 TEST(Fx6ReplayTransport, ReportsMissingBadAndTruncatedFiles)
 {
   const fs::path dir = freshDirectory("replay_errors");
@@ -270,18 +290,7 @@ TEST(Fx6ReplayTransport, ReportsMissingBadAndTruncatedFiles)
 
   // A valid recording of one chunk, then cut inside the second chunk's payload.
   const fs::path path = dir / "cut.fx6raw";
-  {
-    SimulatedTransport::Parameters p;
-    p.realtime = false;
-    RecordingTransport recorder(std::make_unique<SimulatedTransport>(p), path.string());
-    recorder.open();
-    const auto start = encodeCommand(Command::start_ranging);
-    recorder.write(start.data(), start.size());
-    std::vector<std::uint8_t> buffer(4096);
-    for (int i = 0; i < 10; ++i)
-      recorder.read(buffer.data(), buffer.size(), milliseconds(1));
-    recorder.close();
-  }
+  recordSimulatedChunks(path);
   ASSERT_TRUE(fs::exists(path)) << "renamed from .part on close";
   const auto full_size = fs::file_size(path);
   fs::resize_file(path, full_size - 100);
@@ -301,5 +310,52 @@ TEST(Fx6ReplayTransport, ReportsMissingBadAndTruncatedFiles)
   EXPECT_NE(message.find("cut.fx6raw: chunk at byte offset "), std::string::npos) << message;
   EXPECT_NE(message.find("truncated (payload "), std::string::npos) << message;
   EXPECT_GT(total, 0u) << "chunks before the damage are delivered";
+  fs::remove_all(dir);
+}
+
+
+TEST(Fx6ReplayTransport, RealTimeReplayShortensAnHourLongGapInTheTimestamps)
+{
+  const fs::path dir = freshDirectory("replay_gap");
+  const fs::path path = dir / "stream.fx6raw";
+  recordSimulatedChunks(path);
+  // Move every chunk after the third an hour later: chunk headers are stamp (u64 LE), size (u32 LE), …
+  std::fstream file(path, std::ios::in | std::ios::out | std::ios::binary);
+  std::uint64_t offset = raw_stream_header_size;
+  const auto file_size = fs::file_size(path);
+  for (int chunk = 0; offset + raw_chunk_header_size <= file_size; ++chunk) {
+    std::uint8_t header[raw_chunk_header_size];
+    file.seekg(static_cast<std::streamoff>(offset));
+    file.read(reinterpret_cast<char*>(header), sizeof(header));
+    std::uint64_t stamp = 0;
+    std::uint32_t size = 0;
+    for (int b = 7; b >= 0; --b)
+      stamp = stamp << 8 | header[b];
+    for (int b = 3; b >= 0; --b)
+      size = size << 8 | header[8 + b];
+    if (chunk >= 3) {
+      stamp += 3600ull * 1000000ull;
+      for (int b = 0; b < 8; ++b)
+        header[b] = static_cast<std::uint8_t>(stamp >> (8 * b));
+      file.seekp(static_cast<std::streamoff>(offset));
+      file.write(reinterpret_cast<const char*>(header), sizeof(header));
+    }
+    offset += raw_chunk_header_size + size;
+  }
+  file.close();
+
+  // Without the cap this would sleep for an hour (and the test time out).
+  ReplayTransport replay(path.string(), true);
+  replay.open();
+  std::vector<std::uint8_t> buffer(100000);
+  std::size_t total = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const Transport::ReadResult r = replay.read(buffer.data(), buffer.size(), milliseconds(50));
+    total += r.size;
+    if (r.end_of_stream)
+      break;
+  }
+  EXPECT_EQ(replay.shortenedGaps(), 1u);
+  EXPECT_GT(total, 0u);
   fs::remove_all(dir);
 }

@@ -74,6 +74,28 @@ TEST(LabelMap, ParsesClassesAndLabels)
   EXPECT_EQ(map.source(), "test.yaml");
 }
 
+TEST(LabelMap, HundredThousandClassesOnOneLineLoad)
+{
+  // Every class was looked up in a list of all before it: 100 000 classes hung (issue 15).
+  constexpr int classes = 100000;
+  std::string yaml = "classes: [";
+  for (int k = 0; k < classes; ++k)
+    yaml += (k ? ", c" : "c") + std::to_string(k);
+  yaml += "]\nlabels: {";
+  for (int k = 0; k < classes; ++k)
+    yaml += (k ? ", " : "") + std::to_string(k) + ": c" + std::to_string(classes - 1 - k);
+  yaml += "}\n";
+  const LabelMap map = LabelMap::fromString(yaml, "big.yaml");
+  ASSERT_EQ(map.classNames().size(), static_cast<std::size_t>(classes));
+  EXPECT_EQ(map.classOf(0), classes - 1);
+  EXPECT_EQ(map.classOf(classes - 1), 0);
+  EXPECT_EQ(map.classIndex("c12345"), 12345);
+  const std::string twice = "classes: [a, b, a]\nlabels: {1: a}\n";
+  EXPECT_NE(errorMessage<pcl_terrain::InvalidParameter>([&] { LabelMap::fromString(twice, "t.yaml"); })
+                .find("t.yaml:1: classes: 'a' is listed twice (first at line 1); expected distinct class names"),
+            std::string::npos);
+}
+
 TEST(LabelMap, UnlistedIdsMapToNoClass)
 {
   const LabelMap map = LabelMap::fromString(valid_map, "test.yaml");

@@ -370,6 +370,34 @@ TEST(SimulateCommand, BadWorldFileExitsWithOneAndNamesTheLine)
   EXPECT_NE(fileBytes(dir / "log.txt").find(world.string() + ":3: unknown class 'lava'"), std::string::npos);
 }
 
+TEST(SimulateCommand, AMapResolutionBeyondTheRasterBudgetExitsWithOneBeforeWriting)
+{
+  // A 2 km map at 1 cm: 4e10 cells, a 40 GB terrain map (issue 15: 1 km at 1 cm asked 10 GB).
+  const std::string tool = PCL_TERRAIN_TOOL;
+  if (tool.empty())
+    GTEST_SKIP() << "the pcl_terrain tool is not built";
+  const fs::path dir = freshDirectory("simulate_budget");
+  fs::create_directories(dir);
+  const fs::path world = dir / "wide.yaml";
+  std::ofstream(world) << "default_class: asphalt\nregions:\n  - {class: grass, rectangle: [0, 0, 4, 4]}\n"
+                          "trajectory:\n  waypoints: [[0, 2], [10, 2]]\nmap: {min: [0, 0], max: [2000, 2000]}\n";
+  const std::string command = "\"" + tool + "\" simulate \"" + world.string() + "\" --map-resolution 0.01 -o \"" +
+                              (dir / "out").string() + "\" > \"" + (dir / "log.txt").string() + "\" 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  const std::string log = fileBytes(dir / "log.txt");
+  EXPECT_NE(log.find("--map-resolution 0.010000 over the map of " + world.string() +
+                     ": a raster of 200000 x 200000 cells of 1 bytes needs 4e+10 bytes"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("bytes; the budget is 2147483648 bytes (shrink the extent or coarsen the resolution)"),
+            std::string::npos)
+      << log;
+  EXPECT_FALSE(fs::exists(dir / "out" / "drive.yaml"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "frames"));
+}
+
 } // namespace
 
 namespace {

@@ -133,7 +133,19 @@ INSTANTIATE_TEST_SUITE_P(
         BadWorld{"elevation_key", "default_class: asphalt\nregions: []\nelevations:\n  - {rectangle: [0, 0, 1, 1], height: 0, "
                                   "tilt: 3}\n",
                  4, "unknown key 'tilt' in elevations[0]"},
-        BadWorld{"syntax", "default_class: asphalt\nregions: [\n", 3, ""}),
+        BadWorld{"syntax", "default_class: asphalt\nregions: [\n", 3, ""},
+        // Far-away items sized rasters of hundreds of GB (issue 15).
+        BadWorld{"far_region", "default_class: asphalt\nregions:\n  - class: grass\n    rectangle: [0, 0, 1, 1]\n"
+                               "  - class: grass\n    rectangle: [10000000, 10000000, 10000001, 10000001]\n",
+                 5, "regions[1] makes the world's extent 1e+07 x 1e+07 m: a raster of 1e+07 x 1e+07 cells of 32 bytes "
+                    "needs 3.2e+15 bytes"},
+        BadWorld{"far_obstacle", "default_class: asphalt\nregions: []\nobstacles:\n  - {type: bench, centre: [0, 0]}\n"
+                                 "  - {type: bench, centre: [10000000, 10000000]}\n",
+                 5, "obstacles[1] makes the world's extent 1e+07 x 1e+07 m: a raster of"},
+        BadWorld{"far_waypoint", "default_class: asphalt\nregions: []\ntrajectory:\n  waypoints: [[0, 0], "
+                                 "[10000000, 10000000]]\n",
+                 4, "trajectory.waypoints[1] makes the world's extent 1e+07 x 1e+07 m: a raster of 1e+07 x 1e+07 cells "
+                    "of 32 bytes needs 3.2e+15 bytes; the budget is 2147483648 bytes"}),
     [](const auto& test_info) { return std::string(test_info.param.name); });
 
 TEST(WorldReader, MissingFileIsAnIoError)

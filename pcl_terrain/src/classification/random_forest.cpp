@@ -10,6 +10,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <new>
 
 namespace pcl_terrain {
 
@@ -88,7 +89,21 @@ trainOpenCvForest(const FeatureMatrix& samples,
   trees->setCalculateVarImportance(false);
   trees->setActiveVarCount(active);
   trees->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, parameters.tree_count, 0.0));
-  if (!trees->train(train_data))
+  bool trained = false;
+  try {
+    trained = trees->train(train_data);
+  }
+  catch (const std::bad_alloc&) {
+    // OpenCV reserves 2^max_depth nodes and splits per tree up front, about 100 bytes each:
+    // 3.4 GB of address space at the default depth 25, whatever the data.
+    PCL_TERRAIN_THROW(InvalidParameter,
+                      "[pcl_terrain::RandomForest::train] max_depth = "
+                          << parameters.max_depth << ": OpenCV's RTrees reserves about "
+                          << 100.0 * std::ldexp(1.0, parameters.max_depth) / 1e9
+                          << " GB of address space for a tree of that depth and the allocation failed; expected a "
+                             "smaller max_depth (20 reserves 0.1 GB) or a larger address-space limit (ulimit -v)");
+  }
+  if (!trained)
     PCL_TERRAIN_THROW(InvalidInput, "OpenCV RTrees training failed on " << samples.rows() << " samples");
   return trees;
 }
@@ -197,8 +212,11 @@ RandomForest::fromNodes(std::vector<Node> nodes, std::vector<std::int32_t> tree_
         PCL_TERRAIN_THROW(InvalidInput, "forest: tree " << t << " is not in pre-order at node " << i);
       ++expected;
       const Node& node = nodes[static_cast<std::size_t>(i)];
-      if (node.feature < 0) {
-        if (node.feature != -1 || node.right < 0 || node.right >= classes)
+      if (node.feature < -1)
+        PCL_TERRAIN_THROW(InvalidInput, "forest: node " << i << " of tree " << t << " has feature index " << node.feature
+                                                        << "; expected -1 (a leaf) or a feature in [0, " << features << ")");
+      if (node.feature == -1) {
+        if (node.right < 0 || node.right >= classes)
           PCL_TERRAIN_THROW(InvalidInput, "forest: leaf " << i << " of tree " << t << " votes for class " << node.right
                                                           << "; expected [0, " << classes << ")");
         slots[start + slot] = {leaf_threshold, static_cast<std::uint32_t>(node.right) << bits}; // on to its sink

@@ -35,7 +35,7 @@ searchParameters(const std::vector<LabelledGrid>& grids,
   constexpr const char* where = "pcl_terrain::crf::searchParameters";
   check::atLeast(where, "number of lambdas", static_cast<int>(lambdas.size()), 1);
   check::atLeast(where, "number of betas", static_cast<int>(betas.size()), 1);
-  check::inRange(where, "folds", folds, 2, static_cast<int>(grids.size()));
+  check::folds(where, folds, grids.size(), "grids");
 
   const auto foldOf = [folds](std::size_t g) { return g % static_cast<std::size_t>(folds); };
   std::vector<GridGraph> graphs;

@@ -10,7 +10,7 @@ evaluateSpatial(const std::vector<CellTile>& tiles, const ModelSchema& schema, c
 {
   constexpr const char* where = "pcl_terrain::crf::evaluateSpatial";
   const int classes = static_cast<int>(schema.class_names.size());
-  check::inRange(where, "folds", options.folds, 2, static_cast<int>(tiles.size()));
+  check::folds(where, options.folds, tiles.size(), "tiles");
   for (const auto& tile : tiles)
     if (tile.features.rows() != tile.graph.size() || tile.appearance.rows() != tile.graph.size() ||
         tile.truth.size() != static_cast<std::size_t>(tile.graph.size()) ||

@@ -164,7 +164,7 @@ heldOutProbabilities(const std::vector<CellTile>& tiles,
                      int folds,
                      const RandomForestParameters& forest_parameters)
 {
-  check::inRange("pcl_terrain::crf::heldOutProbabilities", "folds", folds, 2, static_cast<int>(tiles.size()));
+  check::folds("pcl_terrain::crf::heldOutProbabilities", folds, tiles.size(), "tiles");
   std::vector<LabelledGrid> labelled(tiles.size());
   for (int fold = 0; fold < folds; ++fold) {
     FeatureMatrix features;

@@ -234,6 +234,8 @@ readPng(const std::string& path, int flags, int type)
 {
   if (!fs::is_regular_file(path))
     PCL_TERRAIN_THROW(IoError, path << ": no such file");
+  if (const auto declared = imageHeaderSize(path))
+    requireImagePixels(declared->first, declared->second, default_max_image_pixels, path);
   cv::Mat image = cv::imread(path, flags);
   if (image.empty())
     PCL_TERRAIN_THROW(InvalidInput, path << ": not a readable PNG");

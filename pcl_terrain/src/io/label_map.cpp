@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <pcl_terrain/common/error.h>
+#include <pcl_terrain/io/input_limits.h>
 #include <pcl_terrain/io/label_map.h>
 
 #include <yaml-cpp/yaml.h>
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <unordered_map>
 #include <utility>
 
 namespace pcl_terrain::detail {
@@ -106,20 +108,19 @@ parseClasses(const std::string& source, const YAML::Node& key, const YAML::Node&
   if (classes.size() == 0)
     fail(source, key, "'classes' is empty; expected at least one class name");
   std::vector<std::string> names;
-  std::vector<int> lines;
-  for (std::size_t i = 0; i < classes.size(); ++i) {
-    const YAML::Node entry = classes[i];
+  std::unordered_map<std::string, int> line_of_name; // not a search per name: maps may be large
+  std::size_t i = 0;
+  for (const YAML::Node& entry : classes) {
     if (!entry.IsScalar() || entry.Scalar().empty())
       fail(source, entry.IsNull() ? key : entry, "classes[" + std::to_string(i) + "] is " + typeName(entry) +
                               "; expected a class name");
     const std::string& name = entry.Scalar();
-    const auto previous = std::find(names.begin(), names.end(), name);
-    if (previous != names.end())
+    const auto [previous, inserted] = line_of_name.emplace(name, lineOf(entry));
+    if (!inserted)
       fail(source, entry, "classes: '" + name + "' is listed twice (first at line " +
-                              std::to_string(lines[static_cast<std::size_t>(previous - names.begin())]) +
-                              "); expected distinct class names");
+                              std::to_string(previous->second) + "); expected distinct class names");
     names.push_back(name);
-    lines.push_back(lineOf(entry));
+    ++i;
   }
   return names;
 }
@@ -133,6 +134,9 @@ parseLabels(const std::string& source,
   if (!labels.IsMap())
     fail(source, labels_key, std::string("'labels' is ") + typeName(labels) +
                                  "; expected a map of raw id: class name, e.g. {40: road}");
+  std::unordered_map<std::string, int> index_of_name;
+  for (std::size_t k = 0; k < names.size(); ++k)
+    index_of_name.emplace(names[k], static_cast<int>(k));
   std::unordered_map<std::uint32_t, int> class_of_id;
   std::unordered_map<std::uint32_t, int> line_of_id;
   for (const auto& entry : labels) {
@@ -149,11 +153,11 @@ parseLabels(const std::string& source,
     if (!value.IsScalar())
       fail(source, key, "labels: " + std::to_string(id) + " is " + typeName(value) +
                               "; expected a class name, one of [" + joined(names) + "]");
-    const auto name = std::find(names.begin(), names.end(), value.Scalar());
-    if (name == names.end())
+    const auto name = index_of_name.find(value.Scalar());
+    if (name == index_of_name.end())
       fail(source, key, "labels: " + std::to_string(id) + ": '" + value.Scalar() +
                               "' is not in classes; expected one of [" + joined(names) + "]");
-    class_of_id.emplace(id, static_cast<int>(name - names.begin()));
+    class_of_id.emplace(id, name->second);
     line_of_id.emplace(id, lineOf(key));
   }
   return class_of_id;
@@ -164,9 +168,7 @@ parseLabels(const std::string& source,
 LabelMap
 LabelMap::fromFile(const std::string& path)
 {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error))
-    PCL_TERRAIN_THROW(IoError, path << ": cannot read label map: is a directory; expected a YAML file");
+  requireRegularFile(path, "label map");
   std::ifstream in(path, std::ios::binary);
   if (!in)
     PCL_TERRAIN_THROW(IoError, path << ": cannot open label map (" << std::strerror(errno) << ")");

@@ -2,12 +2,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/io/atomic_file.h>
+#include <pcl_terrain/io/input_limits.h>
 #include <pcl_terrain/io/model_io.h>
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <initializer_list>
+#include <map>
 #include <sstream>
 
 namespace pcl_terrain::io {
@@ -15,7 +19,6 @@ namespace pcl_terrain::io {
 namespace {
 
 constexpr char magic[8] = {'P', 'C', 'L', 'T', 'F', 'R', 'S', 'T'};
-constexpr std::uint32_t max_count = 1u << 28; // guards allocations against corrupt counts
 constexpr const char* spatial_section = "spatial";
 
 std::uint64_t
@@ -77,18 +80,18 @@ public:
     at_ += sizeof(T);
     return value;
   }
+  /** A count of items of at least `item_bytes` each, bounded by the bytes left before allocating. */
   std::uint32_t
-  count(const char* what)
+  count(const char* what, std::size_t item_bytes)
   {
     const auto n = get<std::uint32_t>(what);
-    if (n > max_count)
-      PCL_TERRAIN_THROW(InvalidInput, source_ << ": corrupt model file: " << what << " count " << n);
+    requireCountFits(n, item_bytes, end_ - at_, source_ + ": corrupt model file: " + what);
     return n;
   }
   std::string
   getString(const char* what)
   {
-    const std::uint32_t size = count(what);
+    const std::uint32_t size = count(what, 1);
     need(size, what);
     std::string text = bytes_.substr(at_, size);
     at_ += size;
@@ -97,7 +100,7 @@ public:
   std::vector<std::string>
   getStrings(const char* what)
   {
-    std::vector<std::string> texts(count(what));
+    std::vector<std::string> texts(count(what, sizeof(std::uint32_t)));
     for (auto& text : texts)
       text = getString(what);
     return texts;
@@ -158,49 +161,129 @@ spatialToYaml(const crf::SpatialModel& model)
   return out.c_str();
 }
 
+/** Reads the spatial section's keys with messages naming the key (yaml-cpp's own say "bad
+ * conversion" or "invalid node" and nothing else). */
+class SpatialSectionReader {
+public:
+  explicit SpatialSectionReader(const std::string& source) : source_(source) {}
+
+  /** The mapping under `key` of `map` (the root for an empty key), with no keys but `known`. */
+  YAML::Node
+  section(const YAML::Node& map, const char* key, std::initializer_list<const char*> known) const
+  {
+    const YAML::Node node = *key != '\0' ? child(map, key) : map;
+    if (!node.IsMap())
+      fail(std::string(*key != '\0' ? key : "the section") + " is not a mapping of keys");
+    for (const auto& entry : node) {
+      const std::string name = entry.first.Scalar();
+      if (std::none_of(known.begin(), known.end(), [&](const char* k) { return name == k; }))
+        fail("unknown key '" + name + "' in " + (*key != '\0' ? key : "the section"));
+    }
+    return node;
+  }
+
+  template <typename T>
+  T
+  value(const YAML::Node& map, const char* key, const char* expected) const
+  {
+    const YAML::Node node = child(map, key);
+    try {
+      return node.as<T>();
+    }
+    catch (const YAML::Exception&) {
+      fail(std::string("'") + key + "' is not " + expected);
+    }
+  }
+
+  [[noreturn]] void
+  fail(const std::string& what) const
+  {
+    PCL_TERRAIN_THROW(InvalidInput, source_ << ": spatial section: " << what);
+  }
+
+private:
+  YAML::Node
+  child(const YAML::Node& map, const char* key) const
+  {
+    const YAML::Node node = map[key];
+    if (!node)
+      fail(std::string("missing key '") + key + "'");
+    return node;
+  }
+
+  const std::string& source_;
+};
+
 crf::SpatialModel
 spatialFromYaml(const std::string& text, int classes, const std::string& source)
 {
+  const SpatialSectionReader in(source);
+  YAML::Node root;
   try {
-    const YAML::Node root = YAML::Load(text);
-    crf::SpatialModel model;
-    const std::string energy = root["energy"].as<std::string>();
-    if (energy != "eq_5_1" && energy != "eq_5_2")
-      PCL_TERRAIN_THROW(InvalidInput, source << ": spatial section: energy '" << energy << "'; expected eq_5_1 or eq_5_2");
-    model.energy = energy == "eq_5_1" ? crf::PairwiseEnergy::contrast : crf::PairwiseEnergy::adjacency;
-    model.appearance = crf::appearanceFromName(root["appearance"].as<std::string>());
-    const int neighbourhood = root["neighbourhood"].as<int>();
-    if (neighbourhood != 4 && neighbourhood != 8)
-      PCL_TERRAIN_THROW(InvalidInput, source << ": spatial section: neighbourhood " << neighbourhood << "; expected 4 or 8");
-    model.neighbourhood = static_cast<crf::Neighbourhood>(neighbourhood);
-    model.lambda = root["lambda"].as<double>();
-    model.beta = root["beta"].as<double>();
-    const auto rows = root["adjacency"]["conditional"].as<std::vector<std::vector<double>>>();
-    const auto prior = root["adjacency"]["prior"].as<std::vector<double>>();
-    model.adjacency.conditional.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(prior.size()));
-    for (std::size_t a = 0; a < rows.size(); ++a) {
-      if (rows[a].size() != prior.size())
-        PCL_TERRAIN_THROW(InvalidInput, source << ": spatial section: adjacency row " << a << " has " << rows[a].size()
-                                               << " entries for " << prior.size() << " classes");
-      for (std::size_t b = 0; b < prior.size(); ++b)
-        model.adjacency.conditional(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = rows[a][b];
-    }
-    model.adjacency.prior = Eigen::Map<const Eigen::VectorXd>(prior.data(), static_cast<Eigen::Index>(prior.size()));
-    const YAML::Node annealing = root["annealing"];
-    model.annealing.initial_temperature = annealing["initial_temperature"].as<double>();
-    model.annealing.cooling = annealing["cooling"].as<double>();
-    model.annealing.max_iterations = annealing["max_iterations"].as<int>();
-    model.annealing.threshold = annealing["threshold"].as<double>();
-    model.annealing.random_order = annealing["random_order"].as<bool>();
-    model.annealing.seed = annealing["seed"].as<std::uint32_t>();
-    model.validate(classes);
-    return model;
+    root = YAML::Load(text);
   }
   catch (const YAML::Exception& error) {
     PCL_TERRAIN_THROW(InvalidInput, source << ": corrupt spatial section: " << error.what());
   }
+  in.section(root, "", {"energy", "appearance", "neighbourhood", "lambda", "beta", "adjacency", "annealing"});
+  crf::SpatialModel model;
+  const auto energy = in.value<std::string>(root, "energy", "a string");
+  if (energy != "eq_5_1" && energy != "eq_5_2")
+    in.fail("energy '" + energy + "'; expected eq_5_1 or eq_5_2");
+  model.energy = energy == "eq_5_1" ? crf::PairwiseEnergy::contrast : crf::PairwiseEnergy::adjacency;
+  try {
+    model.appearance = crf::appearanceFromName(in.value<std::string>(root, "appearance", "a string"));
+  }
+  catch (const InvalidParameter& error) {
+    in.fail(error.message());
+  }
+  const int neighbourhood = in.value<int>(root, "neighbourhood", "an integer");
+  if (neighbourhood != 4 && neighbourhood != 8)
+    in.fail("neighbourhood " + std::to_string(neighbourhood) + "; expected 4 or 8");
+  model.neighbourhood = static_cast<crf::Neighbourhood>(neighbourhood);
+  model.lambda = in.value<double>(root, "lambda", "a number");
+  model.beta = in.value<double>(root, "beta", "a number");
+  const YAML::Node adjacency = in.section(root, "adjacency", {"conditional", "prior"});
+  const auto rows = in.value<std::vector<std::vector<double>>>(adjacency, "conditional", "a list of rows of numbers");
+  const auto prior = in.value<std::vector<double>>(adjacency, "prior", "a list of numbers");
+  model.adjacency.conditional.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(prior.size()));
+  for (std::size_t a = 0; a < rows.size(); ++a) {
+    if (rows[a].size() != prior.size())
+      in.fail("adjacency row " + std::to_string(a) + " has " + std::to_string(rows[a].size()) + " entries for " +
+              std::to_string(prior.size()) + " classes");
+    for (std::size_t b = 0; b < prior.size(); ++b)
+      model.adjacency.conditional(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = rows[a][b];
+  }
+  model.adjacency.prior = Eigen::Map<const Eigen::VectorXd>(prior.data(), static_cast<Eigen::Index>(prior.size()));
+  const YAML::Node annealing =
+      in.section(root, "annealing", {"initial_temperature", "cooling", "max_iterations", "threshold", "random_order", "seed"});
+  model.annealing.initial_temperature = in.value<double>(annealing, "initial_temperature", "a number");
+  model.annealing.cooling = in.value<double>(annealing, "cooling", "a number");
+  model.annealing.max_iterations = in.value<int>(annealing, "max_iterations", "an integer");
+  model.annealing.threshold = in.value<double>(annealing, "threshold", "a number");
+  model.annealing.random_order = in.value<bool>(annealing, "random_order", "true or false");
+  model.annealing.seed = in.value<std::uint32_t>(annealing, "seed", "an unsigned integer");
+  try {
+    model.validate(classes);
+  }
   catch (const InvalidParameter& error) {
     PCL_TERRAIN_THROW(InvalidInput, source << ": invalid spatial section: " << error.message());
+  }
+  return model;
+}
+
+/** Class names name the rows of every output: each must be there and differ from the others. */
+void
+requireDistinctClassNames(const std::vector<std::string>& names, const std::string& source)
+{
+  std::map<std::string, std::size_t> first; // not quadratic: a corrupt file may hold many names
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (names[k].empty())
+      PCL_TERRAIN_THROW(InvalidInput, source << ": corrupt model file: class " << k << " has an empty name");
+    const auto [it, inserted] = first.emplace(names[k], k);
+    if (!inserted)
+      PCL_TERRAIN_THROW(InvalidInput, source << ": corrupt model file: classes " << it->second << " and " << k
+                                             << " are both named '" << names[k] << "'");
   }
 }
 
@@ -259,22 +342,23 @@ modelFromBytes(const std::string& bytes, const std::string& source)
   schema.feature_set = in.getString("feature set");
   schema.feature_names = in.getStrings("feature names");
   schema.class_names = in.getStrings("class names");
-  std::vector<std::int32_t> offsets(in.count("tree offsets"));
+  std::vector<std::int32_t> offsets(in.count("tree offsets", sizeof(std::int32_t)));
   for (auto& offset : offsets)
     offset = in.get<std::int32_t>("tree offsets");
-  std::vector<RandomForest::Node> nodes(in.count("nodes"));
+  std::vector<RandomForest::Node> nodes(in.count("nodes", sizeof(float) + 2 * sizeof(std::int32_t)));
   for (auto& node : nodes) {
     node.threshold = in.get<float>("nodes");
     node.feature = in.get<std::int32_t>("nodes");
     node.right = in.get<std::int32_t>("nodes");
   }
-  std::vector<std::pair<std::string, std::string>> sections(version == 1 ? 0 : in.count("sections"));
+  std::vector<std::pair<std::string, std::string>> sections(version == 1 ? 0 : in.count("sections", 2 * sizeof(std::uint32_t)));
   for (auto& [tag, payload] : sections) {
     tag = in.getString("section tag");
     payload = in.getString("section");
   }
   if (in.position() != body)
     PCL_TERRAIN_THROW(InvalidInput, source << ": corrupt model file: " << body - in.position() << " unexpected bytes");
+  requireDistinctClassNames(schema.class_names, source);
   const int classes = static_cast<int>(schema.class_names.size());
   std::optional<RandomForest> forest;
   try {
@@ -319,6 +403,7 @@ writeModel(const std::string& path, const TerrainModel& model)
 TerrainModel
 readModel(const std::string& path)
 {
+  requireRegularFile(path, "the model file");
   std::ifstream in(path, std::ios::binary);
   if (!in)
     PCL_TERRAIN_THROW(IoError, path << ": cannot open the model file");

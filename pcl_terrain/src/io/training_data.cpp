@@ -66,6 +66,7 @@ splitCsv(const std::string& line)
 void
 readCellTable(const std::string& path, const TrainingDataOptions& options, std::vector<RawSample>& out)
 {
+  requireRegularFile(path, "the feature CSV");
   std::ifstream in(path);
   if (!in)
     PCL_TERRAIN_THROW(IoError, path << ": cannot open the feature CSV");
@@ -221,13 +222,17 @@ isImageFolderRoot(const fs::path& path)
 } // namespace
 
 cv::Mat
-readImage(const std::string& path)
+readImage(const std::string& path, std::uint64_t max_pixels)
 {
   if (!fs::is_regular_file(path))
     PCL_TERRAIN_THROW(IoError, path << ": no such image file");
+  if (const auto declared = imageHeaderSize(path))
+    requireImagePixels(declared->first, declared->second, max_pixels, path);
   cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED | cv::IMREAD_IGNORE_ORIENTATION);
   if (image.empty())
     PCL_TERRAIN_THROW(IoError, path << ": cannot decode the image (not PNG, JPEG, TIFF, … or corrupt)");
+  // Formats without a header check are held to the budget once decoded.
+  requireImagePixels(static_cast<std::uint64_t>(image.cols), static_cast<std::uint64_t>(image.rows), max_pixels, path);
   if (image.depth() == CV_16U)
     image.convertTo(image, CV_8U, 1.0 / 256.0);
   else if (image.depth() != CV_8U)
@@ -296,7 +301,7 @@ loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptio
       else {
         if (class_folder.empty())
           PCL_TERRAIN_THROW(InvalidParameter, file << ": image features need a folder of class folders of images");
-        const Eigen::VectorXf values = extractor.computeImage(readImage(file));
+        const Eigen::VectorXf values = extractor.computeImage(readImage(file, options.max_image_pixels));
         raw.push_back({std::vector<float>(values.data(), values.data() + values.size()), class_folder, file, -1});
       }
       if (report)

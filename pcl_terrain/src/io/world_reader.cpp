@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/common/polygon.h>
+#include <pcl_terrain/io/input_limits.h>
 #include <pcl_terrain/io/world_reader.h>
 
 #include <yaml-cpp/yaml.h>
@@ -392,6 +393,24 @@ public:
     }
   }
 
+  /** Grows the world's extent by `item` (read from `node` under `key`) and checks the budget of
+   * the rasters sized from it, so that the error names the item that breaks it: the region grid
+   * of World (1 m cells of a candidate list each), the larger of the world's rasters per square
+   * metre. A region 1e7 m away would otherwise ask for hundreds of GB. */
+  void
+  grow(Eigen::AlignedBox2f& extent, const Eigen::AlignedBox2f& item, const YAML::Node& node, const std::string& key) const
+  {
+    extent.extend(item);
+    constexpr double cell_m = 1.0;
+    constexpr std::uint64_t cell_bytes = sizeof(std::vector<int>) + 8;
+    const Eigen::Vector2d size = extent.sizes().cast<double>() / cell_m;
+    std::ostringstream what;
+    what << source_ << ":" << node.Mark().line + 1 << ": " << key << " makes the world's extent " << extent.sizes().x()
+         << " x " << extent.sizes().y() << " m";
+    requireRasterBudget(std::ceil(size.x()) + 1.0, std::ceil(size.y()) + 1.0, cell_bytes, default_raster_budget_bytes,
+                        what.str());
+  }
+
   /** Calls parse(entry, index) for each entry of the list `key` of `map`, if present. */
   template <typename Parse>
   void
@@ -433,15 +452,33 @@ public:
     }
     w.default_class = classIndex(required(root, "default_class", "the world"), w, "default_class");
     required(root, "regions", "the world");
-    list(root, "regions", [&](const YAML::Node& node, std::size_t i) { region(node, i, w); });
+    Eigen::AlignedBox2f extent;
+    list(root, "regions", [&](const YAML::Node& node, std::size_t i) {
+      const std::size_t first = w.regions.size();
+      region(node, i, w);
+      for (std::size_t k = first; k < w.regions.size(); ++k)
+        grow(extent, polygonBounds(w.regions[k].polygon), node, "regions[" + std::to_string(i) + "]");
+    });
     list(root, "elevations", [&](const YAML::Node& node, std::size_t i) { elevation(node, i, w); });
-    list(root, "obstacles", [&](const YAML::Node& node, std::size_t i) { obstacle(node, i, w); });
+    list(root, "obstacles", [&](const YAML::Node& node, std::size_t i) {
+      const std::size_t first = w.obstacles.size();
+      obstacle(node, i, w);
+      for (std::size_t k = first; k < w.obstacles.size(); ++k) {
+        const Obstacle& ob = w.obstacles[k];
+        const Eigen::Vector2f reach = Eigen::Vector2f::Constant(ob.size.norm());
+        grow(extent, Eigen::AlignedBox2f(ob.centre - reach, ob.centre + reach), node,
+             "obstacles[" + std::to_string(i) + "]");
+      }
+    });
     if (root["trajectory"]) {
       const YAML::Node t = root["trajectory"];
       keys(t, "trajectory", {"waypoints", "closed", "speed_mps"});
       w.waypoints = points(required(t, "waypoints", "trajectory"), "trajectory.waypoints");
       if (w.waypoints.size() < 2)
         fail(t["waypoints"], "trajectory.waypoints has fewer than 2 points");
+      for (std::size_t k = 0; k < w.waypoints.size(); ++k)
+        grow(extent, Eigen::AlignedBox2f(w.waypoints[k], w.waypoints[k]), t["waypoints"][k],
+             "trajectory.waypoints[" + std::to_string(k) + "]");
       if (t["closed"])
         w.closed_loop = flag(t["closed"], "trajectory.closed");
       w.speed_mps = number(t, "speed_mps", w.speed_mps, "trajectory");
@@ -455,6 +492,7 @@ public:
       w.map_max = point(required(m, "max", "map"), "map.max");
       if (!(w.map_max.x() > w.map_min.x() && w.map_max.y() > w.map_min.y()))
         fail(m, "map is empty; expected max > min");
+      grow(extent, Eigen::AlignedBox2f(w.map_min, w.map_max), m, "map");
     }
     if (root["texture_seed"]) {
       const float seed = number(root["texture_seed"], "texture_seed");
@@ -511,6 +549,7 @@ parseWorld(const std::string& yaml_text, const std::string& source_name)
 simulation::World
 readWorld(const std::string& path)
 {
+  requireRegularFile(path, "the world file");
   std::ifstream in(path, std::ios::binary);
   if (!in)
     PCL_TERRAIN_THROW(IoError, path << ": cannot open the world file");

@@ -157,7 +157,12 @@ private:
  */
 class ReplayTransport : public Transport {
 public:
-  /** \brief Replays `path`; `realtime` paces chunks by their recorded times. */
+  /** \brief The longest wait between two chunks when replaying in real time: a longer gap in
+   * the timestamps (a paused recorder, a clock jump) is shortened to this, with a PCL_WARN. */
+  static constexpr std::chrono::seconds max_realtime_wait{1};
+
+  /** \brief Replays `path`; `realtime` paces chunks by their recorded times (gaps capped at
+   * max_realtime_wait). */
   explicit ReplayTransport(std::string path, bool realtime = false);
 
   /** \brief Opens the file and checks its header.
@@ -195,6 +200,13 @@ public:
     return skipped_bytes_;
   }
 
+  /** \brief Gaps in the timestamps that a real-time replay shortened to max_realtime_wait. */
+  std::uint64_t
+  shortenedGaps() const noexcept
+  {
+    return shortened_gaps_;
+  }
+
 private:
   bool
   loadChunk();
@@ -213,6 +225,7 @@ private:
   std::uint64_t first_stamp_us_{0};
   std::chrono::steady_clock::time_point start_steady_;
   std::uint64_t skipped_bytes_{0};
+  std::uint64_t shortened_gaps_{0};
 };
 
 } // namespace pcl_terrain::fx6

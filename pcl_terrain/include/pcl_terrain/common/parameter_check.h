@@ -4,7 +4,9 @@
 
 #include <pcl_terrain/common/error.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <sstream>
 #include <string>
 
@@ -63,6 +65,19 @@ inRange(const char* where, const std::string& name, T value, T low, T high)
 {
   if (!(value >= low && value <= high))
     detail::fail(where, name, value, "in [" + detail::text(low) + ", " + detail::text(high) + "]");
+}
+
+/** \brief Requires a cross-validation of `folds` folds over `items` data (tiles, grids) to be
+ * possible: at least 2 data, then 2 <= folds <= items.
+ * \throws InvalidInput for fewer than 2 data (a data problem, not a parameter: `folds = 2;
+ * expected in [2, 0]` said neither); InvalidParameter for folds out of range */
+inline void
+folds(const char* where, int folds, std::size_t items, const char* what)
+{
+  if (items < 2)
+    PCL_TERRAIN_THROW(InvalidInput, "[" << where << "] " << items << " " << what << "; expected at least 2 to "
+                                        << "cross-validate in " << folds << " folds (more frames or smaller tiles)");
+  inRange(where, "folds", folds, 2, static_cast<int>(std::min<std::size_t>(items, 1u << 30)));
 }
 
 } // namespace check

@@ -5,7 +5,9 @@
 #include <pcl_terrain/classification/evaluation.h>
 #include <pcl_terrain/features/image_cell_features.h>
 #include <pcl_terrain/io/cloud_reader.h>
+#include <pcl_terrain/io/input_limits.h>
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <string>
@@ -35,6 +37,9 @@ struct TrainingDataOptions {
    * shared by all inputs, so that cross-validation folds are spatially disjoint; 0 (default):
    * one group per grid. Image samples are always one group per image. */
   float tile_size_m{0.0f};
+  /** \brief Images with more pixels are refused before they are decoded (a 1 MB PNG can
+   * declare 20000 x 20000 pixels); default 64 Mpx. */
+  std::uint64_t max_image_pixels{default_max_image_pixels};
 };
 
 /** \brief Called once per input: its path, and the error message if it failed (then skipped). */
@@ -62,8 +67,11 @@ loadTrainingData(const std::vector<std::string>& inputs,
 
 /** \brief Reads an image by content (PNG, JPEG, TIFF… whatever the extension says), 8 bits per
  * channel (16-bit scaled down), keeping an alpha channel.
- * \throws IoError if it cannot be opened or decoded \ingroup io */
+ * \param[in] path the image file
+ * \param[in] max_pixels larger images are refused: PNG and JPEG by their header, before decoding
+ * \throws IoError if it cannot be opened or decoded; InvalidInput if it has more than max_pixels
+ * \ingroup io */
 cv::Mat
-readImage(const std::string& path);
+readImage(const std::string& path, std::uint64_t max_pixels = default_max_image_pixels);
 
 } // namespace pcl_terrain::io
