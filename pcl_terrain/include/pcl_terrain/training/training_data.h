@@ -6,7 +6,9 @@
 #include <pcl_terrain/features/image_cell_features.h>
 #include <pcl_terrain/features/lidar_cell_features.h>
 #include <pcl_terrain/io/cloud_reader.h>
+#include <pcl_terrain/io/input_limits.h>
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <string>
@@ -33,6 +35,9 @@ struct TrainingDataOptions {
    * shared by all inputs, so that cross-validation folds are spatially disjoint; 0 (default):
    * one group per grid. Image samples are always one group per image. */
   float tile_size_m{0.0f};
+  /** \brief Images with more pixels are refused before they are decoded (a 1 MB PNG can
+   * declare 20000 x 20000 pixels); default 64 Mpx. */
+  std::uint64_t max_image_pixels{io::default_max_image_pixels};
 };
 
 /** \brief Progress of loadTrainingData(): called once per input with its path and its sample
