@@ -34,8 +34,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr double rad_to_deg = 180.0 / M_PI;
-
 struct CalibrateOptions {
   std::vector<std::string> inputs;
   std::vector<std::pair<std::string, std::string>> pairs;
@@ -154,20 +152,16 @@ transformJson(const Eigen::Isometry3d& transform)
   return {{"translation", {t.x(), t.y(), t.z()}}, {"rotation_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
 }
 
-/** The camera's pose in the LiDAR frame with the camera's body axes (x along the optical axis,
- * y left, z up, as the LiDAR's), so that a camera looking the LiDAR's way has roll = pitch = yaw = 0. */
+/** The camera's mounting in the LiDAR frame (cameraMounting()). */
 json
 cameraInLidarJson(const Eigen::Isometry3d& camera_T_lidar)
 {
-  Eigen::Matrix3d optical_R_body;
-  optical_R_body << 0, -1, 0, 0, 0, -1, 1, 0, 0;
-  const Eigen::Isometry3d lidar_T_camera = camera_T_lidar.inverse();
-  const Eigen::Matrix3d r = lidar_T_camera.linear() * optical_R_body;
-  const Eigen::Vector3d t = lidar_T_camera.translation();
+  const CameraMounting mounting = cameraMounting(camera_T_lidar);
+  const Eigen::Vector3d& t = mounting.translation_m;
   return {{"translation_m", {t.x(), t.y(), t.z()}},
-          {"roll_deg", std::atan2(r(2, 1), r(2, 2)) * rad_to_deg},
-          {"pitch_deg", std::asin(std::clamp(-r(2, 0), -1.0, 1.0)) * rad_to_deg},
-          {"yaw_deg", std::atan2(r(1, 0), r(0, 0)) * rad_to_deg}};
+          {"roll_deg", mounting.roll_deg},
+          {"pitch_deg", mounting.pitch_deg},
+          {"yaw_deg", mounting.yaw_deg}};
 }
 
 json
@@ -175,12 +169,6 @@ intrinsicsJson(const CameraModel& camera)
 {
   return {{"width", camera.width}, {"height", camera.height}, {"fx", camera.fx}, {"fy", camera.fy},
           {"cx", camera.cx},       {"cy", camera.cy},         {"distortion", camera.distortion}};
-}
-
-double
-rotationErrorDeg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b)
-{
-  return Eigen::AngleAxisd(a.linear() * b.linear().transpose()).angle() * rad_to_deg;
 }
 
 void

@@ -117,4 +117,50 @@ TEST(FitPlane, RecoversAnAnalyticPlane)
   EXPECT_THROW(pcl_terrain::fitPlane({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}), pcl_terrain::InvalidInput);
 }
 
+/** camera_T_lidar of a camera at `position` whose body axes are turned by lidar_R_body. */
+Eigen::Isometry3d
+mountedCamera(const Eigen::Matrix3d& lidar_R_body, const Eigen::Vector3d& position)
+{
+  Eigen::Matrix3d optical_R_body; // body x forward = optical z, body y left = −optical x, body z up = −optical y
+  optical_R_body << 0, -1, 0, 0, 0, -1, 1, 0, 0;
+  Eigen::Isometry3d lidar_T_camera = Eigen::Isometry3d::Identity();
+  lidar_T_camera.linear() = lidar_R_body * optical_R_body.transpose();
+  lidar_T_camera.translation() = position;
+  return lidar_T_camera.inverse();
+}
+
+TEST(CameraMounting, ForwardLookingCameraHasZeroAnglesAndItsPosition)
+{
+  const auto mounting = pcl_terrain::cameraMounting(mountedCamera(Eigen::Matrix3d::Identity(), {0.1, 0.2, 0.3}));
+  EXPECT_TRUE(mounting.translation_m.isApprox(Eigen::Vector3d(0.1, 0.2, 0.3), 1e-12));
+  EXPECT_NEAR(mounting.roll_deg, 0.0, 1e-9);
+  EXPECT_NEAR(mounting.pitch_deg, 0.0, 1e-9);
+  EXPECT_NEAR(mounting.yaw_deg, 0.0, 1e-9);
+}
+
+TEST(CameraMounting, TiltsAndTurnsComeBackAsTheirAngles)
+{
+  constexpr double deg = M_PI / 180.0;
+  // Z-Y-X: yaw 30° left, then pitch 10° down, then roll 5°.
+  const Eigen::Matrix3d lidar_R_body = (Eigen::AngleAxisd(30 * deg, Eigen::Vector3d::UnitZ()) *
+                                        Eigen::AngleAxisd(10 * deg, Eigen::Vector3d::UnitY()) *
+                                        Eigen::AngleAxisd(5 * deg, Eigen::Vector3d::UnitX()))
+                                           .toRotationMatrix();
+  const auto mounting = pcl_terrain::cameraMounting(mountedCamera(lidar_R_body, Eigen::Vector3d::Zero()));
+  EXPECT_NEAR(mounting.yaw_deg, 30.0, 1e-9);
+  EXPECT_NEAR(mounting.pitch_deg, 10.0, 1e-9);
+  EXPECT_NEAR(mounting.roll_deg, 5.0, 1e-9);
+  // A positive pitch looks down: the optical axis has a negative z in the LiDAR frame.
+  EXPECT_LT((lidar_R_body * Eigen::Vector3d::UnitX()).z(), 0.0);
+}
+
+TEST(RotationError, IsTheAngleBetweenTheOrientations)
+{
+  Eigen::Isometry3d a = Eigen::Isometry3d::Identity(), b = Eigen::Isometry3d::Identity();
+  a.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 2).normalized()).toRotationMatrix();
+  b.translation() = Eigen::Vector3d(5, 0, 0); // translation does not count
+  EXPECT_NEAR(pcl_terrain::rotationErrorDeg(a, b), 0.3 * 180.0 / M_PI, 1e-9);
+  EXPECT_NEAR(pcl_terrain::rotationErrorDeg(a, a), 0.0, 1e-9);
+}
+
 } // namespace

@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
 
 namespace pcl_terrain {
@@ -132,6 +133,28 @@ calibrateLidarCamera(const std::vector<BoardObservation>& observations, int max_
   result.rms_point_to_plane_m = std::sqrt(sum / static_cast<double>(count));
   result.camera_T_lidar = t;
   return result;
+}
+
+CameraMounting
+cameraMounting(const Eigen::Isometry3d& camera_T_lidar)
+{
+  constexpr double rad_to_deg = 180.0 / M_PI;
+  Eigen::Matrix3d optical_R_body;
+  optical_R_body << 0, -1, 0, 0, 0, -1, 1, 0, 0;
+  const Eigen::Isometry3d lidar_T_camera = camera_T_lidar.inverse();
+  const Eigen::Matrix3d r = lidar_T_camera.linear() * optical_R_body;
+  CameraMounting mounting;
+  mounting.translation_m = lidar_T_camera.translation();
+  mounting.roll_deg = std::atan2(r(2, 1), r(2, 2)) * rad_to_deg;
+  mounting.pitch_deg = std::asin(std::clamp(-r(2, 0), -1.0, 1.0)) * rad_to_deg;
+  mounting.yaw_deg = std::atan2(r(1, 0), r(0, 0)) * rad_to_deg;
+  return mounting;
+}
+
+double
+rotationErrorDeg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b)
+{
+  return Eigen::AngleAxisd(a.linear() * b.linear().transpose()).angle() * 180.0 / M_PI;
 }
 
 } // namespace pcl_terrain

@@ -32,6 +32,26 @@ struct ExtrinsicCalibration {
   double normal_spread_deg{0.0};
 };
 
+/** \brief Where the camera sits in the LiDAR frame, as a person reads a mounting: position and
+ * roll, pitch, yaw of the camera's body axes (x along the optical axis, y left, z up, as the
+ * LiDAR's), so that a camera looking the LiDAR's way has roll = pitch = yaw = 0.
+ * \ingroup calibration */
+struct CameraMounting {
+  Eigen::Vector3d translation_m{Eigen::Vector3d::Zero()}; ///< camera origin in the LiDAR frame, metres
+  double roll_deg{0.0};                                   ///< about the body x axis (optical axis)
+  double pitch_deg{0.0};                                  ///< about body y (positive: looking down)
+  double yaw_deg{0.0};                                    ///< about body z (positive: looking left)
+};
+
+/** \brief The mounting (CameraMounting) of a camera_T_lidar (camera = optical frame: x right,
+ * y down, z forward). Z-Y-X Euler angles of lidar_T_camera · optical_R_body. \ingroup calibration */
+CameraMounting
+cameraMounting(const Eigen::Isometry3d& camera_T_lidar);
+
+/** \brief Angle of the rotation between two poses' orientations, degrees (0 to 180). \ingroup calibration */
+double
+rotationErrorDeg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
+
 /** \brief Least-squares plane through points (smallest eigenvector of their covariance), oriented so
  * that d ≥ 0. \throws InvalidInput for fewer than 3 points or collinear points \ingroup calibration */
 Plane3d
