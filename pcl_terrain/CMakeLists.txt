@@ -38,6 +38,7 @@ install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "visu
 if(PCL_TERRAIN_WITH_VISUALIZATION)
   # Rendering lives in its own target so that grid users do not pull in OpenCV's codecs or VTK.
   file(GLOB_RECURSE PCL_TERRAIN_VIS_SOURCES CONFIGURE_DEPENDS src/visualization/*.cpp)
+  list(FILTER PCL_TERRAIN_VIS_SOURCES EXCLUDE REGEX "/src/visualization/vtk/")
   add_library(pcl_terrain_visualization ${PCL_TERRAIN_VIS_SOURCES})
   add_library(pcl_terrain::pcl_terrain_visualization ALIAS pcl_terrain_visualization)
   target_link_libraries(pcl_terrain_visualization PUBLIC pcl_terrain opencv_core PRIVATE opencv_imgproc opencv_imgcodecs)
@@ -48,4 +49,21 @@ if(PCL_TERRAIN_WITH_VISUALIZATION)
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(DIRECTORY include/pcl_terrain/visualization DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pcl_terrain)
+
+  # The off-screen VTK scene renderer (src/visualization/vtk/), again a target of its own: the
+  # grid images above need no VTK. VTK stays private (no VTK type in its headers).
+  find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersSources RenderingCore
+               RenderingOpenGL2 RenderingFreeType)
+  file(GLOB PCL_TERRAIN_VIEWER_SOURCES CONFIGURE_DEPENDS src/visualization/vtk/*.cpp)
+  add_library(pcl_terrain_viewer ${PCL_TERRAIN_VIEWER_SOURCES})
+  add_library(pcl_terrain::pcl_terrain_viewer ALIAS pcl_terrain_viewer)
+  target_link_libraries(pcl_terrain_viewer PUBLIC pcl_terrain_visualization
+    PRIVATE opencv_imgproc VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::RenderingCore
+            VTK::RenderingOpenGL2 VTK::RenderingFreeType)
+  pcl_terrain_set_warnings(pcl_terrain_viewer)
+  set_target_properties(pcl_terrain_viewer PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  install(TARGETS pcl_terrain_viewer EXPORT pcl_terrainTargets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

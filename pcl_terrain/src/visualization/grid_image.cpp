@@ -92,6 +92,16 @@ drawGrid(const TerrainGrid& grid,
   return image;
 }
 
+std::string
+metres(float value)
+{
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(2) << value << " m";
+  return text.str();
+}
+
+} // namespace
+
 cv::Scalar
 heightColour(float height, const GridImageOptions& options)
 {
@@ -108,16 +118,6 @@ heightColour(float height, const GridImageOptions& options)
   const auto pixel = jet.at<cv::Vec3b>(0, static_cast<int>(std::lround(t * 255.0f)));
   return {static_cast<double>(pixel[0]), static_cast<double>(pixel[1]), static_cast<double>(pixel[2])};
 }
-
-std::string
-metres(float value)
-{
-  std::ostringstream text;
-  text << std::fixed << std::setprecision(2) << value << " m";
-  return text.str();
-}
-
-} // namespace
 
 cv::Mat
 height(const TerrainGrid& grid, const GridImageOptions& options)

@@ -27,6 +27,11 @@ struct GridImageOptions {
  */
 namespace grid_image {
 
+/** \brief The colour of a height on the ramp of height(): OpenCV's jet colour map from
+ * options.height_min (blue) to options.height_max (red), clamped; BGR. */
+cv::Scalar
+heightColour(float height, const GridImageOptions& options);
+
 /** \brief Cells coloured by height above ground (blue low … red high). */
 cv::Mat
 height(const TerrainGrid& grid, const GridImageOptions& options = {});

@@ -1,0 +1,199 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <pcl_terrain/common/terrain_classes.h>
+#include <pcl_terrain/grid/terrain_grid.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <opencv2/core/mat.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pcl_terrain {
+
+namespace io {
+struct TerrainRaster;
+}
+namespace simulation {
+struct World;
+}
+
+/** \brief Where SceneRenderer's virtual camera looks from.
+ * \ingroup visualization
+ */
+enum class Viewpoint {
+  follow,   ///< behind and above the robot, looking ahead along its heading (perspective)
+  top_down, ///< straight down, the robot's heading pointing up in the image (orthographic)
+  sensor    ///< from the LiDAR, along its x axis (perspective)
+};
+
+/** \brief The viewpoint called `follow`, `top` or `sensor`.
+ * \throws InvalidParameter for any other name */
+Viewpoint
+viewpointFromName(const std::string& name);
+
+/** \brief One coloured square and its text in a scene's legend. */
+struct LegendEntry {
+  std::string text;
+  Rgb colour;
+};
+
+/** \brief Points with one colour each, world frame, metres. */
+struct ScenePoints {
+  std::vector<Eigen::Vector3f> positions;
+  std::vector<Rgb> colours; ///< one per position
+};
+
+/** \brief A terrain grid placed in the world: every non-empty cell a quad on the ground plane
+ * in its class colour, obstacle cells raised to their height in the obstacle colour. */
+struct SceneGrid {
+  TerrainGrid grid;
+  Eigen::Isometry3f world_T_ground{Eigen::Isometry3f::Identity()}; ///< the grid's ground frame in the world
+  /** \brief Class index per cell into Scene::class_names (no_class: the unclassified grey);
+   * empty: every non-obstacle cell unclassified. */
+  std::vector<int> cell_classes;
+};
+
+/** \brief A terrain map as plain values: a class raster and an elevation raster over the world's
+ * x-y plane, drawn as a surface at the elevation textured with the class colours.
+ * \details Cell (row, col) covers x ∈ [x0 + col·r, x0 + (col+1)·r) and
+ * y ∈ [y1 − (row+1)·r, y1 − row·r) with (x0, y0) = origin_m, y1 = y0 + rows·r: row 0 is the
+ * northmost row, as in io::TerrainRaster and the map PNGs.
+ */
+struct SceneMap {
+  Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> classes; ///< index into Scene::class_names, or no_class
+  /** \brief Ground height per cell, metres, NaN = no data (drawn at z = 0); empty = flat. */
+  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> elevation_m;
+  double resolution_m{0.2};           ///< cell side r, metres
+  Eigen::Vector2d origin_m{0.0, 0.0}; ///< world (x, y) of the lower-left (south-west) corner
+};
+
+/** \brief An upright oriented box with its class, world frame. */
+struct SceneBox {
+  Eigen::Vector3f centre{0.0f, 0.0f, 0.0f}; ///< box centre, metres
+  Eigen::Vector3f size{1.0f, 1.0f, 1.0f};   ///< length (along yaw), width, height, metres
+  float yaw_rad{0.0f};                      ///< heading of the length axis, radians
+  std::string label;                        ///< drawn above the box, e.g. its object class
+  Rgb colour{{220, 30, 30}};                ///< edges and label
+};
+
+/** \brief Monte Carlo localization as seen: particles and the estimated and true robot pose,
+ * each pose (x, y, yaw) in metres and radians on the world's ground plane. */
+struct SceneLocalization {
+  std::vector<Eigen::Vector3d> particles;
+  std::optional<Eigen::Vector3d> estimate;
+  std::optional<Eigen::Vector3d> truth;
+};
+
+/** \brief Colours of the localization layer. */
+inline constexpr Rgb particle_colour{{255, 255, 255}};
+inline constexpr Rgb estimated_pose_colour{{0, 230, 230}};
+inline constexpr Rgb true_pose_colour{{255, 0, 255}};
+/** \brief Colour of grid cells and map cells without a class. */
+inline constexpr Rgb unclassified_colour{{150, 150, 150}};
+
+/** \brief Everything SceneRenderer draws in one view; every part is optional.
+ * \details Positions are in one world frame (x east or forward, z up, metres). For a single
+ * cloud without poses the grid's ground frame serves as the world.
+ * \ingroup visualization
+ */
+struct Scene {
+  std::vector<std::string> class_names; ///< terrain classes of the grid's and the map's indices
+  ScenePoints cloud;                    ///< empty: no cloud
+  std::optional<SceneGrid> grid;
+  /** \brief Shared, because a drive's map is the same for every frame: the renderer keeps the
+   * surface built for the last map it was given and rebuilds it only for another one. */
+  std::shared_ptr<const SceneMap> map;
+  std::vector<SceneBox> boxes;
+  SceneLocalization localization;
+  /** \brief The robot frame (on the ground, x forward, z up) that `follow` and `top_down` frame. */
+  Eigen::Isometry3d world_T_robot{Eigen::Isometry3d::Identity()};
+  /** \brief The LiDAR frame that the `sensor` view looks from. */
+  Eigen::Isometry3d world_T_sensor{Eigen::Isometry3d::Identity()};
+  std::string title;               ///< the title line, e.g. frame, time, rates
+  std::vector<LegendEntry> legend; ///< drawn top left under the title, in order
+  /** \brief A BGR image placed right of the view, e.g. grid_image::cameraOverlay(); empty: none. */
+  cv::Mat camera_panel;
+};
+
+/** \brief Builders of scene layers from the library's values.
+ * \ingroup visualization
+ */
+namespace scene {
+
+/** \brief The finite points of a cloud, coloured by class (classColour()), no_class grey.
+ * \param[in] cloud sensor frame
+ * \param[in] world_T_sensor where the sensor is in the scene's world
+ * \param[in] labels class index per point into class_names, or no_class
+ * \throws InvalidParameter if labels are not one per point or an index is out of range
+ */
+ScenePoints
+cloudByClass(const pcl::PointCloud<pcl::PointXYZI>& cloud,
+             const Eigen::Isometry3f& world_T_sensor,
+             const std::vector<int>& labels,
+             const std::vector<std::string>& class_names);
+
+/** \brief The finite points of a cloud coloured by world height on the ramp of
+ * grid_image::height() from height_min (blue) to height_max (red), metres. */
+ScenePoints
+cloudByHeight(const pcl::PointCloud<pcl::PointXYZI>& cloud,
+              const Eigen::Isometry3f& world_T_sensor,
+              float height_min,
+              float height_max);
+
+/** \brief Colours of cloudByStatus(). */
+inline constexpr Rgb kept_point_colour{{235, 235, 235}};
+inline constexpr Rgb outlier_point_colour{{255, 140, 0}};
+inline constexpr Rgb invalid_point_colour{{170, 80, 255}};
+
+/** \brief The points of a raw frame coloured by what the filters of §4.3.1 did with them: kept,
+ * removed as radius outlier, or an invalid return (drawn where the sensor reported it, if finite).
+ * \param[in] raw the frame as read
+ * \param[in] valid raw with invalid returns set to NaN (LidarGridFrame::valid), same size
+ * \param[in] kept indices of the points that survived both filters
+ * \throws InvalidParameter if valid's size differs from raw's or an index is out of range
+ */
+ScenePoints
+cloudByStatus(const pcl::PointCloud<pcl::PointXYZI>& raw,
+              const pcl::PointCloud<pcl::PointXYZI>& valid,
+              const pcl::Indices& kept,
+              const Eigen::Isometry3f& world_T_sensor);
+
+/** \brief Legend of the classes (classColour()), in index order. */
+std::vector<LegendEntry>
+classLegend(const std::vector<std::string>& class_names);
+
+/** \brief Legend of cloudByStatus(). */
+std::vector<LegendEntry>
+statusLegend();
+
+/** \brief Legend of cloudByHeight(): the two ends and the middle of the ramp. */
+std::vector<LegendEntry>
+heightLegend(float height_min, float height_max);
+
+/** \brief Legend of the localization layer: those of particles, estimate, truth that `localization` has. */
+std::vector<LegendEntry>
+localizationLegend(const SceneLocalization& localization);
+
+/** \brief A drive's true terrain map (io::TerrainRaster) as a scene map, with the elevation of
+ * the drive's world (simulation::World::groundHeight() at each cell centre) when `world` is given.
+ * \details The raster's classes must be those of the scene (they are the drive's classes).
+ * \todo An adapter from the mapping module's TerrainMap once it is in main. */
+SceneMap
+mapFromRaster(const io::TerrainRaster& raster, const simulation::World* world = nullptr);
+
+/** \brief The obstacles of a simulated world as boxes labelled with their object class; a
+ * cylinder becomes its bounding box. Colours: classColour() of the object class and its index. */
+std::vector<SceneBox>
+boxesFromWorld(const simulation::World& world);
+
+} // namespace scene
+} // namespace pcl_terrain

@@ -1,0 +1,216 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/io/drive.h>
+#include <pcl_terrain/simulation/world.h>
+#include <pcl_terrain/visualization/grid_image.h>
+#include <pcl_terrain/visualization/scene.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace pcl_terrain {
+
+Viewpoint
+viewpointFromName(const std::string& name)
+{
+  if (name == "follow")
+    return Viewpoint::follow;
+  if (name == "top")
+    return Viewpoint::top_down;
+  if (name == "sensor")
+    return Viewpoint::sensor;
+  PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::viewpointFromName] viewpoint = '" << name
+                                          << "'; expected follow, top or sensor");
+}
+
+namespace scene {
+
+namespace {
+
+Rgb
+rgbOf(const cv::Scalar& bgr)
+{
+  return {static_cast<std::uint8_t>(bgr[2]), static_cast<std::uint8_t>(bgr[1]), static_cast<std::uint8_t>(bgr[0])};
+}
+
+GridImageOptions
+rampOptions(float height_min, float height_max)
+{
+  GridImageOptions options;
+  options.height_min = height_min;
+  options.height_max = height_max;
+  return options;
+}
+
+std::string
+metres(float value)
+{
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(2) << value << " m";
+  return text.str();
+}
+
+bool
+finite(const pcl::PointXYZI& p)
+{
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
+
+} // namespace
+
+ScenePoints
+cloudByClass(const pcl::PointCloud<pcl::PointXYZI>& cloud,
+             const Eigen::Isometry3f& world_T_sensor,
+             const std::vector<int>& labels,
+             const std::vector<std::string>& class_names)
+{
+  constexpr const char* where = "pcl_terrain::scene::cloudByClass";
+  if (labels.size() != cloud.size())
+    PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] " << labels.size() << " labels for a cloud of "
+                                            << cloud.size() << " points; expected one per point");
+  ScenePoints points;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const int c = labels[i];
+    if (c != no_class && (c < 0 || c >= static_cast<int>(class_names.size())))
+      PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] point " << i << " has class " << c << "; expected 0 … "
+                                              << static_cast<int>(class_names.size()) - 1 << " or no_class");
+    if (!finite(cloud[i]))
+      continue;
+    points.positions.push_back(world_T_sensor * cloud[i].getVector3fMap());
+    points.colours.push_back(c == no_class ? unclassified_colour
+                                           : classColour(class_names[static_cast<std::size_t>(c)], c));
+  }
+  return points;
+}
+
+ScenePoints
+cloudByHeight(const pcl::PointCloud<pcl::PointXYZI>& cloud,
+              const Eigen::Isometry3f& world_T_sensor,
+              float height_min,
+              float height_max)
+{
+  const GridImageOptions ramp = rampOptions(height_min, height_max);
+  ScenePoints points;
+  for (const auto& p : cloud) {
+    if (!finite(p))
+      continue;
+    points.positions.push_back(world_T_sensor * p.getVector3fMap());
+    points.colours.push_back(rgbOf(grid_image::heightColour(points.positions.back().z(), ramp)));
+  }
+  return points;
+}
+
+ScenePoints
+cloudByStatus(const pcl::PointCloud<pcl::PointXYZI>& raw,
+              const pcl::PointCloud<pcl::PointXYZI>& valid,
+              const pcl::Indices& kept,
+              const Eigen::Isometry3f& world_T_sensor)
+{
+  constexpr const char* where = "pcl_terrain::scene::cloudByStatus";
+  if (valid.size() != raw.size())
+    PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] the valid cloud has " << valid.size()
+                                            << " points, the raw one " << raw.size() << "; expected the same");
+  std::vector<bool> is_kept(raw.size(), false);
+  for (const auto index : kept) {
+    if (index < 0 || static_cast<std::size_t>(index) >= raw.size())
+      PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] kept index " << index << " outside the cloud of "
+                                              << raw.size() << " points");
+    is_kept[static_cast<std::size_t>(index)] = true;
+  }
+  ScenePoints points;
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    if (!finite(raw[i]))
+      continue;
+    points.positions.push_back(world_T_sensor * raw[i].getVector3fMap());
+    points.colours.push_back(is_kept[i] ? kept_point_colour : finite(valid[i]) ? outlier_point_colour
+                                                                               : invalid_point_colour);
+  }
+  return points;
+}
+
+std::vector<LegendEntry>
+classLegend(const std::vector<std::string>& class_names)
+{
+  std::vector<LegendEntry> legend;
+  for (std::size_t i = 0; i < class_names.size(); ++i)
+    legend.push_back({class_names[i], classColour(class_names[i], static_cast<int>(i))});
+  return legend;
+}
+
+std::vector<LegendEntry>
+statusLegend()
+{
+  return {{"kept", kept_point_colour}, {"radius outlier", outlier_point_colour}, {"invalid return", invalid_point_colour}};
+}
+
+std::vector<LegendEntry>
+heightLegend(float height_min, float height_max)
+{
+  const GridImageOptions ramp = rampOptions(height_min, height_max);
+  const float middle = 0.5f * (height_min + height_max);
+  return {{"<= " + metres(height_min), rgbOf(grid_image::heightColour(height_min, ramp))},
+          {metres(middle), rgbOf(grid_image::heightColour(middle, ramp))},
+          {">= " + metres(height_max), rgbOf(grid_image::heightColour(height_max, ramp))}};
+}
+
+std::vector<LegendEntry>
+localizationLegend(const SceneLocalization& localization)
+{
+  std::vector<LegendEntry> legend;
+  if (!localization.particles.empty())
+    legend.push_back({"particles", particle_colour});
+  if (localization.estimate)
+    legend.push_back({"estimated pose", estimated_pose_colour});
+  if (localization.truth)
+    legend.push_back({"true pose", true_pose_colour});
+  return legend;
+}
+
+SceneMap
+mapFromRaster(const io::TerrainRaster& raster, const simulation::World* world)
+{
+  SceneMap map;
+  map.resolution_m = raster.resolution_m;
+  map.origin_m = raster.origin_m;
+  const int rows = raster.classes.rows, cols = raster.classes.cols;
+  map.classes.resize(rows, cols);
+  if (world != nullptr)
+    map.elevation_m.resize(rows, cols);
+  for (int row = 0; row < rows; ++row)
+    for (int col = 0; col < cols; ++col) {
+      const std::uint8_t label = raster.classes.at<std::uint8_t>(row, col);
+      map.classes(row, col) = label == io::drive_no_label ? no_class : label;
+      if (world != nullptr) {
+        const double x = map.origin_m.x() + (col + 0.5) * map.resolution_m;
+        const double y = map.origin_m.y() + (rows - row - 0.5) * map.resolution_m;
+        map.elevation_m(row, col) = world->groundHeight(static_cast<float>(x), static_cast<float>(y));
+      }
+    }
+  return map;
+}
+
+std::vector<SceneBox>
+boxesFromWorld(const simulation::World& world)
+{
+  std::vector<SceneBox> boxes;
+  for (std::size_t i = 0; i < world.obstacles.size(); ++i) {
+    const simulation::Obstacle& obstacle = world.obstacles[i];
+    SceneBox box;
+    const bool cylinder = obstacle.shape == simulation::Shape::cylinder;
+    const float length = cylinder ? 2.0f * obstacle.size.x() : obstacle.size.x();
+    const float width = cylinder ? 2.0f * obstacle.size.x() : obstacle.size.y();
+    box.size = {length, width, obstacle.z_max_m - obstacle.z_min_m};
+    box.centre = {obstacle.centre.x(), obstacle.centre.y(), 0.5f * (obstacle.z_min_m + obstacle.z_max_m)};
+    box.yaw_rad = cylinder ? 0.0f : obstacle.yaw_rad;
+    box.label = obstacle.object_class;
+    const int object_class = world.objectClassOf(static_cast<int>(i));
+    box.colour = classColour(obstacle.object_class, object_class);
+    boxes.push_back(box);
+  }
+  return boxes;
+}
+
+} // namespace scene
+} // namespace pcl_terrain
