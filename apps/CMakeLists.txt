@@ -2,14 +2,15 @@
 # SPDX-License-Identifier: BSD-3-Clause
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS videoio) # `view --video`
 
 # One executable, `pcl_terrain`, git-style: each subcommand is a source file in pcl_terrain/ that
 # registers itself, so adding a command touches no other file.
 file(GLOB PCL_TERRAIN_TOOL_SOURCES CONFIGURE_DEPENDS pcl_terrain/*.cpp)
 add_executable(pcl_terrain_tool ${PCL_TERRAIN_TOOL_SOURCES})
 set_target_properties(pcl_terrain_tool PROPERTIES OUTPUT_NAME pcl_terrain)
-target_link_libraries(pcl_terrain_tool PRIVATE pcl_terrain pcl_terrain_visualization pcl_io
-                      CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(pcl_terrain_tool PRIVATE pcl_terrain pcl_terrain_visualization pcl_terrain_viewer pcl_io
+                      opencv_videoio CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET pcl_terrain_grabber)
   target_link_libraries(pcl_terrain_tool PRIVATE pcl_terrain_grabber)
 endif()

@@ -214,6 +214,38 @@ TEST_F(SceneRendererTest, TopDownMapShowsRowZeroNorthAndEachCellsClass)
     }
 }
 
+TEST_F(SceneRendererTest, TopDownMapKeepsEveryCellsClassWhenItsMeshIsCoarser)
+{
+  // 1000 × 500 cells of 5 mm: the mesh spans 4 × 4 cells per quad, the texture one texel per cell.
+  // Stripes of 20 cells (10 cm) across x alternate between grass and tiles, one cell of gravel
+  // marks x ∈ [2.5, 2.505), y ∈ [0.5, 0.505).
+  auto map = std::make_shared<pcl_terrain::SceneMap>();
+  map->resolution_m = 0.005;
+  map->origin_m = {0.0, -1.25};
+  map->classes.resize(500, 1000);
+  for (int row = 0; row < 500; ++row)
+    for (int col = 0; col < 1000; ++col)
+      map->classes(row, col) = (col / 20) % 2 == 0 ? 2 : 4;
+  const int gravel_row = 500 - 1 - static_cast<int>((0.5 + 1.25) / 0.005 + 0.5);
+  map->classes(gravel_row, 500) = 3;
+  Scene scene;
+  scene.class_names = classes;
+  scene.map = map;
+  SceneRendererParameters parameters = renderer_->parameters();
+  parameters.top_down_half_height_m = 0.05; // 4000 pixels per metre: a cell is 20 pixels
+  parameters.look_ahead_m = 2.5025;
+  parameters.width = 64;
+  parameters.height = 64;
+  SceneRenderer renderer(parameters);
+  scene.world_T_robot = Eigen::Translation3d(0.0, 0.5025, 0.0) * Eigen::Isometry3d::Identity();
+  const cv::Mat image = renderer.render(scene, Viewpoint::top_down);
+  // The gravel cell fills the 20 × 20 pixels around the centre; its neighbours along x lie in the
+  // same tiles stripe (columns 500–519), the stripe before (480–499) is grass.
+  EXPECT_TRUE(near(pixel(image, 32, 32), pcl_terrain::classColour("gravel", 3)));
+  EXPECT_TRUE(near(pixel(image, 32, 32 - 20), pcl_terrain::classColour("tiles", 4)));
+  EXPECT_TRUE(near(pixel(image, 32, 32 + 20), pcl_terrain::classColour("grass", 2)));
+}
+
 TEST_F(SceneRendererTest, MapElevationRaisesTheSurfaceInTheSensorView)
 {
   // A flat grass map with one raised tiles block 4–5 m ahead: seen from 0.5 m above the ground,

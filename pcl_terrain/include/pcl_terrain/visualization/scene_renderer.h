@@ -16,8 +16,8 @@ struct SceneRendererParameters {
   int width{960};                      ///< view width, pixels (>= 64)
   int height{720};                     ///< view height, pixels (>= 64)
   float point_size_px{3.0f};           ///< side of a drawn cloud point, pixels (> 0)
-  double follow_distance_m{6.0};       ///< follow: camera this far behind the robot
-  double follow_height_m{4.0};         ///< follow: and this high above its ground
+  double follow_distance_m{4.0};       ///< follow: camera this far behind the robot
+  double follow_height_m{3.0};         ///< follow: and this high above its ground
   double look_ahead_m{4.0};            ///< follow and top_down: look at this point ahead of the robot (the grid's middle)
   double follow_view_angle_deg{50.0};  ///< follow: vertical field of view, in [1, 179]
   double top_down_half_height_m{5.0};  ///< top_down: half the world height the image shows (> 0)

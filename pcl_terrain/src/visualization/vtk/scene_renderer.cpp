@@ -23,6 +23,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataMapper2D.h>
+#include <vtkProp.h>
 #include <vtkProperty.h>
 #include <vtkProperty2D.h>
 #include <vtkRenderWindow.h>
@@ -34,7 +35,9 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 // The object factories of the OpenGL render window and of text rendering.
 VTK_MODULE_INIT(vtkRenderingOpenGL2);
@@ -46,8 +49,11 @@ namespace {
 
 constexpr const char* where = "pcl_terrain::SceneRenderer";
 constexpr double pi = 3.14159265358979323846;
-// Grid cells float this far above the ground so that a map surface below does not show through.
-constexpr float grid_lift_m = 0.02f;
+// The map surface sinks this far below its elevation, so that grid cells on the same ground show.
+constexpr float map_drop_m = 0.03f;
+// Quads a side of the map's mesh: a 64 m × 44 m drive map at 5 cm would otherwise be 1.1 million
+// quads, seconds per view in Mesa's software renderer.
+constexpr int max_map_mesh_side = 256;
 constexpr int title_font_px = 16;
 constexpr int legend_row_px = 20;
 constexpr int legend_square_px = 14;
@@ -90,8 +96,10 @@ public:
     colours_->InsertNextTypedTuple(colour.data());
   }
 
+  /** \param[in] outlined dark cell outlines, which set the cells apart from a map of the same
+   * colours below (they cost about a fifth of a full-screen view in Mesa's software renderer) */
   vtkSmartPointer<vtkActor>
-  actor() const
+  actor(bool outlined) const
   {
     auto data = make<vtkPolyData>();
     data->SetPoints(points_);
@@ -103,6 +111,8 @@ public:
     mapper->SetColorModeToDirectScalars();
     auto actor = make<vtkActor>();
     actor->SetMapper(mapper);
+    actor->GetProperty()->SetEdgeVisibility(outlined);
+    actor->GetProperty()->SetEdgeColor(0.15, 0.15, 0.15);
     // Faces towards the headlight keep their exact colour (ambient + diffuse = 1), sides darken.
     actor->GetProperty()->SetAmbient(0.35);
     actor->GetProperty()->SetDiffuse(0.65);
@@ -162,7 +172,7 @@ classOrUnclassified(int c, const std::vector<std::string>& class_names)
 }
 
 vtkSmartPointer<vtkActor>
-gridActor(const SceneGrid& layer, const std::vector<std::string>& class_names)
+gridActor(const SceneGrid& layer, const std::vector<std::string>& class_names, bool outlined)
 {
   const TerrainGrid& grid = layer.grid;
   if (!layer.cell_classes.empty() && layer.cell_classes.size() != static_cast<std::size_t>(grid.size()))
@@ -180,7 +190,7 @@ gridActor(const SceneGrid& layer, const std::vector<std::string>& class_names)
     std::array<Eigen::Vector3f, 4> base;
     const auto corners = grid.cellPolygon(cell);
     for (std::size_t i = 0; i < 4; ++i)
-      base[i] = layer.world_T_ground * corners[i] + grid_lift_m * up;
+      base[i] = layer.world_T_ground * corners[i];
     if (!grid.isObstacle(cell)) {
       polygons.add(base, classOrUnclassified(c, class_names));
       continue;
@@ -195,7 +205,7 @@ gridActor(const SceneGrid& layer, const std::vector<std::string>& class_names)
       polygons.add(std::array<Eigen::Vector3f, 4>{base[i], base[j], top[j], top[i]}, obstacle);
     }
   }
-  return polygons.actor();
+  return polygons.actor(outlined);
 }
 
 /** The map as one surface through the cell corners, at the mean elevation of the cells around
@@ -226,12 +236,23 @@ mapActor(const SceneMap& map, const std::vector<std::string>& class_names)
   const auto elevation = [&](int row, int col) {
     return has_elevation ? map.elevation_m(row, col) : 0.0f;
   };
+  // The mesh has at most max_map_mesh_side quads a side, each spanning block × block cells; the
+  // texture keeps one texel per cell, so the classes stay exact and only the relief is coarser.
+  const int block = std::max(1, (std::max(rows, cols) + max_map_mesh_side - 1) / max_map_mesh_side);
+  std::vector<int> corner_rows, corner_cols;
+  for (int r = 0; r < rows; r += block)
+    corner_rows.push_back(r);
+  corner_rows.push_back(rows);
+  for (int c = 0; c < cols; c += block)
+    corner_cols.push_back(c);
+  corner_cols.push_back(cols);
+
   auto points = make<vtkPoints>();
   auto texture_coordinates = make<vtkFloatArray>();
   texture_coordinates->SetNumberOfComponents(2);
   const double x0 = map.origin_m.x(), y1 = map.origin_m.y() + rows * map.resolution_m;
-  for (int corner_row = 0; corner_row <= rows; ++corner_row)
-    for (int corner_col = 0; corner_col <= cols; ++corner_col) {
+  for (const int corner_row : corner_rows)
+    for (const int corner_col : corner_cols) {
       float sum = 0.0f;
       int count = 0;
       for (int row = corner_row - 1; row <= corner_row; ++row)
@@ -241,18 +262,26 @@ mapActor(const SceneMap& map, const std::vector<std::string>& class_names)
             ++count;
           }
       points->InsertNextPoint(x0 + corner_col * map.resolution_m, y1 - corner_row * map.resolution_m,
-                              count > 0 ? sum / static_cast<float>(count) : 0.0f);
+                              (count > 0 ? sum / static_cast<float>(count) : 0.0f) - map_drop_m);
       const float uv[2] = {static_cast<float>(corner_col) / static_cast<float>(std::max(cols, 1)),
                            1.0f - static_cast<float>(corner_row) / static_cast<float>(std::max(rows, 1))};
       texture_coordinates->InsertNextTypedTuple(uv);
     }
+  const auto known = [&](int row, int col) {
+    return map.classes(row, col) != no_class || std::isfinite(elevation(row, col));
+  };
+  const auto stride = static_cast<vtkIdType>(corner_cols.size());
   auto quads = make<vtkCellArray>();
-  for (int row = 0; row < rows; ++row)
-    for (int col = 0; col < cols; ++col) {
-      if (map.classes(row, col) == no_class && !std::isfinite(elevation(row, col)))
-        continue; // nothing known about the cell
-      const vtkIdType top_left = static_cast<vtkIdType>(row) * (cols + 1) + col;
-      const vtkIdType bottom_left = top_left + cols + 1;
+  for (std::size_t k = 0; k + 1 < corner_rows.size(); ++k)
+    for (std::size_t l = 0; l + 1 < corner_cols.size(); ++l) {
+      bool any_known = false;
+      for (int row = corner_rows[k]; row < corner_rows[k + 1] && !any_known; ++row)
+        for (int col = corner_cols[l]; col < corner_cols[l + 1] && !any_known; ++col)
+          any_known = known(row, col);
+      if (!any_known)
+        continue;
+      const vtkIdType top_left = static_cast<vtkIdType>(k) * stride + static_cast<vtkIdType>(l);
+      const vtkIdType bottom_left = top_left + stride;
       const vtkIdType ids[4] = {bottom_left, bottom_left + 1, top_left + 1, top_left};
       quads->InsertNextCell(4, ids);
     }
@@ -276,8 +305,11 @@ mapActor(const SceneMap& map, const std::vector<std::string>& class_names)
   return actor;
 }
 
+/** The props drawn for one frame; removed again before the next (VTK then frees their GPU copies). */
+using FrameProps = std::vector<vtkSmartPointer<vtkProp>>;
+
 void
-addBox(vtkRenderer* renderer, const SceneBox& box)
+addBox(FrameProps& props, const SceneBox& box)
 {
   auto cube = make<vtkCubeSource>();
   cube->SetXLength(box.size.x());
@@ -293,20 +325,44 @@ addBox(vtkRenderer* renderer, const SceneBox& box)
   actor->GetProperty()->SetLineWidth(2.0f);
   actor->GetProperty()->LightingOff();
   setColour(actor->GetProperty(), box.colour);
-  renderer->AddActor(actor);
-  if (box.label.empty())
-    return;
-  auto label = make<vtkBillboardTextActor3D>();
-  label->SetInput(box.label.c_str());
-  label->SetPosition(box.centre.x(), box.centre.y(), box.centre.z() + 0.5 * box.size.z() + 0.15);
-  label->GetTextProperty()->SetFontSize(14);
-  label->GetTextProperty()->SetJustificationToCentered();
-  label->GetTextProperty()->SetColor(box.colour[0] / 255.0, box.colour[1] / 255.0, box.colour[2] / 255.0);
-  renderer->AddActor(label);
+  props.push_back(actor);
 }
 
+/** The boxes' labels, kept in the renderer from frame to frame like the Overlay: label i of one
+ * frame is reused for box i of the next, and its text is rasterized again only if it changed. */
+class BoxLabels {
+public:
+  explicit BoxLabels(vtkRenderer* renderer) : renderer_(renderer) {}
+
+  void
+  update(const std::vector<SceneBox>& boxes)
+  {
+    while (labels_.size() < boxes.size()) {
+      auto label = make<vtkBillboardTextActor3D>();
+      label->GetTextProperty()->SetFontSize(14);
+      label->GetTextProperty()->SetJustificationToCentered();
+      renderer_->AddViewProp(label);
+      labels_.push_back(label);
+    }
+    for (std::size_t i = 0; i < labels_.size(); ++i) {
+      vtkBillboardTextActor3D* label = labels_[i];
+      label->SetVisibility(i < boxes.size() && !boxes[i].label.empty());
+      if (!label->GetVisibility())
+        continue;
+      const SceneBox& box = boxes[i];
+      label->SetInput(box.label.c_str());
+      label->SetPosition(box.centre.x(), box.centre.y(), box.centre.z() + 0.5 * box.size.z() + 0.15);
+      label->GetTextProperty()->SetColor(box.colour[0] / 255.0, box.colour[1] / 255.0, box.colour[2] / 255.0);
+    }
+  }
+
+private:
+  vtkRenderer* renderer_;
+  std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> labels_;
+};
+
 void
-addPose(vtkRenderer* renderer, const Eigen::Vector3d& pose, const Rgb& colour)
+addPose(FrameProps& props, const Eigen::Vector3d& pose, const Rgb& colour)
 {
   auto arrow = make<vtkArrowSource>();
   auto mapper = make<vtkPolyDataMapper>();
@@ -318,61 +374,125 @@ addPose(vtkRenderer* renderer, const Eigen::Vector3d& pose, const Rgb& colour)
   actor->SetScale(1.2);
   actor->GetProperty()->LightingOff();
   setColour(actor->GetProperty(), colour);
-  renderer->AddActor(actor);
+  props.push_back(actor);
 }
 
-vtkSmartPointer<vtkActor2D>
-square(double x, double y, double side, const Rgb& colour, double opacity)
-{
-  auto points = make<vtkPoints>();
-  points->InsertNextPoint(x, y, 0.0);
-  points->InsertNextPoint(x + side, y, 0.0);
-  points->InsertNextPoint(x + side, y + side, 0.0);
-  points->InsertNextPoint(x, y + side, 0.0);
-  auto polygon = make<vtkCellArray>();
-  const vtkIdType ids[4] = {0, 1, 2, 3};
-  polygon->InsertNextCell(4, ids);
-  auto data = make<vtkPolyData>();
-  data->SetPoints(points);
-  data->SetPolys(polygon);
-  auto mapper = make<vtkPolyDataMapper2D>();
-  mapper->SetInputData(data);
-  auto actor = make<vtkActor2D>();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(colour[0] / 255.0, colour[1] / 255.0, colour[2] / 255.0);
-  actor->GetProperty()->SetOpacity(opacity);
-  return actor;
-}
+/** A filled rectangle in pixels, unlit, in exactly its colour. */
+class Rectangle2D {
+public:
+  Rectangle2D(const Rgb& colour, double opacity)
+  {
+    corners_->SetNumberOfPoints(4);
+    auto polygon = make<vtkCellArray>();
+    const vtkIdType ids[4] = {0, 1, 2, 3};
+    polygon->InsertNextCell(4, ids);
+    auto data = make<vtkPolyData>();
+    data->SetPoints(corners_);
+    data->SetPolys(polygon);
+    auto mapper = make<vtkPolyDataMapper2D>();
+    mapper->SetInputData(data);
+    actor_->SetMapper(mapper);
+    setColour(colour);
+    actor_->GetProperty()->SetOpacity(opacity);
+  }
+
+  void
+  place(double x, double y, double width, double height)
+  {
+    corners_->SetPoint(0, x, y, 0.0);
+    corners_->SetPoint(1, x + width, y, 0.0);
+    corners_->SetPoint(2, x + width, y + height, 0.0);
+    corners_->SetPoint(3, x, y + height, 0.0);
+    corners_->Modified();
+  }
+
+  void
+  setColour(const Rgb& colour)
+  {
+    actor_->GetProperty()->SetColor(colour[0] / 255.0, colour[1] / 255.0, colour[2] / 255.0);
+  }
+
+  vtkActor2D*
+  actor() const
+  {
+    return actor_;
+  }
+
+private:
+  vtkSmartPointer<vtkPoints> corners_{make<vtkPoints>()};
+  vtkSmartPointer<vtkActor2D> actor_{make<vtkActor2D>()};
+};
 
 vtkSmartPointer<vtkTextActor>
-text(const std::string& content, double x, double y, int font_px)
+textActor(int font_px)
 {
   auto actor = make<vtkTextActor>();
-  actor->SetInput(content.c_str());
-  actor->SetDisplayPosition(static_cast<int>(x), static_cast<int>(y));
   actor->GetTextProperty()->SetFontSize(font_px);
   actor->GetTextProperty()->SetColor(0.92, 0.92, 0.92);
   return actor;
 }
 
-/** The title line at the top and the legend below it, on a darkened band so that both stay
- * readable over the scene; the legend squares are opaque, in exactly the entries' colours. */
 void
-addOverlay(vtkRenderer* renderer, const Scene& scene, int width, int height)
+setText(vtkTextActor* actor, const std::string& content)
 {
-  const int rows = static_cast<int>(scene.legend.size());
-  const int band = title_font_px + 12 + rows * legend_row_px;
-  auto shade = square(0.0, height - band, std::max(width, band), {{0, 0, 0}}, 0.55);
-  renderer->AddActor2D(shade);
-  if (!scene.title.empty())
-    renderer->AddActor2D(text(scene.title, 8, height - title_font_px - 6, title_font_px));
-  for (int i = 0; i < rows; ++i) {
-    const int y = height - title_font_px - 12 - (i + 1) * legend_row_px + 3;
-    const LegendEntry& entry = scene.legend[static_cast<std::size_t>(i)];
-    renderer->AddActor2D(square(8, y, legend_square_px, entry.colour, 1.0));
-    renderer->AddActor2D(text(entry.text, 8 + legend_square_px + 8, y, 13));
-  }
+  // A changed text is rasterized and uploaded again; an unchanged one is not.
+  if (actor->GetInput() == nullptr || content != actor->GetInput())
+    actor->SetInput(content.c_str());
 }
+
+/** The title line at the top and the legend below it, on a darkened band so that both stay
+ * readable over the scene; the legend squares are opaque, in exactly the entries' colours.
+ * Its actors stay in the renderer from frame to frame: a text actor made anew rasterizes its
+ * text again, which cost more than the rest of the FX6 view (measured, docs/performance.md). */
+class Overlay {
+public:
+  explicit Overlay(vtkRenderer* renderer) : renderer_(renderer)
+  {
+    renderer_->AddViewProp(shade_.actor());
+    renderer_->AddViewProp(title_);
+  }
+
+  void
+  update(const Scene& scene, int width, int height)
+  {
+    const int rows = static_cast<int>(scene.legend.size());
+    const bool visible = rows > 0 || !scene.title.empty();
+    const int band = title_font_px + 12 + rows * legend_row_px;
+    shade_.place(0.0, height - band, width, band);
+    shade_.actor()->SetVisibility(visible);
+    setText(title_, scene.title);
+    title_->SetDisplayPosition(8, height - title_font_px - 6);
+    title_->SetVisibility(!scene.title.empty());
+    while (static_cast<int>(legend_.size()) < rows) {
+      legend_.push_back({Rectangle2D({{0, 0, 0}}, 1.0), textActor(13)});
+      renderer_->AddViewProp(legend_.back().square.actor());
+      renderer_->AddViewProp(legend_.back().text);
+    }
+    for (int i = 0; i < static_cast<int>(legend_.size()); ++i) {
+      LegendRow& row = legend_[static_cast<std::size_t>(i)];
+      row.square.actor()->SetVisibility(i < rows);
+      row.text->SetVisibility(i < rows);
+      if (i >= rows)
+        continue;
+      const LegendEntry& entry = scene.legend[static_cast<std::size_t>(i)];
+      const int y = height - title_font_px - 12 - (i + 1) * legend_row_px + 3;
+      row.square.place(8, y, legend_square_px, legend_square_px);
+      row.square.setColour(entry.colour);
+      setText(row.text, entry.text);
+      row.text->SetDisplayPosition(8 + legend_square_px + 8, y);
+    }
+  }
+
+private:
+  struct LegendRow {
+    Rectangle2D square;
+    vtkSmartPointer<vtkTextActor> text;
+  };
+  vtkRenderer* renderer_;
+  Rectangle2D shade_{{{0, 0, 0}}, 0.55};
+  vtkSmartPointer<vtkTextActor> title_{textActor(title_font_px)};
+  std::vector<LegendRow> legend_;
+};
 
 void
 placeCamera(vtkCamera* camera, const Scene& scene, Viewpoint viewpoint, const SceneRendererParameters& p)
@@ -437,8 +557,14 @@ struct SceneRenderer::Vtk {
   vtkSmartPointer<vtkRenderWindow> window{make<vtkRenderWindow>()};
   vtkSmartPointer<vtkRenderer> renderer{make<vtkRenderer>()};
   vtkSmartPointer<vtkWindowToImageFilter> grabber{make<vtkWindowToImageFilter>()};
-  std::shared_ptr<const SceneMap> map; ///< the map that map_actor shows (held, so its address stays unique)
+  /** \brief The map that map_actor shows (held, so that its address stays unique). */
+  std::shared_ptr<const SceneMap> map;
+  /** \brief Stays in the renderer across frames (hidden when a scene has no map): removing it
+   * would free its texture and mesh on the GPU. */
   vtkSmartPointer<vtkActor> map_actor;
+  FrameProps frame_props;
+  std::unique_ptr<Overlay> overlay;
+  std::unique_ptr<BoxLabels> box_labels;
 };
 
 SceneRenderer::SceneRenderer(const SceneRendererParameters& parameters) : parameters_(parameters)
@@ -453,6 +579,8 @@ SceneRenderer::SceneRenderer(const SceneRendererParameters& parameters) : parame
   vtk_->window->SetSize(parameters_.width, parameters_.height);
   vtk_->window->AddRenderer(vtk_->renderer);
   vtk_->renderer->SetBackground(0.10, 0.10, 0.12);
+  vtk_->overlay = std::make_unique<Overlay>(vtk_->renderer);
+  vtk_->box_labels = std::make_unique<BoxLabels>(vtk_->renderer);
   vtk_->grabber->SetInput(vtk_->window);
   vtk_->grabber->SetInputBufferTypeToRGB();
   vtk_->grabber->ReadFrontBufferOff();
@@ -471,32 +599,40 @@ SceneRenderer::render(const Scene& scene, Viewpoint viewpoint)
   if (!scene.camera_panel.empty() && scene.camera_panel.type() != CV_8UC3)
     PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "::render] the camera panel is not an 8-bit BGR image");
   vtkRenderer* renderer = vtk_->renderer;
-  renderer->RemoveAllViewProps();
-  if (scene.map) {
-    if (scene.map != vtk_->map) {
-      vtk_->map_actor = mapActor(*scene.map, scene.class_names);
-      vtk_->map = scene.map;
-    }
-    renderer->AddActor(vtk_->map_actor);
+  for (const auto& prop : vtk_->frame_props)
+    renderer->RemoveViewProp(prop);
+  FrameProps& props = vtk_->frame_props;
+  props.clear();
+  if (scene.map && scene.map != vtk_->map) {
+    if (vtk_->map_actor)
+      renderer->RemoveViewProp(vtk_->map_actor);
+    vtk_->map_actor = mapActor(*scene.map, scene.class_names);
+    vtk_->map = scene.map;
+    renderer->AddViewProp(vtk_->map_actor);
   }
+  if (vtk_->map_actor)
+    vtk_->map_actor->SetVisibility(scene.map != nullptr);
   if (scene.grid)
-    renderer->AddActor(gridActor(*scene.grid, scene.class_names));
+    props.push_back(gridActor(*scene.grid, scene.class_names, scene.map != nullptr));
   if (!scene.cloud.positions.empty())
-    renderer->AddActor(pointsActor(scene.cloud.positions, scene.cloud.colours, parameters_.point_size_px));
+    props.push_back(pointsActor(scene.cloud.positions, scene.cloud.colours, parameters_.point_size_px));
   for (const auto& box : scene.boxes)
-    addBox(renderer, box);
+    addBox(props, box);
+  vtk_->box_labels->update(scene.boxes);
   const SceneLocalization& localization = scene.localization;
   if (!localization.particles.empty()) {
     std::vector<Eigen::Vector3f> positions;
     for (const auto& particle : localization.particles)
       positions.emplace_back(static_cast<float>(particle.x()), static_cast<float>(particle.y()), 0.1f);
-    renderer->AddActor(pointsActor(positions, std::vector<Rgb>(positions.size(), particle_colour), 2.0f));
+    props.push_back(pointsActor(positions, std::vector<Rgb>(positions.size(), particle_colour), 2.0f));
   }
   if (localization.estimate)
-    addPose(renderer, *localization.estimate, estimated_pose_colour);
+    addPose(props, *localization.estimate, estimated_pose_colour);
   if (localization.truth)
-    addPose(renderer, *localization.truth, true_pose_colour);
-  addOverlay(renderer, scene, parameters_.width, parameters_.height);
+    addPose(props, *localization.truth, true_pose_colour);
+  vtk_->overlay->update(scene, parameters_.width, parameters_.height);
+  for (const auto& prop : props)
+    renderer->AddViewProp(prop);
 
   placeCamera(renderer->GetActiveCamera(), scene, viewpoint, parameters_);
   renderer->ResetCameraClippingRange();
