@@ -12,3 +12,10 @@ if(TARGET pcl_terrain_tool)
                        LIBS nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc)
   add_dependencies(test_calibrate_command pcl_terrain_tool)
 endif()
+if(TARGET pcl_terrain_tool)
+  # `pcl_terrain view` without a display: the tool starts its own Xvfb (or says to use xvfb-run).
+  find_package(OpenCV 4 REQUIRED COMPONENTS videoio)
+  pcl_terrain_add_test(test_view_command SOURCES test_view_command.cpp
+                       LIBS opencv_imgcodecs opencv_videoio LABELS display)
+  add_dependencies(test_view_command pcl_terrain_tool)
+endif()

@@ -1,0 +1,134 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+// `pcl_terrain view` run as a user would, without a display: its PNGs and videos checked by pixel.
+
+#include "run_tool.h"
+
+#include <pcl_terrain/common/terrain_classes.h>
+#include <pcl_terrain/io/cloud_reader.h>
+#include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using pcl_terrain::test::ToolResult;
+using pcl_terrain::test::runTool;
+
+const std::string samples = PCL_TERRAIN_SAMPLES_DIR;
+const std::string sample_frame = samples + "/data/fx6_campus_frame.pcd";
+const std::string sample_drive = samples + "/drives/campus_default";
+
+class ViewCommand : public ::testing::Test {
+protected:
+  void
+  SetUp() override
+  {
+    ::unsetenv("DISPLAY"); // the tool must start its own Xvfb
+    dir_ = fs::temp_directory_path() /
+           ("pcl_terrain_view_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void
+  TearDown() override
+  {
+    fs::remove_all(dir_);
+  }
+  fs::path dir_;
+};
+
+TEST_F(ViewCommand, TopDownViewOfTheSampleFrameShowsEachObstacleCellRedAboveIt)
+{
+  const fs::path png = dir_ / "top.png";
+  const ToolResult result = runTool("view " + sample_frame + " --what grid --viewpoint top -o " + png.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const cv::Mat image = cv::imread(png.string(), cv::IMREAD_COLOR);
+  ASSERT_EQ(image.cols, 960);
+  ASSERT_EQ(image.rows, 720);
+
+  // The same frame through the same default pipeline; the default view is orthographic, centred
+  // 4 m ahead of the sensor's footprint, 5 m half height: 72 pixels per metre, forward up, left left.
+  pcl_terrain::LidarGridPipeline pipeline;
+  const pcl_terrain::LidarGridFrame frame = pipeline.process(pcl_terrain::io::readCloud(sample_frame).cloud);
+  const pcl_terrain::Rgb red = pcl_terrain::classColour("obstacle", 5);
+  int checked = 0;
+  for (int cell = 0; cell < frame.grid.size(); ++cell) {
+    if (!frame.grid.isObstacle(cell))
+      continue;
+    const Eigen::Vector3f centre = frame.grid.cellCentre(cell);
+    const int u = static_cast<int>(480.0f - centre.y() * 72.0f);
+    const int v = static_cast<int>(360.0f - (centre.x() - 4.0f) * 72.0f);
+    if (v < 160) // under the title and legend
+      continue;
+    const cv::Vec3b p = image.at<cv::Vec3b>(v, u);
+    EXPECT_NEAR(p[2], red[0], 6) << "cell " << cell << " at (" << u << ", " << v << ")";
+    EXPECT_NEAR(p[1], red[1], 6) << "cell " << cell;
+    EXPECT_NEAR(p[0], red[2], 6) << "cell " << cell;
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);
+}
+
+TEST_F(ViewCommand, WritesAPngPerRenderedFrameOfADriveAndAVideoOfThem)
+{
+  const fs::path video = dir_ / "drive.avi";
+  const ToolResult result = runTool("view " + sample_drive + " --every 20 --viewpoint follow -o " + (dir_ / "views").string() +
+                                    " --video " + video.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  for (const char* stem : {"campus_default_000000", "campus_default_000020", "campus_default_000040"})
+    EXPECT_TRUE(fs::exists(dir_ / "views" / (std::string(stem) + ".png"))) << stem;
+  EXPECT_FALSE(fs::exists(dir_ / "views" / "campus_default_000010.png"));
+  cv::VideoCapture capture(video.string());
+  ASSERT_TRUE(capture.isOpened());
+  int frames = 0;
+  for (cv::Mat image; capture.read(image); ++frames) {
+    EXPECT_EQ(image.cols, 960);
+    EXPECT_EQ(image.rows, 720);
+  }
+  EXPECT_EQ(frames, 3);
+}
+
+TEST_F(ViewCommand, FailsNamingXvfbRunWithoutDisplayAndWithoutXvfb)
+{
+  const std::string path = std::getenv("PATH") != nullptr ? std::getenv("PATH") : "";
+  ::setenv("PATH", "/nonexistent", 1); // no Xvfb to be found
+  const ToolResult result = runTool("view " + sample_frame + " -o " + (dir_ / "view.png").string());
+  ::setenv("PATH", path.c_str(), 1);
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_NE(result.output.find("no X display (DISPLAY is not set)"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("`xvfb-run -a`"), std::string::npos) << result.output;
+  EXPECT_FALSE(fs::exists(dir_ / "view.png"));
+}
+
+TEST_F(ViewCommand, RefusesAMapOfCloudsOnePngForManyFramesAndAnUnknownVideoFormat)
+{
+  ToolResult result = runTool("view " + sample_frame + " --what map -o " + dir_.string());
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_NE(result.output.find("--what map needs drive directories; " + sample_frame + " is not one"),
+            std::string::npos)
+      << result.output;
+
+  result = runTool("view " + sample_drive + " --what grid -o " + (dir_ / "one.png").string());
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_NE(result.output.find("names one PNG for 43 frames; give a folder instead"), std::string::npos)
+      << result.output;
+
+  result = runTool("view " + sample_frame + " -o " + dir_.string() + " --video " + (dir_ / "v.mkv").string());
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_NE(result.output.find("expected a .avi (Motion JPEG) or .mp4 (MPEG-4) file"), std::string::npos)
+      << result.output;
+
+  result = runTool("view " + sample_frame + " --viewpoint side -o " + dir_.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("--viewpoint"), std::string::npos) << result.output;
+}
+
+} // namespace
