@@ -119,6 +119,15 @@ heightColour(float height, const GridImageOptions& options)
   return {static_cast<double>(pixel[0]), static_cast<double>(pixel[1]), static_cast<double>(pixel[2])};
 }
 
+std::vector<std::pair<std::string, cv::Scalar>>
+heightLegend(const GridImageOptions& options)
+{
+  const float middle = 0.5f * (options.height_min + options.height_max);
+  return {{"<= " + metres(options.height_min), heightColour(options.height_min, options)},
+          {metres(middle), heightColour(middle, options)},
+          {">= " + metres(options.height_max), heightColour(options.height_max, options)}};
+}
+
 cv::Mat
 height(const TerrainGrid& grid, const GridImageOptions& options)
 {
@@ -130,10 +139,12 @@ height(const TerrainGrid& grid, const GridImageOptions& options)
         colour = heightColour(grid.height(cell), options);
         return true;
       },
-      {{"<= " + metres(options.height_min), heightColour(options.height_min, options)},
-       {metres(0.5f * (options.height_min + options.height_max)),
-        heightColour(0.5f * (options.height_min + options.height_max), options)},
-       {">= " + metres(options.height_max), heightColour(options.height_max, options)}});
+      [&] {
+        std::vector<LegendEntry> legend;
+        for (const auto& [text, colour] : heightLegend(options))
+          legend.push_back({text, colour});
+        return legend;
+      }());
 }
 
 cv::Mat

@@ -185,7 +185,9 @@ registerView(const std::string& name, std::shared_ptr<const Scene> scene, Viewpo
     for (auto _ : state)
       benchmark::DoNotOptimize(renderer.render(*scene, viewpoint).data);
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(scene->cloud.positions.size()));
-  })->Unit(benchmark::kMillisecond);
+  })
+      ->Unit(benchmark::kMillisecond)
+      ->MeasureProcessCPUTime(); // Mesa renders on threads of its own
 }
 
 } // namespace
@@ -209,7 +211,9 @@ main(int argc, char** argv)
     for (auto _ : state)
       benchmark::DoNotOptimize(view.render());
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(fx6->cloud.positions.size()));
-  })->Unit(benchmark::kMillisecond);
+  })
+      ->Unit(benchmark::kMillisecond)
+      ->MeasureProcessCPUTime(); // Mesa renders on threads of its own
 
   const auto drive = std::make_shared<const Scene>(driveScene());
   registerView("render/drive_frame/ours_map_boxes_cloud_grid/follow", drive, Viewpoint::follow);

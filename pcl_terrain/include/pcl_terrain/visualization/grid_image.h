@@ -8,6 +8,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pcl_terrain {
@@ -31,6 +32,10 @@ namespace grid_image {
  * options.height_min (blue) to options.height_max (red), clamped; BGR. */
 cv::Scalar
 heightColour(float height, const GridImageOptions& options);
+
+/** \brief The legend of that ramp: its two ends and its middle, as text (metres) and BGR colour. */
+std::vector<std::pair<std::string, cv::Scalar>>
+heightLegend(const GridImageOptions& options);
 
 /** \brief Cells coloured by height above ground (blue low … red high). */
 cv::Mat

@@ -7,8 +7,6 @@
 #include <pcl_terrain/visualization/scene.h>
 
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 
 namespace pcl_terrain {
 
@@ -42,14 +40,6 @@ rampOptions(float height_min, float height_max)
   options.height_min = height_min;
   options.height_max = height_max;
   return options;
-}
-
-std::string
-metres(float value)
-{
-  std::ostringstream text;
-  text << std::fixed << std::setprecision(2) << value << " m";
-  return text.str();
 }
 
 bool
@@ -148,11 +138,10 @@ statusLegend()
 std::vector<LegendEntry>
 heightLegend(float height_min, float height_max)
 {
-  const GridImageOptions ramp = rampOptions(height_min, height_max);
-  const float middle = 0.5f * (height_min + height_max);
-  return {{"<= " + metres(height_min), rgbOf(grid_image::heightColour(height_min, ramp))},
-          {metres(middle), rgbOf(grid_image::heightColour(middle, ramp))},
-          {">= " + metres(height_max), rgbOf(grid_image::heightColour(height_max, ramp))}};
+  std::vector<LegendEntry> legend;
+  for (const auto& [text, colour] : grid_image::heightLegend(rampOptions(height_min, height_max)))
+    legend.push_back({text, rgbOf(colour)});
+  return legend;
 }
 
 std::vector<LegendEntry>

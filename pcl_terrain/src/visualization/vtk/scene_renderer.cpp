@@ -77,6 +77,22 @@ setColour(vtkProperty* property, const Rgb& colour)
   property->SetColor(colour[0] / 255.0, colour[1] / 255.0, colour[2] / 255.0);
 }
 
+/** An actor drawing `data` in its own RGB colours: per cell or per point. */
+vtkSmartPointer<vtkActor>
+directColourActor(vtkPolyData* data, bool per_cell)
+{
+  auto mapper = make<vtkPolyDataMapper>();
+  mapper->SetInputData(data);
+  if (per_cell)
+    mapper->SetScalarModeToUseCellData();
+  else
+    mapper->SetScalarModeToUsePointData();
+  mapper->SetColorModeToDirectScalars();
+  auto actor = make<vtkActor>();
+  actor->SetMapper(mapper);
+  return actor;
+}
+
 /** Polygons with one colour each, collected into one actor (one draw call for the whole grid). */
 class ColouredPolygons {
 public:
@@ -105,12 +121,7 @@ public:
     data->SetPoints(points_);
     data->SetPolys(polygons_);
     data->GetCellData()->SetScalars(colours_);
-    auto mapper = make<vtkPolyDataMapper>();
-    mapper->SetInputData(data);
-    mapper->SetScalarModeToUseCellData();
-    mapper->SetColorModeToDirectScalars();
-    auto actor = make<vtkActor>();
-    actor->SetMapper(mapper);
+    auto actor = directColourActor(data, true);
     actor->GetProperty()->SetEdgeVisibility(outlined);
     actor->GetProperty()->SetEdgeColor(0.15, 0.15, 0.15);
     // Faces towards the headlight keep their exact colour (ambient + diffuse = 1), sides darken.
@@ -146,12 +157,7 @@ pointsActor(const std::vector<Eigen::Vector3f>& positions, const std::vector<Rgb
   data->SetPoints(points);
   data->SetVerts(vertices);
   data->GetPointData()->SetScalars(rgb);
-  auto mapper = make<vtkPolyDataMapper>();
-  mapper->SetInputData(data);
-  mapper->SetScalarModeToUsePointData();
-  mapper->SetColorModeToDirectScalars();
-  auto actor = make<vtkActor>();
-  actor->SetMapper(mapper);
+  auto actor = directColourActor(data, false);
   actor->GetProperty()->SetPointSize(size_px);
   actor->GetProperty()->LightingOff();
   return actor;
