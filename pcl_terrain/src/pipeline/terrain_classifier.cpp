@@ -48,6 +48,30 @@ usablePatches(const std::vector<CellPatch>& patches)
   return usable;
 }
 
+/** The most probable class of every seen, non-obstacle cell; no_class elsewhere. */
+std::vector<int>
+mostProbableLabels(const TerrainGrid& grid, const CellProbabilities& probabilities)
+{
+  std::vector<int> labels(static_cast<std::size_t>(grid.size()), no_class);
+  for (int c = 0; c < grid.size(); ++c)
+    if (probabilities.seen[static_cast<std::size_t>(c)] && !grid.isObstacle(c)) {
+      Eigen::Index best = 0;
+      probabilities.values.row(c).maxCoeff(&best);
+      labels[static_cast<std::size_t>(c)] = static_cast<int>(best);
+    }
+  return labels;
+}
+
+/** A step's input must be a result of the same frame's grid. */
+void
+requireGridOf(const LidarGridFrame& frame, const TerrainClassification& result, const char* step)
+{
+  if (result.probabilities.values.rows() != frame.grid.size() || result.cellwise.size() != static_cast<std::size_t>(frame.grid.size()))
+    PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::TerrainClassifier::" << step << "] the result has "
+                                        << result.probabilities.values.rows() << " cells; expected the "
+                                        << frame.grid.size() << " of this frame's grid (from classifyLidar(frame))");
+}
+
 } // namespace
 
 TerrainClassifier::TerrainClassifier(RandomForest lidar) : lidar_(std::move(lidar))
@@ -73,62 +97,88 @@ TerrainClassifier::setSpatialModel(const crf::SpatialModel& model)
   spatial_ = model;
 }
 
+bool
+TerrainClassifier::usesImage() const
+{
+  return camera_ || (spatial_ && spatial_->appearance == crf::Appearance::mean_rgb);
+}
+
 TerrainClassification
 TerrainClassifier::classify(const LidarGridFrame& frame, const cv::Mat& image, const CameraModel& camera) const
 {
-  const TerrainGrid& grid = frame.grid;
-  const int classes = lidar_.classCount();
-  TerrainClassification result;
+  TerrainClassification result = classifyLidar(frame);
+  if (usesImage())
+    addCamera(frame, image, camera, result);
+  if (spatial_)
+    refineSpatially(frame, result);
+  return result;
+}
 
-  auto start = std::chrono::steady_clock::now();
+TerrainClassification
+TerrainClassifier::classifyLidar(const LidarGridFrame& frame) const
+{
+  const auto start = std::chrono::steady_clock::now();
+  TerrainClassification result;
   std::vector<int> lidar_rows;
   for (std::size_t i = 0; i < frame.features.cells.size(); ++i)
-    if (grid.isClassifiable(frame.features.cells[i]))
+    if (frame.grid.isClassifiable(frame.features.cells[i]))
       lidar_rows.push_back(static_cast<int>(i));
-  result.probabilities = classifyRows(lidar_, frame.features.values, lidar_rows, frame.features.cells, grid.size());
+  result.probabilities = classifyRows(lidar_, frame.features.values, lidar_rows, frame.features.cells, frame.grid.size());
   result.lidar_cells = static_cast<int>(lidar_rows.size());
+  result.cellwise = mostProbableLabels(frame.grid, result.probabilities);
   result.lidar_ms = millisecondsSince(start);
+  return result;
+}
 
-  FeatureMatrix rgb; // mean colour per usable patch, for a mean_rgb CRF
+void
+TerrainClassifier::addCamera(const LidarGridFrame& frame, const cv::Mat& image, const CameraModel& camera,
+                             TerrainClassification& result) const
+{
+  if (!usesImage())
+    PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::TerrainClassifier::addCamera] the classifier has neither a camera "
+                                    "forest nor a mean_rgb spatial model; expected one of them to use the image");
+  requireGridOf(frame, result, "addCamera");
+  if (image.empty())
+    return;
+  const auto start = std::chrono::steady_clock::now();
+  const TerrainGrid& grid = frame.grid;
+  ImageFeatureParameters rgb_parameters;
+  rgb_parameters.type = ImageFeatureType::mean_rgb;
   const bool wants_rgb = spatial_ && spatial_->appearance == crf::Appearance::mean_rgb;
-  if ((camera_ || wants_rgb) && !image.empty()) {
-    start = std::chrono::steady_clock::now();
-    ImageFeatureParameters rgb_parameters;
-    rgb_parameters.type = ImageFeatureType::mean_rgb;
-    if (camera_) {
-      const ImageCellFeatures features = ImageCellFeatureExtractor(camera_->features).compute(image, grid, camera);
-      result.patches = features.patches;
-      std::vector<int> rows(features.cells.size());
-      for (std::size_t r = 0; r < rows.size(); ++r)
-        rows[r] = static_cast<int>(r);
-      const CellProbabilities seen_by_camera = classifyRows(camera_->forest, features.values, rows, features.cells, grid.size());
-      result.camera_cells = static_cast<int>(rows.size());
-      result.probabilities =
-          fuseCellProbabilities(result.probabilities, seen_by_camera, camera_->fusion, camera_->k, grid.size(), classes);
-      if (wants_rgb)
-        rgb = ImageCellFeatureExtractor(rgb_parameters).computePatches(image, usablePatches(result.patches));
-    }
-    else {
-      const ImageCellFeatures features = ImageCellFeatureExtractor(rgb_parameters).compute(image, grid, camera);
-      result.patches = features.patches;
-      rgb = features.values;
-    }
-    result.camera_ms = millisecondsSince(start);
+  if (camera_) {
+    const ImageCellFeatures features = ImageCellFeatureExtractor(camera_->features).compute(image, grid, camera);
+    result.patches = features.patches;
+    std::vector<int> rows(features.cells.size());
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      rows[r] = static_cast<int>(r);
+    const CellProbabilities seen_by_camera = classifyRows(camera_->forest, features.values, rows, features.cells, grid.size());
+    result.camera_cells = static_cast<int>(rows.size());
+    result.probabilities = fuseCellProbabilities(result.probabilities, seen_by_camera, camera_->fusion, camera_->k,
+                                                 grid.size(), lidar_.classCount());
+    result.cellwise = mostProbableLabels(grid, result.probabilities);
+    if (wants_rgb)
+      result.patch_colours = ImageCellFeatureExtractor(rgb_parameters).computePatches(image, usablePatches(result.patches));
   }
+  else {
+    const ImageCellFeatures features = ImageCellFeatureExtractor(rgb_parameters).compute(image, grid, camera);
+    result.patches = features.patches;
+    result.patch_colours = features.values;
+  }
+  result.camera_ms = millisecondsSince(start);
+}
 
-  result.cellwise.assign(static_cast<std::size_t>(grid.size()), no_class);
-  for (int c = 0; c < grid.size(); ++c)
-    if (result.probabilities.seen[static_cast<std::size_t>(c)] && !grid.isObstacle(c)) {
-      Eigen::Index best = 0;
-      result.probabilities.values.row(c).maxCoeff(&best);
-      result.cellwise[static_cast<std::size_t>(c)] = static_cast<int>(best);
-    }
+void
+TerrainClassifier::refineSpatially(const LidarGridFrame& frame, TerrainClassification& result) const
+{
   if (!spatial_)
-    return result;
-
-  start = std::chrono::steady_clock::now();
+    PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::TerrainClassifier::refineSpatially] no spatial model; expected "
+                                    "setSpatialModel() before");
+  requireGridOf(frame, result, "refineSpatially");
+  const auto start = std::chrono::steady_clock::now();
+  const TerrainGrid& grid = frame.grid;
+  const bool wants_rgb = spatial_->appearance == crf::Appearance::mean_rgb;
   // Variables: the classified cells; for mean_rgb only those whose colour the camera saw.
-  // appearance_row: the row of a cell's appearance in `rgb` or in the LiDAR features.
+  // appearance_row: the row of a cell's appearance in patch_colours or in the LiDAR features.
   std::vector<int> appearance_row(static_cast<std::size_t>(grid.size()), -1);
   if (wants_rgb) {
     int row = 0;
@@ -143,13 +193,13 @@ TerrainClassifier::classify(const LidarGridFrame& frame, const cv::Mat& image, c
   for (std::size_t c = 0; c < is_variable.size(); ++c)
     is_variable[c] = result.cellwise[c] != no_class && appearance_row[c] >= 0;
   const crf::GridGraph graph(grid.rows(), grid.cols(), is_variable, spatial_->neighbourhood);
-  Eigen::MatrixXd probabilities(graph.size(), classes), appearance(graph.size(), 3);
+  Eigen::MatrixXd probabilities(graph.size(), lidar_.classCount()), appearance(graph.size(), 3);
   for (int i = 0; i < graph.size(); ++i) {
     const int cell = graph.cell(i);
     probabilities.row(i) = result.probabilities.values.row(cell).cast<double>();
     const int row = appearance_row[static_cast<std::size_t>(cell)];
     for (int a = 0; a < 3; ++a)
-      appearance(i, a) = wants_rgb ? crf::mean_rgb_appearance_scale * rgb(row, a)
+      appearance(i, a) = wants_rgb ? crf::mean_rgb_appearance_scale * result.patch_colours(row, a)
                                    : frame.features.values(row, crf::lidar_appearance_columns[a]);
   }
   result.spatial = result.cellwise;
@@ -164,7 +214,6 @@ TerrainClassifier::classify(const LidarGridFrame& frame, const cv::Mat& image, c
     result.inference = refined.inference;
   }
   result.crf_ms = millisecondsSince(start);
-  return result;
 }
 
 } // namespace pcl_terrain

@@ -27,6 +27,7 @@ struct CameraClassifier {
  * camera) and `probabilities.seen`, `cellwise` (most probable class, no_class where unseen or an
  * obstacle), and with a spatial model `spatial` (y* of the CRF, equal to `cellwise` off the CRF's
  * variables) and `spatial_probabilities` (Eq. 6.7 rows for the variables, else the cell-wise rows).
+ * Each step of TerrainClassifier fills its part.
  */
 struct TerrainClassification {
   CellProbabilities probabilities;
@@ -35,6 +36,7 @@ struct TerrainClassification {
   FeatureMatrix spatial_probabilities;     ///< empty without a spatial model
   crf::InferenceResult inference;          ///< of the CRF (empty without a spatial model)
   std::vector<CellPatch> patches;          ///< the camera patches of the cells (empty without an image)
+  FeatureMatrix patch_colours;             ///< mean RGB of each usable patch, in order, for a mean_rgb CRF (else empty)
   int lidar_cells{0};                      ///< cells the LiDAR forest classified
   int camera_cells{0};                     ///< cells the camera forest classified
   int crf_variables{0};                    ///< variables of the CRF
@@ -45,12 +47,19 @@ struct TerrainClassification {
 
 /** \brief Classifies the cells of LidarGridPipeline frames: the LiDAR forest on the classifiable
  * cells (§4.3.4), optionally a camera forest on the cells the camera sees and their fusion (§4.5),
- * optionally the CRF of a spatial model over the classified, non-obstacle cells (§5.3).
+ * optionally the CRF of a spatial model over the classified, non-obstacle cells (§5.3) with the
+ * recomputed probabilities of Eq. 6.7.
+ * \details classify() runs the three steps; each is callable alone, in this order, on one
+ * TerrainClassification: classifyLidar(), addCamera(), refineSpatially().
  * \code
  * pcl_terrain::TerrainClassifier classifier(lidar_forest);
  * classifier.setSpatialModel(spatial);                            // optional
  * const auto frame = pipeline.process(cloud);
  * const auto result = classifier.classify(frame);                 // or classify(frame, image, camera)
+ * // step by step:
+ * auto steps = classifier.classifyLidar(frame);
+ * classifier.addCamera(frame, image, camera, steps);              // when usesImage()
+ * classifier.refineSpatially(frame, steps);                       // when hasSpatialModel()
  * \endcode
  * \note Immutable after setup; classify() is const and thread-safe.
  * \ingroup pipeline
@@ -76,6 +85,38 @@ public:
    * \throws InvalidInput if the image's size or type differs from the calibration's */
   TerrainClassification
   classify(const LidarGridFrame& frame, const cv::Mat& image = cv::Mat(), const CameraModel& camera = CameraModel()) const;
+
+  /** \brief The LiDAR step: the forest on the classifiable cells; fills `probabilities`,
+   * `cellwise`, `lidar_cells` and `lidar_ms`. */
+  TerrainClassification
+  classifyLidar(const LidarGridFrame& frame) const;
+
+  /** \brief The camera step on a LiDAR result: image features of the cells' patches, the camera
+   * forest and the fusion (§4.5), and the patches' mean colours for a mean_rgb CRF; fills
+   * `patches`, `patch_colours`, `camera_cells`, `camera_ms`, fuses `probabilities` and updates
+   * `cellwise`. An empty image (a frame without one) leaves the result unchanged.
+   * \throws InvalidInput when nothing uses the image (see usesImage()), for a result of another
+   * grid, or if the image's size or type differs from the calibration's */
+  void
+  addCamera(const LidarGridFrame& frame, const cv::Mat& image, const CameraModel& camera, TerrainClassification& result) const;
+
+  /** \brief The spatial step on a cell-wise (or fused) result: the CRF over the classified,
+   * non-obstacle cells and Eq. 6.7; fills `spatial`, `spatial_probabilities`, `inference`,
+   * `crf_variables` and `crf_ms`.
+   * \throws InvalidInput without a spatial model, or for a result of another grid */
+  void
+  refineSpatially(const LidarGridFrame& frame, TerrainClassification& result) const;
+
+  /** \brief Whether addCamera() has work: a camera forest, or a spatial model on mean colours. */
+  bool
+  usesImage() const;
+
+  /** \brief Whether a spatial model is set (refineSpatially() runs). */
+  bool
+  hasSpatialModel() const
+  {
+    return spatial_.has_value();
+  }
 
   /** \brief The LiDAR forest. */
   const RandomForest&
