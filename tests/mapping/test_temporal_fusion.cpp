@@ -206,7 +206,7 @@ TEST(TemporalFusion, InvalidParametersThrow)
             std::string::npos);
   parameters.class_priors.clear();
   parameters.min_probability = 0.5f;
-  EXPECT_NE(errorMessage<InvalidParameter>([&] { TemporalFusion(parameters, 2); }).find("min_probability = 0.5; expected in [0, "),
+  EXPECT_NE(errorMessage<InvalidParameter>([&] { TemporalFusion(parameters, 2); }).find("min_probability = 0.5; expected in [0, 1/K = 0.5)"),
             std::string::npos);
   EXPECT_EQ(TemporalFusion({}, 4).classPriors(), Eigen::VectorXf::Constant(4, 0.25f));
 }

@@ -79,6 +79,20 @@ fields()
        "cells higher than this hold an obstacle, m (0.15)"},
       {"grid.min_points", I([](PipelineConfig& c) -> int& { return c.grid.min_points; }),
        "points a cell needs to be classified (§4.6: 10)"},
+      {"map.resolution", F([](PipelineConfig& c) -> float& { return c.map.resolution; }),
+       "side of a map cell, m (§4.6: 0.2, as the grid's cells)"},
+      {"map.max_cells", I([](PipelineConfig& c) -> int& { return c.map.max_cells; }),
+       "most cells the growing map may have (2^26: 2.7 km^2 at 0.2 m)"},
+      {"map.min_probability", F([](PipelineConfig& c) -> float& { return c.map.min_probability; }),
+       "clamping: no map probability below this; 0 = none (§6.3.2, Eq. 6.4-6.6)"},
+      {"map.centre_point", B([](PipelineConfig& c) -> bool& { return c.map.centre_point; }),
+       "enter a grid cell only into the map cell under its centre (false: clipped areas, Eq. 6.1-6.3)"},
+      {"elevation.reset_height", F([](PipelineConfig& c) -> float& { return c.elevation.reset_height; }),
+       "heights below this are 'almost zero': Kalman update despite |h - z| > sigma_h (§6.4), m (0.05)"},
+      {"elevation.obstacle_height", F([](PipelineConfig& c) -> float& { return c.elevation.obstacle_height; }),
+       "tau: a map cell with h > tau is an obstacle (Eq. 6.9), m (0.15)"},
+      {"elevation.min_variance", F([](PipelineConfig& c) -> float& { return c.elevation.min_variance; }),
+       "floor of the plane's height variance sigma_z^2, m^2 (1e-4)"},
   };
   return table;
 }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace pcl_terrain {
 
@@ -73,8 +74,13 @@ TemporalFusionParameters::validate(int classes, int object_classes, const std::s
 {
   validatePriors(class_priors, classes, prefix + "class_priors");
   validatePriors(object_priors, object_classes, prefix + "object_priors");
-  check::inRange("pcl_terrain::TemporalFusionParameters", prefix + "min_probability", min_probability, 0.0f,
-                 std::nextafter(1.0f / static_cast<float>(std::max(classes, 1)), 0.0f));
+  const float bound = 1.0f / static_cast<float>(std::max(classes, 1)); // K classes at the bound would leave no mass
+  if (!(min_probability >= 0.0f && min_probability < bound)) {
+    std::ostringstream message;
+    message << "[pcl_terrain::TemporalFusionParameters] " << prefix << "min_probability = " << min_probability
+            << "; expected in [0, 1/K = " << bound << ")";
+    throw InvalidParameter(message.str(), prefix + "min_probability", __FILE__, __func__, __LINE__);
+  }
 }
 
 void

@@ -23,11 +23,22 @@ GridStageParameters::validate(const std::string& prefix) const
 }
 
 void
+MapStageParameters::validate(const std::string& prefix) const
+{
+  constexpr const char* where = "pcl_terrain::MapStageParameters";
+  check::greater(where, prefix + "resolution", resolution, 0.0f);
+  check::atLeast(where, prefix + "max_cells", max_cells, 1);
+  check::inRange(where, prefix + "min_probability", min_probability, 0.0f, 0.5f);
+}
+
+void
 PipelineConfig::validate() const
 {
   filter.validate("filter.");
   ground.validate("ground.");
   grid.validate("grid.");
+  map.validate("map.");
+  elevation.validate("elevation.");
 }
 
 } // namespace pcl_terrain

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <pcl_terrain/grid/terrain_grid.h>
+#include <pcl_terrain/mapping/elevation_filter.h>
 #include <pcl_terrain/segmentation/ground_plane_tracker.h>
 
 #include <string>
@@ -38,16 +39,35 @@ struct GridStageParameters {
   validate(const std::string& prefix = "") const;
 };
 
+/** \brief Parameters of the terrain map (§6.3); defaults from §4.6 and §6.3. */
+struct MapStageParameters {
+  /** \brief Side of a map cell, metres (0.2, the grid's cell size, §4.6). */
+  float resolution{0.2f};
+  /** \brief Most cells the map may grow to (2^26: 2.7 km² at 20 cm). */
+  int max_cells{1 << 26};
+  /** \brief Lower bound of every map probability (OctoMap-style clamping); 0: none, as §6.3.2. */
+  float min_probability{0.0f};
+  /** \brief Enter each grid cell only into the map cell under its centre instead of clipping
+   * it against every map cell it overlaps (the comparison of §6.3.1; false: Eq. 6.1–6.3). */
+  bool centre_point{false};
+
+  /** \brief Throws InvalidParameter naming the first invalid field, as prefix + field name. */
+  void
+  validate(const std::string& prefix = "") const;
+};
+
 /** \brief Everything the per-frame pipeline needs, as one value read from one YAML file
  * (io::loadPipelineConfig(); keys documented in docs/parameters.md).
  * \details Field names are the YAML keys: `filter.radius`, `ground.candidate_distance`,
- * `grid.cell_size`, … Default-constructed, it holds the dissertation's parameters.
+ * `grid.cell_size`, `map.resolution`, `elevation.reset_height`, … Default-constructed, it holds the dissertation's parameters.
  * \ingroup pipeline
  */
 struct PipelineConfig {
   FilterStageParameters filter;
   GroundPlaneTrackerParameters ground;
   GridStageParameters grid;
+  MapStageParameters map;
+  ElevationFilterParameters elevation;
 
   /** \brief Throws InvalidParameter naming the first invalid field by its YAML key. */
   void
