@@ -30,6 +30,7 @@ find_package(MPI QUIET COMPONENTS C) # before VTK (through PCL): Debian's VTK co
 find_package(PCL 1.13 REQUIRED COMPONENTS ${PCL_TERRAIN_PCL_COMPONENTS})
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(GDAL CONFIG REQUIRED) # map layers as GeoTIFF (io/map_io.cpp)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ml calib3d)
 find_package(Threads REQUIRED)
 

@@ -21,7 +21,7 @@ cd "$root"
 jobs="$(nproc)"
 
 packages=(g++ make cmake pkg-config ccache libpcl-dev libopencv-dev libyaml-cpp-dev libcli11-dev
-          nlohmann-json3-dev libusb-1.0-0-dev libgtest-dev libgmock-dev libbenchmark-dev
+          nlohmann-json3-dev libgdal-dev libusb-1.0-0-dev libgtest-dev libgmock-dev libbenchmark-dev
           xvfb xauth)
 missing=()
 for package in "${packages[@]}"; do

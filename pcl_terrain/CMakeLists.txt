@@ -14,7 +14,7 @@ target_include_directories(pcl_terrain PUBLIC
 target_link_libraries(pcl_terrain
   PUBLIC pcl_common pcl_filters pcl_search pcl_kdtree pcl_sample_consensus pcl_segmentation
          Eigen3::Eigen opencv_core
-  PRIVATE pcl_io yaml-cpp opencv_imgproc opencv_imgcodecs opencv_ml opencv_calib3d)
+  PRIVATE pcl_io yaml-cpp GDAL::GDAL opencv_imgproc opencv_imgcodecs opencv_ml opencv_calib3d)
 pcl_terrain_set_warnings(pcl_terrain)
 set_target_properties(pcl_terrain PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 

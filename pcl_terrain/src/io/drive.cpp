@@ -6,6 +6,8 @@
 #include <pcl_terrain/io/cloud_reader.h>
 #include <pcl_terrain/io/drive.h>
 
+#include "yaml_reading.h"
+
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
 
@@ -33,58 +35,6 @@ constexpr const char* frames_header =
 // Drives written before the scan pattern was recorded: every frame pattern 0.
 constexpr const char* frames_header_without_pattern =
     "index,stamp_s,x,y,z,qw,qx,qy,qz,odom_x,odom_y,odom_yaw,cloud,image,label_image";
-
-std::string
-where(const std::string& file, const YAML::Node& node)
-{
-  return file + ":" + std::to_string(node.Mark().line + 1);
-}
-
-YAML::Node
-loadYaml(const std::string& path)
-{
-  if (!fs::is_regular_file(path))
-    PCL_TERRAIN_THROW(IoError, path << ": no such file");
-  try {
-    return YAML::LoadFile(path);
-  }
-  catch (const YAML::ParserException& e) {
-    PCL_TERRAIN_THROW(InvalidInput, path << ":" << e.mark.line + 1 << ": " << e.msg);
-  }
-  catch (const YAML::Exception& e) {
-    PCL_TERRAIN_THROW(IoError, path << ": " << e.what());
-  }
-}
-
-YAML::Node
-required(const YAML::Node& map, const char* key, const std::string& file)
-{
-  if (!map.IsMap())
-    PCL_TERRAIN_THROW(InvalidInput, where(file, map) << ": expected a mapping with key '" << key << "'");
-  const YAML::Node node = map[key];
-  if (!node)
-    PCL_TERRAIN_THROW(InvalidInput, where(file, map) << ": missing key '" << key << "'");
-  return node;
-}
-
-template <typename T>
-T
-as(const YAML::Node& node, const char* key, const std::string& file, const char* expected)
-{
-  try {
-    return node.as<T>();
-  }
-  catch (const YAML::Exception&) {
-    PCL_TERRAIN_THROW(InvalidInput, where(file, node) << ": '" << key << "' is not " << expected);
-  }
-}
-
-template <typename T>
-T
-get(const YAML::Node& map, const char* key, const std::string& file, const char* expected)
-{
-  return as<T>(required(map, key, file), key, file, expected);
-}
 
 void
 emitTransform(YAML::Emitter& out, const char* key, const Eigen::Isometry3d& transform)

@@ -1,0 +1,64 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <pcl_terrain/mapping/terrain_map.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace pcl_terrain::io {
+
+/** \brief What saveTerrainMap() writes besides the map's layers. */
+struct MapSaveOptions {
+  /** \brief τ of the obstacle layer (h > τ is occupied), metres (ElevationFilterParameters). */
+  float obstacle_height{0.15f};
+  /** \brief The YAML text of the pipeline config that built the map (io::pipelineConfigToYaml()),
+   * stored in map.yaml under `config`; empty: none. */
+  std::string config_yaml;
+};
+
+/** \brief Saves a terrain map as a directory that opens without pcl_terrain (docs/formats.md,
+ * "Map directory").
+ * \details `map.yaml` (format version, frame, resolution, origin, size, classes with colours,
+ * object classes, the layer files, τ and the config), the float layers as uncompressed GeoTIFFs
+ * through GDAL (`terrain.tif`: K Float32 bands of p(y); `objects.tif`: M bands, only with object
+ * classes; `height.tif`, `height_variance.tif`: Float32; `observations.tif`: UInt32;
+ * `stamps.tif`: Float64; NaN = no data, rows north-up, geotransform in the map frame),
+ * `classes.png` (most probable class in its colour, black without data), `elevation.png`
+ * (h from 0 m blue to the highest cell red, black without data), and the obstacle layer as a ROS
+ * map_server map (`obstacles.pgm` + `obstacles.yaml`: 0 occupied, 254 free, 205 unknown).
+ * Every file is written atomically and map.yaml last, so an interrupted save leaves no map.yaml.
+ * \param[in] directory created if missing
+ * \throws IoError if the directory or a file cannot be written
+ * \ingroup io
+ */
+void
+saveTerrainMap(const TerrainMap& map, const std::string& directory, const MapSaveOptions& options = MapSaveOptions());
+
+/** \brief Loads a map saved by saveTerrainMap(), exactly.
+ * \param[in] directory the map directory
+ * \param[in] expected_classes when not empty, the classes the map must have, in order (the
+ * model's), so that a map is never read with another model's class numbers
+ * \param[in] max_cells the largest map accepted (TerrainMapParameters::max_cells)
+ * \throws IoError if map.yaml or a layer is missing or not a regular file
+ * \throws InvalidInput naming the file for a malformed map.yaml, an unsupported version, a
+ * class list that differs from `expected_classes`, a size above max_cells, a layer that is
+ * truncated (smaller than its pixels need), corrupt (GDAL cannot read it) or of another size,
+ * band count or type than map.yaml says
+ * \ingroup io
+ */
+TerrainMap
+loadTerrainMap(const std::string& directory,
+               const std::vector<std::string>& expected_classes = {},
+               std::size_t max_cells = TerrainMapParameters().max_cells);
+
+/** \brief The `config` text stored in a map's map.yaml (empty if none).
+ * \throws as loadTerrainMap() for map.yaml
+ * \ingroup io
+ */
+std::string
+readMapConfig(const std::string& directory);
+
+} // namespace pcl_terrain::io
