@@ -181,7 +181,7 @@ TEST_F(MapIo, LayerOfAnotherSizeIsRefused)
 
 TEST_F(MapIo, BadMapYamlIsRefused)
 {
-  EXPECT_NE(errorMessage<IoError>([&] { pcl_terrain::io::loadTerrainMap(dir_.string()); }).find("map.yaml: no such file"),
+  EXPECT_NE(errorMessage<IoError>([&] { pcl_terrain::io::loadTerrainMap(dir_.string()); }).find("map.yaml: cannot open YAML file"),
             std::string::npos);
   pcl_terrain::io::saveTerrainMap(filledMap(), dir_.string());
   std::string text;
@@ -212,7 +212,7 @@ TEST_F(MapIo, BadMapYamlIsRefused)
   fs::remove(path("height.tif"));
   fs::create_directory(path("height.tif"));
   std::ofstream(path("map.yaml"), std::ios::trunc) << text;
-  EXPECT_NE(errorMessage<IoError>([&] { pcl_terrain::io::loadTerrainMap(dir_.string()); }).find("height.tif: no such file (or not a regular file)"),
+  EXPECT_NE(errorMessage<IoError>([&] { pcl_terrain::io::loadTerrainMap(dir_.string()); }).find("height.tif: cannot read map layer: is "),
             std::string::npos);
 }
 

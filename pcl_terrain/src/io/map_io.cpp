@@ -3,6 +3,7 @@
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/common/terrain_classes.h>
 #include <pcl_terrain/io/atomic_file.h>
+#include <pcl_terrain/io/input_limits.h>
 #include <pcl_terrain/io/map_io.h>
 
 #include "yaml_reading.h"
@@ -144,21 +145,13 @@ writeGeoTiff(const std::string& path, const TerrainMap& map, int bands, Value va
   });
 }
 
-void
-requireRegularFile(const std::string& path)
-{
-  if (!fs::is_regular_file(path))
-    PCL_TERRAIN_THROW(IoError, path << ": no such file (or not a regular file)");
-}
-
 /** Reads a layer written by writeGeoTiff() into store(band, cell, value), checking it against the map. */
 template <typename T, typename Store>
 void
 readGeoTiff(const std::string& path, const TerrainMap& map, int bands, Store store)
 {
-  requireRegularFile(path);
+  const std::uintmax_t held = requireRegularFile(path, "map layer");
   const std::uintmax_t needed = static_cast<std::uintmax_t>(map.cellCount()) * static_cast<std::uintmax_t>(bands) * sizeof(T);
-  const std::uintmax_t held = fs::file_size(path);
   if (held < needed)
     PCL_TERRAIN_THROW(InvalidInput, path << ": truncated layer (" << held << " bytes; " << bands << " band(s) of "
                                          << map.size().x() << " x " << map.size().y() << " cells need " << needed << ")");

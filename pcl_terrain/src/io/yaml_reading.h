@@ -5,10 +5,12 @@
 // Reading the YAML files of io (drives, maps) with errors that name FILE:LINE and the key.
 
 #include <pcl_terrain/common/error.h>
+#include <pcl_terrain/io/input_limits.h>
 
 #include <yaml-cpp/yaml.h>
 
-#include <filesystem>
+#include <algorithm>
+#include <initializer_list>
 #include <string>
 
 namespace pcl_terrain::io {
@@ -19,12 +21,11 @@ where(const std::string& file, const YAML::Node& node)
   return file + ":" + std::to_string(node.Mark().line + 1);
 }
 
-/** \throws IoError for a missing file, InvalidInput for a syntax error */
+/** \throws IoError for a missing or irregular file, InvalidInput for a syntax error */
 inline YAML::Node
 loadYaml(const std::string& path)
 {
-  if (!std::filesystem::is_regular_file(path))
-    PCL_TERRAIN_THROW(IoError, path << ": no such file");
+  requireRegularFile(path, "YAML file");
   try {
     return YAML::LoadFile(path);
   }
@@ -45,6 +46,21 @@ required(const YAML::Node& map, const char* key, const std::string& file)
   if (!node)
     PCL_TERRAIN_THROW(InvalidInput, where(file, map) << ": missing key '" << key << "'");
   return node;
+}
+
+/** Rejects keys of `map` not in `known` (a misspelt key would otherwise be silently ignored). */
+inline void
+requireKnownKeys(const YAML::Node& map, std::initializer_list<const char*> known, const std::string& file)
+{
+  for (const auto& entry : map) {
+    const std::string key = entry.first.Scalar();
+    if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) {
+      std::string list;
+      for (const char* k : known)
+        list += (list.empty() ? "" : ", ") + std::string(k);
+      PCL_TERRAIN_THROW(InvalidInput, where(file, entry.first) << ": unknown key '" << key << "'; expected one of " << list);
+    }
+  }
 }
 
 template <typename T>

@@ -42,7 +42,7 @@ saveTerrainMap(const TerrainMap& map, const std::string& directory, const MapSav
  * \param[in] expected_classes when not empty, the classes the map must have, in order (the
  * model's), so that a map is never read with another model's class numbers
  * \param[in] max_cells the largest map accepted (TerrainMapParameters::max_cells)
- * \throws IoError if map.yaml or a layer is missing or not a regular file
+ * \throws IoError if map.yaml or a layer is missing or not a regular file (io::requireRegularFile())
  * \throws InvalidInput naming the file for a malformed map.yaml, an unsupported version, a
  * class list that differs from `expected_classes`, a size above max_cells, a layer that is
  * truncated (smaller than its pixels need), corrupt (GDAL cannot read it) or of another size,
