@@ -8,7 +8,6 @@
 #include <pcl_terrain/grid/cell_labels.h>
 #include <pcl_terrain/io/drive.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
-#include <pcl_terrain/io/training_data.h>
 #include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
 #include <pcl_terrain/pipeline/terrain_classifier.h>
 
@@ -120,7 +119,7 @@ CampusDrive::load(int tree_count)
   RandomForestParameters trees;
   trees.tree_count = tree_count;
   c.lidar_forest = trainOn(lidar_samples, lidar_labels, renumbered,
-                           {io::lidar_feature_set, std::vector<std::string>(lidar_feature_names.begin(), lidar_feature_names.end()), seen_classes}, trees);
+                           {lidar_feature_set, std::vector<std::string>(lidar_feature_names.begin(), lidar_feature_names.end()), seen_classes}, trees);
   c.camera.features = image_features;
   c.camera.forest = trainOn(image_samples, image_labels, renumbered,
                             {imageFeatureSetName(image_features), imageFeatureNames(image_features.type), seen_classes}, trees);

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <pcl_terrain/common/feature_matrix.h>
 #include <pcl_terrain/grid/terrain_grid.h>
 #include <pcl_terrain/mapping/terrain_map.h>
 
@@ -14,8 +15,8 @@
 namespace pcl_terrain {
 
 /** \brief Class probabilities of the cells of a grid: one row per cell, one column per class
- * (the layout of FeatureMatrix, so classifier output passes as it is). */
-using ProbabilityMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+ * (classifier output passes as it is). */
+using ProbabilityMatrix = FeatureMatrix;
 
 /** \brief How grid cells are entered into map cells. */
 enum class ProjectionMethod {
