@@ -3,7 +3,6 @@
 // `pcl_terrain map`: a drive → the spatio-temporal terrain + elevation map of §6.3–6.4.
 
 #include "command.h"
-#include "model_features.h"
 
 #include <pcl_terrain/common/confusion_matrix.h>
 #include <pcl_terrain/common/error.h>
@@ -99,7 +98,7 @@ runMap(const MapOptions& options)
   }
   if (!options.camera_model_file.empty()) {
     RandomForest camera = io::readForest(options.camera_model_file);
-    const ImageFeatureParameters features = imageFeatureParameters(camera.schema().feature_set, options.camera_model_file);
+    const ImageFeatureParameters features = imageFeatureSetParameters(camera.schema().feature_set, options.camera_model_file);
     classifier.setCamera({std::move(camera), features, FusionMethod::weighted_sum, 0.5f});
   }
   const PipelineConfig config = options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
