@@ -72,4 +72,39 @@ boxInPolygon(const Polygon2f& polygon, const Eigen::AlignedBox2f& box);
 bool
 isSimplePolygon(const Polygon2f& polygon);
 
+// ---------------------------------------------------------------------------------------------
+// Clipping and area (§6.3.1): how much of a map cell a projected grid cell covers.
+// ---------------------------------------------------------------------------------------------
+
+/** \brief Clips a convex polygon against an axis-aligned box (Sutherland & Hodgman 1974, §6.3.1).
+ * \details The polygon is clipped against the four extended edges of the box in turn (Fig. 6.3):
+ * vertices outside an edge are dropped and the crossings of that edge are added. The result keeps
+ * the polygon's orientation; it is empty when the polygon misses the box, and may be degenerate
+ * (zero area) when they only touch. Any simple polygon may be clipped, but a concave one can
+ * give a result with edges along the box that the true intersection does not have (its area is
+ * still right).
+ * \param[in] polygon vertices in order (either orientation), not repeated at the end
+ * \param[in] box the clip rectangle
+ * \param[out] clipped the clipped polygon (its capacity is reused: no allocation in a loop)
+ * \code
+ * pcl_terrain::Polygon2f piece;
+ * pcl_terrain::clipToBox(quad, Eigen::AlignedBox2f(lo, hi), piece);
+ * const float covered = std::abs(pcl_terrain::signedArea(piece));
+ * \endcode
+ * \ingroup common
+ */
+void
+clipToBox(const Polygon2f& polygon, const Eigen::AlignedBox2f& box, Polygon2f& clipped);
+
+/** \brief clipToBox() returning the clipped polygon. \ingroup common */
+Polygon2f
+clipToBox(const Polygon2f& polygon, const Eigen::AlignedBox2f& box);
+
+/** \brief The shoelace area of a polygon (Eq. 6.3): positive when its vertices run
+ * counter-clockwise, negative clockwise, 0 for fewer than three vertices.
+ * \ingroup common
+ */
+float
+signedArea(const Polygon2f& polygon);
+
 } // namespace pcl_terrain
