@@ -1,0 +1,157 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+// Localization on real pipeline output: two simulated FX6 drives of the campus loop (different
+// seeds: other odometry drift, shaking and noise); the map of the first is built from its grids by
+// CellProjector, TemporalFusion and ElevationFilter, and the second localizes on it from its own
+// odometry and grids.
+
+#include <pcl_terrain/common/terrain_classes.h>
+#include <pcl_terrain/grid/cell_labels.h>
+#include <pcl_terrain/io/pipeline_config_io.h>
+#include <pcl_terrain/io/world_reader.h>
+#include <pcl_terrain/localization/monte_carlo_localization.h>
+#include <pcl_terrain/mapping/cell_projection.h>
+#include <pcl_terrain/mapping/elevation_filter.h>
+#include <pcl_terrain/mapping/temporal_fusion.h>
+#include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
+#include <pcl_terrain/simulation/drive_simulator.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace pcl_terrain;
+
+struct CampusLoop {
+  simulation::World world;
+  PipelineConfig config;
+  std::vector<std::string> classes; // terrain classes, without `obstacle`
+
+  CampusLoop()
+  : world(io::readWorld(std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/campus_loop.yaml"))
+  , config(io::loadPipelineConfig(std::string(PCL_TERRAIN_SAMPLES_DIR) + "/config/fx6_dataset2.yaml"))
+  {
+    classes = world.classNames();
+    classes.pop_back();
+  }
+
+  simulation::DriveSimulator
+  drive(std::uint32_t seed) const
+  {
+    std::vector<Eigen::Vector2d> waypoints;
+    for (const Eigen::Vector2f& w : world.waypoints)
+      waypoints.push_back(w.cast<double>());
+    simulation::DriveSimulationParameters parameters;
+    parameters.with_camera = false;
+    parameters.seed = seed;
+    return simulation::DriveSimulator(world, simulation::Trajectory(waypoints, world.closed_loop), parameters);
+  }
+
+  /** The true class of each grid cell (majority of its points), no_class for obstacles. */
+  std::vector<int>
+  terrainLabels(const TerrainGrid& grid, const std::vector<int>& point_labels) const
+  {
+    std::vector<int> labels = majorityCellLabels(grid, point_labels, static_cast<int>(classes.size()) + 1);
+    for (int c = 0; c < grid.size(); ++c)
+      if (!grid.isClassifiable(c) || labels[static_cast<std::size_t>(c)] >= static_cast<int>(classes.size()))
+        labels[static_cast<std::size_t>(c)] = no_class;
+    return labels;
+  }
+};
+
+/** The map of drive `seed` from its true poses (so that the test measures localization, not the
+ * mapping drive's drift): an ideal classifier's cells (0.85 for the true class) and the heights. */
+TerrainMap
+mapOfDrive(const CampusLoop& loop, std::uint32_t seed)
+{
+  TerrainMapParameters map_parameters;
+  map_parameters.class_names = loop.classes;
+  const int k = static_cast<int>(loop.classes.size());
+  std::optional<TerrainMap> map;
+  const CellProjector projector;
+  const TemporalFusion fusion(TemporalFusionParameters(), k);
+  const ElevationFilter elevation;
+  LidarGridPipeline pipeline(loop.config);
+  simulation::DriveSimulator simulator = loop.drive(seed);
+  while (!simulator.done()) {
+    const simulation::SimulatedFrame frame = simulator.next();
+    const LidarGridFrame lidar = pipeline.process(pcl::make_shared<pcl::PointCloud<pcl::PointXYZI>>(frame.scan.cloud));
+    const TerrainGrid& grid = lidar.grid;
+    if (!map)
+      map.emplace(map_parameters, frame.world_T_lidar.translation().head<2>());
+    const std::vector<int> labels = loop.terrainLabels(grid, frame.scan.labels);
+    ProbabilityMatrix p = ProbabilityMatrix::Constant(grid.size(), k, 0.15f / static_cast<float>(k - 1));
+    std::vector<bool> classified(static_cast<std::size_t>(grid.size()), false);
+    for (int c = 0; c < grid.size(); ++c)
+      if (labels[static_cast<std::size_t>(c)] != no_class) {
+        p(c, labels[static_cast<std::size_t>(c)]) = 0.85f;
+        classified[static_cast<std::size_t>(c)] = true;
+      }
+    const Eigen::Isometry3d map_T_ground = frame.world_T_lidar * grid.groundFromSensor().inverse().cast<double>();
+    fusion.update(*map, projector.project(grid.geometry(), map_T_ground, p, classified, *map), frame.robot.stamp_s);
+    std::vector<float> points; // x, y in the map, height above the ground plane
+    for (int c = 0; c < grid.size(); ++c) {
+      const auto indices = grid.pointIndices(c);
+      const auto heights = grid.pointHeights(c);
+      for (std::size_t i = 0; i < indices.size(); ++i) {
+        const Eigen::Vector3d p_map = frame.world_T_lidar * (*lidar.valid)[static_cast<std::size_t>(indices.begin()[i])].getVector3fMap().cast<double>();
+        points.insert(points.end(), {static_cast<float>(p_map.x()), static_cast<float>(p_map.y()), heights.begin()[i]});
+      }
+    }
+    elevation.update(*map, Eigen::Map<const Eigen::Matrix3Xf>(points.data(), 3, static_cast<Eigen::Index>(points.size() / 3)),
+                     lidar.ground.height_variance, frame.robot.stamp_s);
+  }
+  return *map;
+}
+
+TEST(MonteCarloLocalization, FollowsAnotherDriveOfTheCampusLoop)
+{
+  const CampusLoop loop;
+  const TerrainMap map = mapOfDrive(loop, 1);
+  MonteCarloLocalization mcl(map, loop.classes);
+  LidarGridPipeline pipeline(loop.config);
+  simulation::DriveSimulator simulator = loop.drive(2);
+  const Eigen::Isometry3d robot_T_lidar = simulation::DriveSimulationParameters().rig.robot_T_lidar;
+  std::mt19937 rng{11};
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::uniform_int_distribution<int> other(1, static_cast<int>(loop.classes.size()) - 1);
+  double error_sum = 0.0, odometry_error_sum = 0.0, worst = 0.0;
+  int frames = 0, same_class = 0;
+  while (!simulator.done()) {
+    const simulation::SimulatedFrame frame = simulator.next();
+    const LidarGridFrame lidar = pipeline.process(pcl::make_shared<pcl::PointCloud<pcl::PointXYZI>>(frame.scan.cloud));
+    std::vector<int> labels = loop.terrainLabels(lidar.grid, frame.scan.labels);
+    for (int& label : labels) // a classifier that errs on 15 % of the cells
+      if (label != no_class && uniform(rng) < 0.15)
+        label = (label + other(rng)) % static_cast<int>(loop.classes.size());
+    const Eigen::Isometry3d robot_T_ground = robot_T_lidar * lidar.grid.groundFromSensor().inverse().cast<double>();
+    const simulation::Pose2& odometry = frame.robot.odometry;
+    if (frames == 0)
+      mcl.initializeAround(Pose2d(odometry.x, odometry.y, odometry.yaw)); // both frames start at the true pose
+    const LocalizationResult result =
+        mcl.update(Pose2d(odometry.x, odometry.y, odometry.yaw), makeLocalizationObservation(lidar.grid, labels, robot_T_ground));
+    const simulation::Pose2& truth = frame.robot.true_pose;
+    const double error = std::hypot(result.pose.x() - truth.x, result.pose.y() - truth.y);
+    error_sum += error;
+    worst = std::max(worst, error);
+    odometry_error_sum += std::hypot(odometry.x - truth.x, odometry.y - truth.y);
+    same_class += loop.world.classAt(static_cast<float>(result.pose.x()), static_cast<float>(result.pose.y())) ==
+                  loop.world.classAt(static_cast<float>(truth.x), static_cast<float>(truth.y));
+    ++frames;
+  }
+  // Seen at commit time: 960 frames, mean error 0.14 m against the odometry's 0.67 m, worst
+  // 1.25 m, the estimate on the true terrain class in 99.6 % of the frames.
+  ASSERT_GT(frames, 500);
+  EXPECT_LT(error_sum / frames, 0.5 * odometry_error_sum / frames) << "worst " << worst << " m";
+  EXPECT_LT(error_sum / frames, 0.4);
+  EXPECT_GT(static_cast<double>(same_class) / frames, 0.97);
+}
+
+} // namespace
