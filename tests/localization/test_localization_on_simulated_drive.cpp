@@ -10,6 +10,7 @@
 #include <pcl_terrain/io/pipeline_config_io.h>
 #include <pcl_terrain/io/world_reader.h>
 #include <pcl_terrain/localization/monte_carlo_localization.h>
+#include <pcl_terrain/localization/terrain_segments.h>
 #include <pcl_terrain/mapping/cell_projection.h>
 #include <pcl_terrain/mapping/elevation_filter.h>
 #include <pcl_terrain/mapping/temporal_fusion.h>
@@ -111,6 +112,23 @@ mapOfDrive(const CampusLoop& loop, std::uint32_t seed)
   return *map;
 }
 
+/** The world's true terrain at 20 cm over its map extent. */
+TerrainMap
+trueMap(const CampusLoop& loop)
+{
+  TerrainMapParameters parameters;
+  parameters.class_names = loop.classes;
+  const Eigen::Vector2d low = loop.world.map_min.cast<double>(), high = loop.world.map_max.cast<double>();
+  TerrainMap map(parameters, low, ((high - low) / parameters.resolution).array().ceil().cast<int>());
+  map.classProbabilities().setZero();
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const TerrainMap::Position centre = map.position(*it);
+    map.classProbabilities()(loop.world.classAt(static_cast<float>(centre.x()), static_cast<float>(centre.y())), it.linearIndex()) = 1.0f;
+    map.observations()[it.linearIndex()] = 1;
+  }
+  return map;
+}
+
 TEST(MonteCarloLocalization, FollowsAnotherDriveOfTheCampusLoop)
 {
   const CampusLoop loop;
@@ -122,8 +140,9 @@ TEST(MonteCarloLocalization, FollowsAnotherDriveOfTheCampusLoop)
   std::mt19937 rng{11};
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   std::uniform_int_distribution<int> other(1, static_cast<int>(loop.classes.size()) - 1);
+  const TerrainSegments segments(trueMap(loop));
   double error_sum = 0.0, odometry_error_sum = 0.0, worst = 0.0;
-  int frames = 0, same_class = 0;
+  int frames = 0, right_segment = 0, odometry_right_segment = 0;
   while (!simulator.done()) {
     const simulation::SimulatedFrame frame = simulator.next();
     const LidarGridFrame lidar = pipeline.process(pcl::make_shared<pcl::PointCloud<pcl::PointXYZI>>(frame.scan.cloud));
@@ -142,16 +161,20 @@ TEST(MonteCarloLocalization, FollowsAnotherDriveOfTheCampusLoop)
     error_sum += error;
     worst = std::max(worst, error);
     odometry_error_sum += std::hypot(odometry.x - truth.x, odometry.y - truth.y);
-    same_class += loop.world.classAt(static_cast<float>(result.pose.x()), static_cast<float>(result.pose.y())) ==
-                  loop.world.classAt(static_cast<float>(truth.x), static_cast<float>(truth.y));
+    const int true_segment = segments.segmentAt(TerrainMap::Position(truth.x, truth.y));
+    right_segment += segments.segmentAt(result.pose.head<2>()) == true_segment;
+    odometry_right_segment += segments.segmentAt(TerrainMap::Position(odometry.x, odometry.y)) == true_segment;
     ++frames;
   }
   // Seen at commit time: 960 frames, mean error 0.14 m against the odometry's 0.67 m, worst
-  // 1.25 m, the estimate on the true terrain class in 99.6 % of the frames.
+  // 1.25 m; of the loop's 9 true terrain segments (§6.7) the estimate names the right one in 957
+  // frames, the odometry alone in 942 (the misses are frames at segment borders).
   ASSERT_GT(frames, 500);
   EXPECT_LT(error_sum / frames, 0.5 * odometry_error_sum / frames) << "worst " << worst << " m";
   EXPECT_LT(error_sum / frames, 0.4);
-  EXPECT_GT(static_cast<double>(same_class) / frames, 0.97);
+  EXPECT_GT(static_cast<double>(right_segment) / frames, 0.97)
+      << "segments " << segments.segmentCount() << ", odometry " << odometry_right_segment << " of " << frames;
+  EXPECT_GT(right_segment, odometry_right_segment);
 }
 
 } // namespace
