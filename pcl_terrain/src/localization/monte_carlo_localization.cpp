@@ -99,6 +99,8 @@ MonteCarloLocalization::MonteCarloLocalization(const TerrainMap& map,
   requireSameClasses(map.parameters().class_names, class_names, "terrain");
   if (!object_class_names.empty())
     requireSameClasses(map.parameters().object_class_names, object_class_names, "object");
+  bin_counts_ = (map.length() / parameters_.estimate_radius_m).ceil().cast<int>().max(1);
+  bin_weights_.assign(static_cast<std::size_t>(bin_counts_.prod()), 0.0);
   for (int cell = 0; cell < map.cellCount(); ++cell)
     if (map.observations()[cell] > 0)
       known_cell_corners_.push_back(map.cellBox(map.indexOf(cell)).min());
@@ -200,11 +202,40 @@ MonteCarloLocalization::update(const Pose2d& odometry, const LocalizationObserva
   return result;
 }
 
-void
-MonteCarloLocalization::estimate(LocalizationResult& result) const
+const Particle&
+MonteCarloLocalization::heaviestOfHeaviestBin()
 {
-  const Particle& heaviest = *std::max_element(
-      particles_.begin(), particles_.end(), [](const Particle& a, const Particle& b) { return a.weight < b.weight; });
+  const double side = parameters_.estimate_radius_m;
+  particle_bins_.resize(particles_.size());
+  touched_bins_.clear();
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const Particle& p = particles_[i];
+    // Particles off the map fall into its border bins.
+    const int bx = std::clamp(static_cast<int>(std::floor((p.x - map_box_.min().x()) / side)), 0, bin_counts_.x() - 1);
+    const int by = std::clamp(static_cast<int>(std::floor((p.y - map_box_.min().y()) / side)), 0, bin_counts_.y() - 1);
+    const int bin = by * bin_counts_.x() + bx;
+    particle_bins_[i] = bin;
+    if (bin_weights_[static_cast<std::size_t>(bin)] == 0.0)
+      touched_bins_.push_back(bin);
+    bin_weights_[static_cast<std::size_t>(bin)] += p.weight;
+  }
+  int best_bin = touched_bins_.front();
+  for (const int bin : touched_bins_)
+    if (bin_weights_[static_cast<std::size_t>(bin)] > bin_weights_[static_cast<std::size_t>(best_bin)])
+      best_bin = bin;
+  for (const int bin : touched_bins_)
+    bin_weights_[static_cast<std::size_t>(bin)] = 0.0;
+  std::size_t heaviest = particles_.size();
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (particle_bins_[i] == best_bin && (heaviest == particles_.size() || particles_[i].weight > particles_[heaviest].weight))
+      heaviest = i;
+  return particles_[heaviest];
+}
+
+void
+MonteCarloLocalization::estimate(LocalizationResult& result)
+{
+  const Particle& heaviest = heaviestOfHeaviestBin();
   const double r2 = parameters_.estimate_radius_m * parameters_.estimate_radius_m;
   result.estimate_weight = weightedMoments(
       particles_,

@@ -56,7 +56,8 @@ struct MonteCarloLocalizationParameters {
   /** \brief Optional adaptive particle count. */
   KldSamplingParameters kld;
   /** \brief The estimate is the weighted mean of the particles within this distance of the
-   * heaviest one (§2.5), metres (1 m, ours). */
+   * heaviest one (§2.5), taken from the square bin of this side with the most weight, metres
+   * (1 m, ours). */
   double estimate_radius_m{1.0};
   /** \brief Seed of the filter's random generator. */
   std::uint32_t seed{42};
@@ -83,7 +84,9 @@ struct LocalizationResult {
  * \details Each update() moves the particles by the odometry increment since the previous frame
  * (OdometryMotionModel), multiplies their weights by the importance weight of the frame's
  * observation (ParticleWeighting, Eq. 6.8–6.10), estimates the pose as the weighted mean of the
- * particles within estimate_radius_m of the heaviest one (§2.5, with a circular mean of θ), and
+ * particles within estimate_radius_m of the heaviest one (§2.5, with a circular mean of θ) —
+ * the heaviest one of the square bin of that side holding the most weight, because right after a
+ * resampling the single heaviest particle is one frame's luckiest and may lie anywhere — and
  * resamples by low-variance resampling when the effective sample size falls below
  * resample_threshold · N, injecting random particles (augmented MCL) when the short-term
  * likelihood drops below the long-term one, so that a kidnapped robot is found again, and
@@ -162,9 +165,14 @@ private:
   Particle
   randomParticle();
 
+  /** The heaviest particle of the square bin (side estimate_radius_m, over the map) that holds
+   * the most weight. */
+  const Particle&
+  heaviestOfHeaviestBin();
+
   /** Fills the estimate, covariance, spread and estimate weight of `result`. */
   void
-  estimate(LocalizationResult& result) const;
+  estimate(LocalizationResult& result);
 
   /** Low-variance resampling with augmented-MCL injection and the KLD count. */
   void
@@ -186,6 +194,10 @@ private:
   std::vector<double> weights_;
   std::vector<int> drawn_;
   std::vector<std::int64_t> bins_;
+  Eigen::Array2i bin_counts_;          // estimate bins along x and y over the map
+  std::vector<double> bin_weights_;    // all 0 between estimates
+  std::vector<int> touched_bins_;
+  std::vector<int> particle_bins_;
   bool has_odometry_{false};
   Pose2d odometry_{Pose2d::Zero()};
   bool has_likelihood_averages_{false};
