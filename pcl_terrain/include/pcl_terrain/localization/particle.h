@@ -36,6 +36,9 @@ using Particles = std::vector<Particle>;
 inline double
 normalizeAngle(double angle)
 {
+  // Most angles are already in range, and std::remainder is a libm call.
+  if (angle >= -M_PI && angle <= M_PI)
+    return angle;
   return std::remainder(angle, 2.0 * M_PI);
 }
 
