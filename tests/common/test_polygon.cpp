@@ -12,9 +12,7 @@
 
 namespace {
 
-using pcl_terrain::clipToBox;
 using pcl_terrain::Polygon2f;
-using pcl_terrain::signedArea;
 
 std::string
 text(const Polygon2f& polygon)
@@ -183,6 +181,12 @@ TEST(PolygonBounds, MinAndMaxOfTheVertices)
   EXPECT_EQ(b.max(), Eigen::Vector2f(3, 5));
   EXPECT_TRUE(pcl_terrain::polygonBounds({}).isEmpty());
 }
+
+
+
+using pcl_terrain::clipToBox;
+using pcl_terrain::Polygon2f;
+using pcl_terrain::signedArea;
 
 const Eigen::AlignedBox2f unit_box(Eigen::Vector2f(0.0f, 0.0f), Eigen::Vector2f(1.0f, 1.0f));
 

@@ -209,6 +209,8 @@ isSimplePolygon(const Polygon2f& polygon)
   return true;
 }
 
+// Clipping and area (§6.3.1).
+
 namespace {
 
 /** One step of Sutherland–Hodgman: keeps the part of `in` where sign · p[axis] >= sign · bound. */
