@@ -3,6 +3,7 @@
 #pragma once
 
 #include <pcl_terrain/common/error.h>
+#include <pcl_terrain/features/intensity_statistics.h>
 #include <pcl_terrain/features/lidar_cell_features.h>
 
 #include <pcl/point_types.h>
@@ -21,17 +22,6 @@ deviation(double sum, double sum_squares, double n)
   return static_cast<float>(std::sqrt(std::max(0.0, sum_squares / n - mean * mean)));
 }
 
-inline float
-median(std::vector<float>& values)
-{
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  if (values.size() % 2 == 1)
-    return *middle;
-  const float upper = *middle;
-  const float lower = *std::max_element(values.begin(), middle);
-  return 0.5f * (lower + upper);
-}
 } // namespace detail
 
 template <typename PointT>
@@ -76,19 +66,15 @@ LidarFeatureExtractor<PointT>::compute(LidarCellFeatures& features)
     }
 
     intensities_.clear();
-    double i_sum = 0.0, i_squares = 0.0;
     for (const auto index : indices) {
       if (index < 0 || static_cast<std::size_t>(index) >= cloud.size())
         PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::LidarFeatureExtractor::compute] grid cell "
                                             << cell << " refers to point " << index
                                             << " of a cloud with " << cloud.size()
                                             << " points; build the grid from this cloud");
-      const float intensity = cloud[index].intensity;
-      intensities_.push_back(intensity);
-      i_sum += intensity;
-      i_squares += static_cast<double>(intensity) * intensity;
+      intensities_.push_back(cloud[index].intensity);
     }
-    const auto [i_min, i_max] = std::minmax_element(intensities_.begin(), intensities_.end());
+    const IntensityStatistics intensity = intensityStatistics(intensities_);
 
     const Eigen::Vector3f to_origin = origin - grid.cellCentre(cell);
     const float distance = to_origin.norm();
@@ -96,12 +82,12 @@ LidarFeatureExtractor<PointT>::compute(LidarCellFeatures& features)
     auto f = features.values.row(static_cast<Eigen::Index>(row));
     f[0] = grid.height(cell);
     f[1] = detail::deviation(h_sum, h_squares, n);
-    f[2] = *i_min;
-    f[3] = *i_max;
-    f[4] = *i_max - *i_min;
-    f[5] = static_cast<float>(i_sum / n);
-    f[6] = detail::median(intensities_);
-    f[7] = detail::deviation(i_sum, i_squares, n);
+    f[2] = intensity.min;
+    f[3] = intensity.max;
+    f[4] = intensity.range;
+    f[5] = intensity.mean;
+    f[6] = intensity.median;
+    f[7] = intensity.sigma;
     f[8] = distance;
     f[9] = distance > 0.0f ? std::asin(std::clamp(to_origin.z() / distance, -1.0f, 1.0f)) : 0.0f;
     f[10] = static_cast<float>(n);

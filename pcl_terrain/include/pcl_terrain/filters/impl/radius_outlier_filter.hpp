@@ -16,22 +16,6 @@
 
 namespace pcl_terrain {
 
-namespace detail {
-/** The largest squared distance that pcl::RadiusOutlierRemoval counts as within the radius, so
- * that `d² <= limit` reproduces its decision exactly, also for neighbours at the radius itself.
- * For a dense cloud it takes the k-d tree's float d² of the (m+1)-th nearest point and keeps
- * the point if d² <= r² in double; otherwise FLANN's radius search counts d² < float(r²). */
-inline float
-pclSquaredRadiusLimit(double radius, bool dense)
-{
-  const double squared = radius * radius;
-  const float rounded = static_cast<float>(squared);
-  if (dense)
-    return static_cast<double>(rounded) > squared ? std::nextafter(rounded, 0.0f) : rounded;
-  return std::nextafter(rounded, 0.0f);
-}
-} // namespace detail
-
 template <typename PointT>
 void
 RadiusOutlierFilter<PointT>::setRadiusSearch(double radius)
@@ -63,7 +47,7 @@ void
 RadiusOutlierFilter<PointT>::applyFilter(pcl::Indices& indices)
 {
   const auto& cloud = *this->input_;
-  const float radius_squared = detail::pclSquaredRadiusLimit(radius_, cloud.is_dense);
+  const float radius_squared = pclSquaredRadiusLimit(radius_, cloud.is_dense);
   const bool organized = cloud.isOrganized();
   const int width = static_cast<int>(cloud.width);
   const int height = static_cast<int>(cloud.height);
