@@ -133,16 +133,23 @@ EuclideanClusterer<PointT>::extract(std::vector<pcl::PointIndices>& clusters)
     }
   }
 
-  // Exact pass: every pair within the radius, the distance tested only across clusters.
+  // Exact pass: every pair within the radius. Pairs the window already joined are skipped by
+  // their window components (one comparison, no distance and no union–find walk).
+  std::vector<int> window_component(static_cast<std::size_t>(n));
+  for (int s = 0; s < n; ++s)
+    window_component[s] = sets.find(s);
   std::vector<int> ids(static_cast<std::size_t>(n));
   std::iota(ids.begin(), ids.end(), 0);
   const VoxelHash hash(positions, ids, static_cast<float>(tolerance_));
-  for (int s = 0; s < n; ++s)
-    hash.forEachCandidate(positions[s], [&](int t, const Eigen::Vector3f& position) {
-      if (t > s && sets.find(t) != sets.find(s) && (position - positions[s]).squaredNorm() <= limit)
+  for (int s = 0; s < n; ++s) {
+    const Eigen::Vector3f query = positions[s];
+    const int component = window_component[s];
+    hash.forEachCandidate(query, [&](int t, const Eigen::Vector3f& position) {
+      if (t > s && window_component[t] != component && (position - query).squaredNorm() <= limit)
         sets.unite(s, t);
       return true;
     });
+  }
 
   std::vector<int> cluster_of_root(static_cast<std::size_t>(n), -1);
   std::vector<pcl::Indices> members_of;
