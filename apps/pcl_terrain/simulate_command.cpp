@@ -9,6 +9,7 @@
 #include <pcl_terrain/io/drive.h>
 #include <pcl_terrain/io/world_reader.h>
 #include <pcl_terrain/simulation/drive_simulator.h>
+#include <pcl_terrain/simulation/random_objects.h>
 
 #include <chrono>
 #include <cmath>
@@ -74,7 +75,8 @@ readText(const std::string& path)
 void
 runSimulate(const SimulateOptions& options)
 {
-  const simulation::World world = io::readWorld(options.world_file);
+  simulation::World world = io::readWorld(options.world_file);
+  simulation::placeRandomObjects(world, options.seed);
   const simulation::Lighting lighting = simulation::parseLighting(options.setting);
 
   std::vector<Eigen::Vector2d> waypoints;
@@ -152,6 +154,7 @@ runSimulate(const SimulateOptions& options)
     out.cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZI>>(std::move(frame.scan.cloud));
     out.labels = std::move(frame.scan.labels);
     out.objects = std::move(frame.scan.objects);
+    out.instances = std::move(frame.scan.instances);
     out.image = frame.camera.image; // empty between every image_every-th frame
     out.label_image = frame.camera.labels;
     writer.writeFrame(out);

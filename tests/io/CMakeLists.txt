@@ -1,4 +1,4 @@
 # SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 # SPDX-License-Identifier: BSD-3-Clause
 # pcl_io: the tests write binary_compressed PCDs with stock PCL and use its loader as an oracle.
-pcl_terrain_add_test(test_io SOURCES test_label_map.cpp test_cloud_reader.cpp LIBS pcl_io)
+pcl_terrain_add_test(test_io SOURCES test_label_map.cpp test_cloud_reader.cpp test_object_training_data.cpp LIBS pcl_io)

@@ -123,6 +123,7 @@ writeShortDrive(const std::string& name)
     f.cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZI>>(frame.scan.cloud);
     f.labels = frame.scan.labels;
     f.objects = frame.scan.objects;
+    f.instances = frame.scan.instances;
     f.image = frame.camera.image;
     f.label_image = frame.camera.labels;
     writer.writeFrame(f);
@@ -163,6 +164,7 @@ TEST(Drive, ReadBackEqualsWhatWasSimulated)
     }
     EXPECT_EQ(f.labels, s.scan.labels);
     EXPECT_EQ(f.objects, s.scan.objects);
+    EXPECT_EQ(f.instances, s.scan.instances);
     EXPECT_TRUE(sameImage(f.image, s.camera.image));
     EXPECT_TRUE(sameImage(f.label_image, s.camera.labels));
     EXPECT_TRUE(f.record.world_T_robot.isApprox(s.robot.world_T_robot, 1e-7));

@@ -48,6 +48,7 @@ struct RawCloud {
   pcl::PointCloud<pcl::PointXYZI>::Ptr cloud{new pcl::PointCloud<pcl::PointXYZI>};
   bool has_ids{false};
   std::vector<std::int64_t> ids;
+  std::vector<int> instances; // the upper 16 bits of a .label file's entries
   const char* default_label_map{""};
 };
 
@@ -131,9 +132,12 @@ readBin(const std::string& path)
   return raw;
 }
 
-std::vector<std::int64_t>
-readLabelFile(const std::string& label_path, const std::string& cloud_path, std::size_t point_count)
+/** The semantic ids (lower 16 bits) of a .label file into raw.ids, the instance ids (upper 16
+ * bits) into raw.instances. */
+void
+readLabelFile(const std::string& label_path, const std::string& cloud_path, RawCloud& raw)
 {
+  const std::size_t point_count = raw.cloud->size();
   const std::vector<std::uint8_t> bytes = readBytes(label_path, "label file");
   if (bytes.size() % label_bytes != 0)
     PCL_TERRAIN_THROW(InvalidInput, label_path << ": size " << bytes.size()
@@ -145,10 +149,13 @@ readLabelFile(const std::string& label_path, const std::string& cloud_path, std:
     PCL_TERRAIN_THROW(InvalidInput, label_path << " has " << count << " labels but " << cloud_path
                                                << " has " << point_count
                                                << " points; expected one label per point");
-  std::vector<std::int64_t> ids(count);
-  for (std::size_t i = 0; i < count; ++i)
-    ids[i] = littleEndianUint32(bytes.data() + i * label_bytes) & semantic_id_mask;
-  return ids;
+  raw.ids.resize(count);
+  raw.instances.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint32_t label = littleEndianUint32(bytes.data() + i * label_bytes);
+    raw.ids[i] = label & semantic_id_mask;
+    raw.instances[i] = static_cast<int>(label >> 16);
+  }
 }
 
 /** `<dir>/<stem>.label` (RELLIS-3D), then `<dir>/../labels/<stem>.label` (SemanticKITTI). */
@@ -582,7 +589,7 @@ readCloud(const std::string& path, const CloudReadOptions& options)
   if (label_file.empty() && extension == ".bin")
     label_file = findLabelFile(path);
   if (!label_file.empty()) {
-    raw.ids = readLabelFile(label_file, path, raw.cloud->size());
+    readLabelFile(label_file, path, raw);
     raw.has_ids = true;
     raw.default_label_map = "semantickitti";
     PCL_DEBUG("[pcl_terrain::io::readCloud] %s: labels from %s\n", path.c_str(), label_file.c_str());
@@ -591,6 +598,7 @@ readCloud(const std::string& path, const CloudReadOptions& options)
   LabeledCloud result;
   result.cloud = raw.cloud;
   result.source = path;
+  result.instances = std::move(raw.instances);
   if (!label_map && raw.has_ids)
     label_map = LabelMap::builtin(raw.default_label_map);
   if (label_map)

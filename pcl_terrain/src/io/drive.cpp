@@ -13,6 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <limits>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -28,6 +29,7 @@ namespace fs = std::filesystem;
 
 constexpr int drive_format_version = 1;
 constexpr const char* object_field = "object";
+constexpr const char* instance_field = "instance";
 constexpr const char* frames_header =
     "index,stamp_s,x,y,z,qw,qx,qy,qz,odom_x,odom_y,odom_yaw,cloud,image,label_image,scan_pattern";
 // Drives written before the scan pattern was recorded: every frame pattern 0.
@@ -144,17 +146,18 @@ writePng(const std::string& path, const cv::Mat& image)
   });
 }
 
-/** A drive frame's PCD: x y z intensity (float32), label and object (uint32, drive_no_label = none). */
+/** A drive frame's PCD: x y z intensity (float32), label and object (uint32, drive_no_label =
+ * none), instance (uint32, drive_no_instance = none). */
 void
 writeFramePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZI>& cloud, const std::vector<int>& labels,
-              const std::vector<int>& objects)
+              const std::vector<int>& objects, const std::vector<int>& instances)
 {
   pcl::PCLPointCloud2 blob;
   blob.width = cloud.width;
   blob.height = cloud.height;
   blob.is_dense = cloud.is_dense;
-  const char* const names[] = {"x", "y", "z", "intensity", "label", object_field};
-  for (std::uint32_t k = 0; k < 6; ++k) {
+  const char* const names[] = {"x", "y", "z", "intensity", "label", object_field, instance_field};
+  for (std::uint32_t k = 0; k < 7; ++k) {
     pcl::PCLPointField field;
     field.name = names[k];
     field.offset = 4 * k;
@@ -162,14 +165,15 @@ writeFramePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZI>& cl
     field.count = 1;
     blob.fields.push_back(field);
   }
-  blob.point_step = 24;
+  blob.point_step = 28;
   blob.row_step = blob.point_step * blob.width;
   blob.data.resize(static_cast<std::size_t>(blob.row_step) * blob.height);
   auto raw = [](int value) { return value < 0 ? std::uint32_t{drive_no_label} : static_cast<std::uint32_t>(value); };
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const pcl::PointXYZI& p = cloud[i];
     const float xyzi[4] = {p.x, p.y, p.z, p.intensity};
-    const std::uint32_t ids[2] = {raw(labels[i]), raw(objects[i])};
+    const std::uint32_t ids[3] = {raw(labels[i]), raw(objects[i]),
+                                  instances[i] < 0 ? drive_no_instance : static_cast<std::uint32_t>(instances[i])};
     std::uint8_t* out = blob.data.data() + i * blob.point_step;
     std::memcpy(out, xyzi, sizeof(xyzi));
     std::memcpy(out + 16, ids, sizeof(ids));
@@ -181,31 +185,29 @@ writeFramePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZI>& cl
   });
 }
 
-/** The `object` field of a drive frame's PCD, one per point; all no_class if the field is absent. */
+/** A uint32 field of a drive frame's PCD, one value per point, `none` read as no_class (-1);
+ * all no_class if the field is absent. Values from `limit` on (other than `none`) are corrupt. */
 std::vector<int>
-readObjectField(const std::string& path, std::size_t points, std::size_t object_classes)
+readIdField(const pcl::PCLPointCloud2& blob, const std::string& path, const char* name, std::uint32_t none,
+            std::size_t limit, const std::string& limit_text)
 {
-  std::vector<int> objects(points, no_class);
-  pcl::PCLPointCloud2 blob;
-  if (pcl::io::loadPCDFile(path, blob) != 0)
-    PCL_TERRAIN_THROW(InvalidInput, path << ": not a readable PCD file");
+  std::vector<int> ids(static_cast<std::size_t>(blob.width) * blob.height, no_class);
   const auto field = std::find_if(blob.fields.begin(), blob.fields.end(),
-                                  [](const pcl::PCLPointField& f) { return f.name == object_field; });
+                                  [&](const pcl::PCLPointField& f) { return f.name == name; });
   if (field == blob.fields.end())
-    return objects;
+    return ids;
   if (field->datatype != pcl::PCLPointField::UINT32 || field->count != 1)
-    PCL_TERRAIN_THROW(InvalidInput, path << ": field '" << object_field << "' is not one uint32");
-  for (std::size_t i = 0; i < points; ++i) {
+    PCL_TERRAIN_THROW(InvalidInput, path << ": field '" << name << "' is not one uint32");
+  for (std::size_t i = 0; i < ids.size(); ++i) {
     std::uint32_t value;
     std::memcpy(&value, blob.data.data() + i * blob.point_step + field->offset, sizeof(value));
-    if (value == drive_no_label)
+    if (value == none)
       continue;
-    if (value >= object_classes)
-      PCL_TERRAIN_THROW(InvalidInput, path << ": point " << i << " has object " << value << "; the drive has "
-                                           << object_classes << " object classes");
-    objects[i] = static_cast<int>(value);
+    if (value >= limit)
+      PCL_TERRAIN_THROW(InvalidInput, path << ": point " << i << " has " << name << " " << value << "; " << limit_text);
+    ids[i] = static_cast<int>(value);
   }
-  return objects;
+  return ids;
 }
 
 cv::Mat
@@ -388,7 +390,14 @@ readDriveFrame(const DriveInfo& info, std::size_t index, bool load_images)
     PCL_TERRAIN_THROW(InvalidInput, cloud_path << ": no label field");
   frame.cloud = labeled.cloud;
   frame.labels = std::move(labeled.labels);
-  frame.objects = readObjectField(cloud_path, frame.labels.size(), info.object_classes.size());
+  pcl::PCLPointCloud2 blob;
+  if (pcl::io::loadPCDFile(cloud_path, blob) != 0)
+    PCL_TERRAIN_THROW(InvalidInput, cloud_path << ": not a readable PCD file");
+  frame.objects = readIdField(blob, cloud_path, object_field, drive_no_label, info.object_classes.size(),
+                              "the drive has " + std::to_string(info.object_classes.size()) + " object classes");
+  constexpr auto max_instance = static_cast<std::size_t>(std::numeric_limits<int>::max());
+  frame.instances = readIdField(blob, cloud_path, instance_field, drive_no_instance, max_instance,
+                                "expected below " + std::to_string(max_instance));
   frame.world_T_lidar = frame.record.world_T_robot * c.robot_T_lidar;
   if (load_images && c.has_camera && !frame.record.image_file.empty()) {
     frame.image = readPng((dir / frame.record.image_file).string(), cv::IMREAD_COLOR, CV_8UC3);
@@ -482,12 +491,16 @@ DriveWriter::writeFrame(const DriveFrame& frame)
   if (!frame.objects.empty() && frame.objects.size() != frame.cloud->size())
     PCL_TERRAIN_THROW(InvalidParameter, "[" << where_name << "] objects = " << frame.objects.size()
                                             << "; expected one per point or none");
+  if (!frame.instances.empty() && frame.instances.size() != frame.cloud->size())
+    PCL_TERRAIN_THROW(InvalidParameter, "[" << where_name << "] instances = " << frame.instances.size()
+                                            << "; expected one per point or none");
   const fs::path dir = info_.directory;
   DriveFrameRecord record = frame.record;
   const std::string stem = frameName(record.index);
   record.cloud_file = stem + ".pcd";
   writeFramePcd((dir / record.cloud_file).string(), *frame.cloud, frame.labels,
-                frame.objects.empty() ? std::vector<int>(frame.labels.size(), no_class) : frame.objects);
+                frame.objects.empty() ? std::vector<int>(frame.labels.size(), no_class) : frame.objects,
+                frame.instances.empty() ? std::vector<int>(frame.labels.size(), -1) : frame.instances);
   if (info_.calibration.has_camera && !frame.image.empty()) {
     const CameraModel& camera = info_.calibration.camera;
     if (frame.image.type() != CV_8UC3 || frame.label_image.type() != CV_8UC1 || frame.image.cols != camera.width ||

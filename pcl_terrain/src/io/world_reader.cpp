@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/io/world_reader.h>
+#include <pcl_terrain/simulation/random_objects.h>
 
 #include <yaml-cpp/yaml.h>
 
@@ -377,6 +378,7 @@ public:
       const float crown_height = number(node, "crown_height", 2.5f, what);
       if (crown_radius > 0.0f && crown_height > 0.0f) {
         Obstacle crown = ob;
+        crown.part_of = static_cast<int>(world.obstacles.size()) - 1;
         crown.shape = Shape::cylinder;
         crown.size = Eigen::Vector2f(crown_radius, 0.0f);
         crown.z_min_m = ob.z_max_m - 1.0f;
@@ -389,6 +391,45 @@ public:
     else if (node["crown_radius"] || node["crown_height"]) {
       fail(node, what + ": crown_radius and crown_height are only for type tree");
     }
+  }
+
+  /** A `random_objects` entry: drawn later from the simulation seed (placeRandomObjects()). */
+  void
+  randomObjects(const YAML::Node& node, std::size_t index, World& world) const
+  {
+    const std::string what = "random_objects[" + std::to_string(index) + "]";
+    keys(node, what, {"classes", "count_per_class", "area", "clearance", "route_clearance"});
+    simulation::RandomObjects request;
+    if (node["classes"]) {
+      const YAML::Node classes = node["classes"];
+      if (!classes.IsSequence())
+        fail(classes, what + ".classes is not a list");
+      const auto& known = simulation::randomObjectClasses();
+      for (std::size_t k = 0; k < classes.size(); ++k) {
+        request.classes.push_back(text(classes[k], what + ".classes"));
+        if (std::find(known.begin(), known.end(), request.classes.back()) == known.end()) {
+          std::string list;
+          for (const auto& name : known)
+            list += (list.empty() ? "" : ", ") + name;
+          fail(classes[k], what + ".classes: unknown object class '" + request.classes.back() + "'; expected one of " +
+                               list);
+        }
+      }
+    }
+    const float count = number(required(node, "count_per_class", what), what + ".count_per_class");
+    if (!(count >= 0.0f) || count != std::floor(count))
+      fail(node["count_per_class"], what + ".count_per_class; expected an integer >= 0");
+    request.count_per_class = static_cast<int>(count);
+    const std::vector<Eigen::Vector2f> area = points(required(node, "area", what), what + ".area");
+    if (area.size() != 2 || !(area[1].x() > area[0].x() && area[1].y() > area[0].y()))
+      fail(node["area"], what + ".area; expected [[x_min, y_min], [x_max, y_max]] with max > min");
+    request.area_min = area[0];
+    request.area_max = area[1];
+    request.clearance_m = number(node, "clearance", request.clearance_m, what);
+    request.route_clearance_m = number(node, "route_clearance", request.route_clearance_m, what);
+    if (!(request.clearance_m >= 0.0f) || !(request.route_clearance_m >= 0.0f))
+      fail(node, what + ": clearance and route_clearance must be >= 0");
+    world.random_objects.push_back(request);
   }
 
   /** Calls parse(entry, index) for each entry of the list `key` of `map`, if present. */
@@ -411,7 +452,7 @@ public:
     if (!root.IsMap())
       fail(root, "a world file is a mapping; expected keys classes, default_class, regions, obstacles, trajectory");
     keys(root, "the world", {"name", "classes", "default_class", "regions", "elevations", "obstacles", "trajectory",
-                             "map", "texture_seed"});
+                             "map", "texture_seed", "random_objects"});
     World w;
     const std::vector<Material> defaults = World::defaultMaterials();
     if (root["classes"]) {
@@ -435,6 +476,7 @@ public:
     list(root, "regions", [&](const YAML::Node& node, std::size_t i) { region(node, i, w); });
     list(root, "elevations", [&](const YAML::Node& node, std::size_t i) { elevation(node, i, w); });
     list(root, "obstacles", [&](const YAML::Node& node, std::size_t i) { obstacle(node, i, w); });
+    list(root, "random_objects", [&](const YAML::Node& node, std::size_t i) { randomObjects(node, i, w); });
     if (root["trajectory"]) {
       const YAML::Node t = root["trajectory"];
       keys(t, "trajectory", {"waypoints", "closed", "speed_mps"});

@@ -80,6 +80,7 @@ LidarSimulator::scan(const Eigen::Isometry3f& world_T_lidar, std::uint32_t seed,
   const std::size_t n = scan.cloud.size();
   scan.labels.assign(n, no_class);
   scan.objects.assign(n, no_class);
+  scan.instances.assign(n, -1);
   scan.kinds.assign(n, ReturnKind::no_return);
 
   std::mt19937 rng(seed);
@@ -178,6 +179,7 @@ LidarSimulator::scan(const Eigen::Isometry3f& world_T_lidar, std::uint32_t seed,
     point.intensity = std::clamp(std::floor(intensity * levels), 1.0f, levels - 1.0f) / levels;
     scan.labels[i] = kind == ReturnKind::valid ? hit.label : no_class;
     scan.objects[i] = kind == ReturnKind::valid ? hit.object_class : no_class;
+    scan.instances[i] = kind == ReturnKind::valid && hit.obstacle >= 0 ? world_.instanceOf(hit.obstacle) : -1;
   }
   return scan;
 }

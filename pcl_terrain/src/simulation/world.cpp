@@ -444,6 +444,7 @@ World::finalize()
       check::greater(where, p + "size", ob.size.y(), 0.0f);
     check::greater(where, p + "z_max", ob.z_max_m, ob.z_min_m);
     check::inRange(where, p + "reflectance", ob.reflectance, 0.001f, 0.999f);
+    check::inRange(where, p + "part_of", ob.part_of, -1, static_cast<int>(o) - 1);
     auto it = std::find(object_classes.begin(), object_classes.end(), ob.object_class);
     if (it == object_classes.end())
       it = object_classes.insert(object_classes.end(), ob.object_class);

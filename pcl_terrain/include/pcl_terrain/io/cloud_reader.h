@@ -45,6 +45,10 @@ struct LabeledCloud {
   /** \brief Class index (into class_names) per point, or pcl_terrain::no_class for ids the label
    * map does not list; same order and size as the cloud; empty when the input has no labels. */
   std::vector<int> labels;
+  /** \brief The instance id per point (the upper 16 bits of a SemanticKITTI `.label` entry: the
+   * object a point of a car, person… belongs to, 0 for none), when labels came from a `.label`
+   * file; empty otherwise. */
+  std::vector<int> instances;
   /** \brief The label map's classes: set when labels were read or a label map was given. */
   std::vector<std::string> class_names;
   /** \brief The path the cloud was read from, as given (for messages). */
@@ -61,8 +65,8 @@ struct LabeledCloud {
  *   would read such values as 0). VIEWPOINT becomes sensor_origin_ / sensor_orientation_.
  * - `.bin` (KITTI, SemanticKITTI, RELLIS-3D): little-endian float32 records `x y z intensity`,
  *   16 bytes per point, no header. Labels come from a `.label` file (uint32 per point, same
- *   order; the lower 16 bits are the semantic id, the upper 16 the instance id, which is
- *   dropped). A point at exactly (0, 0, 0) is a no-return (RELLIS-3D's Ouster writes 53 364 of
+ *   order; the lower 16 bits are the semantic id, the upper 16 the instance id, kept in
+ *   LabeledCloud::instances). A point at exactly (0, 0, 0) is a no-return (RELLIS-3D's Ouster writes 53 364 of
  *   them per scan) and is set to NaN in place, so labels stay aligned. The cloud is
  *   unorganized (width = N, height = 1) even for RELLIS-3D, whose scans are 64 rings × 2048
  *   columns in order: without a header the ring layout cannot be verified.

@@ -22,6 +22,11 @@ namespace pcl_terrain::io {
  */
 inline constexpr std::uint8_t drive_no_label = 255;
 
+/** \brief The value of "no object" in the `instance` field of a drive's PCDs (uint32).
+ * \ingroup io
+ */
+inline constexpr std::uint32_t drive_no_instance = 0xFFFFFFFFu;
+
 /** \brief Sensor calibration of a drive: the LiDAR grid and mounting, the camera model.
  * \ingroup io
  */
@@ -82,6 +87,9 @@ struct DriveFrame {
   /** \brief Object class per point (index into DriveInfo::object_classes) for obstacle points,
    * no_class otherwise; all no_class for a drive written without the `object` field. */
   std::vector<int> objects;
+  /** \brief True object per point (the world's obstacle index, a tree's crown counted with its
+   * trunk) for obstacle points, -1 otherwise; all -1 for a drive written without the `instance` field. */
+  std::vector<int> instances;
   cv::Mat image;                                      ///< CV_8UC3 BGR; empty without camera, for a frame without image, or when not loaded
   cv::Mat label_image;                                ///< CV_8UC1 true class per pixel, drive_no_label for sky/none
   Eigen::Isometry3d world_T_lidar{Eigen::Isometry3d::Identity()}; ///< record.world_T_robot · robot_T_lidar

@@ -87,6 +87,9 @@ struct LidarScan {
   /** \brief Object class per obstacle point (index into World::object_classes: wall, bench,
    * tree, …, §6.6), no_class for terrain, invalid returns and outliers. */
   std::vector<int> objects;
+  /** \brief The object each obstacle point belongs to (World::instanceOf() of the obstacle hit),
+   * -1 for terrain, invalid returns and outliers. */
+  std::vector<int> instances;
   /** \brief What each pixel is. */
   std::vector<ReturnKind> kinds;
 };

@@ -104,6 +104,20 @@ struct Obstacle {
   float reflectance_sigma{0.04f};       ///< spread between points
   Rgb colour{{150, 60, 50}};            ///< camera colour
   int checkerboard_squares{0};          ///< > 0: the box's −x face shows a checkerboard of this many squares across (calibration boards)
+  int part_of{-1};                      ///< index of an earlier obstacle this one is a part of (a tree's crown, a bench's backrest), -1 for none
+};
+
+/** \brief A request for randomly drawn objects of the §6.7 classes (`random_objects` of a world
+ * file), realized by simulation::placeRandomObjects() from the simulation seed.
+ * \ingroup simulation
+ */
+struct RandomObjects {
+  std::vector<std::string> classes;       ///< object classes (see randomObjectClasses())
+  int count_per_class{0};                 ///< objects drawn per class
+  Eigen::Vector2f area_min{0.0f, 0.0f};   ///< where their centres may lie (lower corner), metres
+  Eigen::Vector2f area_max{0.0f, 0.0f};   ///< (upper corner)
+  float clearance_m{0.5f};                ///< least gap between an object and any other obstacle
+  float route_clearance_m{1.0f};          ///< least gap between an object and the trajectory, so the robot drives past it
 };
 
 /** \brief Where a ray meets the world.
@@ -137,6 +151,7 @@ struct World {
   std::vector<Region> regions;              ///< painted in order
   std::vector<Elevation> elevations;        ///< ground relief, painted in order (empty: flat ground z = 0)
   std::vector<Obstacle> obstacles;          ///< solids; z_min_m, z_max_m are world heights
+  std::vector<RandomObjects> random_objects; ///< objects to draw per simulation seed (placeRandomObjects())
   std::vector<std::string> object_classes;  ///< the obstacles' classes (§6.6), in order of first use (finalize())
   std::vector<Eigen::Vector2f> waypoints;   ///< default robot trajectory (may be empty)
   bool closed_loop{false};                  ///< whether the trajectory returns to its first waypoint
@@ -154,6 +169,15 @@ struct World {
   objectClassOf(int obstacle) const
   {
     return obstacle_object_class_[static_cast<std::size_t>(obstacle)];
+  }
+
+  /** \brief The object obstacle `obstacle` belongs to: its own index, or that of the obstacle it is
+   * a part of (Obstacle::part_of), so that a tree's trunk and crown are one object. */
+  int
+  instanceOf(int obstacle) const
+  {
+    const int whole = obstacles[static_cast<std::size_t>(obstacle)].part_of;
+    return whole >= 0 ? whole : obstacle;
   }
 
   /** \brief The label of obstacle points: materials.size(). */

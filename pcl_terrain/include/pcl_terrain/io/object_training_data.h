@@ -1,0 +1,62 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+// Object samples from drives and labelled clouds (§6.6, §6.7). Dataset assembly: it belongs to
+// the training module once that exists, and moves there unchanged.
+
+#include <pcl_terrain/io/cloud_reader.h>
+#include <pcl_terrain/io/training_data.h>
+#include <pcl_terrain/objects/object_detector.h>
+#include <pcl_terrain/objects/object_samples.h>
+
+#include <string>
+#include <vector>
+
+namespace pcl_terrain::io {
+
+/** \brief How loadObjectSamples() detects and labels the objects of its inputs.
+ * \ingroup io
+ */
+struct ObjectDataOptions {
+  ObjectDetectorParameters detector; ///< clustering and features (histogram bins B)
+  /** \brief Classes, in model order; empty = the six of §6.7 for drives, the label map's classes
+   * for labelled clouds (those of the first input decide). Objects of other classes give no sample. */
+  std::vector<std::string> classes;
+  std::string config_file;           ///< pipeline config (filters, ground plane); empty: defaults
+  /** \brief For labelled clouds: label map (default `semantickitti_objects`, ids → object classes)
+   * and intensity scale. */
+  CloudReadOptions read;
+  /** \brief For labelled clouds: the true objects of a class without instance ids (SemanticKITTI's
+   * trunks, poles, signs) are the connected parts of its points at this radius, metres (0.5). */
+  float part_radius_m{0.5f};
+};
+
+/** \brief The true objects of a labelled cloud: instance ids where the labels have them (the upper
+ * 16 bits of SemanticKITTI labels), and the connected parts (at `part_radius_m`) of the points of
+ * each class elsewhere; ids are unique within the cloud.
+ * \param[in] cloud the labelled cloud, with labels (object classes) and, optionally, instances
+ * \throws InvalidInput if the cloud has no labels, or instances not one per point
+ * \ingroup io
+ */
+ObjectTruth
+objectTruthOf(const LabeledCloud& cloud, float part_radius_m = 0.5f);
+
+/** \brief Detects, labels and collects the objects of drives and labelled clouds, one sample per
+ * object seen in a frame, grouped by true object for cross-validation (ObjectSampleCollector).
+ * \details Kinds, by path: a drive (a folder with `drive.yaml`, io/drive.h): every frame through
+ * LidarGridPipeline (filters and ground plane, tracked over the drive) and ObjectDetector, its
+ * truth from the frames' `instance` and `object` fields (a drive without instances gives no
+ * samples, and says so); a labelled cloud (`*.pcd`, `*.bin` with labels): the same for one frame,
+ * truth by objectTruthOf(). The source of a sample, and so the name of its object, is the input
+ * path. A failing input (or frame of a drive) is reported through `report` and skipped.
+ * \throws InvalidParameter for invalid options or an input of another kind
+ * \throws InvalidInput if no sample remains
+ * \ingroup io
+ */
+ObjectSampleCollector
+loadObjectSamples(const std::vector<std::string>& inputs,
+                  const ObjectDataOptions& options,
+                  const InputReport& report = InputReport());
+
+} // namespace pcl_terrain::io

@@ -1,0 +1,176 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#include <error_message.h>
+
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/io/world_reader.h>
+#include <pcl_terrain/simulation/lidar_simulator.h>
+#include <pcl_terrain/simulation/random_objects.h>
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace pcl_terrain;
+using namespace pcl_terrain::simulation;
+using pcl_terrain_test::errorMessage;
+
+const std::string worlds_dir = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/";
+
+World
+park(std::uint32_t seed)
+{
+  World world = io::readWorld(worlds_dir + "object_park.yaml");
+  placeRandomObjects(world, seed);
+  return world;
+}
+
+// The whole objects (first parts) per class.
+std::map<std::string, std::vector<int>>
+objectsByClass(const World& world)
+{
+  std::map<std::string, std::vector<int>> objects;
+  for (int o = 0; o < static_cast<int>(world.obstacles.size()); ++o)
+    if (world.obstacles[static_cast<std::size_t>(o)].part_of < 0)
+      objects[world.obstacles[static_cast<std::size_t>(o)].object_class].push_back(o);
+  return objects;
+}
+
+TEST(RandomObjects, TheParkHasSixteenObjectsPerClassDrawnFromTheSeed)
+{
+  const World a = park(1);
+  const auto objects = objectsByClass(a);
+  ASSERT_EQ(objects.size(), 6u);
+  for (const auto& name : randomObjectClasses())
+    EXPECT_EQ(objects.at(name).size(), 16u) << name;
+  EXPECT_TRUE(a.random_objects.empty());
+  EXPECT_EQ(a.object_classes, (std::vector<std::string>{"bench", "birch", "boxwood", "car", "roses", "stone"}));
+
+  // The same seed, the same park; another seed, other places.
+  const World again = park(1);
+  const World other = park(2);
+  ASSERT_EQ(again.obstacles.size(), a.obstacles.size());
+  int moved = 0;
+  for (std::size_t o = 0; o < a.obstacles.size(); ++o) {
+    EXPECT_EQ(again.obstacles[o].centre, a.obstacles[o].centre);
+    EXPECT_EQ(again.obstacles[o].size, a.obstacles[o].size);
+    if (o < other.obstacles.size() && (other.obstacles[o].centre - a.obstacles[o].centre).norm() > 0.5f)
+      ++moved;
+  }
+  EXPECT_GT(moved, static_cast<int>(a.obstacles.size()) * 9 / 10);
+}
+
+TEST(RandomObjects, ObjectsKeepTheirClearancesAndStayInTheirArea)
+{
+  const World world = park(5);
+  for (std::size_t o = 0; o < world.obstacles.size(); ++o) {
+    const Obstacle& ob = world.obstacles[o];
+    if (ob.part_of >= 0)
+      continue;
+    // Both strips keep 1.5 m from the path along y = 0, plus the object's own extent.
+    const float half_width = ob.shape == Shape::cylinder ? ob.size.x() : 0.0f;
+    EXPECT_GE(std::abs(ob.centre.y()) - half_width, 1.5f) << ob.object_class << " " << o;
+    EXPECT_LE(std::abs(ob.centre.y()), 7.0f);
+    EXPECT_GE(ob.centre.x(), 3.0f);
+    EXPECT_LE(ob.centre.x(), 118.0f);
+  }
+}
+
+TEST(RandomObjects, ShapesSizesAndReflectanceAreClassTypical)
+{
+  const World world = park(3);
+  for (std::size_t o = 0; o < world.obstacles.size(); ++o) {
+    const Obstacle& ob = world.obstacles[o];
+    if (ob.part_of >= 0)
+      continue;
+    const float height = ob.z_max_m - ob.z_min_m;
+    if (ob.object_class == "birch") {
+      EXPECT_EQ(ob.shape, Shape::cylinder);
+      EXPECT_GE(ob.size.x(), 0.08f);
+      EXPECT_LE(ob.size.x(), 0.2f);
+      EXPECT_GE(height, 6.0f);
+      EXPECT_GE(ob.reflectance, 0.55f); // white bark: brighter than any car
+      ASSERT_LT(o + 1, world.obstacles.size());
+      EXPECT_EQ(world.obstacles[o + 1].part_of, static_cast<int>(o)); // its crown
+      EXPECT_EQ(world.instanceOf(static_cast<int>(o) + 1), static_cast<int>(o));
+    }
+    else if (ob.object_class == "car") {
+      EXPECT_EQ(ob.shape, Shape::box);
+      EXPECT_GE(ob.size.x(), 3.8f);
+      EXPECT_LE(ob.size.x(), 4.8f);
+      EXPECT_GE(ob.z_min_m, 0.15f); // ground clearance
+      EXPECT_LE(ob.reflectance, 0.45f);
+    }
+    else if (ob.object_class == "bench") {
+      EXPECT_GE(ob.z_min_m, 0.33f); // the seat board, legs under it
+      EXPECT_LE(ob.z_max_m, 0.48f);
+    }
+    else if (ob.object_class == "stone") {
+      EXPECT_LE(height, 0.7f);
+      EXPECT_LE(ob.reflectance, 0.35f);
+    }
+    else if (ob.object_class == "roses") {
+      EXPECT_GE(ob.reflectance_sigma, 0.1f);
+    }
+  }
+}
+
+TEST(RandomObjects, PointsOfOnePartOrAnotherCarryTheirObjectsInstance)
+{
+  World world = World::flat();
+  world.waypoints = {{0.0f, 0.0f}, {1.0f, 0.0f}};
+  std::mt19937 rng{4};
+  for (const Obstacle& part : drawObject("bench", {3.0f, 0.0f}, 1.5707963f, rng))
+    world.obstacles.push_back(part); // parts refer to the first, index 0 here
+  world.finalize();
+  const LidarSimulator lidar(world, LidarModel::angularGrid());
+  Eigen::Isometry3f world_T_lidar = Eigen::Isometry3f::Identity();
+  world_T_lidar.translation() = Eigen::Vector3f(0.0f, 0.0f, 0.8f);
+  const LidarScan scan = lidar.scan(world_T_lidar, 1);
+  std::set<int> instances;
+  int bench_points = 0;
+  for (std::size_t i = 0; i < scan.instances.size(); ++i) {
+    if (scan.instances[i] >= 0)
+      instances.insert(scan.instances[i]);
+    bench_points += scan.instances[i] >= 0 ? 1 : 0;
+    EXPECT_EQ(scan.instances[i] >= 0, scan.objects[i] >= 0) << i;
+  }
+  EXPECT_GT(bench_points, 20);
+  EXPECT_EQ(instances, std::set<int>{0});
+}
+
+TEST(RandomObjects, BadRequestsAreNamed)
+{
+  const std::string head = "default_class: grass\nregions: []\ntrajectory: {waypoints: [[0, 0], [10, 0]]}\n";
+  EXPECT_EQ(errorMessage<InvalidInput>([&] {
+              io::parseWorld(head + "random_objects:\n  - {count_per_class: 2, area: [[0, 2], [5, 4]], classes: [tulip]}\n",
+                             "w.yaml");
+            }),
+            "w.yaml:5: random_objects[0].classes: unknown object class 'tulip'; expected one of bench, birch, boxwood, "
+            "car, roses, stone");
+  EXPECT_EQ(errorMessage<InvalidInput>([&] {
+              io::parseWorld(head + "random_objects:\n  - {count_per_class: 2, area: [[0, 2], [0, 4]]}\n", "w.yaml");
+            }),
+            "w.yaml:5: random_objects[0].area; expected [[x_min, y_min], [x_max, y_max]] with max > min");
+  EXPECT_EQ(errorMessage<InvalidInput>([&] {
+              io::parseWorld(head + "random_objects:\n  - {count_per_class: 1.5, area: [[0, 2], [5, 4]]}\n", "w.yaml");
+            }),
+            "w.yaml:5: random_objects[0].count_per_class; expected an integer >= 0");
+  // Forty cars do not fit into 5 m × 2 m.
+  World crowded = io::parseWorld(
+      head + "random_objects:\n  - {count_per_class: 40, area: [[0, 3], [5, 5]], classes: [car]}\n", "w.yaml");
+  EXPECT_NE(errorMessage<InvalidParameter>([&] { placeRandomObjects(crowded, 1); })
+                .find(" of class car in the area [0 3] – [5 5] after 2000 draws; expected a larger area or fewer objects"),
+            std::string::npos);
+  std::mt19937 rng{1};
+  EXPECT_EQ(errorMessage<InvalidParameter>([&] { drawObject("tulip", {0.0f, 0.0f}, 0.0f, rng); }),
+            "[pcl_terrain::simulation::drawObject] object class 'tulip'; expected one of bench, birch, boxwood, car, "
+            "roses, stone");
+}
+
+} // namespace
