@@ -26,6 +26,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace pcl_terrain::apps {
@@ -51,6 +52,8 @@ struct EvaluateOptions {
   SpatialDataOptions spatial_data;
   std::string markdown_file;
   TrainingOptions training;
+  bool objects{false};
+  int bins{default_object_histogram_bins};
 };
 
 std::string
@@ -281,6 +284,65 @@ runFusion(EvaluateOptions& options)
     PCL_TERRAIN_THROW(InvalidInput, failed_lidar + failed_image << " inputs failed (listed above); the evaluation used the others");
 }
 
+/** `--objects`: k-fold cross-validation over whole true objects, or a model on test data, with the
+ * clustering's purity and completeness against the true objects (§6.6). */
+void
+runObjects(const EvaluateOptions& options, bool with_model)
+{
+  std::size_t failed = 0;
+  std::optional<RandomForest> forest;
+  TrainingOptions training = options.training;
+  int bins = options.bins;
+  if (with_model) {
+    forest = io::readForest(options.model_file);
+    training.data.classes = forest->schema().class_names;
+    bins = static_cast<int>(forest->schema().feature_names.size()) - 10;
+    if (bins < 1 || forest->schema().feature_set != objectFeatureSet(bins))
+      PCL_TERRAIN_THROW(InvalidInput, options.model_file << ": feature set '" << forest->schema().feature_set
+                                                          << "'; expected an object model (train --objects)");
+  }
+  const ObjectSampleCollector collector =
+      loadObjectSamplesWithProgress(with_model ? options.test_inputs : options.inputs, training, bins, failed);
+  const SampleSet& samples = collector.samples();
+  const std::vector<std::string>& class_names = samples.schema.class_names;
+  ConfusionMatrix confusion(static_cast<int>(class_names.size()));
+  std::string description;
+  if (with_model) {
+    forest->requireFeatures(samples.schema.feature_set, samples.schema.feature_names);
+    confusion.add(samples.labels, forest->predict(samples.values));
+    description = "object model " + options.model_file + " (" + std::to_string(forest->treeCount()) + " trees, " +
+                  samples.schema.feature_set + ") on a separate test set";
+  }
+  else {
+    const TrainPredict train_predict = options.classifier == "forest"
+                                           ? forestTrainPredict(options.training.forest)
+                                           : baselineTrainPredict(baselineClassifier(options.classifier));
+    confusion = crossValidate(samples, options.folds, train_predict, static_cast<std::uint32_t>(options.seed));
+    description = std::to_string(options.folds) + "-fold cross-validation over " +
+                  std::to_string(samples.group_names.size()) + " objects, " + options.classifier +
+                  (options.classifier == "forest" ? " (" + std::to_string(options.training.forest.tree_count) + " trees)"
+                                                  : "") +
+                  ", " + samples.schema.feature_set;
+  }
+  const std::string markdown = confusionMarkdown(confusion, class_names);
+  std::cout << "\n" << description << "\n\n" << markdown;
+  const ClusteringScores& scores = collector.scores();
+  nlohmann::json report{{"command", "evaluate"},
+                        {"mode", with_model ? "objects_model" : "objects_cross_validation"},
+                        {"description", description},
+                        {"classes", class_names},
+                        {"samples", samples.size()},
+                        {"objects", samples.group_names.size()},
+                        {"purity", scores.purity()},
+                        {"completeness", scores.completeness()},
+                        {"inputs_skipped", failed}};
+  report.update(confusionReport(confusion, class_names));
+  const std::string title = options.title.empty() ? description : options.title;
+  writeEvaluationOutputs(options, "confusion.md", "# " + title + "\n\n" + markdown, confusion, class_names, title, report);
+  if (failed > 0)
+    PCL_TERRAIN_THROW(InvalidInput, failed << " inputs failed (listed above); the evaluation used the others");
+}
+
 void
 runEvaluate(EvaluateOptions& options)
 {
@@ -297,6 +359,10 @@ runEvaluate(EvaluateOptions& options)
     throw CLI::ValidationError("evaluate", "give either INPUTS (cross-validation) or --model M --test DATA");
   if (with_model && options.test_inputs.empty())
     throw CLI::ValidationError("--model", "needs --test DATA");
+  if (options.objects) {
+    runObjects(options, with_model);
+    return;
+  }
   if (options.spatial) {
     if (with_model)
       runSpatialModelTest(options);
@@ -394,6 +460,12 @@ setupEvaluate(CLI::App& app)
                      "--model the model's CRF (train --spatial)");
   addSpatialDataOptions(evaluate, options->spatial_data);
   evaluate->add_option("--markdown", options->markdown_file, "With --spatial: the results table as Markdown");
+  evaluate->add_flag("--objects", options->objects,
+                     "Object classification (§6.6): folds split whole true objects; the report adds the clustering's "
+                     "purity and completeness against the true objects");
+  evaluate->add_option("--bins", options->bins, "With --objects: intensity-histogram bins B (Eq. 6.11)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   evaluate->footer(R"(Folds split whole groups — grids (one per cell table or cloud), images, or with
 --tile-size spatial tiles — never the cells of one grid (§4.6). The classification rate is the
 mean per-class true-positive rate.
@@ -406,6 +478,7 @@ Examples:
   pcl_terrain evaluate ../shared/data/semantickitti-00-mini/velodyne/00000{0,1}.bin -c samples/config/semantickitti.yaml \
       --classes road,sidewalk,parking,terrain,vegetation --spatial --report spatial_kitti.json --markdown spatial_kitti.md
   pcl_terrain evaluate --spatial --model campus_crf.forest --test out/drive_test -c samples/config/fx6_dataset2.yaml
+  pcl_terrain evaluate out/park_1 out/park_2 --objects --bins 14 -k 10 --report objects.json
 
 With --spatial, the JSON report holds classification_rate after the CRF (Eq. 5.2, or the model's
 energy) and cellwise_classification_rate before it, on the same cells; --tile-cells cuts each grid

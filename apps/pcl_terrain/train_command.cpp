@@ -28,6 +28,8 @@ struct TrainCommandOptions {
   std::string pairwise{"eq_5_2"};
   int spatial_folds{5};
   SpatialDataOptions spatial_data;
+  bool objects{false};
+  int bins{default_object_histogram_bins};
 };
 
 /** The model's spatial part: λ and β by cross-validation over tiles of the training grids (§5.4). */
@@ -62,8 +64,12 @@ runTrain(TrainCommandOptions& options)
   SpatialSamples spatial_samples;
   if (options.spatial)
     spatial_samples = loadSpatialSamples(options.inputs, options.training.data, options.spatial_data);
-  const SampleSet samples = options.spatial ? spatial_samples.lidar
-                                            : loadSamplesWithProgress(options.inputs, options.training.data, failed);
+  if (options.spatial && options.objects)
+    throw CLI::ValidationError("--objects", "an object model has no spatial part: drop --spatial");
+  const SampleSet samples =
+      options.spatial ? spatial_samples.lidar
+      : options.objects ? loadObjectSamplesWithProgress(options.inputs, options.training, options.bins, failed).samples()
+                        : loadSamplesWithProgress(options.inputs, options.training.data, failed);
   failed += spatial_samples.failed;
   const auto start = std::chrono::steady_clock::now();
   io::TerrainModel model{RandomForest::train(samples.values, samples.labels, samples.schema, options.training.forest),
@@ -123,6 +129,12 @@ setupTrain(CLI::App& app)
       ->capture_default_str()
       ->check(CLI::Range(2, 100));
   addSpatialDataOptions(train, options->spatial_data);
+  train->add_flag("--objects", options->objects,
+                  "An object forest (§6.6): the objects above the ground of drives or labelled clouds, one sample per "
+                  "object and frame, classes bench, birch, boxwood, car, roses, stone (or --classes)");
+  train->add_option("--bins", options->bins, "With --objects: intensity-histogram bins B (10 + B features, Eq. 6.11)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   train->footer(R"(The model file records the feature set, the feature names and the classes
 (docs/classification.md): classify and evaluate refuse data of other features.
 A failing input is reported and skipped; the exit code is then 1.
@@ -132,7 +144,8 @@ Examples:
   pcl_terrain train ../shared/data/semantickitti-00-mini/velodyne/000000.bin -c samples/config/semantickitti.yaml \
       --classes road,sidewalk,parking,terrain,vegetation -o kitti.forest
   pcl_terrain train ../shared/data/deep-pavements/images -f ltp --ltp-threshold 9 -o pavements_ltp.forest
-  pcl_terrain train out/campus_drive -c samples/config/fx6_dataset2.yaml --spatial -o campus_crf.forest)");
+  pcl_terrain train out/campus_drive -c samples/config/fx6_dataset2.yaml --spatial -o campus_crf.forest
+  pcl_terrain train out/park_1 --objects --bins 14 -o objects.forest)");
   train->callback([options] { runTrain(*options); });
 }
 

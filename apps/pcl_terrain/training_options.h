@@ -8,6 +8,7 @@
 
 #include <pcl_terrain/classification/random_forest.h>
 #include <pcl_terrain/common/error.h>
+#include <pcl_terrain/io/object_training_data.h>
 #include <pcl_terrain/io/training_data.h>
 
 #include <CLI/CLI.hpp>
@@ -83,13 +84,12 @@ resolveClassMap(TrainingOptions& options)
   }
 }
 
-/** \brief Loads samples with progress: one line per failing input, a dot line per hundred. */
-inline SampleSet
-loadSamplesWithProgress(const std::vector<std::string>& inputs, const io::TrainingDataOptions& options, std::size_t& failed)
+/** \brief Progress lines for the loaders: the first ten inputs and every 100th, and every failure
+ * on stderr (counted in failed). */
+inline io::InputReport
+progressReport(std::size_t& seen, std::size_t& failed)
 {
-  std::size_t seen = 0;
-  failed = 0;
-  const SampleSet samples = io::loadTrainingData(inputs, options, [&](const std::string& input, int count, const std::string& error) {
+  return [&seen, &failed](const std::string& input, int count, const std::string& error) {
     ++seen;
     if (!error.empty()) {
       std::cerr << "  skipped " << input << ": " << error << "\n";
@@ -98,7 +98,13 @@ loadSamplesWithProgress(const std::vector<std::string>& inputs, const io::Traini
     else if (count > 0 && (seen <= 10 || seen % 100 == 0)) {
       std::cout << "  [" << seen << "] " << input << ": " << count << " samples\n" << std::flush;
     }
-  });
+  };
+}
+
+/** \brief Prints the number of samples per class. */
+inline void
+printSampleSummary(const SampleSet& samples, std::size_t failed)
+{
   std::vector<int> counts(samples.schema.class_names.size(), 0);
   for (const int label : samples.labels)
     ++counts[static_cast<std::size_t>(label)];
@@ -107,7 +113,37 @@ loadSamplesWithProgress(const std::vector<std::string>& inputs, const io::Traini
   for (std::size_t k = 0; k < counts.size(); ++k)
     std::cout << " " << samples.schema.class_names[k] << " " << counts[k];
   std::cout << (failed > 0 ? "; " + std::to_string(failed) + " inputs skipped" : std::string()) << "\n";
+}
+
+/** \brief Loads samples with progress (progressReport()) and their summary. */
+inline SampleSet
+loadSamplesWithProgress(const std::vector<std::string>& inputs, const io::TrainingDataOptions& options, std::size_t& failed)
+{
+  std::size_t seen = 0;
+  failed = 0;
+  const SampleSet samples = io::loadTrainingData(inputs, options, progressReport(seen, failed));
+  printSampleSummary(samples, failed);
   return samples;
+}
+
+/** \brief The object samples (§6.6) of INPUTS with the data options (classes, config, label map,
+ * intensity scale) and B histogram bins, with the same progress lines; failed counts skipped inputs. */
+inline ObjectSampleCollector
+loadObjectSamplesWithProgress(const std::vector<std::string>& inputs, const TrainingOptions& options, int bins,
+                              std::size_t& failed)
+{
+  io::ObjectDataOptions data;
+  data.detector.histogram_bins = bins;
+  data.classes = options.data.classes;
+  data.config_file = options.data.config_file;
+  data.read = options.data.read;
+  std::size_t seen = 0;
+  failed = 0;
+  ObjectSampleCollector collector = io::loadObjectSamples(inputs, data, progressReport(seen, failed));
+  printSampleSummary(collector.samples(), failed);
+  std::cout << "Clustering against the true objects: purity " << 100.0 * collector.scores().purity()
+            << " %, completeness " << 100.0 * collector.scores().completeness() << " %\n";
+  return collector;
 }
 
 } // namespace pcl_terrain::apps

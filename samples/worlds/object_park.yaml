@@ -17,10 +17,10 @@ regions:
   - {class: gravel, rectangle: [40, -1.25, 80, 1.25]}
   - {class: cobblestones, rectangle: [80, -1.25, 122, 1.25]}
 
-# Eight objects per class on either side of the path, 1.5–7 m from its centre line.
+# Eight objects per class on either side of the path, 1.5–9 m from its centre line.
 random_objects:
-  - {count_per_class: 8, area: [[3, 2.5], [118, 7]], route_clearance: 1.5, clearance: 0.6}
-  - {count_per_class: 8, area: [[3, -7], [118, -2.5]], route_clearance: 1.5, clearance: 0.6}
+  - {count_per_class: 8, area: [[3, 2.5], [118, 9]], route_clearance: 1.5, clearance: 0.5}
+  - {count_per_class: 8, area: [[3, -9], [118, -2.5]], route_clearance: 1.5, clearance: 0.5}
 
 trajectory:
   speed_mps: 1.0

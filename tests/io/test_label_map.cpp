@@ -90,7 +90,7 @@ TEST(LabelMap, DefaultConstructedIsEmpty)
 
 TEST(LabelMap, BuiltinNamesAreSorted)
 {
-  EXPECT_EQ(LabelMap::builtinNames(), (std::vector<std::string>{"fx6sim", "rellis3d", "semantickitti"}));
+  EXPECT_EQ(LabelMap::builtinNames(), (std::vector<std::string>{"fx6sim", "rellis3d", "semantickitti", "semantickitti_objects"}));
 }
 
 TEST(LabelMap, EveryBuiltinParsesAndMapsIntoItsClasses)

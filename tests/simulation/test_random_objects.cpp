@@ -75,7 +75,7 @@ TEST(RandomObjects, ObjectsKeepTheirClearancesAndStayInTheirArea)
     // Both strips keep 1.5 m from the path along y = 0, plus the object's own extent.
     const float half_width = ob.shape == Shape::cylinder ? ob.size.x() : 0.0f;
     EXPECT_GE(std::abs(ob.centre.y()) - half_width, 1.5f) << ob.object_class << " " << o;
-    EXPECT_LE(std::abs(ob.centre.y()), 7.0f);
+    EXPECT_LE(std::abs(ob.centre.y()), 9.0f);
     EXPECT_GE(ob.centre.x(), 3.0f);
     EXPECT_LE(ob.centre.x(), 118.0f);
   }
