@@ -4,7 +4,7 @@
 #include <pcl_terrain/common/terrain_classes.h>
 #include <pcl_terrain/io/drive.h>
 #include <pcl_terrain/io/label_map.h>
-#include <pcl_terrain/io/object_training_data.h>
+#include <pcl_terrain/training/object_data.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
 #include <pcl_terrain/objects/euclidean_clusterer.h>
 #include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
@@ -14,7 +14,7 @@
 #include <map>
 #include <numeric>
 
-namespace pcl_terrain::io {
+namespace pcl_terrain::training {
 
 namespace fs = std::filesystem;
 
@@ -46,7 +46,7 @@ addFrame(const std::string& source, const pcl::PointCloud<pcl::PointXYZI>::Ptr& 
 } // namespace
 
 ObjectTruth
-objectTruthOf(const LabeledCloud& cloud, float part_radius_m)
+objectTruthOf(const io::LabeledCloud& cloud, float part_radius_m)
 {
   const std::size_t n = cloud.cloud->size();
   if (cloud.labels.size() != n)
@@ -96,15 +96,15 @@ ObjectSampleCollector
 loadObjectSamples(const std::vector<std::string>& inputs, const ObjectDataOptions& options, const InputReport& report)
 {
   if (inputs.empty())
-    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::io::loadObjectSamples] no inputs; expected drives or labelled clouds");
-  const PipelineConfig config = options.config_file.empty() ? PipelineConfig() : loadPipelineConfig(options.config_file);
-  CloudReadOptions read = options.read;
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::training::loadObjectSamples] no inputs; expected drives or labelled clouds");
+  const PipelineConfig config = options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
+  io::CloudReadOptions read = options.read;
   if (read.label_map.empty())
     read.label_map = default_object_label_map;
 
   std::vector<std::string> classes = options.classes;
   if (classes.empty())
-    classes = isDrive(inputs.front()) ? objectClassNames() : LabelMap::resolve(read.label_map).classNames();
+    classes = isDrive(inputs.front()) ? objectClassNames() : io::LabelMap::resolve(read.label_map).classNames();
   ObjectSampleCollector collector(options.detector.histogram_bins, classes);
   ObjectDetector detector(options.detector);
 
@@ -116,12 +116,12 @@ loadObjectSamples(const std::vector<std::string>& inputs, const ObjectDataOption
     if (isDrive(input)) {
       int samples = 0;
       try {
-        const DriveInfo info = readDriveInfo(input);
+        const io::DriveInfo info = io::readDriveInfo(input);
         LidarGridPipeline pipeline(config);
         bool any_instance = false;
         for (std::size_t f = 0; f < info.frames.size(); ++f) {
           try {
-            const DriveFrame frame = readDriveFrame(info, f, false);
+            const io::DriveFrame frame = io::readDriveFrame(info, f, false);
             any_instance = any_instance || std::any_of(frame.instances.begin(), frame.instances.end(),
                                                        [](int instance) { return instance >= 0; });
             const ObjectTruth truth{frame.instances, frame.objects, info.object_classes};
@@ -145,7 +145,7 @@ loadObjectSamples(const std::vector<std::string>& inputs, const ObjectDataOption
     try {
       if (fs::is_directory(input))
         PCL_TERRAIN_THROW(InvalidParameter, input << ": a folder without drive.yaml; expected a drive or a labelled cloud");
-      const LabeledCloud cloud = readCloud(input, read);
+      const io::LabeledCloud cloud = io::readCloud(input, read);
       LidarGridPipeline pipeline(config);
       const int samples = addFrame(input, cloud.cloud, objectTruthOf(cloud, options.part_radius_m), pipeline,
                                    detector, collector);
@@ -157,9 +157,9 @@ loadObjectSamples(const std::vector<std::string>& inputs, const ObjectDataOption
     }
   }
   if (collector.samples().size() == 0)
-    PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::io::loadObjectSamples] no object samples in the inputs "
+    PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::training::loadObjectSamples] no object samples in the inputs "
                                     "(empty training set)");
   return collector;
 }
 
-} // namespace pcl_terrain::io
+} // namespace pcl_terrain::training

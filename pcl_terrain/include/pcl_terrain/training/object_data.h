@@ -2,21 +2,20 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-// Object samples from drives and labelled clouds (§6.6, §6.7). Dataset assembly: it belongs to
-// the training module once that exists, and moves there unchanged.
+// Object samples from drives and labelled clouds (§6.6, §6.7).
 
 #include <pcl_terrain/io/cloud_reader.h>
-#include <pcl_terrain/io/training_data.h>
+#include <pcl_terrain/training/training_data.h>
 #include <pcl_terrain/objects/object_detector.h>
 #include <pcl_terrain/objects/object_samples.h>
 
 #include <string>
 #include <vector>
 
-namespace pcl_terrain::io {
+namespace pcl_terrain::training {
 
 /** \brief How loadObjectSamples() detects and labels the objects of its inputs.
- * \ingroup io
+ * \ingroup training
  */
 struct ObjectDataOptions {
   ObjectDetectorParameters detector; ///< clustering and features (histogram bins B)
@@ -26,7 +25,7 @@ struct ObjectDataOptions {
   std::string config_file;           ///< pipeline config (filters, ground plane); empty: defaults
   /** \brief For labelled clouds: label map (default `semantickitti_objects`, ids → object classes)
    * and intensity scale. */
-  CloudReadOptions read;
+  io::CloudReadOptions read;
   /** \brief For labelled clouds: the true objects of a class without instance ids (SemanticKITTI's
    * trunks, poles, signs) are the connected parts of its points at this radius, metres (0.5). */
   float part_radius_m{0.5f};
@@ -37,10 +36,10 @@ struct ObjectDataOptions {
  * each class elsewhere; ids are unique within the cloud.
  * \param[in] cloud the labelled cloud, with labels (object classes) and, optionally, instances
  * \throws InvalidInput if the cloud has no labels, or instances not one per point
- * \ingroup io
+ * \ingroup training
  */
 ObjectTruth
-objectTruthOf(const LabeledCloud& cloud, float part_radius_m = 0.5f);
+objectTruthOf(const io::LabeledCloud& cloud, float part_radius_m = 0.5f);
 
 /** \brief Detects, labels and collects the objects of drives and labelled clouds, one sample per
  * object seen in a frame, grouped by true object for cross-validation (ObjectSampleCollector).
@@ -52,11 +51,11 @@ objectTruthOf(const LabeledCloud& cloud, float part_radius_m = 0.5f);
  * path. A failing input (or frame of a drive) is reported through `report` and skipped.
  * \throws InvalidParameter for invalid options or an input of another kind
  * \throws InvalidInput if no sample remains
- * \ingroup io
+ * \ingroup training
  */
 ObjectSampleCollector
 loadObjectSamples(const std::vector<std::string>& inputs,
                   const ObjectDataOptions& options,
                   const InputReport& report = InputReport());
 
-} // namespace pcl_terrain::io
+} // namespace pcl_terrain::training

@@ -7,7 +7,7 @@
 
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/common/terrain_classes.h>
-#include <pcl_terrain/io/object_training_data.h>
+#include <pcl_terrain/training/object_data.h>
 
 #include <gtest/gtest.h>
 
@@ -49,7 +49,7 @@ labelledScene()
 
 TEST(ObjectTruthOf, InstancesWhereLabelledAndConnectedPartsElsewhere)
 {
-  const pcl_terrain::ObjectTruth truth = pcl_terrain::io::objectTruthOf(labelledScene(), 0.5f);
+  const pcl_terrain::ObjectTruth truth = pcl_terrain::training::objectTruthOf(labelledScene(), 0.5f);
   EXPECT_EQ(truth.instance, (std::vector<int>{0, 0, 1, 2, 2, 3, -1}));
   EXPECT_EQ(truth.object_class, (std::vector<int>{0, 0, 0, 1, 1, 1, pcl_terrain::no_class}));
   EXPECT_EQ(truth.class_names, (std::vector<std::string>{"car", "trunk"}));
@@ -59,11 +59,11 @@ TEST(ObjectTruthOf, UnlabelledCloudsAreRejected)
 {
   auto scene = labelledScene();
   scene.labels.clear();
-  EXPECT_EQ(errorMessage<pcl_terrain::InvalidInput>([&] { pcl_terrain::io::objectTruthOf(scene); }),
+  EXPECT_EQ(errorMessage<pcl_terrain::InvalidInput>([&] { pcl_terrain::training::objectTruthOf(scene); }),
             "scene: no labels; expected a labelled cloud for object samples");
   scene = labelledScene();
   scene.instances.pop_back();
-  EXPECT_EQ(errorMessage<pcl_terrain::InvalidInput>([&] { pcl_terrain::io::objectTruthOf(scene); }),
+  EXPECT_EQ(errorMessage<pcl_terrain::InvalidInput>([&] { pcl_terrain::training::objectTruthOf(scene); }),
             "scene: 6 instance ids for 7 points; expected one per point");
 }
 
@@ -78,9 +78,9 @@ TEST(LoadObjectSamples, SimulatedDriveGivesSamplesGroupedByTrueObject)
                                                     drive.string());
   ASSERT_EQ(simulated.exit_code, 0) << simulated.output;
 
-  pcl_terrain::io::ObjectDataOptions options;
+  pcl_terrain::training::ObjectDataOptions options;
   std::vector<std::string> reported;
-  const auto collector = pcl_terrain::io::loadObjectSamples(
+  const auto collector = pcl_terrain::training::loadObjectSamples(
       {drive.string()}, options, [&](const std::string& input, int, const std::string& error) {
         reported.push_back(input + (error.empty() ? "" : ": " + error));
       });
@@ -111,9 +111,9 @@ TEST(LoadObjectSamples, SemanticKittiScanGivesCarsTrunksAndPoles)
   const std::string scan = pcl_terrain_test::kittiScanPath();
   if (!fs::exists(scan))
     GTEST_SKIP() << pcl_terrain_test::missingDataMessage(scan);
-  pcl_terrain::io::ObjectDataOptions options;
+  pcl_terrain::training::ObjectDataOptions options;
   options.config_file = samples_dir + "/config/semantickitti.yaml";
-  const auto collector = pcl_terrain::io::loadObjectSamples({scan}, options);
+  const auto collector = pcl_terrain::training::loadObjectSamples({scan}, options);
   const auto& samples = collector.samples();
   EXPECT_EQ(samples.schema.class_names,
             (std::vector<std::string>{"car", "person", "trunk", "pole", "traffic-sign"}));
@@ -127,14 +127,14 @@ TEST(LoadObjectSamples, SemanticKittiScanGivesCarsTrunksAndPoles)
 TEST(LoadObjectSamples, FailingInputsAreReportedAndAnEmptySetIsRefused)
 {
   std::vector<std::string> errors;
-  pcl_terrain::io::ObjectDataOptions options;
+  pcl_terrain::training::ObjectDataOptions options;
   options.classes = {"car"};
   const auto call = [&] {
-    pcl_terrain::io::loadObjectSamples({"/nonexistent/scan.bin"}, options,
+    pcl_terrain::training::loadObjectSamples({"/nonexistent/scan.bin"}, options,
                                        [&](const std::string&, int, const std::string& error) { errors.push_back(error); });
   };
   EXPECT_EQ(errorMessage<pcl_terrain::InvalidInput>(call),
-            "[pcl_terrain::io::loadObjectSamples] no object samples in the inputs (empty training set)");
+            "[pcl_terrain::training::loadObjectSamples] no object samples in the inputs (empty training set)");
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_NE(errors[0].find("/nonexistent/scan.bin"), std::string::npos) << errors[0];
 }
