@@ -65,6 +65,7 @@ splitCsv(const std::string& line)
 void
 readCellTable(const std::string& path, const TrainingDataOptions& options, std::vector<RawSample>& out)
 {
+  io::requireRegularFile(path, "the feature CSV");
   std::ifstream in(path);
   if (!in)
     PCL_TERRAIN_THROW(IoError, path << ": cannot open the feature CSV");
@@ -279,7 +280,7 @@ loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptio
       else {
         if (class_folder.empty())
           PCL_TERRAIN_THROW(InvalidParameter, file << ": image features need a folder of class folders of images");
-        const Eigen::VectorXf values = extractor.computeImage(io::readImage(file));
+        const Eigen::VectorXf values = extractor.computeImage(io::readImage(file, options.max_image_pixels));
         raw.push_back({std::vector<float>(values.data(), values.data() + values.size()), class_folder, file, -1});
       }
       if (report)
