@@ -501,10 +501,6 @@ public:
         grow(extent, polygonBounds(w.regions[k].polygon), node, "regions[" + std::to_string(i) + "]");
     });
     list(root, "elevations", [&](const YAML::Node& node, std::size_t i) { elevation(node, i, w); });
-    list(root, "obstacles", [&](const YAML::Node& node, std::size_t i) { obstacle(node, i, w); });
-    list(root, "random_objects", [&](const YAML::Node& node, std::size_t i) { randomObjects(node, i, w); });
-  }
-
     list(root, "obstacles", [&](const YAML::Node& node, std::size_t i) {
       const std::size_t first = w.obstacles.size();
       obstacle(node, i, w);
@@ -515,6 +511,7 @@ public:
              "obstacles[" + std::to_string(i) + "]");
       }
     });
+    list(root, "random_objects", [&](const YAML::Node& node, std::size_t i) { randomObjects(node, i, w); });
     if (root["trajectory"]) {
       const YAML::Node t = root["trajectory"];
       keys(t, "trajectory", {"waypoints", "closed", "speed_mps"});
