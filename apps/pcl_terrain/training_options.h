@@ -8,6 +8,7 @@
 
 #include <pcl_terrain/classification/random_forest.h>
 #include <pcl_terrain/common/error.h>
+#include <pcl_terrain/training/object_data.h>
 #include <pcl_terrain/training/spatial_data.h>
 #include <pcl_terrain/training/training_data.h>
 
@@ -166,6 +167,31 @@ loadSpatialSamplesWithProgress(const std::vector<std::string>& inputs,
   if (options.appearance == crf::Appearance::mean_rgb)
     printSampleSummary(samples.rgb, samples.failed);
   return samples;
+}
+
+/** \brief The object samples (§6.6) of INPUTS with the data options (classes, config, label map,
+ * intensity scale) and B histogram bins, with progress and a summary; `failed` counts the inputs
+ * skipped. */
+inline ObjectSampleCollector
+loadObjectSamplesWithProgress(const std::vector<std::string>& inputs, const TrainingOptions& options, int bins,
+                              std::size_t& failed)
+{
+  training::ObjectDataOptions data;
+  data.detector.histogram_bins = bins;
+  data.classes = options.data.classes;
+  data.config_file = options.data.config_file;
+  data.read = options.data.read;
+  failed = 0;
+  const training::InputReport print = progressPrinter();
+  ObjectSampleCollector collector =
+      training::loadObjectSamples(inputs, data, [&](const std::string& input, int count, const std::string& error) {
+        failed += error.empty() ? 0 : 1;
+        print(input, count, error);
+      });
+  printSampleSummary(collector.samples(), failed);
+  std::cout << "Clustering against the true objects: purity " << 100.0 * collector.scores().purity()
+            << " %, completeness " << 100.0 * collector.scores().completeness() << " %\n";
+  return collector;
 }
 
 } // namespace pcl_terrain::apps
