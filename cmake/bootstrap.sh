@@ -49,10 +49,10 @@ if [[ "$mode" == demo ]]; then
   "$build/apps/pcl_terrain" grid samples/drives/campus_default -c samples/config/fx6_dataset2.yaml \
       --sequence --save-cloud -o out/demo
   echo
-  echo "Outputs in $root/out/demo/: per frame NNNNNN.cells.csv (cells, features, ground truth),"
-  echo "NNNNNN.grid.png (the grid from above), NNNNNN.cloud.pcd (points with cell, label, status);"
+  echo "Outputs in $root/out/demo/: per frame campus_default_NNNNNN.cells.csv (cells, features, ground truth),"
+  echo "campus_default_NNNNNN.grid.png (the grid from above), campus_default_NNNNNN.cloud.pcd (points with cell, label, status);"
   echo "config.yaml and report.json for the whole run."
-  echo "Look at out/demo/000030.grid.png; 'build/apps/pcl_terrain --help' lists the commands."
+  echo "Look at out/demo/campus_default_000030.grid.png; 'build/apps/pcl_terrain --help' lists the commands."
   exit 0
 fi
 

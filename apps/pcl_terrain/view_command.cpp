@@ -11,6 +11,7 @@
 #include <pcl_terrain/io/atomic_file.h>
 #include <pcl_terrain/io/cloud_reader.h>
 #include <pcl_terrain/io/drive.h>
+#include <pcl_terrain/io/frame_source.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
 #include <pcl_terrain/io/world_reader.h>
 #include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
@@ -108,10 +109,9 @@ framesToView(const ViewOptions& options)
   if (options.what == "map")
     PCL_TERRAIN_THROW(InvalidParameter, "--what map needs drive directories; " << files.front()
                                             << " is not one (no drive.yaml)");
-  const std::vector<std::string> clouds = expandInputs(files, {".pcd", ".bin"});
-  const std::vector<std::string> stems = uniqueStems(clouds);
+  const FrameSource clouds = io::openFrameSource(files);
   for (std::size_t i = 0; i < clouds.size(); ++i)
-    frames.push_back({clouds[i], stems[i], clouds[i], nullptr, 0});
+    frames.push_back({clouds.name(i), clouds.stem(i), clouds.name(i), nullptr, 0});
   return frames;
 }
 

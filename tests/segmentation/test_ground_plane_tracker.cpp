@@ -566,7 +566,8 @@ TEST(GroundPlaneTracker, InvalidParametersAreRejectedNamingTheField)
   const Case cases[] = {
       {[](Tracker::Parameters& p) { p.candidate_distance = -1.0f; }, "candidate_distance = -1; expected >= 0"},
       {[](Tracker::Parameters& p) { p.msac_distance = 0.0f; }, "msac_distance = 0; expected > 0"},
-      {[](Tracker::Parameters& p) { p.max_iterations = 0; }, "max_iterations = 0; expected >= 1"},
+      {[](Tracker::Parameters& p) { p.max_iterations = 0; }, "max_iterations = 0; expected in [1, 10000]"},
+      {[](Tracker::Parameters& p) { p.max_iterations = 10001; }, "max_iterations = 10001; expected in [1, 10000]"},
       {[](Tracker::Parameters& p) { p.min_candidate_fraction = 1.5f; }, "min_candidate_fraction = 1.5; expected in [0, 1]"},
       {[](Tracker::Parameters& p) { p.min_candidate_fraction = -0.1f; }, "min_candidate_fraction = -0.1"},
       {[](Tracker::Parameters& p) { p.max_average_count = -1; }, "max_average_count = -1; expected >= 0"},

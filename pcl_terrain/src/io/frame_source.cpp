@@ -41,10 +41,23 @@ FrameSource::makeStemsUnique()
 const std::string&
 FrameSource::name(std::size_t index) const
 {
-  if (index >= entries_.size())
-    PCL_TERRAIN_THROW(InvalidParameter,
-                      "[pcl_terrain::FrameSource::name] index = " << index << "; expected < " << entries_.size());
+  requireIndex(index, "name");
   return entries_[index].name;
+}
+
+const std::string&
+FrameSource::stem(std::size_t index) const
+{
+  requireIndex(index, "stem");
+  return stems_[index];
+}
+
+void
+FrameSource::requireIndex(std::size_t index, const char* method) const
+{
+  if (index >= entries_.size())
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::FrameSource::" << method << "] index = " << index
+                                                                       << "; expected < " << entries_.size());
 }
 
 std::vector<std::string>
@@ -60,9 +73,7 @@ FrameSource::names() const
 SourceFrame
 FrameSource::read(std::size_t index) const
 {
-  if (index >= entries_.size())
-    PCL_TERRAIN_THROW(InvalidParameter,
-                      "[pcl_terrain::FrameSource::read] index = " << index << "; expected < " << entries_.size());
+  requireIndex(index, "read");
   const Entry& entry = entries_[index];
   SourceFrame frame = entry.read();
   frame.name = entry.name;

@@ -97,6 +97,11 @@ public:
   const std::string&
   name(std::size_t index) const;
 
+  /** \brief Output stem of frame `index` (unique within the source), without reading it.
+   * \throws InvalidParameter for index >= size() */
+  const std::string&
+  stem(std::size_t index) const;
+
   /** \brief The names of all frames, in order. */
   std::vector<std::string>
   names() const;
@@ -110,6 +115,8 @@ public:
 private:
   void
   makeStemsUnique();
+  void
+  requireIndex(std::size_t index, const char* method) const;
 
   std::vector<Entry> entries_;
   std::vector<std::string> stems_; ///< entries' stems, made unique
