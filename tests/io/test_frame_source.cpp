@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -261,6 +262,20 @@ TEST_F(FrameSourceTest, MalformedPosesAndCalibrationNameFileAndLine)
             std::string::npos);
   EXPECT_NE(errorMessage<IoError>([&] { pcl_terrain::io::readKittiPoses((root_ / "none.txt").string()); })
                 .find("none.txt: cannot open the poses"),
+            std::string::npos);
+}
+
+TEST_F(FrameSourceTest, PosesFifoAndCalibrationFolderAreIoErrorsNotAHang)
+{
+  const fs::path fifo = root_ / "poses.txt";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(errorMessage<IoError>([&] { pcl_terrain::io::readKittiPoses(fifo.string()); })
+                .find(fifo.string() + ": cannot read the poses: is a FIFO; expected a regular file"),
+            std::string::npos);
+  const fs::path folder = root_ / "calib.txt";
+  fs::create_directories(folder);
+  EXPECT_NE(errorMessage<IoError>([&] { pcl_terrain::io::readKittiLidarToCamera(folder.string()); })
+                .find(folder.string() + ": cannot read the calibration: is a directory; expected a regular file"),
             std::string::npos);
 }
 

@@ -3,6 +3,7 @@
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/io/drive.h>
 #include <pcl_terrain/io/frame_source.h>
+#include <pcl_terrain/io/input_limits.h>
 
 #include <algorithm>
 #include <cctype>
@@ -186,6 +187,7 @@ isometryOfRow(const std::vector<double>& numbers)
 std::vector<std::vector<double>>
 readNumberRows(const std::string& path, const char* what, std::size_t count, const char* expected)
 {
+  requireRegularFile(path, std::string("the ") + what);
   std::ifstream in(path);
   if (!in)
     PCL_TERRAIN_THROW(IoError, path << ": cannot open the " << what);
@@ -280,6 +282,7 @@ readKittiPoses(const std::string& path)
 Eigen::Isometry3d
 readKittiLidarToCamera(const std::string& path)
 {
+  requireRegularFile(path, "the calibration");
   std::ifstream in(path);
   if (!in)
     PCL_TERRAIN_THROW(IoError, path << ": cannot open the calibration");
