@@ -11,9 +11,9 @@
 #include <pcl_terrain/common/terrain_classes.h>
 #include <pcl_terrain/grid/cell_labels.h>
 #include <pcl_terrain/io/atomic_file.h>
+#include <pcl_terrain/io/classifier_io.h>
 #include <pcl_terrain/io/frame_source.h>
 #include <pcl_terrain/io/grid_output.h>
-#include <pcl_terrain/io/model_io.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
 #include <pcl_terrain/pipeline/terrain_classifier.h>
 #include <pcl_terrain/visualization/grid_image.h>
@@ -156,24 +156,11 @@ processFrame(const SourceFrame& source, const ClassifyOptions& options, const Te
 void
 runClassify(const ClassifyOptions& options)
 {
-  const io::TerrainModel model = io::readModel(options.model_file);
-  TerrainClassifier classifier(model.forest);
-  if (options.spatial) {
-    if (!model.spatial)
-      PCL_TERRAIN_THROW(InvalidInput, options.model_file
-                                          << ": the model has no spatial part; train it with `pcl_terrain train --spatial`");
-    classifier.setSpatialModel(*model.spatial);
-  }
-  if (!options.camera_model_file.empty()) {
-    RandomForest camera = io::readForest(options.camera_model_file);
-    const ImageFeatureParameters features = imageFeatureSetParameters(camera.schema().feature_set, options.camera_model_file);
-    classifier.setCamera({std::move(camera), features,
-                          options.fusion == "max" ? FusionMethod::maximum : FusionMethod::weighted_sum, options.fusion_k});
-  }
-  const bool wants_image =
-      !options.camera_model_file.empty() || (options.spatial && model.spatial->appearance == crf::Appearance::mean_rgb);
+  const TerrainClassifier classifier = io::readTerrainClassifier(
+      {options.model_file, options.camera_model_file, options.spatial,
+       options.fusion == "max" ? FusionMethod::maximum : FusionMethod::weighted_sum, options.fusion_k});
   const PipelineConfig config = options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
-  const FrameSource sources = io::openFrameSource(options.inputs, {options.read, wants_image, options.sequence});
+  const FrameSource sources = io::openFrameSource(options.inputs, {options.read, classifier.usesImage(), options.sequence});
   const std::vector<std::string> names = sources.names();
   createOutputDirectory(options.output_dir);
   LidarGridPipeline pipeline(config);
@@ -194,7 +181,7 @@ runClassify(const ClassifyOptions& options)
       options.report_file.empty() ? (fs::path(options.output_dir) / "report.json").string() : options.report_file;
   nlohmann::json report{{"command", "classify"},
                         {"model", options.model_file},
-                        {"classes", model.forest.schema().class_names},
+                        {"classes", classifier.lidarForest().schema().class_names},
                         {"spatial", options.spatial},
                         {"inputs", names.size()},
                         {"failed", failed},

@@ -8,9 +8,9 @@
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/common/terrain_classes.h>
 #include <pcl_terrain/io/atomic_file.h>
+#include <pcl_terrain/io/classifier_io.h>
 #include <pcl_terrain/io/drive.h>
 #include <pcl_terrain/io/map_io.h>
-#include <pcl_terrain/io/model_io.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
 #include <pcl_terrain/pipeline/spatio_temporal_pipeline.h>
 
@@ -89,18 +89,8 @@ runMap(const MapOptions& options)
     PCL_TERRAIN_THROW(InvalidInput, "map: expected one drive directory (with drive.yaml); got " << options.inputs.size()
                                         << " input(s), first '" << options.inputs[0]
                                         << "' (SemanticKITTI sequences are not read yet)");
-  const io::TerrainModel model = io::readModel(options.model_file);
-  TerrainClassifier classifier(model.forest);
-  if (options.spatial) {
-    if (!model.spatial)
-      PCL_TERRAIN_THROW(InvalidInput, options.model_file << ": the model has no spatial part; train it with `pcl_terrain train --spatial`");
-    classifier.setSpatialModel(*model.spatial);
-  }
-  if (!options.camera_model_file.empty()) {
-    RandomForest camera = io::readForest(options.camera_model_file);
-    const ImageFeatureParameters features = imageFeatureSetParameters(camera.schema().feature_set, options.camera_model_file);
-    classifier.setCamera({std::move(camera), features, FusionMethod::weighted_sum, 0.5f});
-  }
+  const TerrainClassifier classifier =
+      io::readTerrainClassifier({options.model_file, options.camera_model_file, options.spatial});
   const PipelineConfig config = options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
   SpatioTemporalPipeline pipeline(config, classifier);
   const io::DriveInfo info = io::readDriveInfo(options.inputs[0]);
