@@ -9,12 +9,15 @@
 #include <pcl_terrain/features/image_cell_features.h>
 #include <pcl_terrain/grid/cell_labels.h>
 #include <pcl_terrain/io/atomic_file.h>
+#include <pcl_terrain/io/classifier_io.h>
 #include <pcl_terrain/io/cloud_reader.h>
 #include <pcl_terrain/io/drive.h>
 #include <pcl_terrain/io/frame_source.h>
+#include <pcl_terrain/io/map_io.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
 #include <pcl_terrain/io/world_reader.h>
 #include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
+#include <pcl_terrain/pipeline/terrain_classifier.h>
 #include <pcl_terrain/simulation/world.h>
 #include <pcl_terrain/visualization/grid_image.h>
 #include <pcl_terrain/visualization/scene_renderer.h>
@@ -49,6 +52,7 @@ struct ViewOptions {
   int height{720};
   bool camera_panel{false};
   io::CloudReadOptions read;
+  io::TerrainClassifierFiles model; ///< model.model empty: colour by the true classes
 };
 
 /** A drive opened for viewing: its header, and its true map and obstacles when asked for. */
@@ -58,14 +62,29 @@ struct ViewedDrive {
   std::vector<SceneBox> boxes;
 };
 
-/** One frame to render: a cloud file, or frame `frame` of a drive. */
+/** One frame to render: a cloud file, frame `frame` of a drive, or a map directory. */
 struct ViewedFrame {
   std::string name; ///< for messages
   std::string stem; ///< output file name
   std::string file; ///< the cloud file; empty for a drive frame
   std::shared_ptr<const ViewedDrive> drive;
   std::size_t frame{0};
+  std::string map_directory; ///< a saved map (map.yaml) to view on its own
 };
+
+bool
+isMapDirectory(const std::string& path)
+{
+  return fs::is_regular_file(fs::path(path) / "map.yaml");
+}
+
+/** The last component of a directory path, also when it ends in a slash. */
+std::string
+directoryName(const std::string& path)
+{
+  const fs::path normal = fs::path(path).lexically_normal();
+  return normal.has_filename() ? normal.filename().string() : normal.parent_path().filename().string();
+}
 
 bool
 shows(const ViewOptions& options, const std::string& part)
@@ -93,6 +112,10 @@ framesToView(const ViewOptions& options)
   std::vector<ViewedFrame> frames;
   std::vector<std::string> files;
   for (const auto& input : options.inputs) {
+    if (isMapDirectory(input)) {
+      frames.push_back({input, directoryName(input), "", nullptr, 0, input});
+      continue;
+    }
     if (!fs::is_regular_file(fs::path(input) / "drive.yaml")) {
       files.push_back(input);
       continue;
@@ -101,17 +124,17 @@ framesToView(const ViewOptions& options)
     for (std::size_t f = 0; f < drive->info.frames.size(); f += static_cast<std::size_t>(options.every)) {
       std::ostringstream stem;
       stem << fs::path(input).filename().string() << "_" << std::setw(6) << std::setfill('0') << f;
-      frames.push_back({input + "#" + std::to_string(f), stem.str(), "", drive, f});
+      frames.push_back({input + "#" + std::to_string(f), stem.str(), "", drive, f, ""});
     }
   }
   if (files.empty())
     return frames;
   if (options.what == "map")
-    PCL_TERRAIN_THROW(InvalidParameter, "--what map needs drive directories; " << files.front()
-                                            << " is not one (no drive.yaml)");
+    PCL_TERRAIN_THROW(InvalidParameter, "--what map needs drive or map directories; " << files.front()
+                                            << " is neither (no drive.yaml or map.yaml)");
   const FrameSource clouds = io::openFrameSource(files);
   for (std::size_t i = 0; i < clouds.size(); ++i)
-    frames.push_back({clouds.name(i), clouds.stem(i), clouds.name(i), nullptr, 0});
+    frames.push_back({clouds.name(i), clouds.stem(i), clouds.name(i), nullptr, 0, ""});
   return frames;
 }
 
@@ -128,17 +151,23 @@ pngPath(const ViewOptions& options, const std::string& stem)
 class FrameViewer {
 public:
   FrameViewer(const ViewOptions& options, const PipelineConfig& config)
-  : options_(options), pipeline_(config), renderer_(rendererParameters(options)),
+  : options_(options), config_(config), pipeline_(config), renderer_(rendererParameters(options)),
     viewpoint_(viewpointFromName(options.viewpoint))
-  {}
+  {
+    if (!options.model.model.empty())
+      classifier_.emplace(io::readTerrainClassifier(options.model));
+  }
 
   cv::Mat
   render(const ViewedFrame& source, std::size_t position, std::size_t count)
   {
+    if (!source.map_directory.empty())
+      return renderMap(source);
     io::LabeledCloud cloud;
     std::optional<io::DriveFrame> drive_frame;
     if (source.drive) {
-      drive_frame = io::readDriveFrame(source.drive->info, source.frame, options_.camera_panel);
+      const bool image = options_.camera_panel || (classifier_ && classifier_->usesImage());
+      drive_frame = io::readDriveFrame(source.drive->info, source.frame, image);
       cloud.cloud = drive_frame->cloud;
       cloud.labels = drive_frame->labels;
       cloud.class_names = source.drive->info.class_names;
@@ -155,6 +184,9 @@ public:
     const LidarGridFrame frame = pipeline_.process(cloud.cloud);
     const double pipeline_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
+    if (classifier_)
+      labelByModel(frame, drive_frame, source, cloud);
+
     Scene scene;
     scene.class_names = cloud.class_names;
     const Eigen::Isometry3f ground_T_sensor = frame.grid.groundFromSensor();
@@ -166,8 +198,9 @@ public:
       scene.world_T_robot = drive_frame->record.world_T_robot;
     const bool labelled = !cloud.labels.empty();
     const std::vector<int> cell_classes =
-        labelled ? majorityCellLabels(frame.grid, cloud.labels, static_cast<int>(cloud.class_names.size()))
-                 : std::vector<int>();
+        !model_cell_classes_.empty() ? model_cell_classes_
+        : labelled ? majorityCellLabels(frame.grid, cloud.labels, static_cast<int>(cloud.class_names.size()))
+                   : std::vector<int>();
 
     if (shows(options_, "cloud"))
       addCloud(scene, cloud, frame, world_T_sensor);
@@ -176,7 +209,8 @@ public:
       if (scene.legend.empty() && labelled)
         scene.legend = scene::classLegend(cloud.class_names);
     }
-    if (source.drive && source.drive->map) {
+    // The drive's true map is in the drive's classes; with --model the scene is in the model's.
+    if (source.drive && source.drive->map && !classifier_) {
       scene.map = source.drive->map;
       scene.boxes = source.drive->boxes;
       scene.localization.truth = poseOnGround(drive_frame->record.world_T_robot);
@@ -200,6 +234,58 @@ public:
   }
 
 private:
+  /** Replaces the true labels by the model's: each cell's spatial (else cell-wise) class, and
+   * every point the class of its cell; the scene then shows the model's classes. */
+  void
+  labelByModel(const LidarGridFrame& frame,
+               const std::optional<io::DriveFrame>& drive_frame,
+               const ViewedFrame& source,
+               io::LabeledCloud& cloud)
+  {
+    const TerrainClassification result =
+        drive_frame ? classifier_->classify(frame, drive_frame->image, source.drive->info.calibration.camera)
+                    : classifier_->classify(frame);
+    model_cell_classes_ = result.spatial.empty() ? result.cellwise : result.spatial;
+    cloud.labels = pointLabelsFromCells(frame.grid, model_cell_classes_);
+    cloud.class_names = classifier_->lidarForest().schema().class_names;
+  }
+
+  /** A saved map on its own: the robot at the map's centre facing north (so that the top view
+   * is north-up like the map's PNGs), the view scaled to show the whole map. */
+  cv::Mat
+  renderMap(const ViewedFrame& source) const
+  {
+    const TerrainMap map = io::loadTerrainMap(source.map_directory);
+    const std::string stored_config = io::readMapConfig(source.map_directory);
+    // τ of the obstacle cells: the one the map was built with, else the -c / default config's.
+    const float obstacle_height =
+        stored_config.empty() ? config_.elevation.obstacle_height
+                              : io::parsePipelineConfig(stored_config, source.map_directory + "/map.yaml")
+                                    .elevation.obstacle_height;
+    Scene scene;
+    scene.class_names = scene::mapClassNames(map);
+    scene.map = std::make_shared<const SceneMap>(scene::mapFromTerrainMap(map, obstacle_height));
+    scene.legend = scene::classLegend(scene.class_names);
+    const Eigen::Vector2d centre = map.origin() + 0.5 * map.length().matrix();
+    scene.world_T_robot = Eigen::Translation3d(centre.x(), centre.y(), 0.0) *
+                          Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitZ());
+    scene.world_T_sensor = scene.world_T_robot * Eigen::Translation3d(0.0, 0.0, 1.0);
+    std::ostringstream title;
+    title << std::fixed << std::setprecision(1) << directoryName(source.map_directory) << "  map " << map.size().x()
+          << " x " << map.size().y() << " cells of " << map.resolution() << " m  (" << map.length().x() << " x "
+          << map.length().y() << " m)";
+    scene.title = title.str();
+
+    SceneRendererParameters parameters = rendererParameters(options_);
+    const double width_m = map.length().x(), height_m = map.length().y();
+    const double aspect = static_cast<double>(parameters.width) / parameters.height;
+    parameters.look_ahead_m = 0.0;
+    parameters.top_down_half_height_m = 0.55 * std::max(height_m, width_m / aspect);
+    parameters.follow_distance_m = parameters.follow_height_m = 0.6 * std::max(width_m, height_m);
+    SceneRenderer renderer(parameters);
+    return renderer.render(scene, viewpoint_);
+  }
+
   static SceneRendererParameters
   rendererParameters(const ViewOptions& options)
   {
@@ -257,7 +343,10 @@ private:
   }
 
   const ViewOptions& options_;
+  PipelineConfig config_;
   LidarGridPipeline pipeline_;
+  std::optional<TerrainClassifier> classifier_;
+  std::vector<int> model_cell_classes_; ///< of the frame being rendered, with --model
   SceneRenderer renderer_;
   Viewpoint viewpoint_;
   std::shared_ptr<const ViewedDrive> last_drive_;
@@ -354,7 +443,8 @@ setupView(CLI::App& app)
 {
   auto options = std::make_shared<ViewOptions>();
   CLI::App* view = app.add_subcommand("view", "Clouds and drives rendered off-screen (VTK) to PNG images and videos");
-  view->add_option("inputs", options->inputs, "PCD or KITTI-style .bin files, folders of them, or drive directories")
+  view->add_option("inputs", options->inputs,
+                   "PCD or KITTI-style .bin files, folders of them, drive directories, or map directories (map.yaml)")
       ->required()
       ->check(CLI::ExistingPath);
   view->add_option("-o,--output", options->output, "Output folder (one STEM.png per view), or a .png for a single view")
@@ -376,13 +466,22 @@ setupView(CLI::App& app)
   view->add_option("--height", options->height, "View height, pixels")->check(CLI::Range(64, 4096))->capture_default_str();
   view->add_option("-c,--config", options->config_file, "Pipeline parameters (YAML, docs/parameters.md)");
   view->add_option("--labels", options->read.label_map, "Label map of cloud files: semantickitti, rellis3d, fx6sim or a YAML file");
+  view->add_option("-m,--model", options->model.model, "Colour cloud and grid by this model's classes (`pcl_terrain train -f lidar`)")
+      ->check(CLI::ExistingFile);
+  view->add_option("--camera-model", options->model.camera_model, "With --model: fuse this camera forest on drive frames")
+      ->check(CLI::ExistingFile);
+  view->add_flag("--spatial", options->model.spatial, "With --model: colour by the CRF's labels (§5.3)");
   view->footer(R"(Renders without a screen: with DISPLAY unset a private Xvfb is started (package xvfb), or
 run under `xvfb-run -a`. Drives are shown in their world frame with the true terrain map,
-the world's obstacles and the true pose; a lone cloud in its ground frame.
+the world's obstacles and the true pose; a lone cloud in its ground frame; a map directory
+(`pcl_terrain map`, `live --map-out`) whole, its cells in their most probable class at their
+height, obstacle cells red. --model colours cloud and grid by the classifier instead of the truth.
 
 Examples:
   pcl_terrain view samples/data/fx6_campus_frame.pcd --viewpoint top -o out/view.png
-  pcl_terrain view samples/drives/campus_default --camera --every 4 -o out/views --video out/drive.mp4)");
+  pcl_terrain view samples/drives/campus_default --camera --every 4 -o out/views --video out/drive.mp4
+  pcl_terrain view out/map --viewpoint top -o out/map_top.png
+  pcl_terrain view samples/drives/campus_default -m campus.forest --spatial --every 10 -o out/predicted)");
   view->callback([options] { runView(*options); });
 }
 

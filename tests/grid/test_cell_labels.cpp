@@ -38,4 +38,13 @@ TEST(CellLabels, MajorityInAnotherClassListRejectsLabelsOutsideTheirClasses)
             std::string::npos);
 }
 
+TEST(CellLabels, PointLabelsFromCellsGiveEachPointItsCellsClass)
+{
+  // Points 0, 1 in column 0, point 2 in column 1, point 3 (y = 5) outside the grid.
+  const auto grid = pcl_terrain_test::rowOfThreeCells({-1.0f, -1.0f, 0.0f, 5.0f});
+  EXPECT_EQ(pcl_terrain::pointLabelsFromCells(grid, {2, 0, 1}), (std::vector<int>{2, 2, 0, no_class}));
+  EXPECT_EQ(pcl_terrain_test::errorMessage<pcl_terrain::InvalidInput>([&] { pcl_terrain::pointLabelsFromCells(grid, {1}); }),
+            "[pcl_terrain::pointLabelsFromCells] 1 cell labels for a grid of 3 cells; expected one per cell");
+}
+
 } // namespace

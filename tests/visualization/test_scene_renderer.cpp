@@ -5,6 +5,7 @@
 #include <error_message.h>
 
 #include <pcl_terrain/grid/terrain_grid_builder.h>
+#include <pcl_terrain/mapping/terrain_map.h>
 #include <pcl_terrain/visualization/scene_renderer.h>
 
 #include <gtest/gtest.h>
@@ -211,6 +212,73 @@ TEST_F(SceneRendererTest, TopDownMapShowsRowZeroNorthAndEachCellsClass)
       const cv::Point uv = topDownPixel(col + 0.5, 2.0 - row - 0.5);
       EXPECT_TRUE(near(pixel(image, uv.x, uv.y), pcl_terrain::classColour(classes[c], c)))
           << "row " << row << ", col " << col << " at " << uv;
+    }
+}
+
+/** A TerrainMap of 4 × 4 cells of 1 m over x ∈ [0, 4), y ∈ [−2, 2): cell (ix, iy) has class
+ * (ix + 2·iy) % 5 at p = 0.6 (the others 0.1) and height 0, except cell (1, 2), 0.5 m high, and
+ * cell (3, 0), never observed. */
+pcl_terrain::TerrainMap
+knownTerrainMap()
+{
+  pcl_terrain::TerrainMapParameters parameters;
+  parameters.class_names = {"asphalt", "cobblestones", "grass", "gravel", "tiles"};
+  parameters.resolution = 1.0;
+  pcl_terrain::TerrainMap map(parameters, {0.0, -2.0}, {4, 4});
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const int cell = it.linearIndex();
+    if ((*it == pcl_terrain::TerrainMap::Index(3, 0)).all())
+      continue;
+    map.classProbabilities().col(cell).setConstant(0.1f);
+    map.classProbabilities()((it->x() + 2 * it->y()) % 5, cell) = 0.6f;
+    map.observations()(cell) = 1;
+    map.heights()(cell) = (*it == pcl_terrain::TerrainMap::Index(1, 2)).all() ? 0.5f : 0.0f;
+  }
+  return map;
+}
+
+TEST(SceneLayers, MapFromTerrainMapPutsRowZeroNorthAndMarksObstacleCells)
+{
+  const pcl_terrain::TerrainMap map = knownTerrainMap();
+  const pcl_terrain::SceneMap scene_map = pcl_terrain::scene::mapFromTerrainMap(map, 0.15f);
+  ASSERT_EQ(scene_map.classes.rows(), 4);
+  ASSERT_EQ(scene_map.classes.cols(), 4);
+  EXPECT_EQ(scene_map.origin_m, Eigen::Vector2d(0.0, -2.0));
+  EXPECT_EQ(scene_map.resolution_m, 1.0);
+  // Cell (ix, iy) is at row 3 − iy, column ix.
+  EXPECT_EQ(scene_map.classes(3, 0), 0);
+  EXPECT_EQ(scene_map.classes(2, 1), 3);
+  EXPECT_EQ(scene_map.classes(1, 1), 5); // 0.5 m > τ: the obstacle index K
+  EXPECT_FLOAT_EQ(scene_map.elevation_m(1, 1), 0.5f);
+  EXPECT_EQ(scene_map.classes(3, 3), pcl_terrain::no_class);
+  EXPECT_TRUE(std::isnan(scene_map.elevation_m(3, 3)));
+  const auto names = pcl_terrain::scene::mapClassNames(map);
+  ASSERT_EQ(names.size(), 6u);
+  EXPECT_EQ(names.back(), "obstacle");
+  // τ above the raised cell: it keeps its class.
+  EXPECT_EQ(pcl_terrain::scene::mapFromTerrainMap(map, 0.6f).classes(1, 1), (1 + 2 * 2) % 5);
+  EXPECT_EQ(errorMessage<InvalidParameter>(
+                [&] { pcl_terrain::scene::mapFromTerrainMap(map, std::numeric_limits<float>::quiet_NaN()); }),
+            "[pcl_terrain::scene::mapFromTerrainMap] obstacle_height_m = nan; expected a finite height");
+}
+
+TEST_F(SceneRendererTest, TopDownTerrainMapShowsEachCellsMostProbableClassAndTheObstacleRed)
+{
+  const pcl_terrain::TerrainMap map = knownTerrainMap();
+  Scene scene;
+  scene.class_names = pcl_terrain::scene::mapClassNames(map);
+  scene.map = std::make_shared<const pcl_terrain::SceneMap>(pcl_terrain::scene::mapFromTerrainMap(map, 0.15f));
+  const cv::Mat image = renderer_->render(scene, Viewpoint::top_down);
+  for (int iy = 0; iy < 4; ++iy)
+    for (int ix = 0; ix < 4; ++ix) {
+      if (ix == 3 && iy == 0)
+        continue;
+      const bool obstacle = ix == 1 && iy == 2;
+      const int c = obstacle ? 5 : (ix + 2 * iy) % 5;
+      // The middle of the cell: the surface between cell centres slopes only near the edges.
+      const cv::Point uv = topDownPixel(ix + 0.5, -2.0 + iy + 0.5);
+      EXPECT_TRUE(near(pixel(image, uv.x, uv.y), pcl_terrain::classColour(scene.class_names[c], c)))
+          << "cell (" << ix << ", " << iy << ") at " << uv;
     }
 }
 

@@ -51,4 +51,17 @@ majorityCellLabels(const TerrainGrid& grid,
   return cells;
 }
 
+std::vector<int>
+pointLabelsFromCells(const TerrainGrid& grid, const std::vector<int>& cell_labels)
+{
+  if (cell_labels.size() != static_cast<std::size_t>(grid.size()))
+    PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::pointLabelsFromCells] " << cell_labels.size()
+                                        << " cell labels for a grid of " << grid.size() << " cells; expected one per cell");
+  std::vector<int> point_labels(grid.sourceCloudSize(), no_class);
+  for (int cell = 0; cell < grid.size(); ++cell)
+    for (const auto index : grid.pointIndices(cell))
+      point_labels[static_cast<std::size_t>(index)] = cell_labels[static_cast<std::size_t>(cell)];
+  return point_labels;
+}
+
 } // namespace pcl_terrain

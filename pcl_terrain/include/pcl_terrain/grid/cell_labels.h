@@ -38,4 +38,14 @@ majorityCellLabels(const TerrainGrid& grid,
                    const std::vector<std::string>& point_class_names,
                    const std::vector<std::string>& classes);
 
+/** \brief The inverse of majorityCellLabels(): every point of the grid's source cloud labelled
+ * with the class of its cell (e.g. a classifier's prediction), no_class for points in no cell.
+ * \param[in] grid the grid the cell labels belong to
+ * \param[in] cell_labels one class index (or no_class) per cell
+ * \return grid.sourceCloudSize() labels
+ * \throws InvalidInput if cell_labels are not one per cell
+ * \ingroup grid */
+std::vector<int>
+pointLabelsFromCells(const TerrainGrid& grid, const std::vector<int>& cell_labels);
+
 } // namespace pcl_terrain

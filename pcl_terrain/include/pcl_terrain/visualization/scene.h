@@ -19,6 +19,7 @@
 
 namespace pcl_terrain {
 
+class TerrainMap;
 namespace io {
 struct TerrainRaster;
 }
@@ -185,10 +186,34 @@ localizationLegend(const SceneLocalization& localization);
 
 /** \brief A drive's true terrain map (io::TerrainRaster) as a scene map, with the elevation of
  * the drive's world (simulation::World::groundHeight() at each cell centre) when `world` is given.
- * \details The raster's classes must be those of the scene (they are the drive's classes).
- * \todo An adapter from the mapping module's TerrainMap once it is in main. */
+ * \details The raster's classes must be those of the scene (they are the drive's classes). */
 SceneMap
 mapFromRaster(const io::TerrainRaster& raster, const simulation::World* world = nullptr);
+
+/** \brief The class names of a scene that shows mapFromTerrainMap(map): the map's terrain
+ * classes followed by pcl_terrain::obstacle_class_name, whose index K marks the obstacle cells. */
+std::vector<std::string>
+mapClassNames(const TerrainMap& map);
+
+/** \brief A TerrainMap of the mapping module (§6.3–6.4) as a scene map: each cell textured with
+ * its most probable class (TerrainMap::mostProbableClass(), no_class without data), the height h
+ * as the elevation surface, and the obstacle cells (h > obstacle_height_m, the rule of the
+ * ElevationFilter and of the map's obstacle layer) raised to their height in the obstacle colour.
+ * \details Row 0 of the result is the map's northmost row (iy = size_y − 1), column = ix; the
+ * origin is the map's. Obstacle cells get class index K = map.classCount(): draw the result with
+ * Scene::class_names = mapClassNames(map).
+ * \param[in] map the map, e.g. io::loadTerrainMap() or SpatioTemporalPipeline::map()
+ * \param[in] obstacle_height_m τ, metres (ElevationFilterParameters::obstacle_height, 0.15 m)
+ * \throws InvalidParameter for a non-finite τ
+ * \code
+ * const pcl_terrain::TerrainMap map = pcl_terrain::io::loadTerrainMap("out/map");
+ * pcl_terrain::Scene scene;
+ * scene.class_names = pcl_terrain::scene::mapClassNames(map);
+ * scene.map = std::make_shared<const pcl_terrain::SceneMap>(pcl_terrain::scene::mapFromTerrainMap(map, 0.15f));
+ * \endcode
+ * \ingroup visualization */
+SceneMap
+mapFromTerrainMap(const TerrainMap& map, float obstacle_height_m);
 
 /** \brief The obstacles of a simulated world as boxes labelled with their object class; a
  * cylinder becomes its bounding box. Colours: classColour() of the object class and its index. */

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/io/drive.h>
+#include <pcl_terrain/mapping/terrain_map.h>
 #include <pcl_terrain/simulation/world.h>
 #include <pcl_terrain/visualization/grid_image.h>
 #include <pcl_terrain/visualization/scene.h>
@@ -178,6 +179,37 @@ mapFromRaster(const io::TerrainRaster& raster, const simulation::World* world)
       }
     }
   return map;
+}
+
+std::vector<std::string>
+mapClassNames(const TerrainMap& map)
+{
+  std::vector<std::string> names = map.parameters().class_names;
+  names.push_back(obstacle_class_name);
+  return names;
+}
+
+SceneMap
+mapFromTerrainMap(const TerrainMap& map, float obstacle_height_m)
+{
+  if (!std::isfinite(obstacle_height_m))
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::scene::mapFromTerrainMap] obstacle_height_m = "
+                                            << obstacle_height_m << "; expected a finite height");
+  SceneMap scene_map;
+  scene_map.resolution_m = map.resolution();
+  scene_map.origin_m = map.origin();
+  const int rows = map.size().y(), cols = map.size().x();
+  scene_map.classes.resize(rows, cols);
+  scene_map.elevation_m.resize(rows, cols);
+  const int obstacle = map.classCount();
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const int cell = it.linearIndex();
+    const float h = map.heights()(cell);
+    const int row = rows - 1 - it->y(), col = it->x();
+    scene_map.classes(row, col) = std::isfinite(h) && h > obstacle_height_m ? obstacle : map.mostProbableClass(cell);
+    scene_map.elevation_m(row, col) = h;
+  }
+  return scene_map;
 }
 
 std::vector<SceneBox>
