@@ -60,32 +60,56 @@ makeTransport(const std::string& source, const SourceOptions& options)
     return std::make_unique<UsbTransport>(p);
   }
   if (kind == "sim") {
+    if (const auto world = readSimulatedWorld(source, options))
+      return makeTransport(*world, options);
     SimulatedTransport::Parameters p;
     p.scene_name = rest.empty() ? "boxes" : rest;
-    const bool world_file = p.scene_name.size() > 5 && p.scene_name.rfind(".yaml") == p.scene_name.size() - 5;
-    if (world_file) {
-      // A world file: the sensor rides the world's own trajectory, mounted as in data set II.
-      const auto world = std::make_shared<const simulation::World>(io::readWorld(p.scene_name));
-      p.scene = makeScene(world);
-      if (world->waypoints.size() >= 2) {
-        std::vector<Eigen::Vector2d> waypoints;
-        for (const auto& w : world->waypoints)
-          waypoints.push_back(w.cast<double>());
-        simulation::RobotParameters robot;
-        robot.speed_mps = world->speed_mps;
-        robot.rate_hz = options.rate_hz;
-        p.trajectory = makeTrajectoryPoses(world, simulation::Trajectory(std::move(waypoints), world->closed_loop),
-                                           robot, simulation::SensorRig{}, 1);
-      }
-    }
-    else
-      p.scene = builtinScene(p.scene_name);
+    p.scene = builtinScene(p.scene_name);
     p.geometry = options.geometry;
     p.rate_hz = options.rate_hz;
     p.realtime = options.realtime;
     return std::make_unique<SimulatedTransport>(std::move(p));
   }
   PCL_TERRAIN_THROW(InvalidParameter, "source = '" << source << "'; " << expected_sources);
+}
+
+std::optional<SimulatedWorld>
+readSimulatedWorld(const std::string& source, const SourceOptions& options)
+{
+  constexpr std::size_t prefix = 4; // "sim:"
+  const bool world_file = source.rfind("sim:", 0) == 0 && source.size() > prefix + 5 &&
+                          source.rfind(".yaml") == source.size() - 5;
+  if (!world_file)
+    return std::nullopt;
+  SimulatedWorld simulated;
+  simulated.file = source.substr(prefix);
+  simulated.world = std::make_shared<const simulation::World>(io::readWorld(simulated.file));
+  if (simulated.world->waypoints.size() >= 2) {
+    // The sensor rides the world's own trajectory, mounted as in data set II.
+    std::vector<Eigen::Vector2d> waypoints;
+    for (const auto& w : simulated.world->waypoints)
+      waypoints.push_back(w.cast<double>());
+    simulation::RobotParameters robot;
+    robot.speed_mps = simulated.world->speed_mps;
+    robot.rate_hz = options.rate_hz;
+    simulated.world_T_lidar =
+        makeTrajectoryPoses(simulated.world, simulation::Trajectory(std::move(waypoints), simulated.world->closed_loop),
+                            robot, simulation::SensorRig{}, 1);
+  }
+  return simulated;
+}
+
+Transport::Ptr
+makeTransport(const SimulatedWorld& world, const SourceOptions& options)
+{
+  SimulatedTransport::Parameters p;
+  p.scene_name = world.file;
+  p.scene = makeScene(world.world);
+  p.trajectory = world.world_T_lidar;
+  p.geometry = options.geometry;
+  p.rate_hz = options.rate_hz;
+  p.realtime = options.realtime;
+  return std::make_unique<SimulatedTransport>(std::move(p));
 }
 
 } // namespace pcl_terrain::fx6

@@ -6,8 +6,12 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <system_error>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace pcl_terrain::io {
@@ -57,6 +61,34 @@ writeTextAtomically(const std::string& path, const std::string& text)
     if (!out)
       PCL_TERRAIN_THROW(IoError, path << ": write failed");
   });
+}
+
+void
+writeDirectoryAtomically(const std::string& directory, const std::function<void(const std::string&)>& write)
+{
+  const fs::path target = fs::path(directory).lexically_normal();
+  const fs::path path = target.has_filename() ? target : target.parent_path();
+  const std::string temporary = temporaryPathFor(path);
+  std::error_code error;
+  if (!fs::create_directory(temporary, error) || error)
+    PCL_TERRAIN_THROW(IoError, directory << ": cannot write (temporary directory " << temporary
+                                         << " not created: " << (error ? error.message() : "it exists") << ")");
+  try {
+    write(temporary);
+    const bool replace = fs::exists(path);
+    // The exchange swaps both names in one step: a reader sees the old or the new directory.
+    const int result = replace ? ::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, path.c_str(), RENAME_EXCHANGE)
+                               : ::rename(temporary.c_str(), path.c_str());
+    if (result != 0)
+      PCL_TERRAIN_THROW(IoError, directory << ": cannot write (" << (replace ? "exchange" : "rename") << " with "
+                                           << temporary << " failed: " << std::strerror(errno) << ")");
+  }
+  catch (...) {
+    fs::remove_all(temporary, error);
+    throw;
+  }
+  // After an exchange the temporary name holds the old content.
+  fs::remove_all(temporary, error);
 }
 
 } // namespace pcl_terrain::io

@@ -5,7 +5,14 @@
 #include <pcl_terrain/grabber/fx6_scan_geometry.h>
 #include <pcl_terrain/grabber/transport.h>
 
+#include <pcl_terrain/simulation/world.h>
+
+#include <Eigen/Geometry>
+
 #include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 
 namespace pcl_terrain::fx6 {
@@ -39,5 +46,30 @@ struct SourceOptions {
  */
 Transport::Ptr
 makeTransport(const std::string& source, const SourceOptions& options = SourceOptions{});
+
+/** \brief The world of a `sim:WORLD.yaml` source and where its simulated sensor is per frame. */
+struct SimulatedWorld {
+  std::string file;                                ///< the world file
+  std::shared_ptr<const simulation::World> world;  ///< as io::readWorld() read it
+  /** \brief world_T_lidar of ranging frame n (0-based from the start of ranging): the robot
+   * riding the world's trajectory at its speed, the LiDAR mounted as in data set II
+   * (simulation::SensorRig); empty for a world without a trajectory (the sensor then stands at
+   * SimulatedTransport::defaultPose()). */
+  std::function<Eigen::Isometry3f(std::uint64_t frame)> world_T_lidar;
+};
+
+/** \brief The world behind a `sim:WORLD.yaml` source; std::nullopt for any other source.
+ * \throws InvalidInput or IoError for a bad or missing world file
+ * \ingroup grabber
+ */
+std::optional<SimulatedWorld>
+readSimulatedWorld(const std::string& source, const SourceOptions& options = SourceOptions{});
+
+/** \brief The SimulatedTransport of a world read by readSimulatedWorld() (what makeTransport()
+ * builds for its source), so that a caller knowing the poses does not read the world twice.
+ * \ingroup grabber
+ */
+Transport::Ptr
+makeTransport(const SimulatedWorld& world, const SourceOptions& options = SourceOptions{});
 
 } // namespace pcl_terrain::fx6

@@ -26,4 +26,18 @@ writeAtomically(const std::string& path, const std::function<void(const std::str
 void
 writeTextAtomically(const std::string& path, const std::string& text);
 
+/** \brief Writes a directory so that `directory` holds either its old content or the complete
+ * new one, never a mix: `write` fills a fresh sibling directory, which then replaces `directory`
+ * in one atomic exchange (renameat2 RENAME_EXCHANGE; a plain rename when there is no old one).
+ * \details On any failure (`write` throws, the disk is full) the temporary directory is removed
+ * and `directory` is untouched. Used for maps (saveTerrainMap() into the temporary directory).
+ * \param[in] directory the directory to create or replace; its parent must exist
+ * \param[in] write called with the temporary directory's path (created, empty)
+ * \throws IoError naming `directory` if the temporary directory cannot be made or exchanged;
+ * what `write` throws
+ * \ingroup io
+ */
+void
+writeDirectoryAtomically(const std::string& directory, const std::function<void(const std::string&)>& write);
+
 } // namespace pcl_terrain::io

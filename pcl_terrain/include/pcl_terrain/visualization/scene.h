@@ -20,6 +20,7 @@
 namespace pcl_terrain {
 
 class TerrainMap;
+struct SpatioTemporalFrame;
 namespace io {
 struct TerrainRaster;
 }
@@ -219,6 +220,26 @@ mapFromTerrainMap(const TerrainMap& map, float obstacle_height_m);
  * cylinder becomes its bounding box. Colours: classColour() of the object class and its index. */
 std::vector<SceneBox>
 boxesFromWorld(const simulation::World& world);
+
+/** \brief The scene of one frame of SpatioTemporalPipeline, as `pcl_terrain live` shows it: the
+ * map so far (mapFromTerrainMap()), the cloud and the grid coloured by the predicted class (the
+ * CRF's where there is one, else cell-wise), the robot at the frame's ground frame, the class
+ * legend and, when the frame had an image, the camera panel with the classified cells.
+ * \param[in] frame the pipeline's result for `cloud`
+ * \param[in] cloud the frame's sensor-frame cloud
+ * \param[in] map_T_sensor the pose the frame was processed at
+ * \param[in] map the map after the frame (or a copy of it)
+ * \param[in] image the frame's BGR image, or empty
+ * \param[in] obstacle_height_m τ of the map's obstacle cells
+ * \throws InvalidParameter as mapFromTerrainMap()
+ * \ingroup visualization */
+Scene
+classifiedFrame(const SpatioTemporalFrame& frame,
+                const pcl::PointCloud<pcl::PointXYZI>& cloud,
+                const Eigen::Isometry3d& map_T_sensor,
+                const TerrainMap& map,
+                const cv::Mat& image,
+                float obstacle_height_m);
 
 } // namespace scene
 } // namespace pcl_terrain

@@ -2,7 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/io/drive.h>
+#include <pcl_terrain/grid/cell_labels.h>
 #include <pcl_terrain/mapping/terrain_map.h>
+#include <pcl_terrain/pipeline/spatio_temporal_pipeline.h>
 #include <pcl_terrain/simulation/world.h>
 #include <pcl_terrain/visualization/grid_image.h>
 #include <pcl_terrain/visualization/scene.h>
@@ -231,6 +233,32 @@ boxesFromWorld(const simulation::World& world)
     boxes.push_back(box);
   }
   return boxes;
+}
+
+Scene
+classifiedFrame(const SpatioTemporalFrame& frame,
+                const pcl::PointCloud<pcl::PointXYZI>& cloud,
+                const Eigen::Isometry3d& map_T_sensor,
+                const TerrainMap& map,
+                const cv::Mat& image,
+                float obstacle_height_m)
+{
+  const TerrainClassification& classification = frame.classification;
+  const std::vector<int>& cell_classes =
+      classification.spatial.empty() ? classification.cellwise : classification.spatial;
+  Scene scene;
+  scene.class_names = mapClassNames(map);
+  scene.map = std::make_shared<const SceneMap>(mapFromTerrainMap(map, obstacle_height_m));
+  const Eigen::Isometry3f world_T_sensor = map_T_sensor.cast<float>();
+  scene.cloud = cloudByClass(cloud, world_T_sensor, pointLabelsFromCells(frame.lidar.grid, cell_classes), scene.class_names);
+  scene.grid = SceneGrid{frame.lidar.grid, world_T_sensor * frame.lidar.grid.groundFromSensor().inverse(), cell_classes};
+  scene.world_T_robot = frame.map_T_ground;
+  scene.world_T_sensor = map_T_sensor;
+  scene.legend = classLegend(scene.class_names);
+  if (!image.empty() && !classification.patches.empty())
+    scene.camera_panel = grid_image::cameraOverlay(image, classification.patches, cell_classes, scene.class_names,
+                                                   "camera, classified cells");
+  return scene;
 }
 
 } // namespace scene

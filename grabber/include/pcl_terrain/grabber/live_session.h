@@ -1,0 +1,246 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <pcl_terrain/grabber/fx6_grabber.h>
+#include <pcl_terrain/grabber/source.h>
+#include <pcl_terrain/mapping/terrain_map.h>
+#include <pcl_terrain/pipeline/spatio_temporal_pipeline.h>
+#include <pcl_terrain/simulation/camera_renderer.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Geometry>
+#include <opencv2/core/mat.hpp>
+
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace pcl_terrain {
+
+/** \brief One frame as it enters the live pipeline: the grabber's cloud with its pose and image. */
+struct LiveFrame {
+  pcl::PointCloud<pcl::PointXYZI>::ConstPtr cloud; ///< organized FX6 frame, laser3d
+  Eigen::Isometry3d map_T_sensor{Eigen::Isometry3d::Identity()}; ///< odometry (or true) pose of laser3d
+  double stamp_s{0.0};                              ///< host time, seconds
+  cv::Mat image;                                    ///< BGR camera image of the frame, or empty
+  std::uint64_t sequence{0};                        ///< 0-based number of the frame in the stream
+};
+
+/** \brief Turns a cloud from the grabber into a LiveFrame (pose from odometry or a simulator,
+ * image from the camera). Runs on the grabber's thread. */
+using LiveFrameAnnotator = std::function<LiveFrame(const pcl::PointCloud<pcl::PointXYZI>::ConstPtr&)>;
+
+/** \brief The annotator without odometry or camera: identity pose, header stamp, no image
+ * (a sensor standing still maps in its own frame). */
+LiveFrameAnnotator
+staticSensorAnnotator();
+
+/** \brief The camera of the simulated robot: simulation::DriveSimulationParameters::defaultCamera()
+ * (640 × 480) with camera_T_lidar of simulation::SensorRig, as `pcl_terrain simulate` uses. */
+CameraModel
+simulatedCamera();
+
+/** \brief The annotator of a `sim:WORLD.yaml` source: frame n (header.seq) at the simulator's
+ * own pose world_T_lidar(n), so the map is in the world frame, and with `camera` the image of
+ * simulation::CameraRenderer from the camera's pose (world_T_lidar · camera_T_lidar⁻¹).
+ * \details Without a trajectory the sensor stands at SimulatedTransport::defaultPose(). Rendering
+ * the image runs on the grabber's thread, as a camera driver would deliver it.
+ * \param[in] camera e.g. simulatedCamera(); std::nullopt: no images
+ * \throws InvalidParameter for an invalid camera model */
+LiveFrameAnnotator
+simulatedWorldAnnotator(const fx6::SimulatedWorld& world,
+                        const std::optional<CameraModel>& camera,
+                        simulation::Lighting lighting = simulation::Lighting::midday);
+
+/** \brief Median, 99th percentile and mean of a stage's per-frame times, milliseconds. */
+struct StageSummary {
+  double median_ms{0.0};
+  double p99_ms{0.0};
+  double mean_ms{0.0};
+};
+
+/** \brief Counters of a live run; received = processed + failed + dropped + queued. */
+struct LiveStatus {
+  std::uint64_t received{0};  ///< frames the grabber delivered
+  std::uint64_t processed{0}; ///< frames the pipeline processed into the map
+  std::uint64_t failed{0};    ///< frames the pipeline rejected (InvalidInput, e.g. a bad frame)
+  std::uint64_t dropped{0};   ///< frames dropped because the queue was full (the pipeline fell behind)
+  std::uint64_t queued{0};    ///< frames waiting in the queue now
+  std::uint64_t views_rendered{0}; ///< views the view callback finished
+  std::uint64_t views_skipped{0};  ///< views not rendered because the renderer was still busy
+  std::uint64_t views_failed{0};   ///< views whose callback threw
+  double elapsed_s{0.0};      ///< since start()
+  double input_rate_hz{0.0};  ///< received / elapsed
+  double output_rate_hz{0.0}; ///< processed / elapsed
+  SpatioTemporalTimes last_times; ///< stage times of the last processed frame
+  Fx6Grabber::Statistics sensor;  ///< the grabber's counters: corrupt messages, sensor-side drops
+};
+
+/** \brief What a live run did: the final counters, per-stage times, memory and the error that
+ * ended it, if any. */
+struct LiveReport {
+  LiveStatus status;
+  /** \brief Per stage (filter, ground, grid, features, forest, camera, crf, map, elevation, total). */
+  std::vector<std::pair<std::string, StageSummary>> stages;
+  std::uint64_t rss_start_kb{0}; ///< resident memory at start(), KiB
+  std::uint64_t rss_end_kb{0};   ///< at the end of stop(), KiB
+  std::uint64_t rss_peak_kb{0};  ///< peak resident memory of the process, KiB
+  double cpu_seconds{0.0};       ///< user + system CPU time of the process from start() to the end of stop()
+  std::string stream_error;      ///< why the stream ended (device lost, damaged recording), empty if stopped
+  std::string last_failure;      ///< message of the last frame the pipeline rejected
+  std::string last_view_error;   ///< message of the last view that failed
+};
+
+/** \brief Parameters of a LiveSession. */
+struct LiveSessionParameters {
+  /** \brief Frames the queue between grabber and pipeline holds; when full, the oldest is dropped. */
+  std::size_t queue_capacity{8};
+  /** \brief Hand every N-th processed frame to `view` (0: none). */
+  unsigned view_every{0};
+  /** \brief Pose and image of each frame; default staticSensorAnnotator(). */
+  LiveFrameAnnotator annotate;
+  /** \brief The camera model of the frames' images (intrinsics, camera_T_lidar). */
+  CameraModel camera;
+
+  /** \brief Throws InvalidParameter naming the first invalid field, as prefix + field name. */
+  void
+  validate(const std::string& prefix = "") const;
+};
+
+/** \brief What the view callback gets: a processed frame and a snapshot of the map after it. */
+struct LiveView {
+  LiveFrame input;
+  SpatioTemporalFrame result;
+  std::shared_ptr<const TerrainMap> map; ///< a copy: the worker goes on updating its own
+  LiveStatus status;                     ///< the counters when the frame was done
+};
+
+/** \brief The live loop of DESIGN.md, "Live": Fx6Grabber → bounded queue → one pipeline worker
+ * (SpatioTemporalPipeline: classification, map, elevation) → a view thread on every N-th result.
+ * \details The grabber's callback annotates each cloud (pose, image) and queues it; when the
+ * queue is full the oldest frame is dropped and counted, so the map follows the newest frames and
+ * received = processed + failed + dropped once stop() has emptied the queue. The worker runs the
+ * pipeline; a frame it rejects (InvalidInput) is counted as failed and the map survives it. Every
+ * view_every-th processed frame is copied with a snapshot of the map into a one-slot mailbox that
+ * a thread of its own hands to the view callback (e.g. an off-screen renderer writing PNGs); when
+ * the view thread is still busy the view is skipped and counted, never waited for. When the
+ * stream ends by itself (device lost, end or damage of a recording) streaming() turns false and
+ * the report carries the grabber's error; stop() then still processes what is queued.
+ * \code
+ * pcl_terrain::Fx6Grabber grabber(pcl_terrain::fx6::makeTransport("sim"));
+ * pcl_terrain::SpatioTemporalPipeline pipeline(config, classifier);
+ * pcl_terrain::LiveSession session(grabber, pipeline, parameters, [](const pcl_terrain::LiveView& view) { render(view); });
+ * session.start();
+ * while (session.streaming() && !interrupted) { print(session.status()); sleep(1 s); }
+ * session.stop();                       // the queue is processed, threads joined
+ * io::saveTerrainMapAtomically(pipeline.map(), "out/map");
+ * const pcl_terrain::LiveReport report = session.report();
+ * \endcode
+ * \note The grabber and the pipeline must outlive the session and are not touched by others
+ * between start() and stop(); after stop() the pipeline's map is the caller's again. status()
+ * and report() may be called from any thread. The view callback runs on the view thread only
+ * (one thread for the whole run, as VTK requires) and is destroyed there when the session stops,
+ * so that a renderer it owns is created and freed on the same thread.
+ * \ingroup grabber
+ */
+class LiveSession {
+public:
+  /** \brief Called on the view thread with every view_every-th processed frame. */
+  using ViewCallback = std::function<void(const LiveView&)>;
+
+  /** \brief Wires nothing yet.
+   * \throws InvalidParameter as LiveSessionParameters::validate(), or for view_every > 0 without a callback */
+  LiveSession(Fx6Grabber& grabber,
+              SpatioTemporalPipeline& pipeline,
+              LiveSessionParameters parameters,
+              ViewCallback view = ViewCallback());
+  /** \brief stop(); never throws. */
+  ~LiveSession() noexcept;
+  LiveSession(const LiveSession&) = delete;
+  LiveSession&
+  operator=(const LiveSession&) = delete;
+
+  /** \brief Starts the worker and view threads and the grabber.
+   * \throws InvalidInput if already started; what Fx6Grabber::start() throws (the threads are
+   * then stopped again) */
+  void
+  start();
+
+  /** \brief Stops the grabber, processes what is queued, lets the view thread finish its view and
+   * joins both threads. Safe to call repeatedly. */
+  void
+  stop();
+
+  /** \brief Whether the grabber is still delivering (false after stop(), device loss or the end of a recording). */
+  bool
+  streaming() const;
+
+  /** \brief The counters now. */
+  LiveStatus
+  status() const;
+
+  /** \brief The counters, per-stage times and memory; complete after stop(). */
+  LiveReport
+  report() const;
+
+private:
+  void
+  enqueue(const pcl::PointCloud<pcl::PointXYZI>::ConstPtr& cloud);
+  void
+  work();
+  void
+  renderViews();
+  void
+  record(const SpatioTemporalTimes& times);
+  LiveStatus
+  statusLocked() const;
+
+  Fx6Grabber& grabber_;
+  SpatioTemporalPipeline& pipeline_;
+  LiveSessionParameters parameters_;
+  ViewCallback view_;
+
+  mutable std::mutex mutex_;
+  std::condition_variable queue_changed_;
+  std::condition_variable mailbox_changed_;
+  std::deque<LiveFrame> queue_;
+  std::optional<LiveView> mailbox_;
+  bool started_{false};
+  bool stopping_{false};
+  bool view_busy_{false};
+  bool worker_done_{false};
+  std::uint64_t received_{0};
+  std::uint64_t processed_{0};
+  std::uint64_t failed_{0};
+  std::uint64_t dropped_{0};
+  std::uint64_t views_rendered_{0};
+  std::uint64_t views_skipped_{0};
+  std::uint64_t views_failed_{0};
+  SpatioTemporalTimes last_times_;
+  std::vector<std::vector<float>> stage_ms_; ///< per stage, one entry per processed frame
+  std::string last_failure_;
+  std::string last_view_error_;
+  std::uint64_t rss_start_kb_{0};
+  std::uint64_t rss_end_kb_{0};
+  double cpu_start_s_{0.0};
+  double cpu_end_s_{0.0};
+  std::chrono::steady_clock::time_point start_time_;
+  std::chrono::steady_clock::time_point end_time_;
+  bool ended_{false};
+
+  boost::signals2::connection cloud_connection_;
+  std::thread worker_;
+  std::thread viewer_;
+};
+
+} // namespace pcl_terrain
