@@ -371,7 +371,8 @@ LiveSession::report() const
     report.stages.emplace_back(readers[s].first, summarize(stage_ms_[s]));
   report.rss_start_kb = rss_start_kb_;
   report.rss_end_kb = ended_ ? rss_end_kb_ : residentKb();
-  report.rss_peak_kb = peakResidentKb();
+  // The kernel's high-water mark lags the page count of statm by a few pages: never below the end.
+  report.rss_peak_kb = std::max(peakResidentKb(), report.rss_end_kb);
   report.cpu_seconds = (ended_ ? cpu_end_s_ : cpuSeconds()) - cpu_start_s_;
   if (grabber_.hasError()) {
     try {

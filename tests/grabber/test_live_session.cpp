@@ -1,0 +1,153 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+// LiveSession through the transport seam: the simulated FX6 as fast as it can be read, lost
+// mid-stream, and the accounting of every frame.
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/grabber/live_session.h>
+#include <pcl_terrain/grabber/simulated_transport.h>
+#include <pcl_terrain/io/world_reader.h>
+
+#include "campus_drive.h"
+#include "error_message.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+namespace {
+
+using namespace pcl_terrain;
+using pcl_terrain_test::CampusDrive;
+using pcl_terrain_test::errorMessage;
+
+std::unique_ptr<Fx6Grabber>
+simulatedGrabber(std::uint64_t disconnect_after_frames = 0)
+{
+  fx6::SimulatedTransport::Parameters sim;
+  sim.scene = fx6::builtinScene("boxes");
+  sim.realtime = false; // as fast as read: the pipeline falls behind and frames must be dropped
+  sim.disconnect_after_frames = disconnect_after_frames;
+  return std::make_unique<Fx6Grabber>(std::make_unique<fx6::SimulatedTransport>(sim));
+}
+
+SpatioTemporalPipeline
+campusPipeline()
+{
+  const CampusDrive& campus = CampusDrive::get();
+  TerrainClassifier classifier(campus.lidar_forest);
+  classifier.setSpatialModel(campus.spatial);
+  return SpatioTemporalPipeline(campus.config, classifier);
+}
+
+void
+waitFor(const std::function<bool()>& done)
+{
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (!done() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+}
+
+TEST(LiveSession, AccountsForEveryFrameWhenThePipelineFallsBehind)
+{
+  auto grabber = simulatedGrabber();
+  SpatioTemporalPipeline pipeline = campusPipeline();
+  LiveSessionParameters parameters;
+  parameters.queue_capacity = 1;
+  parameters.view_every = 2;
+  std::atomic<int> views{0};
+  LiveSession session(*grabber, pipeline, parameters, [&](const LiveView& view) {
+    // A slow renderer: views that come while it is busy are skipped, never waited for.
+    EXPECT_TRUE(view.map != nullptr);
+    EXPECT_EQ(view.result.classification.cellwise.size(), static_cast<std::size_t>(view.result.lidar.grid.size()));
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    ++views;
+  });
+  session.start();
+  waitFor([&] { return session.status().received >= 200; });
+  session.stop();
+  const LiveReport report = session.report();
+  const LiveStatus& s = report.status;
+  ASSERT_GE(s.received, 200u);
+  EXPECT_EQ(s.queued, 0u);
+  EXPECT_EQ(s.received, s.processed + s.failed + s.dropped);
+  EXPECT_GT(s.dropped, 0u) << "the simulator outruns the pipeline with a queue of one";
+  EXPECT_EQ(s.failed, 0u);
+  EXPECT_EQ(static_cast<std::uint64_t>(views.load()), s.views_rendered);
+  EXPECT_EQ(s.views_rendered + s.views_skipped, s.processed / 2);
+  EXPECT_GT(s.views_skipped, 0u);
+  EXPECT_TRUE(report.stream_error.empty()) << report.stream_error;
+  ASSERT_TRUE(pipeline.hasMap());
+  EXPECT_GT(pipeline.map().observations().maxCoeff(), 0u);
+  ASSERT_EQ(report.stages.size(), 10u);
+  EXPECT_EQ(report.stages.back().first, "total");
+  const StageSummary& total = report.stages.back().second;
+  EXPECT_GT(total.median_ms, 0.0);
+  EXPECT_GE(total.p99_ms, total.median_ms);
+  EXPECT_GT(report.rss_peak_kb, 0u);
+  EXPECT_GE(report.rss_peak_kb, report.rss_end_kb);
+}
+
+TEST(LiveSession, ADeviceLostMidStreamEndsTheStreamAndKeepsTheMapSoFar)
+{
+  auto grabber = simulatedGrabber(30);
+  SpatioTemporalPipeline pipeline = campusPipeline();
+  LiveSessionParameters parameters;
+  parameters.queue_capacity = 64; // nothing dropped: every frame before the loss reaches the map
+  LiveSession session(*grabber, pipeline, parameters);
+  session.start();
+  waitFor([&] { return !session.streaming(); });
+  EXPECT_FALSE(session.streaming());
+  session.stop();
+  const LiveReport report = session.report();
+  EXPECT_NE(report.stream_error.find("device lost (simulated disconnect after 30"), std::string::npos) << report.stream_error;
+  EXPECT_EQ(report.status.received, 30u);
+  EXPECT_EQ(report.status.processed, 30u);
+  EXPECT_EQ(report.status.dropped, 0u);
+  ASSERT_TRUE(pipeline.hasMap());
+  EXPECT_GT(pipeline.map().observations().maxCoeff(), 0u);
+}
+
+TEST(LiveSession, RefusesBadParametersAndASecondStart)
+{
+  auto grabber = simulatedGrabber();
+  SpatioTemporalPipeline pipeline = campusPipeline();
+  LiveSessionParameters no_queue;
+  no_queue.queue_capacity = 0;
+  EXPECT_EQ(errorMessage<InvalidParameter>([&] { LiveSession(*grabber, pipeline, no_queue); }),
+            "[pcl_terrain::LiveSession] queue_capacity = 0; expected >= 1");
+  LiveSessionParameters views_without_callback;
+  views_without_callback.view_every = 8;
+  EXPECT_EQ(errorMessage<InvalidParameter>([&] { LiveSession(*grabber, pipeline, views_without_callback); }),
+            "[pcl_terrain::LiveSession] view_every = 8 without a view callback; expected a callback or view_every = 0");
+  LiveSession session(*grabber, pipeline, LiveSessionParameters());
+  session.start();
+  EXPECT_EQ(errorMessage<InvalidInput>([&] { session.start(); }),
+            "[pcl_terrain::LiveSession::start] already started; a session runs once");
+  session.stop();
+}
+
+TEST(LiveSession, SimulatedWorldAnnotatorPlacesFrameNAtTheSimulatorsPoseAndRendersTheCamera)
+{
+  fx6::SimulatedWorld world;
+  world.world = std::make_shared<const simulation::World>(
+      io::readWorld(std::string(PCL_TERRAIN_SAMPLES_DIR) + "/drives/campus_default/world.yaml"));
+  world.world_T_lidar = [](std::uint64_t frame) {
+    return Eigen::Isometry3f(Eigen::Translation3f(0.5f * static_cast<float>(frame), 1.0f, 0.5f));
+  };
+  const CameraModel camera = simulatedCamera();
+  const LiveFrameAnnotator annotate = simulatedWorldAnnotator(world, camera);
+  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZI>>();
+  cloud->header.seq = 4;
+  cloud->header.stamp = 2'500'000;
+  const LiveFrame frame = annotate(cloud);
+  EXPECT_EQ(frame.sequence, 4u);
+  EXPECT_DOUBLE_EQ(frame.stamp_s, 2.5);
+  EXPECT_TRUE(frame.map_T_sensor.translation().isApprox(Eigen::Vector3d(2.0, 1.0, 0.5)));
+  EXPECT_EQ(frame.image.cols, camera.width);
+  EXPECT_EQ(frame.image.rows, camera.height);
+  EXPECT_TRUE(simulatedWorldAnnotator(world, std::nullopt)(cloud).image.empty());
+}
+
+} // namespace
