@@ -164,13 +164,17 @@ reportJson(const LiveOptions& options, const LiveReport& report, const SpatioTem
 void
 runLive(const LiveOptions& options)
 {
+  const auto world = fx6::readSimulatedWorld(options.source);
+  const auto require_camera = [&](bool needed) {
+    if (needed && !world)
+      PCL_TERRAIN_THROW(InvalidParameter, "--camera-model (or a model whose CRF uses colours) needs camera images; source '"
+                                              << options.source << "' has none (only sim:WORLD.yaml simulates a camera here)");
+  };
+  require_camera(!options.model.camera_model.empty()); // before the models are read
   const PipelineConfig config = options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
   SpatioTemporalPipeline pipeline(config, io::readTerrainClassifier(options.model));
-  const auto world = fx6::readSimulatedWorld(options.source);
   const bool camera = pipeline.classifier().usesImage();
-  if (camera && !world)
-    PCL_TERRAIN_THROW(InvalidParameter, "--camera-model (or a model whose CRF uses colours) needs camera images; source '"
-                                            << options.source << "' has none (only sim:WORLD.yaml simulates a camera here)");
+  require_camera(camera);
   if (!options.view_dir.empty())
     fs::create_directories(options.view_dir);
 

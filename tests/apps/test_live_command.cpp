@@ -1,0 +1,174 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+// `pcl_terrain live` run as a user would: a soak on the simulated FX6 at 16 Hz, Ctrl-C mid-run, a
+// recording that breaks off mid-stream, a full disk under the map, and bad options.
+#include <pcl_terrain/io/map_io.h>
+
+#include "run_tool.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+using pcl_terrain::test::runTool;
+constexpr auto npos = std::string::npos;
+
+std::string
+contentOf(const fs::path& file)
+{
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+class LiveCommand : public ::testing::Test {
+protected:
+  static void
+  SetUpTestSuite()
+  {
+    dir_ = fs::temp_directory_path() / ("pcl_terrain_live_command_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    const auto train = runTool("train " + samples_ + "/drives/campus_default" + config_ +
+                               " --classes asphalt,cobblestones --trees 10 --spatial -o " + model());
+    ASSERT_EQ(train.exit_code, 0) << train.output;
+  }
+  static void
+  TearDownTestSuite()
+  {
+    fs::remove_all(dir_);
+  }
+  static std::string
+  model()
+  {
+    return (dir_ / "lidar.forest").string();
+  }
+  /** `live` on the campus loop with the model, plus `arguments`. */
+  static std::string
+  live(const std::string& arguments)
+  {
+    return "live --source sim:" + samples_ + "/worlds/campus_loop.yaml -m " + model() + " --spatial" + config_ + " " + arguments;
+  }
+  static nlohmann::json
+  report(const fs::path& file)
+  {
+    std::ifstream in(file);
+    return nlohmann::json::parse(in);
+  }
+  static void
+  expectEveryFrameAccountedFor(const nlohmann::json& frames)
+  {
+    EXPECT_EQ(frames["received"].get<std::uint64_t>(),
+              frames["processed"].get<std::uint64_t>() + frames["dropped"].get<std::uint64_t>() +
+                  frames["failed"].get<std::uint64_t>())
+        << frames.dump();
+  }
+
+  static inline fs::path dir_;
+  static inline const std::string samples_ = PCL_TERRAIN_SAMPLES_DIR;
+  static inline const std::string config_ = " -c " + std::string(PCL_TERRAIN_SAMPLES_DIR) + "/config/fx6_dataset2.yaml";
+};
+
+TEST_F(LiveCommand, SoakAt16HzAccountsForEveryFrameAndWritesMapViewsAndReport)
+{
+  // CI's soak: 15 s (the 10-minute run by hand is in docs/reliability.md).
+  const fs::path map = dir_ / "soak_map", views = dir_ / "soak_views", json = dir_ / "soak.json";
+  const auto run = runTool(live("--rate 16 --duration 15 --map-out " + map.string() + " --view " + views.string() +
+                                " --view-every 8 --report " + json.string()));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("live 1.0 s: in "), npos) << run.output; // the status line once a second
+  const nlohmann::json r = report(json);
+  expectEveryFrameAccountedFor(r["frames"]);
+  // 16 Hz for 15 s, less the start-up of the sensor handshake.
+  EXPECT_GE(r["frames"]["received"].get<int>(), 16 * 13);
+  EXPECT_LE(r["frames"]["received"].get<int>(), 16 * 16);
+  EXPECT_EQ(r["frames"]["corrupt"], 0);
+  EXPECT_GT(r["memory_kb"]["rss_start"].get<int>(), 0);
+  EXPECT_GE(r["memory_kb"]["rss_peak"].get<int>(), r["memory_kb"]["rss_end"].get<int>());
+  EXPECT_GT(r["stage_ms"]["total"]["median"].get<double>(), 0.0);
+  EXPECT_GE(r["stage_ms"]["total"]["p99"].get<double>(), r["stage_ms"]["total"]["median"].get<double>());
+  const int views_written = static_cast<int>(std::distance(fs::directory_iterator(views), fs::directory_iterator()));
+  EXPECT_EQ(views_written, r["views"]["rendered"].get<int>());
+  EXPECT_GT(views_written, 0);
+  const pcl_terrain::TerrainMap loaded = pcl_terrain::io::loadTerrainMap(map.string(), {"asphalt", "cobblestones"});
+  EXPECT_EQ(loaded.size().x(), r["map"]["size"][0].get<int>());
+}
+
+TEST_F(LiveCommand, SigintMidRunFinishesTheQueueAndWritesTheMapAndTheReport)
+{
+  const fs::path map = dir_ / "sigint_map", json = dir_ / "sigint.json";
+  const std::string tool = PCL_TERRAIN_TOOL;
+  const auto run = runTool("--version > /dev/null; " + tool + " " + live("--map-out " + map.string() + " --report " + json.string()) +
+                           " & pid=$!; sleep 4; kill -INT $pid; wait $pid");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("live: stopped by signal 2; the queue was processed"), npos) << run.output;
+  const nlohmann::json r = report(json);
+  expectEveryFrameAccountedFor(r["frames"]);
+  EXPECT_GT(r["frames"]["processed"].get<int>(), 16);
+  EXPECT_TRUE(fs::is_regular_file(map / "map.yaml"));
+  EXPECT_NO_THROW(pcl_terrain::io::loadTerrainMap(map.string(), {"asphalt", "cobblestones"}));
+}
+
+TEST_F(LiveCommand, ARecordingThatBreaksOffEndsWithAnErrorAfterSavingTheMapSoFar)
+{
+  const fs::path recording = dir_ / "recording", map = dir_ / "broken_map", json = dir_ / "broken.json";
+  const auto record = runTool("record --source sim:" + samples_ + "/worlds/campus_loop.yaml --duration 2 -o " + recording.string());
+  ASSERT_EQ(record.exit_code, 0) << record.output;
+  // Cut the stream in the middle of a message, as an unplugged device leaves it.
+  const fs::path stream = recording / "stream.fx6raw";
+  fs::resize_file(stream, fs::file_size(stream) * 2 / 3 + 17);
+  const auto run = runTool("live --source replay:" + recording.string() + " -m " + model() + config_ + " --map-out " +
+                           map.string() + " --report " + json.string());
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("error: the stream ended: "), npos) << run.output;
+  EXPECT_NE(run.output.find("the map and the report so far were written"), npos) << run.output;
+  const nlohmann::json r = report(json);
+  expectEveryFrameAccountedFor(r["frames"]);
+  EXPECT_GT(r["frames"]["processed"].get<int>(), 5);
+  EXPECT_FALSE(r["stream_error"].get<std::string>().empty());
+  EXPECT_NO_THROW(pcl_terrain::io::loadTerrainMap(map.string(), {"asphalt", "cobblestones"}));
+}
+
+TEST_F(LiveCommand, AFullDiskLeavesTheMapOfThePreviousRunIntact)
+{
+  const fs::path map = dir_ / "full_disk_map";
+  const auto first = runTool(live("--duration 2 --map-out " + map.string()));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string map_yaml = contentOf(map / "map.yaml"), terrain = contentOf(map / "terrain.tif");
+  // RLIMIT_FSIZE of 4 KiB with SIGXFSZ ignored: writes beyond it fail with EFBIG, as on a full disk.
+  const std::string tool = PCL_TERRAIN_TOOL;
+  const auto full = runTool("--version > /dev/null; trap '' XFSZ; ulimit -f 4; " + tool + " " +
+                            live("--duration 2 --map-out " + map.string()));
+  EXPECT_EQ(full.exit_code, 1) << full.output;
+  EXPECT_NE(full.output.find("error: "), npos) << full.output;
+  EXPECT_EQ(contentOf(map / "map.yaml"), map_yaml);
+  EXPECT_EQ(contentOf(map / "terrain.tif"), terrain);
+  EXPECT_NO_THROW(pcl_terrain::io::loadTerrainMap(map.string(), {"asphalt", "cobblestones"}));
+  for (const auto& entry : fs::directory_iterator(dir_))
+    EXPECT_EQ(entry.path().filename().string().find(".full_disk_map.tmp"), npos) << entry.path();
+}
+
+TEST_F(LiveCommand, BadOptionsExitWithClearMessages)
+{
+  const auto camera_without_images = runTool("live --source sim -m " + model() + " --camera-model " + model());
+  EXPECT_EQ(camera_without_images.exit_code, 1);
+  EXPECT_NE(camera_without_images.output.find("needs camera images; source 'sim' has none (only sim:WORLD.yaml simulates a camera here)"),
+            npos)
+      << camera_without_images.output;
+  const auto bad_source = runTool("live --source tcp:1234 -m " + model());
+  EXPECT_EQ(bad_source.exit_code, 1);
+  EXPECT_NE(bad_source.output.find("source = 'tcp:1234'; expected serial:DEVICE"), npos) << bad_source.output;
+  const auto no_model = runTool("live --source sim");
+  EXPECT_EQ(no_model.exit_code, 2) << no_model.output;
+  const auto bad_rate = runTool("live --source sim -m " + model() + " --rate 10");
+  EXPECT_EQ(bad_rate.exit_code, 2) << bad_rate.output;
+}
+
+} // namespace
