@@ -71,6 +71,7 @@ cmake -S samples -B "$build/samples-outside" -DCMAKE_BUILD_TYPE=Release \
   { cat "$build/samples-configure.log"; exit 1; }
 cmake --build "$build/samples-outside" -j"$jobs"
 "$build/samples-outside/synthetic_frame" --seed 1
+"$build/samples-outside/train_and_classify" samples/drives/campus_default samples/config/fx6_dataset2.yaml
 
 echo "== running the tests (under Xvfb for those that render)"
 xvfb-run -a ctest --test-dir "$build" --output-on-failure -j"$jobs"

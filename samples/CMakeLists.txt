@@ -9,3 +9,6 @@ find_package(pcl_terrain REQUIRED)
 
 add_executable(synthetic_frame synthetic_frame.cpp)
 target_link_libraries(synthetic_frame PRIVATE pcl_terrain::pcl_terrain)
+
+add_executable(train_and_classify train_and_classify.cpp)
+target_link_libraries(train_and_classify PRIVATE pcl_terrain::pcl_terrain)
