@@ -6,7 +6,7 @@
 #include "command.h"
 #include "input_files.h"
 
-#include <pcl_terrain/calibration/calibration_yaml.h>
+#include <pcl_terrain/io/camera_yaml.h>
 #include <pcl_terrain/calibration/camera_intrinsics.h>
 #include <pcl_terrain/calibration/checkerboard.h>
 #include <pcl_terrain/calibration/lidar_boards.h>
@@ -204,7 +204,7 @@ runCalibrate(const CalibrateOptions& options)
     intrinsics = calibrateIntrinsics(found, pattern);
   }
   else {
-    intrinsics.camera = readCalibrationYaml(options.intrinsics_file);
+    intrinsics.camera = io::readCameraYaml(options.intrinsics_file);
     for (const auto& image : found) {
       if (image.size != cv::Size(intrinsics.camera.width, intrinsics.camera.height))
         PCL_TERRAIN_THROW(InvalidInput, image.name << ": image is " << image.size.width << " x " << image.size.height
@@ -313,7 +313,7 @@ runCalibrate(const CalibrateOptions& options)
   const std::string yaml_path = (fs::path(options.output_dir) / "calibration.yaml").string();
   const std::string report_path = (fs::path(options.output_dir) / "report.json").string();
   io::writeTextAtomically(
-      yaml_path, calibrationYaml(calibrated, !options.intrinsics_only,
+      yaml_path, io::cameraYaml(calibrated, !options.intrinsics_only,
                                  "pcl_terrain calibrate: " + std::to_string(intrinsics.views) + " board views, pattern " +
                                      options.pattern + " inner corners of " + std::to_string(options.square_m) +
                                      " m\nThe camera: block of a drive.yaml (docs/simulation.md, Drive format)" +

@@ -8,6 +8,7 @@
 #include <pcl_terrain/io/input_limits.h>
 #include <pcl_terrain/simulation/camera_renderer.h>
 
+#include "yaml_blocks.h"
 #include "yaml_reading.h"
 
 #include <pcl/PCLPointCloud2.h>
@@ -41,40 +42,6 @@ constexpr const char* frames_header =
 // Drives written before the scan pattern was recorded: every frame pattern 0.
 constexpr const char* frames_header_without_pattern =
     "index,stamp_s,x,y,z,qw,qx,qy,qz,odom_x,odom_y,odom_yaw,cloud,image,label_image";
-
-void
-emitTransform(YAML::Emitter& out, const char* key, const Eigen::Isometry3d& transform)
-{
-  const Eigen::Quaterniond q(transform.linear());
-  const Eigen::Vector3d t = transform.translation();
-  out << YAML::Key << key << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "translation" << YAML::Value << YAML::Flow << YAML::BeginSeq << t.x() << t.y() << t.z()
-      << YAML::EndSeq;
-  out << YAML::Key << "rotation_wxyz" << YAML::Value << YAML::Flow << YAML::BeginSeq << q.w() << q.x() << q.y()
-      << q.z() << YAML::EndSeq;
-  out << YAML::EndMap;
-}
-
-Eigen::Isometry3d
-readTransform(const YAML::Node& map, const char* key, const std::string& file)
-{
-  const YAML::Node node = required(map, key, file);
-  const auto t = get<std::vector<double>>(node, "translation", file, "a list of 3 numbers");
-  const auto q = get<std::vector<double>>(node, "rotation_wxyz", file, "a list of 4 numbers");
-  if (t.size() != 3 || q.size() != 4)
-    PCL_TERRAIN_THROW(InvalidInput, where(file, node) << ": '" << key
-                                                      << "' needs translation (3 numbers) and rotation_wxyz (4)");
-  if (!std::all_of(t.begin(), t.end(), [](double v) { return std::isfinite(v); }) ||
-      !std::all_of(q.begin(), q.end(), [](double v) { return std::isfinite(v); }))
-    PCL_TERRAIN_THROW(InvalidInput, where(file, node) << ": '" << key << "' holds a NaN or infinite value; expected finite numbers");
-  const Eigen::Quaterniond quaternion(q[0], q[1], q[2], q[3]);
-  if (std::abs(quaternion.norm() - 1.0) > 1e-3)
-    PCL_TERRAIN_THROW(InvalidInput, where(file, node) << ": '" << key << "' rotation is not a unit quaternion");
-  Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
-  transform.linear() = quaternion.normalized().toRotationMatrix();
-  transform.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
-  return transform;
-}
 
 std::string
 frameName(std::size_t index)
@@ -267,27 +234,8 @@ readDriveInfo(const std::string& directory)
   calibration.robot_T_lidar = readTransform(lidar, "robot_T_lidar", file);
   const YAML::Node camera = required(root, "camera", file);
   calibration.has_camera = !camera.IsNull();
-  if (calibration.has_camera) {
-    CameraModel& model = calibration.camera;
-    model.width = get<int>(camera, "width", file, "an integer");
-    model.height = get<int>(camera, "height", file, "an integer");
-    model.fx = get<double>(camera, "fx", file, "a number");
-    model.fy = get<double>(camera, "fy", file, "a number");
-    model.cx = get<double>(camera, "cx", file, "a number");
-    model.cy = get<double>(camera, "cy", file, "a number");
-    const auto distortion = get<std::vector<double>>(camera, "distortion", file, "a list of 5 numbers");
-    if (distortion.size() != 5)
-      PCL_TERRAIN_THROW(InvalidInput, where(file, camera["distortion"]) << ": distortion has " << distortion.size()
-                                                                        << " values; expected 5 (k1 k2 p1 p2 k3)");
-    std::copy(distortion.begin(), distortion.end(), model.distortion.begin());
-    model.camera_T_lidar = readTransform(camera, "camera_T_lidar", file);
-    try {
-      model.validate("camera.");
-    }
-    catch (const InvalidParameter& e) {
-      PCL_TERRAIN_THROW(InvalidInput, where(file, camera) << ": " << e.message());
-    }
-  }
+  if (calibration.has_camera)
+    calibration.camera = readCameraBlock(camera, file, true);
 
   const std::string table = (fs::path(directory) / "frames.csv").string();
   requireRegularFile(table, "the frame table");
@@ -549,21 +497,8 @@ DriveWriter::finish()
   emitTransform(out, "robot_T_lidar", c.robot_T_lidar);
   out << YAML::EndMap;
   out << YAML::Key << "camera" << YAML::Value;
-  if (c.has_camera) {
-    out << YAML::BeginMap;
-    out << YAML::Key << "width" << YAML::Value << c.camera.width;
-    out << YAML::Key << "height" << YAML::Value << c.camera.height;
-    out << YAML::Key << "fx" << YAML::Value << c.camera.fx;
-    out << YAML::Key << "fy" << YAML::Value << c.camera.fy;
-    out << YAML::Key << "cx" << YAML::Value << c.camera.cx;
-    out << YAML::Key << "cy" << YAML::Value << c.camera.cy;
-    out << YAML::Key << "distortion" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (const double d : c.camera.distortion)
-      out << d;
-    out << YAML::EndSeq;
-    emitTransform(out, "camera_T_lidar", c.camera.camera_T_lidar);
-    out << YAML::EndMap;
-  }
+  if (c.has_camera)
+    emitCameraBlock(out, c.camera, true);
   else {
     out << YAML::Null;
   }
