@@ -7,6 +7,7 @@
 #include "input_files.h"
 
 #include <pcl_terrain/io/camera_yaml.h>
+#include <pcl_terrain/io/image_io.h>
 #include <pcl_terrain/calibration/camera_intrinsics.h>
 #include <pcl_terrain/calibration/checkerboard.h>
 #include <pcl_terrain/calibration/lidar_boards.h>
@@ -117,11 +118,11 @@ processSample(const Sample& sample, const CheckerboardPattern& pattern, const Ca
   pcl::PointCloud<pcl::PointXYZI>::Ptr cloud;
   if (sample.drive != nullptr) {
     const io::DriveFrame frame = io::readDriveFrame(*sample.drive, sample.frame, true);
-    result.corners = {sample.image, frame.image.size(), findCheckerboards(frame.image, pattern, options.max_boards)};
+    result.corners = detectCheckerboards(frame.image, sample.image, pattern, options.max_boards);
     cloud = frame.cloud;
   }
   else {
-    result.corners = detectCheckerboards(sample.image, pattern, options.max_boards);
+    result.corners = detectCheckerboards(io::readImage(sample.image), sample.image, pattern, options.max_boards);
     if (!sample.cloud.empty() && !options.intrinsics_only)
       cloud = io::readCloud(sample.cloud).cloud;
   }

@@ -93,7 +93,7 @@ runSimulate(const SimulateOptions& options)
   }
   simulation::Trajectory trajectory = options.trajectory_file.empty()
                                           ? simulation::Trajectory(waypoints, closed)
-                                          : simulation::Trajectory::fromFile(options.trajectory_file, false);
+                                          : io::readTrajectory(options.trajectory_file, false);
 
   simulation::DriveSimulationParameters parameters;
   parameters.robot.rate_hz = options.rate_hz;

@@ -207,7 +207,7 @@ TEST_F(CalibrateCommand, TooFewPairsAndUnreadableFilesAreErrors)
   std::ofstream(fake) << "not a PNG";
   const auto unreadable = runTool("calibrate " + fake.string() + " -o " + (scratch_ / "bad").string());
   EXPECT_EQ(unreadable.exit_code, 1);
-  EXPECT_NE(unreadable.output.find(fake.string() + ": cannot read the image"), std::string::npos) << unreadable.output;
+  EXPECT_NE(unreadable.output.find(fake.string() + ": cannot decode the image"), std::string::npos) << unreadable.output;
   EXPECT_NE(unreadable.output.find("none of the 1 images could be read"), std::string::npos) << unreadable.output;
 
   const fs::path bad_cloud = scratch_ / "bad.pcd";

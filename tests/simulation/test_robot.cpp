@@ -9,7 +9,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <vector>
 
 namespace {
@@ -149,22 +148,6 @@ TEST(SensorRig, LidarPitchedDownCameraAboveIt)
   EXPECT_GT(rig.robot_T_camera.translation().z(), rig.robot_T_lidar.translation().z());
   // The optical axis (camera z) looks forward and down like the LiDAR's x axis.
   EXPECT_TRUE(rig.robot_T_camera.linear().col(2).isApprox(lidar_x, 1e-12));
-}
-
-} // namespace
-
-namespace {
-
-TEST(Trajectory, FileWithABadLineNamesIt)
-{
-  const std::string path = (std::filesystem::temp_directory_path() / "pcl_terrain_bad_trajectory.csv").string();
-  std::ofstream(path) << "# x, y\n0,0\n1 1\n2;2\n";
-  EXPECT_NE(errorMessage<InvalidInput>([&] { Trajectory::fromFile(path, false); }).find(path + ":4: '2;2' is not 'x,y'"),
-            std::string::npos);
-  std::ofstream(path) << "0,0\n3,4 # comment\n";
-  EXPECT_DOUBLE_EQ(Trajectory::fromFile(path, false).length(), 5.0);
-  EXPECT_NE(errorMessage<IoError>([] { Trajectory::fromFile("/nonexistent.csv", false); }).find("/nonexistent.csv"),
-            std::string::npos);
 }
 
 } // namespace

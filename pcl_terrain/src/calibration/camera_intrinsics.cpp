@@ -4,7 +4,7 @@
 #include <pcl_terrain/common/parameter_check.h>
 
 #include <opencv2/calib3d.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <sstream>
@@ -12,12 +12,13 @@
 namespace pcl_terrain {
 
 CalibrationImageCorners
-detectCheckerboards(const std::string& path, const CheckerboardPattern& pattern, int max_boards)
+detectCheckerboards(const cv::Mat& image, const std::string& name, const CheckerboardPattern& pattern, int max_boards)
 {
-  const cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
-  if (image.empty())
-    PCL_TERRAIN_THROW(IoError, path << ": cannot read the image (missing, unreadable or not an image)");
-  return {path, image.size(), findCheckerboards(image, pattern, max_boards)};
+  if (image.type() != CV_8UC4)
+    return {name, image.size(), findCheckerboards(image, pattern, max_boards)};
+  cv::Mat bgr;
+  cv::cvtColor(image, bgr, cv::COLOR_BGRA2BGR);
+  return {name, image.size(), findCheckerboards(bgr, pattern, max_boards)};
 }
 
 IntrinsicCalibration

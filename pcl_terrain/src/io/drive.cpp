@@ -5,6 +5,7 @@
 #include <pcl_terrain/io/atomic_file.h>
 #include <pcl_terrain/io/cloud_reader.h>
 #include <pcl_terrain/io/drive.h>
+#include <pcl_terrain/io/image_io.h>
 #include <pcl_terrain/io/input_limits.h>
 #include <pcl_terrain/simulation/camera_renderer.h>
 
@@ -134,16 +135,11 @@ readIdField(const pcl::PCLPointCloud2& blob, const std::string& path, const char
   return ids;
 }
 
+/** A drive's image of exactly `type` (our own files: anything else is a damaged drive). */
 cv::Mat
-readPng(const std::string& path, int flags, int type)
+readPng(const std::string& path, int type)
 {
-  if (!fs::is_regular_file(path))
-    PCL_TERRAIN_THROW(IoError, path << ": no such file");
-  if (const auto declared = imageHeaderSize(path))
-    requireImagePixels(declared->first, declared->second, default_max_image_pixels, path);
-  cv::Mat image = cv::imread(path, flags);
-  if (image.empty())
-    PCL_TERRAIN_THROW(InvalidInput, path << ": not a readable PNG");
+  const cv::Mat image = readImage(path);
   if (image.type() != type)
     PCL_TERRAIN_THROW(InvalidInput, path << ": unexpected pixel type (channels " << image.channels() << ")");
   return image;
@@ -338,8 +334,8 @@ readDriveFrame(const DriveInfo& info, std::size_t index, bool load_images)
                                 "expected below " + std::to_string(max_instance));
   frame.world_T_lidar = frame.record.world_T_robot * c.robot_T_lidar;
   if (load_images && c.has_camera && !frame.record.image_file.empty()) {
-    frame.image = readPng((dir / frame.record.image_file).string(), cv::IMREAD_COLOR, CV_8UC3);
-    frame.label_image = readPng((dir / frame.record.label_image_file).string(), cv::IMREAD_UNCHANGED, CV_8UC1);
+    frame.image = readPng((dir / frame.record.image_file).string(), CV_8UC3);
+    frame.label_image = readPng((dir / frame.record.label_image_file).string(), CV_8UC1);
     for (const cv::Mat* image : {&frame.image, &frame.label_image})
       if (image->cols != c.camera.width || image->rows != c.camera.height)
         PCL_TERRAIN_THROW(InvalidInput, (dir / frame.record.image_file).string()
@@ -363,7 +359,7 @@ readTerrainRaster(const std::string& yaml_path)
   raster.origin_m = Eigen::Vector2d(origin[0], origin[1]);
   raster.class_names = get<std::vector<std::string>>(root, "classes", yaml_path, "a list of class names");
   const auto image = get<std::string>(root, "image", yaml_path, "a file name");
-  raster.classes = readPng((fs::path(yaml_path).parent_path() / image).string(), cv::IMREAD_UNCHANGED, CV_8UC1);
+  raster.classes = readPng((fs::path(yaml_path).parent_path() / image).string(), CV_8UC1);
   return raster;
 }
 

@@ -602,4 +602,41 @@ readWorld(const std::string& path)
   return parseWorld(text.str(), path);
 }
 
+simulation::Trajectory
+readTrajectory(const std::string& path, bool closed)
+{
+  requireRegularFile(path, "trajectory file");
+  std::ifstream in(path);
+  if (!in)
+    PCL_TERRAIN_THROW(IoError, path << ": cannot open the trajectory file");
+  std::vector<Eigen::Vector2d> points;
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    const auto hash = line.find('#');
+    if (hash != std::string::npos)
+      line.erase(hash);
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream fields(line);
+    double x = 0.0, y = 0.0;
+    std::string rest;
+    if (!(fields >> x)) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos)
+        continue;
+      PCL_TERRAIN_THROW(InvalidInput, path << ":" << number << ": '" << line << "' is not 'x,y'");
+    }
+    if (!(fields >> y) || (fields >> rest) || !std::isfinite(x) || !std::isfinite(y))
+      PCL_TERRAIN_THROW(InvalidInput, path << ":" << number << ": '" << line << "' is not 'x,y'");
+    points.emplace_back(x, y);
+  }
+  if (points.size() < 2)
+    PCL_TERRAIN_THROW(InvalidInput, path << ": " << points.size() << " waypoints; expected at least 2");
+  try {
+    return simulation::Trajectory(std::move(points), closed);
+  }
+  catch (const InvalidParameter& e) {
+    PCL_TERRAIN_THROW(InvalidInput, path << ": " << e.message());
+  }
+}
+
+
 } // namespace pcl_terrain::io

@@ -21,16 +21,17 @@ struct CalibrationImageCorners {
   std::vector<CheckerboardCorners> boards;  ///< every board found (findCheckerboards())
 };
 
-/** \brief Reads an image file (decoded by content, as colour) and finds its checkerboards
- * (findCheckerboards()).
- * \param[in] path the image; also the result's name
+/** \brief The checkerboards of one image (findCheckerboards()) with the image's name and size,
+ * for calibrateIntrinsics().
+ * \param[in] image CV_8UC1, CV_8UC3 (BGR) or CV_8UC4 (BGRA, the alpha is ignored), e.g. of io::readImage()
+ * \param[in] name the image's name in messages and reports (its path)
  * \param[in] pattern the board's inner corners
  * \param[in] max_boards at most this many boards per image
- * \throws IoError naming the file if it is missing or not a readable image
+ * \throws InvalidParameter as findCheckerboards()
  * \ingroup calibration
  */
 CalibrationImageCorners
-detectCheckerboards(const std::string& path, const CheckerboardPattern& pattern, int max_boards = 8);
+detectCheckerboards(const cv::Mat& image, const std::string& name, const CheckerboardPattern& pattern, int max_boards = 8);
 
 /** \brief How calibrateIntrinsics() solves.
  * \ingroup calibration
@@ -67,7 +68,7 @@ struct IntrinsicCalibration {
  * \code
  * std::vector<pcl_terrain::CalibrationImageCorners> found;
  * for (const auto& file : files)
- *   found.push_back(pcl_terrain::detectCheckerboards(file, pattern));
+ *   found.push_back(pcl_terrain::detectCheckerboards(pcl_terrain::io::readImage(file), file, pattern));
  * const auto calibration = pcl_terrain::calibrateIntrinsics(found, pattern);
  * \endcode
  * \throws InvalidInput when the images differ in size (naming the first that differs from the

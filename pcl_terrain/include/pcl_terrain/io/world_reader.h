@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <pcl_terrain/simulation/robot.h>
 #include <pcl_terrain/simulation/world.h>
 
 #include <string>
@@ -37,5 +38,19 @@ parseWorld(const std::string& yaml_text, const std::string& source_name);
  */
 std::vector<std::string>
 worldObstacleTypes();
+
+/** \brief Reads the waypoints of a trajectory file (CSV or whitespace: one `x,y` or `x y` per
+ * line, `#` comments), e.g. `pcl_terrain simulate --trajectory`.
+ * \param[in] closed as for simulation::Trajectory's constructor
+ * \code
+ * const auto path = pcl_terrain::io::readTrajectory("samples/drives/campus_transition_trajectory.csv", false);
+ * \endcode
+ * \throws IoError if missing, not a regular file or unreadable
+ * \throws InvalidInput naming FILE:LINE for a malformed line; for fewer than 2 waypoints or two
+ * consecutive equal ones
+ * \ingroup io
+ */
+simulation::Trajectory
+readTrajectory(const std::string& path, bool closed);
 
 } // namespace pcl_terrain::io

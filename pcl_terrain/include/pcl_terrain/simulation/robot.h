@@ -37,12 +37,6 @@ public:
    */
   Trajectory(std::vector<Eigen::Vector2d> waypoints, bool closed);
 
-  /** \brief Reads the waypoints of a CSV or whitespace file: one `x,y` or `x y` per line, `#`
-   * comments; `closed` as for the constructor.
-   * \throws IoError if unreadable; InvalidInput naming FILE:LINE for a malformed line */
-  static Trajectory
-  fromFile(const std::string& path, bool closed);
-
   /** \brief Total length, metres. */
   double
   length() const noexcept
