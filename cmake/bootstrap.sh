@@ -5,7 +5,7 @@
 # The two quick-start commands of the README, for a fresh Debian 12 machine (run as root, or
 # with the packages already installed):
 #   bash cmake/bootstrap.sh demo   install what is missing, build, run the main job on the
-#                                  embedded default drive, say where the outputs are
+#                                  embedded default (cmake/demo.sh), say where the outputs are
 #   bash cmake/bootstrap.sh test   install what is missing, build with warnings as errors, run
 #                                  every test, build samples/ against the installed package
 set -euo pipefail
@@ -45,14 +45,7 @@ if [[ "$mode" == demo ]]; then
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release > "$build/configure.log" 2>&1 ||
     { cat "$build/configure.log"; exit 1; }
   cmake --build "$build" -j"$jobs" --target pcl_terrain_tool
-  echo "== pcl_terrain grid on the embedded default drive (samples/drives/campus_default: 43 simulated FX6 frames)"
-  "$build/apps/pcl_terrain" grid samples/drives/campus_default -c samples/config/fx6_dataset2.yaml \
-      --sequence --save-cloud -o out/demo
-  echo
-  echo "Outputs in $root/out/demo/: per frame campus_default_NNNNNN.cells.csv (cells, features, ground truth),"
-  echo "campus_default_NNNNNN.grid.png (the grid from above), campus_default_NNNNNN.cloud.pcd (points with cell, label, status);"
-  echo "config.yaml and report.json for the whole run."
-  echo "Look at out/demo/campus_default_000030.grid.png; 'build/apps/pcl_terrain --help' lists the commands."
+  bash "$root/cmake/demo.sh" "$build/apps/pcl_terrain" "$root/out/demo"
   exit 0
 fi
 

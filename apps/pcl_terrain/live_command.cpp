@@ -86,7 +86,8 @@ statusLine(const LiveStatus& s, std::size_t capacity)
   line << std::fixed << std::setprecision(1) << "live " << s.elapsed_s << " s: in " << s.received << " ("
        << s.input_rate_hz << " Hz), out " << s.processed << " (" << s.output_rate_hz << " Hz), dropped " << s.dropped
        << ", failed " << s.failed << ", corrupt " << s.sensor.messages_corrupt << ", queue " << s.queued << "/"
-       << capacity << ", views " << s.views_rendered << std::setprecision(2) << " | ms: lidar " << t.lidar.total()
+       << capacity << ", views " << s.views_rendered << ", rss " << s.rss_kb / 1024 << " MB" << std::setprecision(2)
+       << " | ms: lidar " << t.lidar.total()
        << " forest " << t.forest_ms << " camera " << t.camera_ms << " crf " << t.crf_ms << " map " << t.map_ms
        << " elevation " << t.elevation_ms;
   return line.str();

@@ -348,6 +348,7 @@ LiveSession::statusLocked() const
     status.input_rate_hz = static_cast<double>(received_) / status.elapsed_s;
     status.output_rate_hz = static_cast<double>(processed_) / status.elapsed_s;
   }
+  status.rss_kb = ended_ ? rss_end_kb_ : residentKb();
   status.last_times = last_times_;
   status.sensor = grabber_.getStatistics();
   return status;

@@ -82,6 +82,7 @@ struct LiveStatus {
   double elapsed_s{0.0};      ///< since start()
   double input_rate_hz{0.0};  ///< received / elapsed
   double output_rate_hz{0.0}; ///< processed / elapsed
+  std::uint64_t rss_kb{0};    ///< resident memory of the process now, KiB
   SpatioTemporalTimes last_times; ///< stage times of the last processed frame
   Fx6Grabber::Statistics sensor;  ///< the grabber's counters: corrupt messages, sensor-side drops
 };
