@@ -160,7 +160,7 @@ LiveSession::~LiveSession() noexcept
     stop();
   }
   catch (...) {
-    // stop() only rethrows nothing; a destructor must not throw in any case.
+    // Joining may throw std::system_error; nothing may escape a destructor.
   }
 }
 
