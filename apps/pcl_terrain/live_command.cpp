@@ -165,6 +165,7 @@ reportJson(const LiveOptions& options, const LiveReport& report, const SpatioTem
 void
 runLive(const LiveOptions& options)
 {
+  installStopHandlers(); // from here on Ctrl-C ends the run in order, also while the models load
   const auto world = fx6::readSimulatedWorld(options.source);
   const auto require_camera = [&](bool needed) {
     if (needed && !world)
@@ -192,8 +193,8 @@ runLive(const LiveOptions& options)
   const std::unique_ptr<Fx6Grabber> grabber = openGrabber(options, world);
   LiveSession session(*grabber, pipeline, parameters, view);
 
-  installStopHandlers();
-  session.start();
+  if (stop_signal == 0)
+    session.start();
   std::cout << "live: " << grabber->transport().describe() << " at " << options.rate_hz << " Hz"
             << (camera ? " with the simulated camera" : "") << "; Ctrl-C stops" << std::endl;
   const auto start = std::chrono::steady_clock::now();

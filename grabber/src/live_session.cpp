@@ -254,33 +254,36 @@ LiveSession::work()
       frame = std::move(queue_.front());
       queue_.pop_front();
     }
+    SpatioTemporalFrame result;
     try {
-      SpatioTemporalFrame result = pipeline_.process(frame.cloud, frame.map_T_sensor, frame.stamp_s, frame.image, parameters_.camera);
-      std::unique_lock<std::mutex> lock(mutex_);
-      ++processed_;
-      record(result.times);
-      const bool view_due = parameters_.view_every > 0 && processed_ % parameters_.view_every == 0;
-      if (!view_due)
-        continue;
-      if (view_busy_ || mailbox_) {
-        ++views_skipped_;
-        continue;
-      }
-      const LiveStatus status = statusLocked();
-      lock.unlock();
-      // The copy is taken here, between two frames: the view thread never sees a map being updated.
-      LiveView view{std::move(frame), std::move(result), std::make_shared<const TerrainMap>(pipeline_.map()), status};
-      lock.lock();
-      mailbox_ = std::move(view);
-      lock.unlock();
-      mailbox_changed_.notify_one();
+      result = pipeline_.process(frame.cloud, frame.map_T_sensor, frame.stamp_s, frame.image, parameters_.camera);
     }
-    catch (const InvalidInput& error) {
-      // A bad frame is counted and skipped; the map built so far survives it.
+    catch (const std::exception& error) {
+      // A bad frame is counted and skipped; the map built so far survives it (and the worker too).
+      const auto* ours = dynamic_cast<const Error*>(&error);
       std::lock_guard<std::mutex> lock(mutex_);
       ++failed_;
-      last_failure_ = error.message();
+      last_failure_ = ours != nullptr ? ours->message() : error.what();
+      continue;
     }
+    std::unique_lock<std::mutex> lock(mutex_);
+    ++processed_;
+    record(result.times);
+    const bool view_due = parameters_.view_every > 0 && processed_ % parameters_.view_every == 0;
+    if (!view_due)
+      continue;
+    if (view_busy_ || mailbox_) {
+      ++views_skipped_;
+      continue;
+    }
+    const LiveStatus status = statusLocked();
+    lock.unlock();
+    // The copy is taken here, between two frames: the view thread never sees a map being updated.
+    auto map = std::make_shared<const TerrainMap>(pipeline_.map());
+    lock.lock();
+    mailbox_ = LiveView{std::move(frame), std::move(result), std::move(map), status};
+    lock.unlock();
+    mailbox_changed_.notify_one();
   }
 }
 

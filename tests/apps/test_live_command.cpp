@@ -106,7 +106,7 @@ TEST_F(LiveCommand, SigintMidRunFinishesTheQueueAndWritesTheMapAndTheReport)
   const fs::path map = dir_ / "sigint_map", json = dir_ / "sigint.json";
   const std::string tool = PCL_TERRAIN_TOOL;
   const auto run = runTool("--version > /dev/null; " + tool + " " + live("--map-out " + map.string() + " --report " + json.string()) +
-                           " & pid=$!; sleep 4; kill -INT $pid; wait $pid");
+                           " & pid=$!; sleep 6; kill -INT $pid; wait $pid");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("live: stopped by signal 2; the queue was processed"), npos) << run.output;
   const nlohmann::json r = report(json);

@@ -6,6 +6,7 @@
 
 #include <pcl_terrain/common/terrain_classes.h>
 #include <pcl_terrain/io/cloud_reader.h>
+#include <pcl_terrain/io/map_io.h>
 #include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
 
 #include <gtest/gtest.h>
@@ -108,11 +109,55 @@ TEST_F(ViewCommand, FailsNamingXvfbRunWithoutDisplayAndWithoutXvfb)
   EXPECT_FALSE(fs::exists(dir_ / "view.png"));
 }
 
+TEST_F(ViewCommand, AMapDirectoryIsShownWholeNorthUpWithEachCellInItsMostProbableClass)
+{
+  const fs::path map_dir = dir_ / "map", png = dir_ / "map.png";
+  ToolResult result = runTool("map " + sample_drive + " -m " + samples + "/models/campus_lidar.forest --spatial -c " + samples +
+                              "/config/fx6_dataset2.yaml -o " + map_dir.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  result = runTool("view " + map_dir.string() + " --viewpoint top -o " + png.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const cv::Mat image = cv::imread(png.string(), cv::IMREAD_COLOR);
+  ASSERT_EQ(image.cols, 960);
+  ASSERT_EQ(image.rows, 720);
+
+  // The robot stands at the map's centre facing north, nothing looked ahead: world (x, y) lands at
+  // u = W/2 + (x − cx)·k, v = H/2 − (y − cy)·k, with k = H / (2 · 0.55 · max(Ly, Lx · H/W)).
+  const pcl_terrain::TerrainMap map = pcl_terrain::io::loadTerrainMap(map_dir.string());
+  const Eigen::Vector2d length = map.length().matrix(), centre = map.origin() + 0.5 * length;
+  const double k = 720.0 / (2.0 * 0.55 * std::max(length.y(), length.x() * 720.0 / 960.0));
+  const auto names = map.parameters().class_names;
+  int checked = 0;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    // Cells amid eight of the same class and height below τ: flat enough to show the exact colour.
+    const int c = map.mostProbableClass(it.linearIndex());
+    bool uniform = c != pcl_terrain::no_class;
+    for (int dy = -1; dy <= 1 && uniform; ++dy)
+      for (int dx = -1; dx <= 1 && uniform; ++dx) {
+        const pcl_terrain::TerrainMap::Index n = *it + pcl_terrain::TerrainMap::Index(dx, dy);
+        uniform = map.isValid(n) && map.mostProbableClass(map.linearIndex(n)) == c &&
+                  std::abs(map.heights()(map.linearIndex(n))) < 0.05f;
+      }
+    if (!uniform)
+      continue;
+    const Eigen::Vector2d p = map.position(*it);
+    const int u = static_cast<int>(480.0 + (p.x() - centre.x()) * k), v = static_cast<int>(360.0 - (p.y() - centre.y()) * k);
+    const cv::Vec3b bgr = image.at<cv::Vec3b>(v, u);
+    const pcl_terrain::Rgb expected = pcl_terrain::classColour(names[static_cast<std::size_t>(c)], c);
+    EXPECT_NEAR(bgr[2], expected[0], 8) << "cell (" << it->x() << ", " << it->y() << ") at (" << u << ", " << v << ")";
+    EXPECT_NEAR(bgr[1], expected[1], 8);
+    EXPECT_NEAR(bgr[0], expected[2], 8);
+    ++checked;
+  }
+  EXPECT_GT(checked, 50);
+}
+
 TEST_F(ViewCommand, RefusesAMapOfCloudsOnePngForManyFramesAndAnUnknownVideoFormat)
 {
   ToolResult result = runTool("view " + sample_frame + " --what map -o " + dir_.string());
   EXPECT_EQ(result.exit_code, 1) << result.output;
-  EXPECT_NE(result.output.find("--what map needs drive directories; " + sample_frame + " is not one"),
+  EXPECT_NE(result.output.find("--what map needs drive or map directories; " + sample_frame +
+                               " is neither (no drive.yaml or map.yaml)"),
             std::string::npos)
       << result.output;
 

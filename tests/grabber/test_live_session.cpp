@@ -14,6 +14,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <limits>
 #include <thread>
 
 namespace {
@@ -107,6 +108,33 @@ TEST(LiveSession, ADeviceLostMidStreamEndsTheStreamAndKeepsTheMapSoFar)
   EXPECT_EQ(report.status.dropped, 0u);
   ASSERT_TRUE(pipeline.hasMap());
   EXPECT_GT(pipeline.map().observations().maxCoeff(), 0u);
+}
+
+TEST(LiveSession, AFrameThePipelineRejectsIsCountedAndTheMapSurvivesIt)
+{
+  auto grabber = simulatedGrabber(20);
+  SpatioTemporalPipeline pipeline = campusPipeline();
+  LiveSessionParameters parameters;
+  parameters.queue_capacity = 64;
+  // Frame 5 arrives with a broken pose (NaN): the map cannot place it.
+  parameters.annotate = [](const pcl::PointCloud<pcl::PointXYZI>::ConstPtr& cloud) {
+    LiveFrame frame = staticSensorAnnotator()(cloud);
+    frame.map_T_sensor = fx6::SimulatedTransport::defaultPose().cast<double>();
+    if (frame.sequence == 5)
+      frame.map_T_sensor.translation().x() = std::numeric_limits<double>::quiet_NaN();
+    return frame;
+  };
+  LiveSession session(*grabber, pipeline, parameters);
+  session.start();
+  waitFor([&] { return !session.streaming(); });
+  session.stop();
+  const LiveReport report = session.report();
+  EXPECT_EQ(report.status.received, 20u);
+  EXPECT_EQ(report.status.failed, 1u);
+  EXPECT_EQ(report.status.processed, 19u);
+  EXPECT_FALSE(report.last_failure.empty());
+  ASSERT_TRUE(pipeline.hasMap());
+  EXPECT_GE(pipeline.map().observations().maxCoeff(), 10u);
 }
 
 TEST(LiveSession, RefusesBadParametersAndASecondStart)

@@ -73,7 +73,7 @@ struct StageSummary {
 struct LiveStatus {
   std::uint64_t received{0};  ///< frames the grabber delivered
   std::uint64_t processed{0}; ///< frames the pipeline processed into the map
-  std::uint64_t failed{0};    ///< frames the pipeline rejected (InvalidInput, e.g. a bad frame)
+  std::uint64_t failed{0};    ///< frames whose processing threw (InvalidInput for a bad frame); the map survives them
   std::uint64_t dropped{0};   ///< frames dropped because the queue was full (the pipeline fell behind)
   std::uint64_t queued{0};    ///< frames waiting in the queue now
   std::uint64_t views_rendered{0}; ///< views the view callback finished
@@ -131,7 +131,8 @@ struct LiveView {
  * \details The grabber's callback annotates each cloud (pose, image) and queues it; when the
  * queue is full the oldest frame is dropped and counted, so the map follows the newest frames and
  * received = processed + failed + dropped once stop() has emptied the queue. The worker runs the
- * pipeline; a frame it rejects (InvalidInput) is counted as failed and the map survives it. Every
+ * pipeline; a frame whose processing throws (InvalidInput for a bad frame) is counted as failed and
+ * the map survives it. Every
  * view_every-th processed frame is copied with a snapshot of the map into a one-slot mailbox that
  * a thread of its own hands to the view callback (e.g. an off-screen renderer writing PNGs); when
  * the view thread is still busy the view is skipped and counted, never waited for. When the
