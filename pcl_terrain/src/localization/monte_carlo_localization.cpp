@@ -144,6 +144,23 @@ MonteCarloLocalization::initializeAround(const Pose2d& pose)
 }
 
 void
+MonteCarloLocalization::displace(const Eigen::Isometry2d& moved_T_current)
+{
+  if (!moved_T_current.matrix().allFinite())
+    PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::MonteCarloLocalization::displace] moved_T_current is not finite");
+  if (particles_.empty())
+    PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::MonteCarloLocalization::displace] no particles; expected "
+                                    "initializeAround() or initializeGlobally() first");
+  const double turn = std::atan2(moved_T_current.linear()(1, 0), moved_T_current.linear()(0, 0));
+  for (Particle& particle : particles_) {
+    const Eigen::Vector2d moved = moved_T_current * Eigen::Vector2d(particle.x, particle.y);
+    particle.x = moved.x();
+    particle.y = moved.y();
+    particle.theta = normalizeAngle(particle.theta + turn);
+  }
+}
+
+void
 MonteCarloLocalization::initializeGlobally()
 {
   particles_.resize(static_cast<std::size_t>(parameters_.particles));

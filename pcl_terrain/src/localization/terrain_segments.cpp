@@ -3,6 +3,7 @@
 #include <pcl_terrain/common/terrain_classes.h>
 #include <pcl_terrain/localization/terrain_segments.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace pcl_terrain {
@@ -52,6 +53,31 @@ TerrainSegments::segmentAt(const TerrainMap::Position& position) const
   if (!(fx >= 0.0 && fy >= 0.0 && fx < size_.x() && fy < size_.y()))
     return -1;
   return segment_of_cell_[static_cast<std::size_t>(static_cast<int>(fy) * size_.x() + static_cast<int>(fx))];
+}
+
+bool
+TerrainSegments::isNear(const TerrainMap::Position& position, int segment, double radius_m) const
+{
+  if (segment < 0 || !position.allFinite())
+    return false;
+  if (segmentAt(position) == segment)
+    return true;
+  const Eigen::Vector2d cell = (position - origin_) / resolution_; // continuous cell coordinates
+  const double reach = radius_m / resolution_;
+  const int x_min = std::max(0, static_cast<int>(std::floor(cell.x() - reach)));
+  const int y_min = std::max(0, static_cast<int>(std::floor(cell.y() - reach)));
+  const int x_max = std::min(size_.x() - 1, static_cast<int>(std::floor(cell.x() + reach)));
+  const int y_max = std::min(size_.y() - 1, static_cast<int>(std::floor(cell.y() + reach)));
+  for (int y = y_min; y <= y_max; ++y)
+    for (int x = x_min; x <= x_max; ++x) {
+      if (segment_of_cell_[static_cast<std::size_t>(y * size_.x() + x)] != segment)
+        continue;
+      const double dx = std::max({x - cell.x(), 0.0, cell.x() - (x + 1)});
+      const double dy = std::max({y - cell.y(), 0.0, cell.y() - (y + 1)});
+      if (dx * dx + dy * dy <= reach * reach)
+        return true;
+    }
+  return false;
 }
 
 } // namespace pcl_terrain

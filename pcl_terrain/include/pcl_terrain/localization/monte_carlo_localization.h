@@ -135,6 +135,16 @@ public:
   void
   initializeGlobally();
 
+  /** \brief Moves every particle rigidly by `moved_T_current` (s ← moved_T_current ∘ s, map
+   * frame), keeping the weights, the last odometry and the likelihood averages: the robot's belief
+   * "carried away" without its knowledge, for kidnapping experiments (§2.5).
+   * \details Unlike initializeAround(), the averages of augmented MCL are kept, so that the drop
+   * of the observation likelihood at the wrong place triggers the injection of random particles.
+   * Particles moved off the map stay there (they read p = 1/K, Eq. 6.8) until resampled away.
+   * \throws InvalidInput for a non-finite transform or before any initialization */
+  void
+  displace(const Eigen::Isometry2d& moved_T_current);
+
   /** \brief One frame of Alg. 3: motion update, sensor update, estimate, selective resampling.
    * \param[in] odometry the robot's odometry pose (x, y, θ) at this frame, odometry frame; the
    * first frame after initialization only records it

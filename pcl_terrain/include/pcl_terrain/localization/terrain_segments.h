@@ -29,6 +29,12 @@ public:
   int
   segmentAt(const TerrainMap::Position& position) const;
 
+  /** \brief Whether a cell of `segment` lies within `radius_m` of `position` (its nearest point
+   * at most that far): "in the right segment" up to a tolerance, so that an estimate a few
+   * centimetres across a border is not a failure of §6.7. radius_m = 0 is segmentAt() == segment. */
+  bool
+  isNear(const TerrainMap::Position& position, int segment, double radius_m) const;
+
   /** \brief Number of segments. */
   int
   segmentCount() const
