@@ -19,3 +19,8 @@ if(TARGET pcl_terrain_tool)
                        LIBS opencv_imgcodecs opencv_videoio LABELS display)
   add_dependencies(test_view_command pcl_terrain_tool)
 endif()
+if(TARGET pcl_terrain_tool)
+  # `pcl_terrain localize` on drives simulated in the test.
+  pcl_terrain_add_test(test_localize_command SOURCES test_localize_command.cpp LIBS nlohmann_json::nlohmann_json)
+  add_dependencies(test_localize_command pcl_terrain_tool)
+endif()

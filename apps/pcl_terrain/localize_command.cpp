@@ -1,0 +1,362 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+// `pcl_terrain localize`: a drive localized on the map of another (§6.5, §6.7).
+
+#include "command.h"
+
+#include <pcl_terrain/common/error.h>
+#include <pcl_terrain/io/atomic_file.h>
+#include <pcl_terrain/io/classifier_io.h>
+#include <pcl_terrain/io/drive.h>
+#include <pcl_terrain/io/frame_source.h>
+#include <pcl_terrain/io/map_io.h>
+#include <pcl_terrain/io/pipeline_config_io.h>
+#include <pcl_terrain/io/terrain_raster_map.h>
+#include <pcl_terrain/pipeline/localization_run.h>
+#include <pcl_terrain/visualization/grid_image.h>
+#include <pcl_terrain/visualization/localization_image.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace pcl_terrain::apps {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct LocalizeOptions {
+  std::string map_dir;
+  std::vector<std::string> inputs;
+  std::string model_file;
+  std::string camera_model_file;
+  bool spatial{false};
+  std::string config_file;
+  std::string map_drive;
+  int particles{MonteCarloLocalizationParameters().particles};
+  double kappa{ParticleWeightingParameters().kappa};
+  // amcl's default (recovery_alpha_slow = 0): on the campus loop the filter's default injection
+  // replaced up to 60 % of a tracking belief where the map explains the frames less well (seen:
+  // jumps of 40 m), so random particles are for --global and --kidnap-at runs that ask for them.
+  double alpha_slow{0.0};
+  double alpha_fast{MonteCarloLocalizationParameters().alpha_fast};
+  std::vector<double> init;
+  bool global{false};
+  int kidnap_at{-1};
+  std::uint32_t seed{MonteCarloLocalizationParameters().seed};
+  int png_every{0};
+  double segment_tolerance_m{LocalizationRunParameters().segment_tolerance_m};
+  std::string output_dir;
+  std::string report_file;
+};
+
+/** The drive the map was built from: --map-drive, else the `input` of the map's report.json when
+ * that is a drive directory; empty if unknown. */
+std::string
+mappingDrive(const LocalizeOptions& options)
+{
+  if (!options.map_drive.empty())
+    return options.map_drive;
+  const fs::path report = fs::path(options.map_dir) / "report.json";
+  if (!fs::is_regular_file(report))
+    return "";
+  std::ifstream in(report);
+  const nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
+  if (json.is_discarded() || !json.contains("input") || !json["input"].is_string())
+    return "";
+  const std::string input = json["input"];
+  return io::isDriveDirectory(input) ? input : "";
+}
+
+/** The odometry drift of a drive: |odometry − true position| over its frames, metres. */
+nlohmann::json
+odometryDrift(const io::DriveInfo& info)
+{
+  double sum = 0.0, max = 0.0, last = 0.0;
+  for (const io::DriveFrameRecord& record : info.frames) {
+    last = (record.odometry.head<2>() - record.world_T_robot.translation().head<2>()).norm();
+    sum += last;
+    max = std::max(max, last);
+  }
+  const double frames = static_cast<double>(std::max<std::size_t>(info.frames.size(), 1));
+  return {{"drive", info.directory}, {"mean_m", sum / frames}, {"max_m", max}, {"final_m", last}};
+}
+
+nlohmann::json
+optionalNumber(const std::optional<double>& value)
+{
+  return value ? nlohmann::json(*value) : nlohmann::json();
+}
+
+nlohmann::json
+scoreJson(const LocalizationScore& score)
+{
+  return {{"success", score.success},
+          {"segment_accuracy", score.segment_accuracy},
+          {"mean_position_error_m", score.mean_position_error_m},
+          {"final_position_error_m", score.final_position_error_m},
+          {"max_position_error_m", score.max_position_error_m},
+          {"converged_after_m", optionalNumber(score.converged_after_m)},
+          {"recovered_after_m", optionalNumber(score.recovered_after_m)}};
+}
+
+std::string
+csvHeader()
+{
+  return "frame,stamp_s,distance_m,map_x,map_y,map_yaw,x,y,yaw,cov_xx,cov_xy,cov_xyaw,cov_yy,cov_yyaw,cov_yawyaw,"
+         "estimate_weight,particles,effective_sample_size,injected,true_x,true_y,true_yaw,error_m,"
+         "odometry_x,odometry_y,odometry_yaw,odometry_error_m,true_segment,estimated_segment,odometry_segment,"
+         "in_true_segment,odometry_in_true_segment,kidnapped\n";
+}
+
+void
+writeCsvRow(std::ostream& out, const LocalizationFrameRecord& record, double stamp_s)
+{
+  const LocalizationResult& r = record.result;
+  const Eigen::Matrix3d& c = r.covariance;
+  out << record.frame << ',' << stamp_s << ',' << record.distance_m << ',' << r.pose.x() << ',' << r.pose.y() << ','
+      << r.pose.z() << ',' << record.estimate_in_world.x() << ',' << record.estimate_in_world.y() << ','
+      << record.estimate_in_world.z() << ',' << c(0, 0) << ',' << c(0, 1) << ',' << c(0, 2) << ',' << c(1, 1) << ','
+      << c(1, 2) << ',' << c(2, 2) << ',' << r.estimate_weight << ',' << r.particles << ',' << r.effective_sample_size
+      << ',' << r.injected << ',';
+  if (record.true_pose)
+    out << record.true_pose->x() << ',' << record.true_pose->y() << ',' << record.true_pose->z() << ',' << record.error_m;
+  else
+    out << ",,,";
+  out << ',' << record.odometry_in_world.x() << ',' << record.odometry_in_world.y() << ',' << record.odometry_in_world.z()
+      << ',';
+  if (record.true_pose)
+    out << record.odometry_error_m;
+  out << ',' << record.true_segment << ',' << record.estimated_segment << ',' << record.odometry_segment << ','
+      << record.in_true_segment << ',' << record.odometry_in_true_segment << ',' << record.kidnapped << '\n';
+}
+
+/** The true pose in the map frame, for drawing. */
+std::optional<Pose2d>
+trueInMap(const LocalizationFrameRecord& record, const Eigen::Isometry2d& map_T_world)
+{
+  if (!record.true_pose)
+    return std::nullopt;
+  return poseOfIsometry(map_T_world * isometryOfPose(*record.true_pose));
+}
+
+void
+runLocalize(const LocalizeOptions& options)
+{
+  if (options.inputs.size() != 1 || !io::isDriveDirectory(options.inputs[0]))
+    PCL_TERRAIN_THROW(InvalidInput, "localize: expected one drive directory (with drive.yaml, which carries the odometry); got "
+                                        << options.inputs.size() << " input(s), first '" << options.inputs[0] << "'");
+  const TerrainClassifier classifier =
+      io::readTerrainClassifier({options.model_file, options.camera_model_file, options.spatial});
+  const std::vector<std::string>& classes = classifier.lidarForest().schema().class_names;
+  const TerrainMap map = io::loadTerrainMap(options.map_dir, classes);
+  const std::string map_config = io::readMapConfig(options.map_dir);
+  const PipelineConfig config = !options.config_file.empty() ? io::loadPipelineConfig(options.config_file)
+                                : !map_config.empty() ? io::parsePipelineConfig(map_config, options.map_dir + "/map.yaml")
+                                                      : PipelineConfig();
+
+  const std::string& drive = options.inputs[0];
+  const io::DriveInfo info = io::readDriveInfo(drive);
+  const std::size_t frames = info.frames.size();
+  if (options.kidnap_at >= 0 && static_cast<std::size_t>(options.kidnap_at) >= frames)
+    PCL_TERRAIN_THROW(InvalidParameter, "--kidnap-at " << options.kidnap_at << ": the drive " << drive << " has " << frames
+                                                       << " frames; expected a frame in [0, " << frames << ")");
+  LocalizationRunParameters parameters;
+  parameters.filter.particles = options.particles;
+  parameters.filter.weighting.kappa = options.kappa;
+  parameters.filter.weighting.obstacle_height = config.elevation.obstacle_height;
+  parameters.filter.alpha_slow = options.alpha_slow;
+  parameters.filter.alpha_fast = options.alpha_fast;
+  parameters.filter.seed = options.seed;
+  parameters.global = options.global;
+  if (!options.init.empty())
+    parameters.initial_pose = Pose2d(options.init[0], options.init[1], options.init[2]);
+  parameters.kidnap_at = options.kidnap_at;
+  parameters.segment_tolerance_m = options.segment_tolerance_m;
+  nlohmann::json drift; // of the mapping drive, when known
+  const std::string map_drive = mappingDrive(options);
+  if (!map_drive.empty()) {
+    const io::DriveInfo map_info = io::readDriveInfo(map_drive);
+    if (!map_info.frames.empty())
+      parameters.map_T_world = localizationMapInWorld(map_info.frames.front().odometry, planarPose(map_info.frames.front().world_T_robot));
+    drift = odometryDrift(map_info);
+  }
+  if (!info.frames.empty())
+    parameters.world_T_odometry =
+        localizationMapInWorld(info.frames.front().odometry, planarPose(info.frames.front().world_T_robot)).inverse();
+
+  const io::TerrainRaster raster = io::readTerrainRaster((fs::path(drive) / "terrain_map.yaml").string());
+  LocalizationRun run(config, classifier, map, io::terrainMapOfRaster(raster, classes, map.resolution()), parameters);
+
+  fs::create_directories(options.output_dir);
+  const fs::path out(options.output_dir);
+  std::ostringstream csv;
+  csv << std::setprecision(9) << csvHeader();
+  const FrameSource source = io::openFrameSource({drive}, {{}, classifier.usesImage(), false});
+  const Eigen::Isometry3d& robot_T_lidar = info.calibration.robot_T_lidar;
+  const std::size_t moments[] = {0, frames / 3, 2 * frames / 3, frames - 1}; // the four panels of Fig. 6.6c
+  std::vector<cv::Mat> moment_panels;
+  std::size_t failed = 0;
+  for (std::size_t i = 0; i < frames; ++i) {
+    try {
+      const SourceFrame frame = source.read(i);
+      LocalizationFrameInput input;
+      input.cloud = frame.cloud;
+      input.image = frame.image;
+      if (frame.camera)
+        input.camera = *frame.camera;
+      input.odometry = frame.odometry.value_or(Pose2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+      if (frame.world_T_lidar)
+        input.true_pose = planarPose(*frame.world_T_lidar * robot_T_lidar.inverse());
+      input.robot_T_lidar = robot_T_lidar;
+      const LocalizationFrameRecord record = run.process(input);
+      writeCsvRow(csv, record, frame.stamp_s.value_or(0.0));
+      std::cerr << "frame " << i + 1 << "/" << frames << ": estimate (" << std::fixed << std::setprecision(2)
+                << record.estimate_in_world.x() << ", " << record.estimate_in_world.y() << ") error " << record.error_m
+                << " m (odometry " << record.odometry_error_m << " m), " << record.result.particles << " particles"
+                << (record.true_segment >= 0 ? (record.in_true_segment ? ", in the true segment" : ", OUTSIDE the true segment") : "")
+                << "\n";
+      const bool moment = std::find(std::begin(moments), std::end(moments), i) != std::end(moments);
+      const bool every = options.png_every > 0 && i % static_cast<std::size_t>(options.png_every) == 0;
+      if (moment || every) {
+        std::ostringstream title;
+        title << "frame " << i << ", " << std::setprecision(1) << record.distance_m << " m driven, error " << std::setprecision(2)
+              << record.error_m << " m";
+        const cv::Mat image = localization_image::particles(map, run.filter().particles(), record.result.pose,
+                                                            trueInMap(record, parameters.map_T_world), title.str(),
+                                                            config.elevation.obstacle_height);
+        if (every) {
+          std::ostringstream name;
+          name << "particles_" << std::setw(6) << std::setfill('0') << i << ".png";
+          grid_image::writePng((out / name.str()).string(), image);
+        }
+        if (moment && moment_panels.size() < 4)
+          moment_panels.push_back(image);
+      }
+    }
+    catch (const InvalidInput& error) {
+      // A bad frame is reported and skipped; the filter is unchanged by it.
+      ++failed;
+      std::cerr << "frame " << i + 1 << "/" << frames << ": skipped: " << error.message() << "\n";
+    }
+  }
+  if (run.records().empty())
+    PCL_TERRAIN_THROW(InvalidInput, drive << ": no frame could be localized (" << failed << " of " << frames << " failed)");
+  io::writeTextAtomically((out / "frames.csv").string(), csv.str());
+  if (!moment_panels.empty())
+    grid_image::writePng((out / "particles_moments.png").string(), grid_image::composePanels(moment_panels));
+  localization_image::Series with_map{"with the map (MCL)", {}, {}, cv::Scalar(200, 80, 0)};
+  localization_image::Series odometry{"odometry alone", {}, {}, cv::Scalar(0, 0, 200)};
+  for (const LocalizationFrameRecord& record : run.records())
+    if (record.true_pose) {
+      with_map.x.push_back(record.distance_m);
+      with_map.y.push_back(record.error_m);
+      odometry.x.push_back(record.distance_m);
+      odometry.y.push_back(record.odometry_error_m);
+    }
+  grid_image::writePng((out / "error.png").string(),
+                       localization_image::plot({with_map, odometry}, "position error over distance driven: " + drive,
+                                                "distance driven [m]", "error [m]"));
+
+  const LocalizationSummary summary = run.summary();
+  nlohmann::json report{{"command", "localize"},
+                        {"map", options.map_dir},
+                        {"input", drive},
+                        {"model", options.model_file},
+                        {"spatial", options.spatial},
+                        {"particles", options.particles},
+                        {"kappa", options.kappa},
+                        {"alpha_slow", options.alpha_slow},
+                        {"alpha_fast", options.alpha_fast},
+                        {"seed", options.seed},
+                        {"start", options.global ? "global" : options.init.empty() ? "true_pose" : "init"},
+                        {"kidnap_at", options.kidnap_at >= 0 ? nlohmann::json(options.kidnap_at) : nlohmann::json()},
+                        {"segment_tolerance_m", options.segment_tolerance_m},
+                        {"frames", frames},
+                        {"failed", failed},
+                        {"scored_frames", summary.scored_frames},
+                        {"distance_m", summary.distance_m},
+                        {"mean_frame_ms", summary.mean_frame_ms},
+                        {"mean_filter_ms", summary.mean_filter_ms},
+                        {"odometry", scoreJson(summary.odometry)},
+                        {"map_drive_odometry_drift", drift}};
+  report.update(scoreJson(summary.filter));
+  const std::string report_path = options.report_file.empty() ? (out / "report.json").string() : options.report_file;
+  io::writeTextAtomically(report_path, report.dump(2) + "\n");
+  std::cout << "Localized " << run.records().size() << " of " << frames << " frames of " << drive << " on " << options.map_dir
+            << ": " << (summary.filter.success ? "success" : "no success") << " (§6.7), in the true segment "
+            << std::setprecision(1) << std::fixed << 100.0 * summary.filter.segment_accuracy << " % (odometry alone "
+            << 100.0 * summary.odometry.segment_accuracy << " %), mean error " << std::setprecision(2)
+            << summary.filter.mean_position_error_m << " m (odometry alone " << summary.odometry.mean_position_error_m
+            << " m); report: " << report_path << "\n";
+}
+
+void
+setupLocalize(CLI::App& app)
+{
+  auto options = std::make_shared<LocalizeOptions>();
+  CLI::App* cmd = app.add_subcommand("localize", "A drive localized on a terrain map by Monte Carlo localization (§6.5, §6.7)");
+  cmd->add_option("inputs", options->inputs, "A drive directory (with odometry and, for scoring, true poses)")
+      ->required()
+      ->check(CLI::ExistingPath);
+  cmd->add_option("--map", options->map_dir, "Map directory of `pcl_terrain map`")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("-m,--model", options->model_file, "Model of `pcl_terrain train -f lidar` on the map's classes")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--camera-model", options->camera_model_file, "Camera model on the same classes")->check(CLI::ExistingFile);
+  cmd->add_flag("--spatial", options->spatial, "CRF and Eq. 6.7 on each frame's grid before the observation");
+  cmd->add_option("-c,--config", options->config_file, "Pipeline parameters (YAML; default: the config stored in the map)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--map-drive", options->map_drive,
+                  "The drive the map was built from, for the map frame in the world and its odometry drift "
+                  "(default: the input named by MAP/report.json)")
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--particles", options->particles, "Number of particles N")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--kappa", options->kappa, "κ of w = κ w_t + (1 − κ) w_h (§6.5.1)")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--alpha-slow", options->alpha_slow,
+                  "Augmented MCL: decay of the long-term likelihood average; 0 (default, as amcl): no random "
+                  "particles; 0.001 for --global and --kidnap-at (docs/localization.md)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--alpha-fast", options->alpha_fast, "Augmented MCL: decay of the short-term likelihood average")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  auto* init = cmd->add_option("--init", options->init, "Initial pose X,Y,YAW in the map frame (m, m, rad; default: the true start)")
+                   ->delimiter(',')
+                   ->expected(3);
+  cmd->add_flag("--global", options->global, "Global localization: particles over the whole map")->excludes(init);
+  cmd->add_option("--kidnap-at", options->kidnap_at,
+                  "At this frame carry the belief 20 m back along the estimated track (kidnapped robot)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", options->seed, "Seed of the particle filter")->capture_default_str();
+  cmd->add_option("--png-every", options->png_every, "Write the particles over the map every N frames (0: never)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--segment-tolerance", options->segment_tolerance_m,
+                  "An estimate this close to the true terrain segment counts as in it, metres")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("-o,--output", options->output_dir, "Output directory: frames.csv, error.png, particles PNGs")->required();
+  cmd->add_option("--report", options->report_file, "JSON summary (default: OUTPUT/report.json)");
+  cmd->footer(R"(Per frame: the spatio-temporal pipeline's classification steps, the observation of the
+labelled and occupied cells, the motion update from the odometry increment, the sensor update
+(Eq. 6.8-6.10) and the estimate. Scored against the drive's true poses and the segments of its
+true terrain raster; the report holds success (§6.7), segment_accuracy, the position errors,
+converged_after_m (--global), recovered_after_m (--kidnap-at) and the same for odometry alone.
+See docs/localization.md.
+
+Example:
+  pcl_terrain localize out/drive2 --map out/map1 -m campus_crf.forest --spatial -o out/loc --report out/loc.json)");
+  cmd->callback([options] { runLocalize(*options); });
+}
+
+const bool registered = registerCommand(&setupLocalize);
+
+} // namespace
+} // namespace pcl_terrain::apps
