@@ -159,6 +159,33 @@ TEST(MonteCarloLocalization, RecoversWhenKidnapped)
     ASSERT_LT(positionError(results[k], truth[k]), 1.0) << "frame " << k;
 }
 
+TEST(MonteCarloLocalization, DisplaceMovesEveryParticleRigidly)
+{
+  const ClassAt world = pcl_terrain_test::patchworkWorld();
+  const TerrainMap map = pcl_terrain_test::makeWorldMap(world, 36.0, 36.0);
+  MonteCarloLocalizationParameters parameters;
+  parameters.particles = 50;
+  MonteCarloLocalization mcl(map, worldClasses(), parameters);
+  EXPECT_EQ(errorMessage<InvalidInput>([&] { mcl.displace(Eigen::Isometry2d::Identity()); }),
+            "[pcl_terrain::MonteCarloLocalization::displace] no particles; expected initializeAround() or "
+            "initializeGlobally() first");
+  mcl.initializeAround(Pose2d(10.0, 10.0, 0.5));
+  const pcl_terrain::Particles before = mcl.particles();
+  // A quarter turn about the origin, then 5 m along x: (x, y, θ) → (5 − y, x, θ + π/2).
+  const Eigen::Isometry2d moved_T_current = Eigen::Translation2d(5.0, 0.0) * Eigen::Rotation2Dd(M_PI / 2.0);
+  mcl.displace(moved_T_current);
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    EXPECT_NEAR(mcl.particles()[i].x, 5.0 - before[i].y, 1e-9);
+    EXPECT_NEAR(mcl.particles()[i].y, before[i].x, 1e-9);
+    EXPECT_NEAR(mcl.particles()[i].theta, normalizeAngle(before[i].theta + M_PI / 2.0), 1e-9);
+    EXPECT_EQ(mcl.particles()[i].weight, before[i].weight);
+  }
+  Eigen::Isometry2d not_finite = Eigen::Isometry2d::Identity();
+  not_finite.translation().x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(errorMessage<InvalidInput>([&] { mcl.displace(not_finite); }),
+            "[pcl_terrain::MonteCarloLocalization::displace] moved_T_current is not finite");
+}
+
 TEST(MonteCarloLocalization, SeedMakesItDeterministic)
 {
   const ClassAt world = pcl_terrain_test::patchworkWorld();

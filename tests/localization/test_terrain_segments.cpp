@@ -64,4 +64,22 @@ TEST(TerrainSegments, NoDataAndOffTheMapBelongToNoSegment)
   EXPECT_EQ(segments.segmentAt(TerrainMap::Position(0.5, 3.2)), -1);
 }
 
+TEST(TerrainSegments, IsNearWithinTheToleranceOfASegmentsCells)
+{
+  const TerrainSegments segments(handMap());
+  const int right_column = at(segments, 2, 1); // the grass column ix = 2 (with (3, 2))
+  const TerrainMap::Position inside(2.5, 1.5), left_of_it(1.7, 1.5), far_left(0.5, 0.5);
+  EXPECT_TRUE(segments.isNear(inside, right_column, 0.0));
+  EXPECT_FALSE(segments.isNear(left_of_it, right_column, 0.0));
+  EXPECT_FALSE(segments.isNear(left_of_it, right_column, 0.29));
+  EXPECT_TRUE(segments.isNear(left_of_it, right_column, 0.31)); // 0.3 m from the column's left edge
+  EXPECT_FALSE(segments.isNear(far_left, right_column, 1.49));
+  EXPECT_TRUE(segments.isNear(far_left, right_column, 1.51));
+  // Off the map, below the corner (2, 0) of cell (2, 0): √2 m and 1 m (0.6² + 0.8²) from it.
+  EXPECT_FALSE(segments.isNear(TerrainMap::Position(1.0, -1.0), right_column, 1.4));
+  EXPECT_TRUE(segments.isNear(TerrainMap::Position(1.4, -0.8), right_column, 1.01));
+  EXPECT_FALSE(segments.isNear(TerrainMap::Position(1.4, -0.8), right_column, 0.99));
+  EXPECT_FALSE(segments.isNear(inside, -1, 10.0));
+}
+
 } // namespace
