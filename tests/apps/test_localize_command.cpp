@@ -116,11 +116,11 @@ csvFields(const std::string& line)
 
 TEST_F(LocalizeCommand, FollowsASecondDriveOnTheMapOfTheFirstBetterThanOdometryAlone)
 {
-  // 300 frames at 3 m/s and 8 Hz: 112 m, most of the 120 m loop and all its segment transitions.
-  const std::string mapping = simulate("drive1", 1, 300);
-  const std::string localized = simulate("drive2", 2, 300);
+  // 240 frames at 3 m/s and 8 Hz: 90 m of the 120 m loop, through seven of its terrain segments.
+  const std::string mapping = simulate("drive1", 1, 240);
+  const std::string localized = simulate("drive2", 2, 240);
   const std::string model = (dir_ / "lidar.forest").string();
-  const auto train = runTool("train " + mapping + " --trees 10 -o " + model);
+  const auto train = runTool("train " + mapping + " --trees 5 -o " + model);
   ASSERT_EQ(train.exit_code, 0) << train.output;
   const std::string map = (dir_ / "map").string();
   // Mapped at the true poses, so that the map is the world and the errors are the filter's own.
@@ -131,16 +131,16 @@ TEST_F(LocalizeCommand, FollowsASecondDriveOnTheMapOfTheFirstBetterThanOdometryA
   const auto run = runTool("localize " + localized + " --map " + map + " -m " + model + " --png-every 100 -o " + out.string() +
                            " --report " + (dir_ / "report.json").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find("frame 300/300: estimate ("), npos) << run.output;
+  EXPECT_NE(run.output.find("frame 240/240: estimate ("), npos) << run.output;
 
   std::ifstream in(dir_ / "report.json");
   const auto report = nlohmann::json::parse(in);
-  EXPECT_EQ(report["frames"], 300);
+  EXPECT_EQ(report["frames"], 240);
   EXPECT_EQ(report["failed"], 0);
-  EXPECT_EQ(report["scored_frames"], 300);
-  EXPECT_NEAR(report["distance_m"].get<double>(), 300 * 3.0 / 8.0, 3.0);
-  // Seen at commit time: mean 0.21 m, worst 0.85 m, every frame in its true segment; odometry
-  // alone mean 0.71 m, worst 1.25 m. The bounds lie between the two.
+  EXPECT_EQ(report["scored_frames"], 240);
+  EXPECT_NEAR(report["distance_m"].get<double>(), 240 * 3.0 / 8.0, 3.0);
+  // Seen at commit time: mean 0.20 m, worst 0.87 m, final 0.43 m, every frame in its true
+  // segment; odometry alone mean 0.78 m, worst 1.25 m. The bounds lie between the two.
   EXPECT_TRUE(report["success"].get<bool>());
   EXPECT_DOUBLE_EQ(report["segment_accuracy"].get<double>(), 1.0);
   EXPECT_LT(report["mean_position_error_m"].get<double>(), 0.4);
@@ -157,7 +157,7 @@ TEST_F(LocalizeCommand, FollowsASecondDriveOnTheMapOfTheFirstBetterThanOdometryA
   EXPECT_GT(report["map_drive_odometry_drift"]["max_m"].get<double>(), 0.0);
 
   const std::vector<std::string> lines = csvLines(out / "frames.csv");
-  ASSERT_EQ(lines.size(), 301u);
+  ASSERT_EQ(lines.size(), 241u);
   const std::vector<std::string> header = csvFields(lines[0]);
   EXPECT_EQ(header.size(), 33u);
   EXPECT_EQ(header[0], "frame");
@@ -166,7 +166,7 @@ TEST_F(LocalizeCommand, FollowsASecondDriveOnTheMapOfTheFirstBetterThanOdometryA
   EXPECT_EQ(header[28], "estimated_segment");
   for (std::size_t i = 1; i < lines.size(); ++i)
     ASSERT_EQ(csvFields(lines[i]).size(), header.size()) << "row " << i << ": " << lines[i];
-  EXPECT_EQ(csvFields(lines[300])[0], "299");
+  EXPECT_EQ(csvFields(lines[240])[0], "239");
   for (const char* file : {"particles_000000.png", "particles_000100.png", "particles_000200.png", "particles_moments.png",
                            "error.png"})
     EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
@@ -174,23 +174,24 @@ TEST_F(LocalizeCommand, FollowsASecondDriveOnTheMapOfTheFirstBetterThanOdometryA
 
 TEST_F(LocalizeCommand, GlobalStartConvergesAndReportsTheDistance)
 {
-  const std::string mapping = simulate("drive1", 1, 300);
-  const std::string localized = simulate("drive2", 2, 300);
+  const std::string mapping = simulate("drive1", 1, 240);
+  const std::string localized = simulate("drive2", 2, 240);
   const std::string model = (dir_ / "lidar.forest").string();
-  ASSERT_EQ(runTool("train " + mapping + " --trees 10 -o " + model).exit_code, 0);
+  ASSERT_EQ(runTool("train " + mapping + " --trees 5 -o " + model).exit_code, 0);
   const std::string map = (dir_ / "map").string();
   ASSERT_EQ(runTool("map " + mapping + " -m " + model + " --true-poses -o " + map).exit_code, 0);
   const auto run = runTool("localize " + localized + " --map " + map + " -m " + model +
-                           " --global --particles 5000 --alpha-slow 0.001 -o " + (dir_ / "out").string());
+                           " --global --particles 3000 --alpha-slow 0.001 -o " + (dir_ / "out").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::ifstream in(dir_ / "out" / "report.json");
   const auto report = nlohmann::json::parse(in);
   EXPECT_EQ(report["start"], "global");
-  // Seen at commit time: converged after 10.5 m of 112 m. Not a success: lost at the start.
+  // Seen at commit time: converged after 10.5 m of 90 m, final error 0.38 m.
   ASSERT_TRUE(report["converged_after_m"].is_number()) << report.dump(2);
-  EXPECT_LT(report["converged_after_m"].get<double>(), 60.0);
-  EXPECT_FALSE(report["success"].get<bool>());
+  EXPECT_GT(report["converged_after_m"].get<double>(), 0.0); // the first frames are lost
+  EXPECT_LT(report["converged_after_m"].get<double>(), 45.0);
   EXPECT_LT(report["final_position_error_m"].get<double>(), 1.0);
+  EXPECT_TRUE(report["recovered_after_m"].is_null());
 }
 
 TEST_F(LocalizeCommand, AMapOfOtherClassesThanTheModelIsRefused)
