@@ -227,7 +227,7 @@ runLocalize(const LocalizeOptions& options)
       const bool every = options.png_every > 0 && i % static_cast<std::size_t>(options.png_every) == 0;
       if (moment || every) {
         std::ostringstream title;
-        title << "frame " << i << ", " << std::setprecision(1) << record.distance_m << " m driven, error " << std::setprecision(2)
+        title << std::fixed << "frame " << i << ", " << std::setprecision(1) << record.distance_m << " m driven, error " << std::setprecision(2)
               << record.error_m << " m";
         const cv::Mat image = localization_image::particles(map, run.filter().particles(), record.result.pose,
                                                             trueInMap(record, parameters.map_T_world), title.str(),

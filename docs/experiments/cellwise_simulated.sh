@@ -17,15 +17,7 @@
 # TILE (m, 4), LIDAR_FOLDS (5), CAMERA_FOLDS (5).
 set -euo pipefail
 
-if [[ $# -ne 2 ]]; then
-  echo "usage: $0 PCL_TERRAIN_TOOL OUTPUT_DIR" >&2
-  exit 2
-fi
-TOOL=$(realpath "$1")
-OUT=$(realpath -m "$2")
-REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-[[ -x $TOOL ]] || { echo "$0: $TOOL is not an executable" >&2; exit 2; }
-command -v python3 > /dev/null || { echo "$0: python3 is needed for the tables" >&2; exit 2; }
+source "$(dirname "${BASH_SOURCE[0]}")/arguments.sh"
 
 WORLD=$REPO/samples/worlds/campus_loop.yaml
 SPEED=${SPEED:-3}

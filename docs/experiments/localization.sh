@@ -10,10 +10,12 @@
 #    morning, midday, dusk, night, midday) and a sixth (seed 10) to train the model on, so that no
 #    localized drive is the training drive,
 # 2. trains the LiDAR forest with its CRF (--spatial) and maps each of the five drives at its
-#    odometry (spatio-temporal, §6.3-6.4: the map lives in that drive's odometry frame),
+#    odometry (spatio-temporal, §6.3-6.4: the map lives in that drive's odometry frame), and once
+#    more at its true poses (to tell the filter's errors from the map's drift),
 # 3. §6.7: localizes each drive on the map of each of the other four with each filter seed of
 #    SEEDS (2000 particles, κ = 0.5, Alg. 3 with selective resampling, no random particles):
-#    20 pairs × 5 seeds = 80 tests; odometry alone beside it,
+#    20 pairs × 5 seeds = 100 tests (§6.7 counts 80); odometry alone beside it; the 20 pairs once on the maps at
+#    the true poses,
 # 4. on the five pairs "map i, drive i+1" with seed 1: κ ∈ {0, 0.25, 0.75, 1} (κ = 1 terrain only,
 #    κ = 0 elevation only; κ = 0.5 is step 3), 500 and 10 000 particles, a kidnapping at frame
 #    KIDNAP_AT, augmented MCL (α_slow = 0.001) and global localization (2000 and 10 000
@@ -25,15 +27,7 @@
 # Re-running with the same OUT reuses the drives, model, maps and reports already there.
 set -euo pipefail
 
-if [[ $# -ne 2 ]]; then
-  echo "usage: $0 PCL_TERRAIN_TOOL OUTPUT_DIR" >&2
-  exit 2
-fi
-TOOL=$(realpath "$1")
-OUT=$(realpath -m "$2")
-REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-[[ -x $TOOL ]] || { echo "$0: $TOOL is not an executable" >&2; exit 2; }
-command -v python3 > /dev/null || { echo "$0: python3 is needed for the tables" >&2; exit 2; }
+source "$(dirname "${BASH_SOURCE[0]}")/arguments.sh"
 SEEDS=${SEEDS:-"1 2 3 4 5"}
 SPEED=${SPEED:-3}
 RATE=${RATE:-8}
@@ -64,6 +58,8 @@ MODEL=$OUT/campus_crf.forest
 [[ -f $MODEL ]] || timed train "$TOOL" train "$OUT/drive_10" --trees "$TREES" --spatial -c "$CONFIG" -o "$MODEL"
 for d in "${DRIVES[@]}"; do
   [[ -f $OUT/map_$d/map.yaml ]] || timed "map_$d" "$TOOL" map "$OUT/drive_$d" -m "$MODEL" --spatial -c "$CONFIG" -o "$OUT/map_$d"
+  [[ -f $OUT/map_true_$d/map.yaml ]] ||
+    timed "map_true_$d" "$TOOL" map "$OUT/drive_$d" -m "$MODEL" --spatial --true-poses -c "$CONFIG" -o "$OUT/map_true_$d"
 done
 
 localize() { # NAME MAP DRIVE OPTIONS…: one localization, skipped when its report exists
@@ -81,6 +77,12 @@ for m in "${DRIVES[@]}"; do
     for s in $SEEDS; do
       localize "main_m${m}_l${l}_s$s" "$m" "$l" --seed "$s"
     done
+  done
+done
+for m in "${DRIVES[@]}"; do
+  for l in "${DRIVES[@]}"; do
+    [[ $m == "$l" ]] && continue
+    localize "truemap_m${m}_l${l}_s1" "true_$m" "$l" --seed 1
   done
 done
 for m in "${DRIVES[@]}"; do
@@ -126,6 +128,7 @@ print(header)
 print(row("MCL, 2000 particles, κ = 0.5", main))
 pairs = {(r["map"], r["input"]): r for r in main}
 print(row("odometry alone (per pair)", list(pairs.values()), odometry=True))
+print(row("MCL on maps built at the true poses (no mapping drift), seed 1", group("truemap")))
 print()
 print("## κ and particle count: pairs map i, drive i+1, seed 1\n")
 print(header)

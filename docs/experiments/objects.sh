@@ -17,14 +17,7 @@
 # Re-running with the same OUT reuses the drives and reports already there.
 set -euo pipefail
 
-if [[ $# -ne 2 ]]; then
-  echo "usage: $0 PCL_TERRAIN_TOOL OUTPUT_DIR" >&2
-  exit 2
-fi
-TOOL=$(realpath "$1")
-OUT=$(realpath -m "$2")
-REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-[[ -x $TOOL ]] || { echo "$0: $TOOL is not an executable" >&2; exit 2; }
+source "$(dirname "${BASH_SOURCE[0]}")/arguments.sh"
 BINS=${BINS:-"2 4 6 8 10 12 14 16 18 20 22 24 26 28 30"}
 FOLDS=${FOLDS:-10}
 KITTI=$REPO/../shared/data/semantickitti-00-mini
