@@ -174,8 +174,9 @@ TEST_F(LocalizeCommand, FollowsASecondDriveOnTheMapOfTheFirstBetterThanOdometryA
 
 TEST_F(LocalizeCommand, GlobalStartConvergesAndReportsTheDistance)
 {
-  const std::string mapping = simulate("drive1", 1, 240);
-  const std::string localized = simulate("drive2", 2, 240);
+  // 160 frames (60 m): enough to converge, and under 30 s with the other tests beside it.
+  const std::string mapping = simulate("drive1", 1, 160);
+  const std::string localized = simulate("drive2", 2, 160);
   const std::string model = (dir_ / "lidar.forest").string();
   ASSERT_EQ(runTool("train " + mapping + " --trees 5 -o " + model).exit_code, 0);
   const std::string map = (dir_ / "map").string();
@@ -186,10 +187,10 @@ TEST_F(LocalizeCommand, GlobalStartConvergesAndReportsTheDistance)
   std::ifstream in(dir_ / "out" / "report.json");
   const auto report = nlohmann::json::parse(in);
   EXPECT_EQ(report["start"], "global");
-  // Seen at commit time: converged after 10.5 m of 90 m, final error 0.38 m.
+  // Seen at commit time: converged after 10.5 m of 59 m, final error 0.68 m.
   ASSERT_TRUE(report["converged_after_m"].is_number()) << report.dump(2);
   EXPECT_GT(report["converged_after_m"].get<double>(), 0.0); // the first frames are lost
-  EXPECT_LT(report["converged_after_m"].get<double>(), 45.0);
+  EXPECT_LT(report["converged_after_m"].get<double>(), 30.0);
   EXPECT_LT(report["final_position_error_m"].get<double>(), 1.0);
   EXPECT_TRUE(report["recovered_after_m"].is_null());
 }
