@@ -5,8 +5,9 @@
 # The main job on the embedded default (the README's first command runs it after the build):
 #   bash cmake/demo.sh TOOL OUT
 # The bundled models (samples/models/, trained by samples/models/train.sh) classify the bundled
-# drive with camera fusion and the CRF into the spatio-temporal terrain + elevation map; views of
-# the map and of the drive are rendered off-screen; `live` runs the simulated FX6 of the same
+# drive with camera fusion and the CRF into the spatio-temporal terrain + elevation map; a second
+# drive through the same world is localized on that map; views of the map and of the drive are
+# rendered off-screen; `live` runs the simulated FX6 of the same
 # world at 16 Hz through the pipeline; the headline figures are printed at the end.
 set -euo pipefail
 
@@ -26,6 +27,10 @@ figure() { grep -o "\"$2\": [-0-9.e]*" "$1" | head -1 | sed 's/.*: //'; }
 
 echo "== map: $drive (43 FX6 frames + camera) classified by the LiDAR and LBP forests, fused, CRF (§6.3-6.4)"
 "$tool" map "$drive" -m "$lidar" --camera-model "$camera" --spatial -c "$config" -o "$out/map" | tail -1
+echo "== localize: another drive through the same world (seed 2, LiDAR only) on that map, Monte Carlo localization (§6.5)"
+"$tool" simulate "$drive/world.yaml" --trajectory samples/drives/campus_transition_trajectory.csv --seed 2 --no-camera \
+    --frames 43 --rate 8 -o "$out/drive2" | tail -1
+"$tool" localize "$out/drive2" --map "$out/map" -m "$lidar" --spatial -o "$out/localization" 2> "$out/localization.log" | tail -1
 echo "== views of the map and of the drive, rendered off-screen (VTK)"
 "$tool" view "$out/map" --viewpoint top -o "$out/map_top.png" | tail -1
 "$tool" view "$drive" -m "$lidar" --camera-model "$camera" --spatial --camera --every 14 -o "$out/views" | tail -1
@@ -37,9 +42,13 @@ echo
 echo "Outputs in $out/:"
 echo "  map/         the terrain + elevation map (GeoTIFF layers, classes.png, elevation.png, obstacles.pgm) and report.json"
 echo "  map_top.png  the map rendered from above; views/ the drive's frames coloured by the fused, CRF-refined classes"
+echo "  drive2/, localization/  the second drive and its localization on the map (frames.csv, error.png, report.json)"
 echo "  live_map/, live_views/, live.json  the live run: its map, its views and its report"
 echo "Headline figures:"
 echo "  map classification rate (mean per-class true-positive rate against the true terrain): $(figure "$out/map/report.json" classification_rate)"
+echo "  localization of the second drive: success $(grep -o '"success": [a-z]*' "$out/localization/report.json" | head -1 | sed 's/.*: //')," \
+     "mean position error $(figure "$out/localization/report.json" mean_position_error_m) m," \
+     "in the true segment $(figure "$out/localization/report.json" segment_accuracy) of the frames"
 echo "  live: $(figure "$out/live.json" received) frames received, $(figure "$out/live.json" processed) processed, $(figure "$out/live.json" dropped) dropped;" \
      "median frame $(grep -A3 '"total"' "$out/live.json" | figure /dev/stdin median) ms"
 echo "Look at $out/map_top.png and $out/views/; 'build/apps/pcl_terrain --help' lists the commands."
