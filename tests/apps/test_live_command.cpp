@@ -83,7 +83,12 @@ TEST_F(LiveCommand, SoakAt16HzAccountsForEveryFrameAndWritesMapViewsAndReport)
   const auto run = runTool(live("--rate 16 --duration 15 --map-out " + map.string() + " --view " + views.string() +
                                 " --view-every 8 --report " + json.string()));
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find("live 1.0 s: in "), npos) << run.output; // the status line once a second
+  // The status line once a second: 15 in 15 s, give or take the timing of a loaded machine.
+  int status_lines = 0;
+  for (auto at = run.output.find(" s: in "); at != npos; at = run.output.find(" s: in ", at + 1))
+    ++status_lines;
+  EXPECT_GE(status_lines, 12) << run.output;
+  EXPECT_LE(status_lines, 17) << run.output;
   const nlohmann::json r = report(json);
   expectEveryFrameAccountedFor(r["frames"]);
   // 16 Hz for 15 s, less the start-up of the sensor handshake.
