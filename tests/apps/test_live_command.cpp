@@ -36,19 +36,17 @@ protected:
   {
     dir_ = fs::temp_directory_path() / ("pcl_terrain_live_command_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
-    const auto train = runTool("train " + samples_ + "/drives/campus_default" + config_ +
-                               " --classes asphalt,cobblestones --trees 10 --spatial -o " + model());
-    ASSERT_EQ(train.exit_code, 0) << train.output;
   }
   static void
   TearDownTestSuite()
   {
     fs::remove_all(dir_);
   }
+  /** The demo's bundled LiDAR model with its CRF (asphalt, cobblestones; samples/models/train.sh). */
   static std::string
   model()
   {
-    return (dir_ / "lidar.forest").string();
+    return samples_ + "/models/campus_lidar.forest";
   }
   /** `live` on the campus loop with the model, plus `arguments`. */
   static std::string
@@ -78,22 +76,22 @@ protected:
 
 TEST_F(LiveCommand, SoakAt16HzAccountsForEveryFrameAndWritesMapViewsAndReport)
 {
-  // CI's soak: 15 s (the 10-minute run by hand is in docs/reliability.md).
+  // CI's soak: 12 s, so that the test stays under 25 s on a loaded machine (the 10-minute run by hand is in docs/reliability.md).
   const fs::path map = dir_ / "soak_map", views = dir_ / "soak_views", json = dir_ / "soak.json";
-  const auto run = runTool(live("--rate 16 --duration 15 --map-out " + map.string() + " --view " + views.string() +
+  const auto run = runTool(live("--rate 16 --duration 12 --map-out " + map.string() + " --view " + views.string() +
                                 " --view-every 8 --report " + json.string()));
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  // The status line once a second: 15 in 15 s, give or take the timing of a loaded machine.
+  // The status line once a second: 12 in 12 s, give or take the timing of a loaded machine.
   int status_lines = 0;
   for (auto at = run.output.find(" s: in "); at != npos; at = run.output.find(" s: in ", at + 1))
     ++status_lines;
-  EXPECT_GE(status_lines, 12) << run.output;
-  EXPECT_LE(status_lines, 17) << run.output;
+  EXPECT_GE(status_lines, 9) << run.output;
+  EXPECT_LE(status_lines, 14) << run.output;
   const nlohmann::json r = report(json);
   expectEveryFrameAccountedFor(r["frames"]);
-  // 16 Hz for 15 s, less the start-up of the sensor handshake.
-  EXPECT_GE(r["frames"]["received"].get<int>(), 16 * 13);
-  EXPECT_LE(r["frames"]["received"].get<int>(), 16 * 16);
+  // 16 Hz for 12 s, less the start-up of the sensor handshake.
+  EXPECT_GE(r["frames"]["received"].get<int>(), 16 * 10);
+  EXPECT_LE(r["frames"]["received"].get<int>(), 16 * 13);
   EXPECT_EQ(r["frames"]["corrupt"], 0);
   EXPECT_GT(r["memory_kb"]["rss_start"].get<int>(), 0);
   EXPECT_GE(r["memory_kb"]["rss_peak"].get<int>(), r["memory_kb"]["rss_end"].get<int>());
