@@ -41,15 +41,19 @@ objectsByClass(const World& world)
   return objects;
 }
 
-TEST(RandomObjects, TheParkHasSixteenObjectsPerClassDrawnFromTheSeed)
+TEST(RandomObjects, TheParkHasItsCountsPerClassDrawnFromTheSeed)
 {
   const World a = park(1);
   const auto objects = objectsByClass(a);
   ASSERT_EQ(objects.size(), 6u);
+  // Two sides of the path: 3 cars, 5 birches, boxwoods and roses, 8 benches, 10 stones each.
+  const std::map<std::string, std::size_t> expected{{"bench", 16}, {"birch", 10}, {"boxwood", 10},
+                                                    {"car", 6},    {"roses", 10}, {"stone", 20}};
   for (const auto& name : randomObjectClasses())
-    EXPECT_EQ(objects.at(name).size(), 16u) << name;
+    EXPECT_EQ(objects.at(name).size(), expected.at(name)) << name;
   EXPECT_TRUE(a.random_objects.empty());
-  EXPECT_EQ(a.object_classes, (std::vector<std::string>{"bench", "birch", "boxwood", "car", "roses", "stone"}));
+  // In the order the requests draw them.
+  EXPECT_EQ(a.object_classes, (std::vector<std::string>{"car", "birch", "boxwood", "roses", "bench", "stone"}));
 
   // The same seed, the same park; another seed, other places.
   const World again = park(1);
@@ -72,12 +76,14 @@ TEST(RandomObjects, ObjectsKeepTheirClearancesAndStayInTheirArea)
     const Obstacle& ob = world.obstacles[o];
     if (ob.part_of >= 0)
       continue;
-    // Both strips keep 1.5 m from the path along y = 0, plus the object's own extent.
+    // Every strip keeps 0.8 m from the path along y = 0, plus the object's own extent; cars stand
+    // in the outer strips (3–5 m), the others in the inner ones (1.2–3.5 m).
     const float half_width = ob.shape == Shape::cylinder ? ob.size.x() : 0.0f;
-    EXPECT_GE(std::abs(ob.centre.y()) - half_width, 1.5f) << ob.object_class << " " << o;
-    EXPECT_LE(std::abs(ob.centre.y()), 9.0f);
+    EXPECT_GE(std::abs(ob.centre.y()) - half_width, 0.8f) << ob.object_class << " " << o;
+    EXPECT_GE(std::abs(ob.centre.y()), ob.object_class == "car" ? 3.0f : 1.2f);
+    EXPECT_LE(std::abs(ob.centre.y()), ob.object_class == "car" ? 5.0f : 3.5f);
     EXPECT_GE(ob.centre.x(), 3.0f);
-    EXPECT_LE(ob.centre.x(), 118.0f);
+    EXPECT_LE(ob.centre.x(), 238.0f);
   }
 }
 
@@ -161,6 +167,15 @@ TEST(RandomObjects, BadRequestsAreNamed)
               io::parseWorld(head + "random_objects:\n  - {count_per_class: 1.5, area: [[0, 2], [5, 4]]}\n", "w.yaml");
             }),
             "w.yaml:5: random_objects[0].count_per_class; expected an integer >= 0");
+  // A count or an area the world's raster budget cannot hold fails at its line, before anything is drawn.
+  EXPECT_NE(errorMessage<InvalidInput>([&] {
+              io::parseWorld(head + "random_objects:\n  - {count_per_class: 1e12, area: [[0, 2], [5, 4]]}\n", "w.yaml");
+            }).find("w.yaml:5: random_objects[0].count_per_class 1e+12 asks for 1e+12 x 6 objects: a raster of 6e+12 x 4 cells of "),
+            std::string::npos);
+  EXPECT_NE(errorMessage<InvalidInput>([&] {
+              io::parseWorld(head + "random_objects:\n  - {count_per_class: 1, area: [[0, 2], [1e7, 4]]}\n", "w.yaml");
+            }).find("w.yaml:5: random_objects[0].area makes the world's extent 1e+07 x "),
+            std::string::npos);
   // Forty cars do not fit into 5 m × 2 m.
   World crowded = io::parseWorld(
       head + "random_objects:\n  - {count_per_class: 40, area: [[0, 3], [5, 5]], classes: [car]}\n", "w.yaml");

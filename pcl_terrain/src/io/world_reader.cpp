@@ -421,6 +421,14 @@ public:
     const float count = number(required(node, "count_per_class", what), what + ".count_per_class");
     if (!(count >= 0.0f) || count != std::floor(count))
       fail(node["count_per_class"], what + ".count_per_class; expected an integer >= 0");
+    // A few bytes of YAML ask for count × classes objects: their obstacles (and their entries in
+    // the world's candidate grid) count in the raster budget, before the float becomes an int.
+    const std::size_t classes = request.classes.empty() ? simulation::randomObjectClasses().size() : request.classes.size();
+    std::ostringstream objects;
+    objects << source_ << ":" << node["count_per_class"].Mark().line + 1 << ": " << what << ".count_per_class " << count
+            << " asks for " << count << " x " << classes << " objects";
+    requireRasterBudget(static_cast<double>(count) * static_cast<double>(classes), simulation::max_random_object_parts,
+                        sizeof(simulation::Obstacle) + sizeof(int), default_raster_budget_bytes, objects.str());
     request.count_per_class = static_cast<int>(count);
     const std::vector<Eigen::Vector2f> area = points(required(node, "area", what), what + ".area");
     if (area.size() != 2 || !(area[1].x() > area[0].x() && area[1].y() > area[0].y()))
@@ -511,7 +519,13 @@ public:
              "obstacles[" + std::to_string(i) + "]");
       }
     });
-    list(root, "random_objects", [&](const YAML::Node& node, std::size_t i) { randomObjects(node, i, w); });
+    list(root, "random_objects", [&](const YAML::Node& node, std::size_t i) {
+      randomObjects(node, i, w);
+      const simulation::RandomObjects& request = w.random_objects.back();
+      const Eigen::Vector2f reach = Eigen::Vector2f::Constant(simulation::max_random_object_reach_m);
+      grow(extent, Eigen::AlignedBox2f(request.area_min - reach, request.area_max + reach), node["area"],
+           "random_objects[" + std::to_string(i) + "].area");
+    });
     if (root["trajectory"]) {
       const YAML::Node t = root["trajectory"];
       keys(t, "trajectory", {"waypoints", "closed", "speed_mps"});

@@ -18,6 +18,18 @@ namespace pcl_terrain::simulation {
 const std::vector<std::string>&
 randomObjectClasses();
 
+/** \brief How far any part of a drawObject() object reaches from its centre, metres: a car's
+ * half diagonal (2.59 m) and a birch's widest crown (2.5 m) stay within it. A world's extent grows
+ * by it around a random_objects area (io::readWorld() checks the raster budget on that).
+ * \ingroup simulation
+ */
+constexpr float max_random_object_reach_m = 2.6f;
+
+/** \brief Most parts an object of drawObject() has (a bench: seat, two legs, backrest).
+ * \ingroup simulation
+ */
+constexpr int max_random_object_parts = 4;
+
 /** \brief One object of a class with class-typical shape, size and NIR reflectance, drawn at
  * random, standing at `centre` turned by `yaw_rad` on flat ground.
  * \details Parts after the first have Obstacle::part_of relative to the first (0), so that the
