@@ -167,6 +167,26 @@ TEST_F(FrameSourceTest, KittiSequenceGivesLidarPosesThroughTheCalibration)
       << source.read(1).world_T_lidar->translation().transpose();
 }
 
+TEST_F(FrameSourceTest, KittiLabelsGiveTheirInstanceIdsAsAChannel)
+{
+  const fs::path sequence = writeSequence(2, 2);
+  // Scan 0 (3 points): a car of instance 7, a car of instance 9, a trunk (class 71) of none.
+  fs::create_directories(sequence / "labels");
+  const std::uint32_t labels[3] = {(7u << 16) | 10u, (9u << 16) | 10u, 71u};
+  std::ofstream(sequence / "labels" / "000000.label", std::ios::binary)
+      .write(reinterpret_cast<const char*>(labels), sizeof(labels));
+  pcl_terrain::io::FrameSourceOptions options;
+  options.read.label_map = "semantickitti_objects";
+  const FrameSource source = pcl_terrain::io::openFrameSource({sequence.string()}, options);
+  const SourceFrame labelled = source.read(0);
+  EXPECT_EQ(labelled.instances, (std::vector<int>{7, 9, 0}));
+  ASSERT_EQ(labelled.labels.size(), 3u);
+  EXPECT_EQ(labelled.class_names.at(static_cast<std::size_t>(labelled.labels[0])), "car");
+  EXPECT_EQ(labelled.class_names.at(static_cast<std::size_t>(labelled.labels[2])), "trunk");
+  EXPECT_TRUE(labelled.objects.empty()); // the labels are the object classes here
+  EXPECT_TRUE(source.read(1).instances.empty()); // no .label file
+}
+
 TEST_F(FrameSourceTest, KittiSequenceWithoutCalibrationTakesPosesAsLidarPoses)
 {
   const fs::path sequence = writeSequence(2, 2, false);
@@ -192,6 +212,10 @@ TEST_F(FrameSourceTest, DriveGivesImagesCameraPosesOdometryAndStamps)
   EXPECT_EQ(with_image.cloud->width * with_image.cloud->height, 59u * 29u);
   EXPECT_EQ(with_image.labels.size(), with_image.cloud->size());
   EXPECT_EQ(with_image.class_names, info.class_names);
+  // The true objects: one instance and one object class (or none) per point.
+  EXPECT_EQ(with_image.instances.size(), with_image.cloud->size());
+  EXPECT_EQ(with_image.objects.size(), with_image.cloud->size());
+  EXPECT_EQ(with_image.object_class_names, info.object_classes);
   const auto& record = info.frames[12];
   ASSERT_TRUE(with_image.world_T_lidar && with_image.odometry && with_image.stamp_s);
   EXPECT_TRUE(with_image.world_T_lidar->isApprox(record.world_T_robot * info.calibration.robot_T_lidar, 1e-9));

@@ -119,6 +119,7 @@ cloudEntry(const std::string& path, const FrameSourceOptions& options, bool cont
             frame.cloud = labelled.cloud;
             frame.labels = std::move(labelled.labels);
             frame.class_names = std::move(labelled.class_names);
+            frame.instances = std::move(labelled.instances);
             return frame;
           }};
 }
@@ -143,6 +144,9 @@ openDrive(const std::string& directory, const FrameSourceOptions& options)
                          frame.cloud = loaded.cloud;
                          frame.labels = std::move(loaded.labels);
                          frame.class_names = info->class_names;
+                         frame.instances = std::move(loaded.instances);
+                         frame.objects = std::move(loaded.objects);
+                         frame.object_class_names = info->object_classes;
                          frame.image = loaded.image;
                          frame.label_image = loaded.label_image;
                          frame.camera = camera;

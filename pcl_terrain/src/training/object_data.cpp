@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/common/terrain_classes.h>
-#include <pcl_terrain/io/drive.h>
+#include <pcl_terrain/io/frame_source.h>
 #include <pcl_terrain/io/label_map.h>
 #include <pcl_terrain/training/object_data.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
@@ -10,23 +10,15 @@
 #include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <map>
 #include <numeric>
 
 namespace pcl_terrain::training {
 
-namespace fs = std::filesystem;
-
 namespace {
 
 constexpr const char* default_object_label_map = "semantickitti_objects";
 
-bool
-isDrive(const std::string& path)
-{
-  return fs::is_directory(path) && fs::exists(fs::path(path) / "drive.yaml");
-}
 
 /** Runs one frame through the pipeline and the detector and adds its objects. */
 int
@@ -98,57 +90,58 @@ loadObjectSamples(const std::vector<std::string>& inputs, const ObjectDataOption
   if (inputs.empty())
     PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::training::loadObjectSamples] no inputs; expected drives or labelled clouds");
   const PipelineConfig config = options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
-  io::CloudReadOptions read = options.read;
-  if (read.label_map.empty())
-    read.label_map = default_object_label_map;
+  io::FrameSourceOptions source_options;
+  source_options.read = options.read;
+  source_options.load_images = false;
+  if (source_options.read.label_map.empty())
+    source_options.read.label_map = default_object_label_map;
 
   std::vector<std::string> classes = options.classes;
   if (classes.empty())
-    classes = isDrive(inputs.front()) ? objectClassNames() : io::LabelMap::resolve(read.label_map).classNames();
+    classes = io::isDriveDirectory(inputs.front()) ? objectClassNames()
+                                                   : io::LabelMap::resolve(source_options.read.label_map).classNames();
   ObjectSampleCollector collector(options.detector.histogram_bins, classes);
   ObjectDetector detector(options.detector);
+  LidarGridPipeline pipeline(config);
 
+  // One source per input, so that each input is reported (and a drive without true objects
+  // refused) on its own; its frames run through the pipeline in order, tracked across a run.
   for (const std::string& input : inputs) {
     const auto failed = [&](const std::string& what, const Error& error) {
       if (report)
         report(what, 0, error.message());
     };
-    if (isDrive(input)) {
-      int samples = 0;
-      try {
-        const io::DriveInfo info = io::readDriveInfo(input);
-        LidarGridPipeline pipeline(config);
-        bool any_instance = false;
-        for (std::size_t f = 0; f < info.frames.size(); ++f) {
-          try {
-            const io::DriveFrame frame = io::readDriveFrame(info, f, false);
-            any_instance = any_instance || std::any_of(frame.instances.begin(), frame.instances.end(),
-                                                       [](int instance) { return instance >= 0; });
-            const ObjectTruth truth{frame.instances, frame.objects, info.object_classes};
-            samples += addFrame(input, frame.cloud, truth, pipeline, detector, collector);
-          }
-          catch (const Error& error) {
-            failed(input + " frame " + std::to_string(f), error);
-          }
-        }
-        if (!any_instance)
-          PCL_TERRAIN_THROW(InvalidInput, input << ": no frame has true objects (the `instance` field of its PCDs); "
-                                                   "expected a drive simulated with instance ids");
-        if (report)
-          report(input, samples, std::string());
-      }
-      catch (const Error& error) {
-        failed(input, error);
-      }
-      continue;
-    }
     try {
-      if (fs::is_directory(input))
-        PCL_TERRAIN_THROW(InvalidParameter, input << ": a folder without drive.yaml; expected a drive or a labelled cloud");
-      const io::LabeledCloud cloud = io::readCloud(input, read);
-      LidarGridPipeline pipeline(config);
-      const int samples = addFrame(input, cloud.cloud, objectTruthOf(cloud, options.part_radius_m), pipeline,
-                                   detector, collector);
+      const FrameSource source = io::openFrameSource({input}, source_options);
+      const bool drive = io::isDriveDirectory(input);
+      int samples = 0;
+      bool any_read = false;
+      bool any_instance = false;
+      for (std::size_t f = 0; f < source.size(); ++f) {
+        try {
+          const SourceFrame frame = source.read(f);
+          if (!frame.continues_previous)
+            pipeline.reset();
+          ObjectTruth truth;
+          if (drive)
+            truth = ObjectTruth{frame.instances, frame.objects, frame.object_class_names};
+          else
+            truth = objectTruthOf({frame.cloud, frame.labels, frame.instances, frame.class_names, frame.name},
+                                  options.part_radius_m);
+          any_instance = any_instance || std::any_of(truth.instance.begin(), truth.instance.end(),
+                                                     [](int instance) { return instance >= 0; });
+          samples += addFrame(input, frame.cloud, truth, pipeline, detector, collector);
+          any_read = true;
+        }
+        catch (const Error& error) {
+          failed(source.name(f), error); // and on with the next frame
+        }
+      }
+      if (!any_read)
+        continue; // each frame was reported
+      if (drive && !any_instance)
+        PCL_TERRAIN_THROW(InvalidInput, input << ": no frame has true objects (the `instance` field of its PCDs); "
+                                                 "expected a drive simulated with instance ids");
       if (report)
         report(input, samples, std::string());
     }

@@ -36,6 +36,14 @@ struct SourceFrame {
   pcl::PointCloud<pcl::PointXYZI>::Ptr cloud; ///< never null once read; laser3d frame
   std::vector<int> labels;                    ///< true class per point (into class_names) or no_class; empty = unlabelled
   std::vector<std::string> class_names;       ///< the classes of labels (and of label_image)
+  /** \brief True object per point, an optional channel (empty = none): a drive's obstacle index
+   * (-1 for no object), or the instance id of a SemanticKITTI `.label` (its upper 16 bits, 0 for
+   * none; unique only within its class). */
+  std::vector<int> instances;
+  /** \brief A drive's object class per point (into object_class_names; no_class for points of no
+   * object); empty for other sources, whose labels are the object classes if their label map says so. */
+  std::vector<int> objects;
+  std::vector<std::string> object_class_names; ///< the classes of objects (DriveInfo::object_classes)
   cv::Mat image;                              ///< CV_8UC3 BGR; empty without camera image (or when images are not loaded)
   cv::Mat label_image;                        ///< CV_8UC1 true class per pixel (io::drive_no_label: none); empty with image
   std::shared_ptr<const CameraModel> camera;  ///< intrinsics and camera_T_lidar; null without camera
@@ -147,12 +155,13 @@ isKittiSequenceDirectory(const std::string& path);
 /** \brief Lists the frames of the inputs, in order.
  * \details Each input is, by what it is:
  * - a drive directory (isDriveDirectory()): its frames (`DRIVE#i`, stem `DRIVE_NNNNNN`) with
- *   labels, images, label images, camera, true pose, odometry and stamp (readDriveFrame());
+ *   labels, true objects (instances and their classes), images, label images, camera, true pose,
+ *   odometry and stamp (readDriveFrame());
  * - a KITTI-style sequence (isKittiSequenceDirectory()): its scans in name order with labels
  *   where `labels/` has them, the LiDAR pose `inv(Tr) · P_i · Tr` from `poses.txt` and `Tr` of
  *   `calib.txt` (identity without calib.txt), stamps from `times.txt` if present;
  * - a folder: its `.pcd` and `.bin` files sorted by name;
- * - a file: one cloud (readCloud()).
+ * - a file: one cloud (readCloud(), with the instance ids of a `.label` file).
  * Headers (drive.yaml, frames.csv, poses.txt, calib.txt, times.txt) are read and checked here;
  * frame files only by read().
  * \throws IoError if an input does not exist

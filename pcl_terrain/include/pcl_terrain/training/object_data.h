@@ -43,12 +43,15 @@ objectTruthOf(const io::LabeledCloud& cloud, float part_radius_m = 0.5f);
 
 /** \brief Detects, labels and collects the objects of drives and labelled clouds, one sample per
  * object seen in a frame, grouped by true object for cross-validation (ObjectSampleCollector).
- * \details Kinds, by path: a drive (a folder with `drive.yaml`, io/drive.h): every frame through
- * LidarGridPipeline (filters and ground plane, tracked over the drive) and ObjectDetector, its
- * truth from the frames' `instance` and `object` fields (a drive without instances gives no
- * samples, and says so); a labelled cloud (`*.pcd`, `*.bin` with labels): the same for one frame,
- * truth by objectTruthOf(). The source of a sample, and so the name of its object, is the input
- * path. A failing input (or frame of a drive) is reported through `report` and skipped.
+ * \details Each input is read through io::openFrameSource() (images not loaded): a drive (a
+ * folder with `drive.yaml`, io/drive.h) or a KITTI-style sequence gives its frames in order, a
+ * folder its clouds, a file one cloud. Every frame goes through LidarGridPipeline (filters and
+ * ground plane, tracked across the frames of a run) and ObjectDetector. The truth of a drive's
+ * frame is its SourceFrame::instances and SourceFrame::objects (a drive without instances gives no
+ * samples, and says so); of a labelled cloud, objectTruthOf() its labels and instance ids. The
+ * source of a sample, and so the name of its object, is the input path. A failing frame is
+ * reported through `report` (by its name) and skipped; an input is reported with its sample count
+ * when at least one of its frames was read.
  * \throws InvalidParameter for invalid options or an input of another kind
  * \throws InvalidInput if no sample remains
  * \ingroup training
