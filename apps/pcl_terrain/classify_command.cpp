@@ -1,7 +1,8 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 // `pcl_terrain classify`: point clouds or drives → cell-wise class probabilities with a trained
-// forest (§4.3.4), fused with a camera forest (§4.5), refined by the model's CRF (§5.3).
+// forest (§4.3.4), fused with a camera forest (§4.5), refined by the model's CRF (§5.3); or, with
+// --objects, the objects above the ground classified by an object forest (§6.6).
 
 #include "command.h"
 #include "input_files.h"
@@ -15,6 +16,7 @@
 #include <pcl_terrain/io/frame_source.h>
 #include <pcl_terrain/io/grid_output.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
+#include <pcl_terrain/pipeline/frame_objects.h>
 #include <pcl_terrain/pipeline/terrain_classifier.h>
 #include <pcl_terrain/visualization/grid_image.h>
 
@@ -22,6 +24,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -47,6 +50,7 @@ struct ClassifyOptions {
   bool sequence{false};
   bool no_png{false};
   bool save_cloud{false};
+  bool objects{false};
 };
 
 /** The classification rate of `predicted` on the cells with a truth among the model's k classes. */
@@ -153,14 +157,79 @@ processFrame(const SourceFrame& source, const ClassifyOptions& options, const Te
   return report;
 }
 
-void
-runClassify(const ClassifyOptions& options)
+/** One object of objectsJson(): its box in the ground frame, class and distribution. */
+nlohmann::json
+objectJson(const ClassifiedObjects& objects, std::size_t o, const std::vector<std::string>& classes)
 {
-  const TerrainClassifier classifier = io::readTerrainClassifier(
-      {options.model_file, options.camera_model_file, options.spatial,
-       options.fusion == "max" ? FusionMethod::maximum : FusionMethod::weighted_sum, options.fusion_k});
+  const UprightBox& box = objects.detected.features.boxes[o];
+  nlohmann::json footprint = nlohmann::json::array();
+  for (const auto& corner : box.footprint())
+    footprint.push_back({corner.x(), corner.y()});
+  nlohmann::json probabilities;
+  for (std::size_t c = 0; c < classes.size(); ++c)
+    probabilities[classes[c]] = objects.probabilities(static_cast<Eigen::Index>(o), static_cast<Eigen::Index>(c));
+  return {{"object", o},
+          {"points", objects.detected.clusters[o].indices.size()},
+          {"box", {{"centre", {box.centre.x(), box.centre.y()}},
+                   {"yaw_rad", box.yaw_rad},
+                   {"length_m", box.length_m},
+                   {"width_m", box.width_m},
+                   {"height_m", box.height_m},
+                   {"footprint", footprint}}},
+          {"class", classes[static_cast<std::size_t>(objects.classes[o])]},
+          {"probabilities", probabilities}};
+}
+
+/** `--objects`: one frame's objects → STEM.objects.csv, .json, .pcd and .png (from above, and
+ * over the camera image where the frame has one with a calibrated camera). */
+nlohmann::json
+processObjectFrame(const SourceFrame& source, const ClassifyOptions& options, ObjectClassifier& classifier,
+                   LidarGridPipeline& pipeline)
+{
+  const LidarGridFrame frame = pipeline.process(source.cloud);
+  const ClassifiedObjects objects = classifyObjects(frame, classifier);
+  const std::vector<std::string>& classes = classifier.classNames();
+  const fs::path out = options.output_dir;
+  const auto path = [&](const char* suffix) { return (out / (source.stem + suffix)).string(); };
+  nlohmann::json outputs{{"csv", path(".objects.csv")}, {"json", path(".objects.json")}, {"pcd", path(".objects.pcd")}};
+  io::writeTextAtomically(path(".objects.csv"), io::objectTableCsv(objects, classes));
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t o = 0; o < objects.classes.size(); ++o)
+    list.push_back(objectJson(objects, o, classes));
+  io::writeTextAtomically(path(".objects.json"),
+                          nlohmann::json{{"input", source.name}, {"frame", "ground (x forward, y left, z up), metres"},
+                                         {"classes", classes}, {"objects", list}}
+                                  .dump(2) +
+                              "\n");
+  io::writeObjectCloud(path(".objects.pcd"), *frame.valid, objects.detected.clusters);
+  if (!options.no_png) {
+    std::vector<cv::Mat> panels{
+        grid_image::objectsFromAbove(*frame.valid, frame.ground.ground_T_sensor, objects, classes)};
+    if (!source.image.empty() && source.camera)
+      panels.push_back(grid_image::objectsOverCamera(source.image, *source.camera, frame.ground.ground_T_sensor,
+                                                     objects, classes));
+    grid_image::writePng(path(".objects.png"), grid_image::composePanels(panels));
+    outputs["png"] = path(".objects.png");
+  }
+  std::cout << "  " << objects.classes.size() << " objects (" << objects.detected.candidates.size()
+            << " points above the ground) in " << std::fixed << std::setprecision(3)
+            << objects.detect_ms + objects.classify_ms << " ms\n";
+  return {{"input", source.name},
+          {"status", "ok"},
+          {"objects", objects.classes.size()},
+          {"candidates", objects.detected.candidates.size()},
+          {"detect_ms", objects.detect_ms},
+          {"classify_ms", objects.classify_ms},
+          {"outputs", outputs}};
+}
+
+/** Runs `process` on every frame of the inputs (the ground plane tracked along a run) and writes
+ * the report; `report` holds the command's own fields. */
+void
+classifyFrames(const ClassifyOptions& options, const FrameSource& sources, nlohmann::json report,
+               const std::function<nlohmann::json(const SourceFrame&, LidarGridPipeline&)>& process)
+{
   const PipelineConfig config = options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
-  const FrameSource sources = io::openFrameSource(options.inputs, {options.read, classifier.usesImage(), options.sequence});
   const std::vector<std::string> names = sources.names();
   createOutputDirectory(options.output_dir);
   LidarGridPipeline pipeline(config);
@@ -172,27 +241,58 @@ runClassify(const ClassifyOptions& options)
         // The ground plane is tracked along a drive's frames (and cloud files with --sequence).
         if (!frame.continues_previous)
           pipeline.reset();
-        entries.push_back(processFrame(frame, options, classifier, pipeline));
+        entries.push_back(process(frame, pipeline));
       },
       [&](std::size_t i, const std::string& message) {
         entries.push_back({{"input", names[i]}, {"status", "failed"}, {"error", message}});
       });
   const std::string report_path =
       options.report_file.empty() ? (fs::path(options.output_dir) / "report.json").string() : options.report_file;
-  nlohmann::json report{{"command", "classify"},
-                        {"model", options.model_file},
-                        {"classes", classifier.lidarForest().schema().class_names},
-                        {"spatial", options.spatial},
-                        {"inputs", names.size()},
-                        {"failed", failed},
-                        {"frames", entries}};
-  if (!options.camera_model_file.empty())
-    report["camera_model"] = {{"file", options.camera_model_file}, {"fusion", options.fusion}, {"k", options.fusion_k}};
+  report["inputs"] = names.size();
+  report["failed"] = failed;
+  report["frames"] = entries;
   io::writeTextAtomically(report_path, report.dump(2) + "\n");
   std::cout << "Classified " << names.size() - failed << " of " << names.size() << " frames into " << options.output_dir
             << "/; report: " << report_path << "\n";
   if (failed > 0)
     PCL_TERRAIN_THROW(InvalidInput, failed << " of " << names.size() << " inputs failed (listed above); the others were written");
+}
+
+void
+runObjectClassify(const ClassifyOptions& options)
+{
+  if (options.spatial || !options.camera_model_file.empty() || options.save_cloud)
+    PCL_TERRAIN_THROW(InvalidParameter, "classify --objects: --spatial, --camera-model and --save-cloud are for terrain "
+                                        "models; expected only an object model (-m) and its inputs");
+  ObjectClassifier classifier = *io::readObjectClassifier(options.model_file);
+  const FrameSource sources = io::openFrameSource(options.inputs, {options.read, !options.no_png, options.sequence});
+  classifyFrames(options, sources,
+                 {{"command", "classify"}, {"objects", true}, {"model", options.model_file}, {"classes", classifier.classNames()}},
+                 [&](const SourceFrame& frame, LidarGridPipeline& pipeline) {
+                   return processObjectFrame(frame, options, classifier, pipeline);
+                 });
+}
+
+void
+runClassify(const ClassifyOptions& options)
+{
+  if (options.objects) {
+    runObjectClassify(options);
+    return;
+  }
+  const TerrainClassifier classifier = io::readTerrainClassifier(
+      {options.model_file, options.camera_model_file, options.spatial,
+       options.fusion == "max" ? FusionMethod::maximum : FusionMethod::weighted_sum, options.fusion_k});
+  const FrameSource sources = io::openFrameSource(options.inputs, {options.read, classifier.usesImage(), options.sequence});
+  nlohmann::json report{{"command", "classify"},
+                        {"model", options.model_file},
+                        {"classes", classifier.lidarForest().schema().class_names},
+                        {"spatial", options.spatial}};
+  if (!options.camera_model_file.empty())
+    report["camera_model"] = {{"file", options.camera_model_file}, {"fusion", options.fusion}, {"k", options.fusion_k}};
+  classifyFrames(options, sources, report, [&](const SourceFrame& frame, LidarGridPipeline& pipeline) {
+    return processFrame(frame, options, classifier, pipeline);
+  });
 }
 
 void
@@ -228,6 +328,8 @@ setupClassify(CLI::App& app)
                      "Cloud files are consecutive frames: track the ground plane (always so along a drive)");
   classify->add_flag("--save-cloud", options->save_cloud, "Also write the cloud with each point's class (.classified.pcd)");
   classify->add_flag("--no-png", options->no_png, "Do not draw the PNGs");
+  classify->add_flag("--objects", options->objects,
+                     "-m is an object model (train --objects): per frame the objects above the ground, classified (§6.6)");
   classify->add_option("--report", options->report_file, "JSON summary (default: OUTPUT/report.json)");
   classify->footer(R"(Outputs, per frame STEM (a cloud's file stem, or DRIVE_NNNNNN): STEM.probabilities.csv (one row
 per classified cell: centre, predicted class, p(y|x) per class; with --spatial also the CRF's
@@ -236,13 +338,18 @@ ground truth where labelled), STEM.camera.png (the classes over the camera image
 frames with an image), optionally STEM.classified.pcd (field `label` = the class index of the
 point's cell, -1 none); report.json with, per frame, the classification rate against the
 labels (after the CRF with --spatial, and cellwise_classification_rate before it).
+With --objects: STEM.objects.csv and STEM.objects.json (one entry per cluster: its upright box
+in the ground frame — centre, yaw, length, width, height, footprint — class and p(y|x) per
+class), STEM.objects.pcd (field `object` = the point's cluster, -1 none) and STEM.objects.png
+(the boxes from above, and over the camera image for drive frames with one).
 
 Examples:
   pcl_terrain classify samples/data/fx6_campus_frame.pcd -m campus.forest -o out/classified
   pcl_terrain classify out/drive -m lidar.forest --camera-model ltp.forest --fusion weighted -o out/fused
   pcl_terrain classify out/drive -m campus_crf.forest --spatial -c samples/config/fx6_dataset2.yaml -o out/crf
   pcl_terrain classify ../shared/data/semantickitti-00-mini/velodyne -m kitti.forest \
-      -c samples/config/semantickitti.yaml --sequence --save-cloud -o out/kitti_classified)");
+      -c samples/config/semantickitti.yaml --sequence --save-cloud -o out/kitti_classified
+  pcl_terrain classify out/park_2 --objects -m objects.forest -o out/objects)");
   classify->callback([options] { runClassify(*options); });
 }
 

@@ -13,6 +13,7 @@
 #include <pcl_terrain/crf/spatial_evaluation.h>
 #include <pcl_terrain/io/atomic_file.h>
 #include <pcl_terrain/io/model_io.h>
+#include <pcl_terrain/objects/object_classifier.h>
 #include <pcl_terrain/visualization/confusion_image.h>
 #include <pcl_terrain/visualization/grid_image.h>
 
@@ -252,10 +253,7 @@ runObjects(const EvaluateOptions& options, bool with_model)
   if (with_model) {
     forest = io::readForest(options.model_file);
     training.data.classes = forest->schema().class_names;
-    bins = static_cast<int>(forest->schema().feature_names.size()) - 10;
-    if (bins < 1 || forest->schema().feature_set != objectFeatureSet(bins))
-      PCL_TERRAIN_THROW(InvalidInput, options.model_file << ": feature set '" << forest->schema().feature_set
-                                                          << "'; expected an object model (train --objects)");
+    bins = objectHistogramBinsOf(forest->schema(), options.model_file);
   }
   const ObjectSampleCollector collector =
       loadObjectSamplesWithProgress(with_model ? options.test_inputs : options.inputs, training, bins, failed);

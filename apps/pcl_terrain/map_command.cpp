@@ -34,6 +34,7 @@ struct MapOptions {
   std::vector<std::string> inputs;
   std::string model_file;
   std::string camera_model_file;
+  std::string object_model_file;
   bool spatial{false};
   bool true_poses{false};
   std::string config_file;
@@ -92,7 +93,7 @@ runMap(const MapOptions& options)
   const TerrainClassifier classifier =
       io::readTerrainClassifier({options.model_file, options.camera_model_file, options.spatial});
   const PipelineConfig config = options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
-  SpatioTemporalPipeline pipeline(config, classifier);
+  SpatioTemporalPipeline pipeline(config, classifier, io::readObjectClassifier(options.object_model_file));
   const io::DriveInfo info = io::readDriveInfo(options.inputs[0]);
   const std::size_t frames = info.frames.size();
   double total_ms = 0.0;
@@ -146,6 +147,9 @@ setupMap(CLI::App& app)
       ->required()
       ->check(CLI::ExistingFile);
   map->add_option("--camera-model", options->camera_model_file, "Camera model on the same classes, fused where a frame has an image")
+      ->check(CLI::ExistingFile);
+  map->add_option("--object-model", options->object_model_file,
+                  "Object model (train --objects): fills the map's object layer with the frames' objects (§6.6)")
       ->check(CLI::ExistingFile);
   map->add_flag("--spatial", options->spatial, "CRF and Eq. 6.7 before the map update (spatio-temporal; else temporal)");
   map->add_flag("--true-poses", options->true_poses, "Map at the simulator's true poses instead of odometry");

@@ -28,4 +28,12 @@ readTerrainClassifier(const TerrainClassifierFiles& files)
   return classifier;
 }
 
+std::optional<ObjectClassifier>
+readObjectClassifier(const std::string& model_file)
+{
+  if (model_file.empty())
+    return std::nullopt;
+  return ObjectClassifier(readForest(model_file), ObjectDetectorParameters(), model_file);
+}
+
 } // namespace pcl_terrain::io

@@ -175,6 +175,57 @@ writeGridCloud(const std::string& path,
   writePcdAtomically(path, out);
 }
 
+std::string
+objectTableCsv(const ClassifiedObjects& objects, const std::vector<std::string>& classes)
+{
+  const DetectedObjects& detected = objects.detected;
+  const std::size_t n = detected.clusters.size();
+  if (detected.features.boxes.size() != n || objects.classes.size() != n ||
+      objects.probabilities.rows() != static_cast<Eigen::Index>(n) ||
+      objects.probabilities.cols() != static_cast<Eigen::Index>(classes.size()))
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::io::objectTableCsv] " << n << " clusters, "
+                                            << detected.features.boxes.size() << " boxes, " << objects.classes.size()
+                                            << " classes and " << objects.probabilities.rows() << " x "
+                                            << objects.probabilities.cols() << " probabilities; expected one each per "
+                                            << "cluster over " << classes.size() << " classes");
+  std::ostringstream csv;
+  csv << "object,points,centre_x,centre_y,yaw_rad,length_m,width_m,height_m,class";
+  for (const auto& name : classes)
+    csv << ",p_" << name;
+  csv << "\n" << std::setprecision(6);
+  for (std::size_t o = 0; o < n; ++o) {
+    const UprightBox& box = detected.features.boxes[o];
+    csv << o << ',' << detected.clusters[o].indices.size() << ',' << box.centre.x() << ',' << box.centre.y() << ','
+        << box.yaw_rad << ',' << box.length_m << ',' << box.width_m << ',' << box.height_m << ','
+        << classes.at(static_cast<std::size_t>(objects.classes[o]));
+    for (Eigen::Index c = 0; c < objects.probabilities.cols(); ++c)
+      csv << ',' << objects.probabilities(static_cast<Eigen::Index>(o), c);
+    csv << '\n';
+  }
+  return csv.str();
+}
+
+void
+writeObjectCloud(const std::string& path,
+                 const pcl::PointCloud<pcl::PointXYZI>& cloud,
+                 const std::vector<pcl::PointIndices>& clusters)
+{
+  std::vector<std::int32_t> object(cloud.size(), -1);
+  for (std::size_t o = 0; o < clusters.size(); ++o)
+    for (const auto index : clusters[o].indices) {
+      if (index < 0 || static_cast<std::size_t>(index) >= cloud.size())
+        PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::io::writeObjectCloud] cluster " << o << " has point " << index
+                                                << "; expected an index below " << cloud.size());
+      object[static_cast<std::size_t>(index)] = static_cast<std::int32_t>(o);
+    }
+  pcl::PCLPointCloud2 out = xyziBlob(cloud, 4);
+  out.is_dense = false;
+  addField(out, "object", pcl::PCLPointField::INT32, 4);
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    std::memcpy(out.data.data() + i * out.point_step + 16, &object[i], 4);
+  writePcdAtomically(path, out);
+}
+
 void
 writeLabeledPcd(const std::string& path,
                 const pcl::PointCloud<pcl::PointXYZI>& cloud,

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/common/terrain_classes.h>
+#include <pcl_terrain/pipeline/frame_objects.h>
 #include <pcl_terrain/pipeline/spatio_temporal_pipeline.h>
 
 #include <chrono>
@@ -21,11 +22,14 @@ timed(Stage&& stage)
 }
 
 TerrainMapParameters
-mapParametersOf(const PipelineConfig& config, const TerrainClassifier& classifier)
+mapParametersOf(const PipelineConfig& config, const TerrainClassifier& classifier,
+                const std::optional<ObjectClassifier>& objects)
 {
   config.validate();
   TerrainMapParameters parameters;
   parameters.class_names = classifier.lidarForest().schema().class_names;
+  if (objects)
+    parameters.object_class_names = objects->classNames();
   parameters.resolution = config.map.resolution;
   parameters.max_cells = static_cast<std::size_t>(config.map.max_cells);
   parameters.validate("map.");
@@ -33,23 +37,28 @@ mapParametersOf(const PipelineConfig& config, const TerrainClassifier& classifie
 }
 
 TemporalFusionParameters
-fusionParametersOf(const PipelineConfig& config, int classes)
+fusionParametersOf(const PipelineConfig& config, const TerrainMapParameters& map)
 {
   TemporalFusionParameters parameters;
   parameters.min_probability = config.map.min_probability;
-  parameters.validate(classes, 0, "map."); // named as the config key
+  // named as the config key
+  parameters.validate(static_cast<int>(map.class_names.size()), static_cast<int>(map.object_class_names.size()), "map.");
   return parameters;
 }
 
 } // namespace
 
-SpatioTemporalPipeline::SpatioTemporalPipeline(const PipelineConfig& config, TerrainClassifier classifier)
+SpatioTemporalPipeline::SpatioTemporalPipeline(const PipelineConfig& config,
+                                               TerrainClassifier classifier,
+                                               std::optional<ObjectClassifier> objects)
 : lidar_(config)
 , classifier_(std::move(classifier))
-, map_parameters_(mapParametersOf(config, classifier_))
+, map_parameters_(mapParametersOf(config, classifier_, objects))
 , projector_(config.map.centre_point ? ProjectionMethod::centre_point : ProjectionMethod::clipped_area)
-, fusion_(fusionParametersOf(config, static_cast<int>(map_parameters_.class_names.size())), static_cast<int>(map_parameters_.class_names.size()))
+, fusion_(fusionParametersOf(config, map_parameters_), static_cast<int>(map_parameters_.class_names.size()),
+          static_cast<int>(map_parameters_.object_class_names.size()))
 , elevation_(config.elevation)
+, objects_(std::move(objects))
 {}
 
 SpatioTemporalFrame
@@ -92,6 +101,18 @@ SpatioTemporalPipeline::process(const pcl::PointCloud<pcl::PointXYZI>::ConstPtr&
   result.times.elevation_ms = timed([&] {
     elevation_.update(*map_, gridPointsInMap(result.lidar, map_T_sensor), result.lidar.ground.height_variance, stamp_s);
   });
+  if (objects_)
+    result.times.objects_ms = timed([&] {
+      result.objects = classifyObjects(result.lidar, *objects_);
+      const auto& boxes = result.objects->detected.features.boxes;
+      for (std::size_t o = 0; o < boxes.size(); ++o) {
+        Polygon2f footprint;
+        for (const Eigen::Vector2d& corner : boxes[o].footprintIn(result.map_T_ground))
+          footprint.push_back(corner.cast<float>());
+        fusion_.updateObjects(*map_, footprint,
+                              result.objects->probabilities.row(static_cast<Eigen::Index>(o)).transpose(), stamp_s);
+      }
+    });
   return result;
 }
 

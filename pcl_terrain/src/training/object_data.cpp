@@ -7,11 +7,11 @@
 #include <pcl_terrain/training/object_data.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
 #include <pcl_terrain/objects/euclidean_clusterer.h>
+#include <pcl_terrain/pipeline/frame_objects.h>
 #include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
 
 #include <algorithm>
 #include <map>
-#include <numeric>
 
 namespace pcl_terrain::training {
 
@@ -26,12 +26,7 @@ addFrame(const std::string& source, const pcl::PointCloud<pcl::PointXYZI>::Ptr& 
          LidarGridPipeline& pipeline, ObjectDetector& detector, ObjectSampleCollector& collector)
 {
   const LidarGridFrame frame = pipeline.process(cloud);
-  // Every valid return, not only the radius-outlier inliers: at the FX6's 1.7° column spacing an
-  // object 5 m away has its points 15 cm apart, and r = 0.15 m, m = 3 (§4.3.1) strips them from
-  // its outline; lone outliers make clusters below the minimum size instead.
-  pcl::Indices valid(frame.valid->size());
-  std::iota(valid.begin(), valid.end(), 0);
-  const DetectedObjects objects = detector.detect(frame.valid, valid, frame.ground.ground_T_sensor);
+  const DetectedObjects objects = detectObjects(frame, detector);
   return collector.add(source, objects.clusters, objects.features, truth, objects.candidates);
 }
 

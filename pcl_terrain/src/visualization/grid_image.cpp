@@ -5,6 +5,8 @@
 #include <pcl_terrain/io/atomic_file.h>
 #include <pcl_terrain/visualization/grid_image.h>
 
+#include <pcl/common/point_tests.h>
+
 #include <opencv2/imgcodecs.hpp>
 
 #include <opencv2/imgproc.hpp>
@@ -45,6 +47,42 @@ drawLegend(cv::Mat& image, int y0, const std::vector<LegendEntry>& legend)
     cv::rectangle(image, cv::Rect(4, y + 2, 12, 12), legend[i].colour, cv::FILLED);
     cv::putText(image, legend[i].text, {22, y + 13}, cv::FONT_HERSHEY_SIMPLEX, 0.42, text_colour, 1, cv::LINE_AA);
   }
+}
+
+/** The legend rows of the classes marked present. */
+std::vector<LegendEntry>
+legendOf(const std::vector<std::string>& class_names, const std::vector<bool>& present)
+{
+  std::vector<LegendEntry> legend;
+  for (std::size_t i = 0; i < class_names.size(); ++i)
+    if (present[i])
+      legend.push_back({class_names[i], bgr(classColour(class_names[i], static_cast<int>(i)))});
+  return legend;
+}
+
+/** The class of object `o`, checked against the class list. */
+int
+objectClass(const ClassifiedObjects& objects, std::size_t o, const std::vector<std::string>& class_names,
+            const char* where)
+{
+  const int c = objects.classes[o];
+  if (c < 0 || c >= static_cast<int>(class_names.size()))
+    PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] object " << o << " has class " << c << " of "
+                                            << class_names.size());
+  return c;
+}
+
+/** `body` with a title bar above and the legend below. */
+cv::Mat
+framed(const cv::Mat& body, const std::string& title, const std::vector<LegendEntry>& legend)
+{
+  const int width = std::max(body.cols, 220);
+  const int height = title_height + body.rows + legend_row_height * static_cast<int>(legend.size()) + 6;
+  cv::Mat out(height, width, CV_8UC3, background);
+  cv::putText(out, title, {4, 17}, cv::FONT_HERSHEY_SIMPLEX, 0.5, text_colour, 1, cv::LINE_AA);
+  body.copyTo(out(cv::Rect(0, title_height, body.cols, body.rows)));
+  drawLegend(out, title_height + body.rows + 4, legend);
+  return out;
 }
 
 /** Draws the cells with `colourOf` (nullopt-like: return false to leave a cell black), a title
@@ -225,16 +263,90 @@ cameraOverlay(const cv::Mat& image,
   cv::Mat blended;
   cv::addWeighted(image, 0.55, tinted, 0.45, 0.0, blended);
   blended.setTo(border, outlines);
-  std::vector<LegendEntry> legend;
-  for (std::size_t i = 0; i < class_names.size(); ++i)
-    if (present[i])
-      legend.push_back({class_names[i], bgr(classColour(class_names[i], static_cast<int>(i)))});
-  const int height = title_height + blended.rows + legend_row_height * static_cast<int>(legend.size()) + 6;
-  cv::Mat out(height, blended.cols, CV_8UC3, background);
-  cv::putText(out, title, {4, 17}, cv::FONT_HERSHEY_SIMPLEX, 0.5, text_colour, 1, cv::LINE_AA);
-  blended.copyTo(out(cv::Rect(0, title_height, blended.cols, blended.rows)));
-  drawLegend(out, title_height + blended.rows + 4, legend);
-  return out;
+  return framed(blended, title, legendOf(class_names, present));
+}
+
+cv::Mat
+objectsFromAbove(const pcl::PointCloud<pcl::PointXYZI>& cloud,
+                 const Eigen::Isometry3f& ground_T_sensor,
+                 const ClassifiedObjects& objects,
+                 const std::vector<std::string>& class_names,
+                 const ObjectImageOptions& options)
+{
+  constexpr const char* where = "pcl_terrain::grid_image::objectsFromAbove";
+  check::greater(where, "pixels_per_metre", options.pixels_per_metre, 0.0f);
+  check::greater(where, "range_m", options.range_m, 0.0f);
+  const auto& boxes = objects.detected.features.boxes;
+  if (objects.classes.size() != boxes.size() || objects.detected.clusters.size() != boxes.size())
+    PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] " << boxes.size() << " boxes, " << objects.classes.size()
+                                            << " classes and " << objects.detected.clusters.size()
+                                            << " clusters; expected one of each per object");
+  // Ground frame x forward (up in the image), y left (left in the image); the sensor at the
+  // bottom centre, `range_m` ahead and to either side.
+  const float r = options.range_m, k = options.pixels_per_metre;
+  const int side = static_cast<int>(std::ceil(2.0f * r * k)), depth = static_cast<int>(std::ceil(r * k));
+  cv::Mat body(depth, side, CV_8UC3, background);
+  const auto pixel = [&](const Eigen::Vector2f& xy) {
+    return cv::Point2f((r - xy.y()) * k, (r - xy.x()) * k);
+  };
+  for (const auto& point : cloud)
+    if (pcl::isXYZFinite(point))
+      cv::circle(body, pixel((ground_T_sensor * point.getVector3fMap()).head<2>()), 1, {140, 140, 140}, cv::FILLED);
+  std::vector<bool> present(class_names.size(), false);
+  for (std::size_t o = 0; o < boxes.size(); ++o) {
+    const int c = objectClass(objects, o, class_names, where);
+    present[static_cast<std::size_t>(c)] = true;
+    const cv::Scalar colour = bgr(classColour(class_names[static_cast<std::size_t>(c)], c));
+    for (const auto index : objects.detected.clusters[o].indices)
+      cv::circle(body, pixel((ground_T_sensor * cloud[static_cast<std::size_t>(index)].getVector3fMap()).head<2>()), 1,
+                 colour, cv::FILLED);
+    std::vector<cv::Point> corners;
+    for (const auto& corner : boxes[o].footprint())
+      corners.push_back(pixel(corner));
+    cv::polylines(body, corners, true, colour, 2, cv::LINE_AA);
+    cv::putText(body, std::to_string(o), pixel(boxes[o].centre) + cv::Point2f(4.0f, -4.0f), cv::FONT_HERSHEY_SIMPLEX,
+                0.4, text_colour, 1, cv::LINE_AA);
+  }
+  cv::drawMarker(body, pixel(Eigen::Vector2f::Zero()) - cv::Point2f(0.0f, 6.0f), {255, 255, 255},
+                 cv::MARKER_TRIANGLE_UP, 10, 2);
+  return framed(body, "objects from above (" + std::to_string(boxes.size()) + ")", legendOf(class_names, present));
+}
+
+cv::Mat
+objectsOverCamera(const cv::Mat& image,
+                  const CameraModel& camera,
+                  const Eigen::Isometry3f& ground_T_lidar,
+                  const ClassifiedObjects& objects,
+                  const std::vector<std::string>& class_names)
+{
+  constexpr const char* where = "pcl_terrain::grid_image::objectsOverCamera";
+  if (image.empty() || image.type() != CV_8UC3)
+    PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] needs a non-empty 8-bit BGR image");
+  const auto& boxes = objects.detected.features.boxes;
+  if (objects.classes.size() != boxes.size())
+    PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] " << boxes.size() << " boxes and " << objects.classes.size()
+                                            << " classes; expected one class per box");
+  // The box's twelve edges: four at the bottom, four at the top, four upright (corners() order).
+  constexpr int edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                                {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  cv::Mat out = image.clone();
+  std::vector<bool> present(class_names.size(), false);
+  for (std::size_t o = 0; o < boxes.size(); ++o) {
+    const int c = objectClass(objects, o, class_names, where);
+    const auto corners = projectUprightBox(boxes[o], camera, ground_T_lidar);
+    const cv::Scalar colour = bgr(classColour(class_names[static_cast<std::size_t>(c)], c));
+    bool drawn = false;
+    for (const auto& edge : edges) {
+      const auto& a = corners[static_cast<std::size_t>(edge[0])];
+      const auto& b = corners[static_cast<std::size_t>(edge[1])];
+      if (!a || !b)
+        continue; // a corner behind the camera
+      cv::line(out, cv::Point2d(a->x(), a->y()), cv::Point2d(b->x(), b->y()), colour, 2, cv::LINE_AA);
+      drawn = true;
+    }
+    present[static_cast<std::size_t>(c)] = present[static_cast<std::size_t>(c)] || drawn;
+  }
+  return framed(out, "objects over the camera image", legendOf(class_names, present));
 }
 
 cv::Mat

@@ -3,8 +3,10 @@
 #pragma once
 
 #include <pcl_terrain/classification/fusion.h>
+#include <pcl_terrain/objects/object_classifier.h>
 #include <pcl_terrain/pipeline/terrain_classifier.h>
 
+#include <optional>
 #include <string>
 
 namespace pcl_terrain::io {
@@ -28,5 +30,14 @@ struct TerrainClassifierFiles {
  */
 TerrainClassifier
 readTerrainClassifier(const TerrainClassifierFiles& files);
+
+/** \brief Reads an object model (`pcl_terrain train --objects`) and sets up its ObjectClassifier
+ * with the detector's defaults (§6.6); an empty path gives none (the option was not given).
+ * \throws IoError, InvalidInput as readForest(); InvalidInput naming the file for a model of other
+ * features (objectHistogramBinsOf())
+ * \ingroup io
+ */
+std::optional<ObjectClassifier>
+readObjectClassifier(const std::string& model_file);
 
 } // namespace pcl_terrain::io

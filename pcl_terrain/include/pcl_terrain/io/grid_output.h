@@ -5,6 +5,7 @@
 #include <pcl_terrain/common/feature_matrix.h>
 #include <pcl_terrain/features/lidar_cell_features.h>
 #include <pcl_terrain/grid/terrain_grid.h>
+#include <pcl_terrain/objects/object_classifier.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -45,6 +46,30 @@ probabilityTableCsv(const TerrainGrid& grid,
                     const std::vector<std::string>& classes,
                     const std::vector<int>& spatial,
                     const FeatureMatrix& spatial_probabilities);
+
+/** \brief The classified objects of a frame as CSV (docs/formats.md, `classify --objects`): one
+ * row per cluster, `object,points,centre_x,centre_y,yaw_rad,length_m,width_m,height_m,class`
+ * (the box in the frame's ground frame: x forward, y left, metres), then `p_<class>` per class.
+ * \param[in] objects the frame's objects (ObjectClassifier::classify())
+ * \param[in] classes the M object class names (the columns of objects.probabilities)
+ * \throws InvalidParameter if the boxes, clusters, classes and probabilities do not match
+ * \ingroup io
+ */
+std::string
+objectTableCsv(const ClassifiedObjects& objects, const std::vector<std::string>& classes);
+
+/** \brief Writes the frame's cloud as binary PCD with the fields x y z intensity (organization
+ * kept) and `object` (the index of the point's cluster, the row of objectTableCsv(), or -1),
+ * atomically.
+ * \param[in] clusters point indices of each cluster, into `cloud`
+ * \throws InvalidParameter for a cluster index outside the cloud
+ * \throws IoError if the file cannot be written
+ * \ingroup io
+ */
+void
+writeObjectCloud(const std::string& path,
+                 const pcl::PointCloud<pcl::PointXYZI>& cloud,
+                 const std::vector<pcl::PointIndices>& clusters);
 
 /** \brief What became of each point of a frame, as stored in the grid cloud's `status` field. */
 enum class PointStatus : std::uint8_t {

@@ -6,6 +6,7 @@
 #include <pcl_terrain/mapping/elevation_filter.h>
 #include <pcl_terrain/mapping/temporal_fusion.h>
 #include <pcl_terrain/mapping/terrain_map.h>
+#include <pcl_terrain/objects/object_classifier.h>
 #include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
 #include <pcl_terrain/pipeline/terrain_classifier.h>
 
@@ -21,12 +22,13 @@ struct SpatioTemporalTimes {
   double crf_ms{0.0};      ///< annealing + Eq. 6.7
   double map_ms{0.0};      ///< projection (Eq. 6.1–6.3) + temporal update (Eq. 6.4–6.6), map growth included
   double elevation_ms{0.0}; ///< elevation filter (§6.4)
+  double objects_ms{0.0};   ///< with an object stage: detection, object forest and the object layer's update (§6.6)
 
   /** \brief Sum of the stages. */
   double
   total() const
   {
-    return lidar.total() + forest_ms + camera_ms + crf_ms + map_ms + elevation_ms;
+    return lidar.total() + forest_ms + camera_ms + crf_ms + map_ms + elevation_ms + objects_ms;
   }
 };
 
@@ -36,6 +38,8 @@ struct SpatioTemporalFrame {
   TerrainClassification classification; ///< cell-wise, fused and spatial labels of the grid
   MapObservation observation;           ///< what entered the map (cell indices valid until the map grows again)
   Eigen::Isometry3d map_T_ground{Eigen::Isometry3d::Identity()}; ///< the frame's ground frame in the map
+  /** \brief With an object stage: the frame's classified objects (boxes in its ground frame). */
+  std::optional<ClassifiedObjects> objects;
   SpatioTemporalTimes times;
 };
 
@@ -47,7 +51,10 @@ struct SpatioTemporalFrame {
  * spatial model (spatio-temporal classification), else the cell-wise or fused one (temporal
  * classification); the cells taken are those with a cell-wise label (classified, not obstacles).
  * Elevation takes every point of the grid: its map-frame x, y and its height above this frame's
- * ground plane, with the plane's inlier height variance as σ_z².
+ * ground plane, with the plane's inlier height variance as σ_z². With an object classifier
+ * (optional stage, §6.6) the map has an object layer over its classes: each object of the frame
+ * (classifyObjects()) updates, by Eq. 6.4–6.6 with its class probabilities, the map cells whose
+ * centre lies in its upright box's footprint (TemporalFusion::updateObjects()).
  * \code
  * pcl_terrain::SpatioTemporalPipeline pipeline(config, classifier);
  * for (const auto& frame : frames) {
@@ -61,8 +68,11 @@ struct SpatioTemporalFrame {
  */
 class SpatioTemporalPipeline {
 public:
-  /** \brief \throws InvalidParameter for an invalid config (e.g. map.min_probability ≥ 1/K) */
-  SpatioTemporalPipeline(const PipelineConfig& config, TerrainClassifier classifier);
+  /** \brief \param[in] objects optional object stage: its classes become the map's object layer
+   * \throws InvalidParameter for an invalid config (e.g. map.min_probability ≥ 1/K) */
+  SpatioTemporalPipeline(const PipelineConfig& config,
+                         TerrainClassifier classifier,
+                         std::optional<ObjectClassifier> objects = std::nullopt);
 
   /** \brief Processes one frame and updates the map.
    * \param[in] cloud the sensor-frame cloud (organized FX6 frame or any cloud)
@@ -122,6 +132,7 @@ private:
   CellProjector projector_;
   TemporalFusion fusion_;
   ElevationFilter elevation_;
+  std::optional<ObjectClassifier> objects_;
   std::optional<TerrainMap> map_;
 };
 

@@ -4,6 +4,7 @@
 
 #include <pcl_terrain/features/image_cell_features.h>
 #include <pcl_terrain/grid/terrain_grid.h>
+#include <pcl_terrain/objects/object_classifier.h>
 
 #include <opencv2/core/mat.hpp>
 
@@ -26,6 +27,12 @@ struct GridImageOptions {
  * legend. Use composePanels() to put several side by side.
  * \ingroup visualization
  */
+/** \brief How grid_image::objectsFromAbove() draws a frame's objects. \ingroup visualization */
+struct ObjectImageOptions {
+  float range_m{16.0f};          ///< shown ahead and to either side of the sensor, metres (the FX6's range)
+  float pixels_per_metre{30.0f}; ///< scale
+};
+
 namespace grid_image {
 
 /** \brief The colour of a height on the ramp of height(): OpenCV's jet colour map from
@@ -71,6 +78,38 @@ cameraOverlay(const cv::Mat& image,
               const std::vector<int>& cell_classes,
               const std::vector<std::string>& class_names,
               const std::string& title);
+
+/** \brief A frame's objects from above (§6.6): the points in grey, each cluster's points and
+ * upright box (its footprint) in its class colour and numbered by its row of
+ * io::objectTableCsv(), the sensor at the bottom centre, x forward up, y left to the left.
+ * \param[in] cloud the frame (sensor frame)
+ * \param[in] ground_T_sensor the frame's sensor → ground transform
+ * \param[in] objects its classified objects
+ * \param[in] class_names the object classes
+ * \throws InvalidParameter for options out of range, or objects whose boxes, clusters and classes
+ * do not match, or a class index out of range
+ */
+cv::Mat
+objectsFromAbove(const pcl::PointCloud<pcl::PointXYZI>& cloud,
+                 const Eigen::Isometry3f& ground_T_sensor,
+                 const ClassifiedObjects& objects,
+                 const std::vector<std::string>& class_names,
+                 const ObjectImageOptions& options = {});
+
+/** \brief The objects' upright boxes projected into the camera image (Fig. 6.5a,
+ * projectUprightBox()), their edges in their class colour; edges with a corner behind the camera
+ * are left out.
+ * \param[in] image CV_8UC3 BGR camera image of the frame
+ * \param[in] camera the camera model (intrinsics, camera_T_lidar)
+ * \param[in] ground_T_lidar the frame's sensor → ground transform
+ * \throws InvalidParameter for an empty or non-BGR image, or a class index out of range
+ */
+cv::Mat
+objectsOverCamera(const cv::Mat& image,
+                  const CameraModel& camera,
+                  const Eigen::Isometry3f& ground_T_lidar,
+                  const ClassifiedObjects& objects,
+                  const std::vector<std::string>& class_names);
 
 /** \brief Places images side by side on a common height (shorter ones padded black). */
 cv::Mat
