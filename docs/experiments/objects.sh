@@ -13,7 +13,8 @@
 # 3. on SemanticKITTI (when ../shared/data is there): trains on scan 0, tests on scan 1,
 # 4. writes OUT/tables.md (also printed) from the JSON reports: per classifier the best B.
 # Needs bash and python3 (standard library). Results: docs/results-objects.md.
-# Environment: BINS (default "2 4 6 8 10 12 14 16 18 20 22 24 26 28 30"), FOLDS (10).
+# Environment: BINS (default "2 6 10 14 18 22 26 30": the dissertation's B = 2…30 in steps of 4, so
+# that the script ends within about an hour on a loaded two-core machine), FOLDS (10).
 # Re-running with the same OUT reuses the drives and reports already there.
 set -euo pipefail
 
@@ -25,7 +26,7 @@ TOOL=$(realpath "$1")
 OUT=$(realpath -m "$2")
 REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 [[ -x $TOOL ]] || { echo "$0: $TOOL is not an executable" >&2; exit 2; }
-BINS=${BINS:-"2 4 6 8 10 12 14 16 18 20 22 24 26 28 30"}
+BINS=${BINS:-"2 6 10 14 18 22 26 30"}
 FOLDS=${FOLDS:-10}
 KITTI=$REPO/../shared/data/semantickitti-00-mini
 mkdir -p "$OUT/reports"

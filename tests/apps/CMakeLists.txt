@@ -3,6 +3,7 @@
 if(TARGET pcl_terrain_tool)
   find_package(nlohmann_json 3 REQUIRED)
   pcl_terrain_add_test(test_apps SOURCES test_grid_command.cpp test_evaluate_spatial.cpp test_map_command.cpp
+                       test_object_commands.cpp
                        LIBS nlohmann_json::nlohmann_json pcl_io opencv_imgcodecs)
   add_dependencies(test_apps pcl_terrain_tool)
 endif()
