@@ -6,7 +6,8 @@
 #include "command.h"
 #include "input_files.h"
 
-#include <pcl_terrain/calibration/calibration_yaml.h>
+#include <pcl_terrain/io/camera_yaml.h>
+#include <pcl_terrain/io/image_io.h>
 #include <pcl_terrain/calibration/camera_intrinsics.h>
 #include <pcl_terrain/calibration/checkerboard.h>
 #include <pcl_terrain/calibration/lidar_boards.h>
@@ -117,11 +118,11 @@ processSample(const Sample& sample, const CheckerboardPattern& pattern, const Ca
   pcl::PointCloud<pcl::PointXYZI>::Ptr cloud;
   if (sample.drive != nullptr) {
     const io::DriveFrame frame = io::readDriveFrame(*sample.drive, sample.frame, true);
-    result.corners = {sample.image, frame.image.size(), findCheckerboards(frame.image, pattern, options.max_boards)};
+    result.corners = detectCheckerboards(frame.image, sample.image, pattern, options.max_boards);
     cloud = frame.cloud;
   }
   else {
-    result.corners = detectCheckerboards(sample.image, pattern, options.max_boards);
+    result.corners = detectCheckerboards(io::readImage(sample.image), sample.image, pattern, options.max_boards);
     if (!sample.cloud.empty() && !options.intrinsics_only)
       cloud = io::readCloud(sample.cloud).cloud;
   }
@@ -204,7 +205,7 @@ runCalibrate(const CalibrateOptions& options)
     intrinsics = calibrateIntrinsics(found, pattern);
   }
   else {
-    intrinsics.camera = readCalibrationYaml(options.intrinsics_file);
+    intrinsics.camera = io::readCameraYaml(options.intrinsics_file);
     for (const auto& image : found) {
       if (image.size != cv::Size(intrinsics.camera.width, intrinsics.camera.height))
         PCL_TERRAIN_THROW(InvalidInput, image.name << ": image is " << image.size.width << " x " << image.size.height
@@ -313,7 +314,7 @@ runCalibrate(const CalibrateOptions& options)
   const std::string yaml_path = (fs::path(options.output_dir) / "calibration.yaml").string();
   const std::string report_path = (fs::path(options.output_dir) / "report.json").string();
   io::writeTextAtomically(
-      yaml_path, calibrationYaml(calibrated, !options.intrinsics_only,
+      yaml_path, io::cameraYaml(calibrated, !options.intrinsics_only,
                                  "pcl_terrain calibrate: " + std::to_string(intrinsics.views) + " board views, pattern " +
                                      options.pattern + " inner corners of " + std::to_string(options.square_m) +
                                      " m\nThe camera: block of a drive.yaml (docs/simulation.md, Drive format)" +

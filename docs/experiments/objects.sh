@@ -18,14 +18,7 @@
 # Re-running with the same OUT reuses the drives and reports already there.
 set -euo pipefail
 
-if [[ $# -ne 2 ]]; then
-  echo "usage: $0 PCL_TERRAIN_TOOL OUTPUT_DIR" >&2
-  exit 2
-fi
-TOOL=$(realpath "$1")
-OUT=$(realpath -m "$2")
-REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-[[ -x $TOOL ]] || { echo "$0: $TOOL is not an executable" >&2; exit 2; }
+source "$(dirname "${BASH_SOURCE[0]}")/arguments.sh"
 BINS=${BINS:-"2 6 10 14 18 22 26 30"}
 FOLDS=${FOLDS:-10}
 KITTI=$REPO/../shared/data/semantickitti-00-mini
