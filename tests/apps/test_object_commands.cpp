@@ -39,7 +39,8 @@ protected:
     fs::remove_all(dir_);
   }
 
-  /** A short drive past the object park and an object forest trained on it. */
+  /** A short drive past the object park (its first 20 m: no birch or roses yet) and an object
+   * forest trained on three of its classes. */
   std::string
   objectModel()
   {
@@ -48,7 +49,7 @@ protected:
         runTool("simulate " + samples_dir + "/worlds/object_park.yaml --seed 3 --no-camera --frames 160 -o " + drive);
     EXPECT_EQ(simulated.exit_code, 0) << simulated.output;
     const std::string model = (dir_ / "objects.forest").string();
-    const auto trained = runTool("train " + drive + " --objects --bins 6 --trees 10 -o " + model);
+    const auto trained = runTool("train " + drive + " --objects --classes boxwood,car,stone --bins 6 --trees 10 -o " + model);
     EXPECT_EQ(trained.exit_code, 0) << trained.output;
     return model;
   }
@@ -76,8 +77,7 @@ TEST_F(ObjectCommands, ClassifyWritesTheObjectsOfEachFrameAsCsvJsonPcdAndPng)
     std::ifstream csv(out / (stem + ".objects.csv"));
     std::string header, line;
     std::getline(csv, header);
-    EXPECT_EQ(header, "object,points,centre_x,centre_y,yaw_rad,length_m,width_m,height_m,class,p_bench,p_birch,"
-                      "p_boxwood,p_car,p_roses,p_stone");
+    EXPECT_EQ(header, "object,points,centre_x,centre_y,yaw_rad,length_m,width_m,height_m,class,p_boxwood,p_car,p_stone");
     int rows = 0;
     while (std::getline(csv, line))
       ++rows;
@@ -122,7 +122,7 @@ TEST_F(ObjectCommands, MapWithAnObjectModelHasTheObjectLayer)
   ASSERT_EQ(mapped.exit_code, 0) << mapped.output;
   EXPECT_TRUE(fs::exists(out / "objects.tif"));
   const pcl_terrain::TerrainMap map = pcl_terrain::io::loadTerrainMap(out.string());
-  EXPECT_EQ(map.objectClassCount(), 6);
+  EXPECT_EQ(map.parameters().object_class_names, (std::vector<std::string>{"boxwood", "car", "stone"}));
   EXPECT_FALSE(map.objectProbabilities().array().isNaN().all()); // the drive passes a wall
 }
 

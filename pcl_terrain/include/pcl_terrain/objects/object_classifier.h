@@ -21,7 +21,7 @@ namespace pcl_terrain {
 int
 objectHistogramBinsOf(const ModelSchema& schema, const std::string& source);
 
-/** \brief The classified objects of one frame. */
+/** \brief The classified objects of one frame. \ingroup objects */
 struct ClassifiedObjects {
   DetectedObjects detected;      ///< candidates, clusters, boxes (ground frame) and features
   FeatureMatrix probabilities;   ///< p(y | x_object), one row per cluster, one column per object class
@@ -49,6 +49,7 @@ class ObjectClassifier {
 public:
   /** \brief \param[in] forest an object model (`train --objects`)
    * \param[in] parameters clustering and candidate height; histogram_bins is taken from the model
+   * \param[in] source the model's file, for messages
    * \throws InvalidInput for a model of other features
    * \throws InvalidParameter for invalid detector parameters */
   explicit ObjectClassifier(RandomForest forest,
