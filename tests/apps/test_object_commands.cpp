@@ -59,22 +59,19 @@ protected:
 TEST_F(ObjectCommands, ClassifyWritesTheObjectsOfEachFrameAsCsvJsonPcdAndPng)
 {
   const std::string model = objectModel();
-  const std::string frames = (dir_ / "park" / "frames").string();
   const fs::path out = dir_ / "classified";
-  const auto run = runTool("classify " + frames + "/000120.pcd " + frames + "/000121.pcd --sequence --objects -m " +
-                           model + " -o " + out.string());
+  const auto run = runTool("classify " + (dir_ / "park").string() + " --objects -m " + model + " -o " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::ifstream report_file(out / "report.json");
   const auto report = nlohmann::json::parse(report_file);
   EXPECT_EQ(report["objects"], true);
-  ASSERT_EQ(report["frames"].size(), 2u);
+  ASSERT_EQ(report["frames"].size(), 160u);
   int objects_seen = 0;
-  for (const std::string stem : {"000120", "000121"}) {
-    const auto& frame = report["frames"][stem == "000120" ? 0 : 1];
+  for (const auto& frame : report["frames"]) {
     const int objects = frame["objects"].get<int>();
     objects_seen += objects;
     // The CSV: a header and one row per object; the JSON: the same objects, with their boxes.
-    std::ifstream csv(out / (stem + ".objects.csv"));
+    std::ifstream csv(frame["outputs"]["csv"].get<std::string>());
     std::string header, line;
     std::getline(csv, header);
     EXPECT_EQ(header, "object,points,centre_x,centre_y,yaw_rad,length_m,width_m,height_m,class,p_boxwood,p_car,p_stone");
@@ -82,7 +79,7 @@ TEST_F(ObjectCommands, ClassifyWritesTheObjectsOfEachFrameAsCsvJsonPcdAndPng)
     while (std::getline(csv, line))
       ++rows;
     EXPECT_EQ(rows, objects);
-    std::ifstream json_file(out / (stem + ".objects.json"));
+    std::ifstream json_file(frame["outputs"]["json"].get<std::string>());
     const auto json = nlohmann::json::parse(json_file);
     ASSERT_EQ(json["objects"].size(), static_cast<std::size_t>(objects));
     std::size_t points = 0;
@@ -96,7 +93,7 @@ TEST_F(ObjectCommands, ClassifyWritesTheObjectsOfEachFrameAsCsvJsonPcdAndPng)
     }
     // The PCD: each object's points carry its index, the others -1.
     pcl::PCLPointCloud2 cloud;
-    ASSERT_EQ(pcl::io::loadPCDFile((out / (stem + ".objects.pcd")).string(), cloud), 0);
+    ASSERT_EQ(pcl::io::loadPCDFile(frame["outputs"]["pcd"].get<std::string>(), cloud), 0);
     ASSERT_EQ(cloud.fields.back().name, "object");
     std::size_t in_objects = 0;
     for (std::size_t i = 0; i < cloud.width * cloud.height; ++i) {
@@ -106,24 +103,25 @@ TEST_F(ObjectCommands, ClassifyWritesTheObjectsOfEachFrameAsCsvJsonPcdAndPng)
       in_objects += object >= 0 ? 1 : 0;
     }
     EXPECT_EQ(in_objects, points);
-    EXPECT_TRUE(fs::exists(out / (stem + ".objects.png")));
+    EXPECT_TRUE(fs::exists(frame["outputs"]["png"].get<std::string>()));
   }
-  EXPECT_GT(objects_seen, 0);
+  EXPECT_GT(objects_seen, 20);
 }
 
 TEST_F(ObjectCommands, MapWithAnObjectModelHasTheObjectLayer)
 {
   const std::string objects = objectModel();
-  const std::string drive = samples_dir + "/drives/campus_default";
+  const std::string drive = (dir_ / "park").string();
+  // The terrain model of the bundled drive: the park's first 20 m hold no cell of every class.
   const std::string terrain = (dir_ / "lidar.forest").string();
-  ASSERT_EQ(runTool("train " + drive + " --trees 10 -o " + terrain).exit_code, 0);
+  ASSERT_EQ(runTool("train " + samples_dir + "/drives/campus_default --trees 5 -o " + terrain).exit_code, 0);
   const fs::path out = dir_ / "map";
   const auto mapped = runTool("map " + drive + " -m " + terrain + " --object-model " + objects + " -o " + out.string());
   ASSERT_EQ(mapped.exit_code, 0) << mapped.output;
   EXPECT_TRUE(fs::exists(out / "objects.tif"));
   const pcl_terrain::TerrainMap map = pcl_terrain::io::loadTerrainMap(out.string());
   EXPECT_EQ(map.parameters().object_class_names, (std::vector<std::string>{"boxwood", "car", "stone"}));
-  EXPECT_FALSE(map.objectProbabilities().array().isNaN().all()); // the drive passes a wall
+  EXPECT_FALSE(map.objectProbabilities().array().isNaN().all()); // cells under the park's objects
 }
 
 TEST_F(ObjectCommands, BadModelsAndOptionsAreNamed)
