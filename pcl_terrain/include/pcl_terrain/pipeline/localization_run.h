@@ -23,7 +23,8 @@ struct LocalizationRunParameters {
   std::optional<Pose2d> initial_pose;
   /** \brief Global localization: particles uniform over the map's known cells (§2.5). */
   bool global{false};
-  /** \brief At this frame the belief is carried away (kidnapped robot, §2.5); -1: never. */
+  /** \brief At this frame the belief is carried away (kidnapped robot, §2.5); -1: never. Frames
+   * count the ones process() recorded, so a skipped frame shifts it by one. */
   int kidnap_at{-1};
   /** \brief How far back along the estimated track the belief is carried, metres of driving
    * (20 m, ours: beyond any segment of the campus loop's 9 but a fraction of its 120 m). */
