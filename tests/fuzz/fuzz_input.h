@@ -15,6 +15,7 @@
 #include <string_view>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 namespace pcl_terrain_fuzz {
 
@@ -104,6 +105,19 @@ splitInput(std::string_view input, std::string_view separator)
   if (at == std::string_view::npos)
     return {input, {}};
   return {input.substr(0, at), input.substr(at + separator.size())};
+}
+
+/** \brief The files of a many-file input, split at every `separator`, in order. */
+inline std::vector<std::string_view>
+splitInputs(std::string_view input, std::string_view separator)
+{
+  std::vector<std::string_view> parts;
+  for (std::size_t at = input.find(separator); at != std::string_view::npos; at = input.find(separator)) {
+    parts.push_back(input.substr(0, at));
+    input.remove_prefix(at + separator.size());
+  }
+  parts.push_back(input);
+  return parts;
 }
 
 } // namespace pcl_terrain_fuzz

@@ -159,6 +159,26 @@ TEST_F(MapIo, TruncatedLayerIsRefused)
   EXPECT_NE(message.find("height.tif: truncated layer (100 bytes; 1 band(s) of 7 x 4 cells need 112)"), std::string::npos) << message;
 }
 
+TEST_F(MapIo, ASizeTheLayersCannotHoldIsRefusedBeforeTheMapIsAllocated)
+{
+  pcl_terrain::io::saveTerrainMap(filledMap(), dir_.string());
+  // A few edited lines of map.yaml: 8192 x 8192 cells (max_cells) of 1000 classes would be a
+  // 268 GB map; the 7 x 4 layers show that it is not there.
+  YAML::Node meta = YAML::LoadFile(path("map.yaml"));
+  meta["size"][0] = 8192;
+  meta["size"][1] = 8192;
+  meta["classes"] = YAML::Node(YAML::NodeType::Sequence);
+  for (int k = 0; k < 1000; ++k) {
+    YAML::Node entry;
+    entry["name"] = "c" + std::to_string(k);
+    meta["classes"].push_back(entry);
+  }
+  std::ofstream(path("map.yaml"), std::ios::trunc) << meta;
+  const std::string message = errorMessage<InvalidInput>([&] { pcl_terrain::io::loadTerrainMap(dir_.string()); });
+  EXPECT_NE(message.find("terrain.tif: truncated layer ("), std::string::npos) << message;
+  EXPECT_NE(message.find(" bytes; 1000 band(s) of 8192 x 8192 cells need 268435456000)"), std::string::npos) << message;
+}
+
 TEST_F(MapIo, CorruptLayerIsRefused)
 {
   pcl_terrain::io::saveTerrainMap(filledMap(), dir_.string());

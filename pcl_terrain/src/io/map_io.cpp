@@ -145,16 +145,26 @@ writeGeoTiff(const std::string& path, const TerrainMap& map, int bands, Value va
   });
 }
 
-/** Reads a layer written by writeGeoTiff() into store(band, cell, value), checking it against the map. */
+/** Refuses a layer file that cannot hold `bands` bands of size_x × size_y values of `value_bytes`
+ * uncompressed: checked for every layer before the map is allocated, so that a few bytes of
+ * map.yaml cannot ask for the memory of a map the layers do not hold. */
+void
+requireLayerHolds(const std::string& path, long long size_x, long long size_y, int bands, std::size_t value_bytes)
+{
+  const std::uintmax_t held = requireRegularFile(path, "map layer");
+  const std::uintmax_t needed = static_cast<std::uintmax_t>(size_x) * static_cast<std::uintmax_t>(size_y) *
+                                static_cast<std::uintmax_t>(bands) * value_bytes;
+  if (held < needed)
+    PCL_TERRAIN_THROW(InvalidInput, path << ": truncated layer (" << held << " bytes; " << bands << " band(s) of " << size_x
+                                         << " x " << size_y << " cells need " << needed << ")");
+}
+
+/** Reads a layer written by writeGeoTiff(), whose size requireLayerHolds() checked, into
+ * store(band, cell, value), checking it against the map. */
 template <typename T, typename Store>
 void
 readGeoTiff(const std::string& path, const TerrainMap& map, int bands, Store store)
 {
-  const std::uintmax_t held = requireRegularFile(path, "map layer");
-  const std::uintmax_t needed = static_cast<std::uintmax_t>(map.cellCount()) * static_cast<std::uintmax_t>(bands) * sizeof(T);
-  if (held < needed)
-    PCL_TERRAIN_THROW(InvalidInput, path << ": truncated layer (" << held << " bytes; " << bands << " band(s) of "
-                                         << map.size().x() << " x " << map.size().y() << " cells need " << needed << ")");
   const QuietGdal quiet;
   Dataset dataset(static_cast<GDALDataset*>(GDALOpen(path.c_str(), GA_ReadOnly)));
   if (!dataset)
@@ -325,6 +335,15 @@ loadTerrainMap(const std::string& directory, const std::vector<std::string>& exp
                                                           << wanted.str().substr(1) << "); expected the same classes in the same order");
   }
   parameters.max_cells = max_cells;
+  const int class_count = static_cast<int>(parameters.class_names.size());
+  const int object_count = static_cast<int>(parameters.object_class_names.size());
+  requireLayerHolds((dir / terrain_layer).string(), size[0], size[1], class_count, sizeof(float));
+  if (object_count > 0)
+    requireLayerHolds((dir / objects_layer).string(), size[0], size[1], object_count, sizeof(float));
+  requireLayerHolds((dir / height_layer).string(), size[0], size[1], 1, sizeof(float));
+  requireLayerHolds((dir / height_variance_layer).string(), size[0], size[1], 1, sizeof(float));
+  requireLayerHolds((dir / observations_layer).string(), size[0], size[1], 1, sizeof(std::uint32_t));
+  requireLayerHolds((dir / stamps_layer).string(), size[0], size[1], 1, sizeof(double));
 
   TerrainMap map(parameters, TerrainMap::Position(origin[0], origin[1]),
                  TerrainMap::Size(static_cast<int>(size[0]), static_cast<int>(size[1])));
