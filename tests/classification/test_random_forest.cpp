@@ -248,6 +248,15 @@ INSTANTIATE_TEST_SUITE_P(Shapes,
                                   std::to_string(shape.param.classes) + "classes";
                          });
 
+TEST(RandomForest, TreeOffsetsPastTheNodesAreRejectedNotRead)
+{
+  // Found by fuzz_model (corpus model/tree_offsets_past_the_nodes): offsets {0, 2, 0} end where
+  // the zero nodes do, but tree 0 claims nodes 0 and 1.
+  EXPECT_NE(errorMessage<InvalidInput>([&] { RandomForest::fromNodes({}, {0, 2, 0}, schemaFor(3, 2)); })
+                .find("forest: tree 0 ends at node 2; expected at most the 0 nodes"),
+            npos);
+}
+
 TEST(RandomForest, TreeDeeperThanTheInferenceIndexAllowsIsRejectedAndOneAtTheLimitWorks)
 {
   // 2^20 features leave 12 bits of a slot's word for the child pair: 4096 slots per tree, two of

@@ -191,6 +191,9 @@ RandomForest::fromNodes(std::vector<Node> nodes, std::vector<std::int32_t> tree_
     const std::int32_t first = tree_offsets[t], last = tree_offsets[t + 1];
     if (last <= first)
       PCL_TERRAIN_THROW(InvalidInput, "forest: tree " << t << " is empty");
+    if (last > static_cast<std::int32_t>(nodes.size()))
+      PCL_TERRAIN_THROW(InvalidInput, "forest: tree " << t << " ends at node " << last << "; expected at most the "
+                                                      << nodes.size() << " nodes");
     if (classes + std::int64_t{last - first} > max_slots)
       PCL_TERRAIN_THROW(InvalidInput, "forest: tree " << t << " has " << last - first << " nodes; with " << features
                                                       << " features inference holds at most " << max_slots - classes

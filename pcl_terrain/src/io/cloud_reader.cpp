@@ -26,6 +26,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string_view>
 #include <type_traits>
 #include <utility>
@@ -514,7 +515,15 @@ readPcd(const std::string& path)
   int version = 0;
   int data_type = 0;
   unsigned int data_idx = 0;
-  if (reader.readHeader(path, cloud, origin, orientation, version, data_type, data_idx) < 0)
+  int header_result = -1;
+  try {
+    header_result = reader.readHeader(path, cloud, origin, orientation, version, data_type, data_idx);
+  }
+  catch (const std::out_of_range&) {
+    // PCL indexes some header lines with vector::at(): such a header throws instead of failing
+    // (found by fuzz_pcd, corpus pcd/readheader_out_of_range).
+  }
+  if (header_result < 0)
     PCL_TERRAIN_THROW(InvalidInput, path << diagnoseHeader(bytes));
   // PCL accepts a header without FIELDS (any text file) and then crashes reading it.
   if (cloud.fields.empty())
