@@ -125,7 +125,8 @@ runSimulate(const SimulateOptions& options)
   info.calibration.camera = simulator.camera();
   // Before anything is written: a 1 km map at 1 cm would ask for 10 GB.
   const Eigen::Vector2d map_size = (world.map_max - world.map_min).cast<double>() / options.map_resolution_m;
-  io::requireRasterBudget(std::ceil(map_size.x()), std::ceil(map_size.y()), 1, io::default_raster_budget_bytes,
+  // Per cell: the class byte and the float height of the two true rasters.
+  io::requireRasterBudget(std::ceil(map_size.x()), std::ceil(map_size.y()), 1 + sizeof(float), io::default_raster_budget_bytes,
                           "--map-resolution " + std::to_string(options.map_resolution_m) + " over the map of " +
                               options.world_file);
   io::DriveWriter writer(options.output_dir, info, readText(options.world_file));
@@ -136,6 +137,11 @@ runSimulate(const SimulateOptions& options)
   raster.origin_m = world.map_min.cast<double>();
   raster.class_names = info.class_names;
   writer.writeTerrainMap(raster);
+  io::ElevationRaster elevation;
+  elevation.heights = simulation::rasterizeElevation(world, options.map_resolution_m);
+  elevation.resolution_m = raster.resolution_m;
+  elevation.origin_m = raster.origin_m;
+  writer.writeElevationMap(elevation);
 
   const std::size_t count = simulator.frameCount();
   std::cout << "Simulating " << count << " frames of " << options.world_file << " (" << info.setting << ", seed "
@@ -182,7 +188,7 @@ runSimulate(const SimulateOptions& options)
   }
   writer.finish();
   std::cout << "Wrote " << count << " frames (" << valid_points << " labelled points) to " << options.output_dir
-            << "/: drive.yaml, frames.csv, frames/, terrain_map.png, world.yaml, label_map.yaml\n";
+            << "/: drive.yaml, frames.csv, frames/, terrain_map.png, elevation_map.png, world.yaml, label_map.yaml\n";
 }
 
 void
@@ -226,7 +232,8 @@ setupSimulate(CLI::App& app)
 odometry and scan pattern per frame), frames/NNNNNN.pcd (29 x 59 organized cloud with the true
 class and, for obstacle points, the object class per point),
 frames/NNNNNN.png + NNNNNN_labels.png (camera image and class per pixel), terrain_map.png/.yaml
-(the true terrain map), world.yaml and label_map.yaml. Format: docs/simulation.md, "Drive format".
+(the true terrain map), elevation_map.png/.yaml (the true height of obstacles above the ground,
+millimetres), world.yaml and label_map.yaml. Format: docs/simulation.md, "Drive format".
 The same world, options and seed give byte-identical drives.
 
 Examples:

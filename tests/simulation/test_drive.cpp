@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -113,6 +114,12 @@ writeShortDrive(const std::string& name)
   raster.origin_m = out.world.map_min.cast<double>();
   raster.class_names = info.class_names;
   writer.writeTerrainMap(raster);
+  io::ElevationRaster elevation;
+  elevation.heights = rasterizeElevation(out.world, 0.1);
+  elevation.resolution_m = 0.1;
+  elevation.origin_m = raster.origin_m;
+  elevation.heights.at<float>(0, 0) = NAN; // an unknown cell survives the round trip
+  writer.writeElevationMap(elevation);
   while (!simulator.done()) {
     SimulatedFrame frame = simulator.next();
     io::DriveFrame f;
@@ -177,6 +184,83 @@ TEST(Drive, ReadBackEqualsWhatWasSimulated)
   EXPECT_EQ(drive.terrain_map.classAt(0.0, 0.0), written.world.classAt(0.0f, 0.0f));
   EXPECT_EQ(drive.terrain_map.classAt(3.55, 1.0), written.world.classAt(3.55f, 1.0f));
   EXPECT_EQ(drive.terrain_map.classAt(-1000.0, 0.0), no_class);
+  // So does the elevation raster, to the millimetre.
+  ASSERT_TRUE(drive.elevation_map.has_value());
+  const cv::Mat heights = rasterizeElevation(written.world, 0.1);
+  ASSERT_EQ(drive.elevation_map->heights.size(), heights.size());
+  EXPECT_TRUE(std::isnan(drive.elevation_map->heights.at<float>(0, 0)));
+  for (int row = 0; row < heights.rows; ++row)
+    for (int col = (row == 0 ? 1 : 0); col < heights.cols; ++col)
+      ASSERT_NEAR(drive.elevation_map->heights.at<float>(row, col), heights.at<float>(row, col), 0.0005f) << row << ", " << col;
+  EXPECT_TRUE(std::isnan(drive.elevation_map->heightAt(-1000.0, 0.0)));
+}
+
+TEST(Drive, BadOrCorruptElevationRastersAreRejected)
+{
+  const WrittenDrive written = writeShortDrive("elevation_bad");
+  io::DriveWriter writer((written.dir / "again").string(), io::readDriveInfo(written.dir.string()), "# world\n");
+  io::ElevationRaster bytes;
+  bytes.heights = cv::Mat(2, 2, CV_8UC1, cv::Scalar(1));
+  EXPECT_NE(errorMessage<InvalidParameter>([&] { writer.writeElevationMap(bytes); }).find("expected CV_32FC1 heights >= 0"),
+            std::string::npos);
+  io::ElevationRaster below;
+  below.heights = cv::Mat(2, 2, CV_32FC1, cv::Scalar(-0.5f));
+  EXPECT_NE(errorMessage<InvalidParameter>([&] { writer.writeElevationMap(below); }).find("height -0.5 m at row 0, column 0"), std::string::npos);
+  // An 8-bit PNG where the 16-bit millimetres belong.
+  fs::copy_file(written.dir / "terrain_map.png", written.dir / "elevation_map.png", fs::copy_options::overwrite_existing);
+  EXPECT_NE(errorMessage<InvalidInput>([&] { io::readDriveElevation(written.dir.string()); }).find("elevation_map.png: unexpected pixel type"),
+            std::string::npos);
+  fs::remove(written.dir / "elevation_map.yaml");
+  EXPECT_FALSE(io::readDriveElevation(written.dir.string()).has_value());
+}
+
+TEST(RasterizeElevation, ObstacleTopsAboveTheLocalGroundByHand)
+{
+  World world = World::flat(0);
+  world.map_min = {0.0f, 0.0f};
+  world.map_max = {4.0f, 2.0f};
+  // A plateau 0.3 m high over x ≥ 2 with a 1 m box on it, turned 90° (a square: the same
+  // footprint); a post of radius 0.4 m and 0.5 m height on the ground at (1, 1).
+  Elevation plateau;
+  plateau.polygon = {{2, -1}, {5, -1}, {5, 3}, {2, 3}};
+  plateau.height_m = 0.3f;
+  world.elevations = {plateau};
+  Obstacle box;
+  box.centre = {3.0f, 1.0f};
+  box.size = {1.0f, 0.6f};
+  box.yaw_rad = 1.5707963f; // 0.6 along x, 1.0 along y: covers x ∈ [2.7, 3.3], y ∈ [0.5, 1.5]
+  box.z_min_m = 0.3f;
+  box.z_max_m = 1.3f;
+  Obstacle post;
+  post.shape = Shape::cylinder;
+  post.centre = {1.0f, 1.0f};
+  post.size = {0.4f, 0.0f};
+  post.z_max_m = 0.5f;
+  Obstacle roof; // 1.2 m above the ground, over the post: an overhang that does not count
+  roof.centre = {1.0f, 1.0f};
+  roof.size = {2.0f, 2.0f};
+  roof.z_min_m = 1.2f;
+  roof.z_max_m = 1.4f;
+  world.obstacles = {box, post, roof};
+  world.finalize();
+  const cv::Mat heights = rasterizeElevation(world, 0.5);
+  ASSERT_EQ(heights.type(), CV_32FC1);
+  ASSERT_EQ(heights.cols, 8);
+  ASSERT_EQ(heights.rows, 4);
+  // Cell centres lie at 0.25 + 0.5 k; row 0 is the north row.
+  const auto at = [&](double x, double y) { return heights.at<float>(3 - static_cast<int>(y / 0.5), static_cast<int>(x / 0.5)); };
+  EXPECT_NEAR(at(2.75, 0.75), 1.0f, 1e-6f); // the box's 1.3 m top above the plateau's 0.3 m
+  EXPECT_NEAR(at(3.25, 1.25), 1.0f, 1e-6f);
+  EXPECT_EQ(at(2.25, 0.75), 0.0f);          // x = 2.25 < 2.7: beside the box, the plateau is height 0
+  EXPECT_EQ(at(3.25, 1.75), 0.0f);          // y = 1.75 > 1.5
+  EXPECT_EQ(at(0.75, 0.75), 0.5f);          // 0.354 m from the post's axis
+  EXPECT_EQ(at(1.25, 1.25), 0.5f);
+  EXPECT_EQ(at(0.25, 0.75), 0.0f);          // 0.79 m away, under the roof only
+  // With a clearance above the roof's 1.2 m it stands like the others.
+  const cv::Mat low_clearance = rasterizeElevation(world, 0.5, 1.5f);
+  EXPECT_NEAR(low_clearance.at<float>(3 - 1, 0), 1.4f, 1e-6f); // (0.25, 0.75) under the roof
+  EXPECT_NE(errorMessage<InvalidParameter>([&] { rasterizeElevation(world, 0.0); }).find("resolution_m = 0; expected > 0"),
+            std::string::npos);
 }
 
 TEST(Drive, LabelImageAgreesWithThePointLabelsProjected)

@@ -24,6 +24,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <sstream>
 
@@ -182,18 +183,67 @@ readPng(const std::string& path, int flags, int type)
   return image;
 }
 
+/** The (row, col) of a north-up raster holding world (x, y), or false outside it. */
+bool
+rasterCell(const cv::Mat& raster, const Eigen::Vector2d& origin_m, double resolution_m, double x, double y, cv::Point& cell)
+{
+  const double col = std::floor((x - origin_m.x()) / resolution_m);
+  const double row_from_bottom = std::floor((y - origin_m.y()) / resolution_m);
+  if (!(col >= 0 && row_from_bottom >= 0 && col < raster.cols && row_from_bottom < raster.rows))
+    return false;
+  cell = cv::Point(static_cast<int>(col), raster.rows - 1 - static_cast<int>(row_from_bottom));
+  return true;
+}
+
+constexpr double millimetres_per_metre = 1000.0;
+
+/** The YAML meta file of a raster: image, resolution and origin (+ what `extra` adds). */
+void
+writeRasterYaml(const fs::path& path, const char* image, double resolution_m, const Eigen::Vector2d& origin_m,
+                const std::function<void(YAML::Emitter&)>& extra)
+{
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "image" << YAML::Value << image;
+  out << YAML::Key << "resolution_m" << YAML::Value << resolution_m;
+  out << YAML::Key << "origin_m" << YAML::Value << YAML::Flow << YAML::BeginSeq << origin_m.x() << origin_m.y()
+      << YAML::EndSeq;
+  extra(out);
+  out << YAML::EndMap;
+  writeTextAtomically(path.string(), std::string(out.c_str()) + "\n");
+}
+
+/** Resolution and origin of a raster's YAML meta file, checked. */
+void
+readRasterGeometry(const YAML::Node& root, const std::string& yaml_path, double& resolution_m, Eigen::Vector2d& origin_m)
+{
+  resolution_m = get<double>(root, "resolution_m", yaml_path, "a number");
+  if (!(resolution_m > 0.0))
+    PCL_TERRAIN_THROW(InvalidInput, where(yaml_path, root["resolution_m"]) << ": resolution_m must be > 0");
+  const auto origin = get<std::vector<double>>(root, "origin_m", yaml_path, "a list of 2 numbers");
+  if (origin.size() != 2)
+    PCL_TERRAIN_THROW(InvalidInput, where(yaml_path, root["origin_m"]) << ": origin_m needs 2 numbers");
+  origin_m = Eigen::Vector2d(origin[0], origin[1]);
+}
+
 } // namespace
 
 int
 TerrainRaster::classAt(double x, double y) const
 {
-  const double col = std::floor((x - origin_m.x()) / resolution_m);
-  const double row_from_bottom = std::floor((y - origin_m.y()) / resolution_m);
-  if (col < 0 || row_from_bottom < 0 || col >= classes.cols || row_from_bottom >= classes.rows)
+  cv::Point cell;
+  if (!rasterCell(classes, origin_m, resolution_m, x, y, cell))
     return no_class;
-  const int row = classes.rows - 1 - static_cast<int>(row_from_bottom);
-  const std::uint8_t value = classes.at<std::uint8_t>(row, static_cast<int>(col));
+  const std::uint8_t value = classes.at<std::uint8_t>(cell);
   return value == drive_no_label ? no_class : value;
+}
+
+float
+ElevationRaster::heightAt(double x, double y) const
+{
+  cv::Point cell;
+  return rasterCell(heights, origin_m, resolution_m, x, y, cell) ? heights.at<float>(cell)
+                                                                 : std::numeric_limits<float>::quiet_NaN();
 }
 
 std::string
@@ -406,17 +456,33 @@ readTerrainRaster(const std::string& yaml_path)
 {
   const YAML::Node root = loadYaml(yaml_path);
   TerrainRaster raster;
-  raster.resolution_m = get<double>(root, "resolution_m", yaml_path, "a number");
-  if (!(raster.resolution_m > 0.0))
-    PCL_TERRAIN_THROW(InvalidInput, where(yaml_path, root["resolution_m"]) << ": resolution_m must be > 0");
-  const auto origin = get<std::vector<double>>(root, "origin_m", yaml_path, "a list of 2 numbers");
-  if (origin.size() != 2)
-    PCL_TERRAIN_THROW(InvalidInput, where(yaml_path, root["origin_m"]) << ": origin_m needs 2 numbers");
-  raster.origin_m = Eigen::Vector2d(origin[0], origin[1]);
+  readRasterGeometry(root, yaml_path, raster.resolution_m, raster.origin_m);
   raster.class_names = get<std::vector<std::string>>(root, "classes", yaml_path, "a list of class names");
   const auto image = get<std::string>(root, "image", yaml_path, "a file name");
   raster.classes = readPng((fs::path(yaml_path).parent_path() / image).string(), cv::IMREAD_UNCHANGED, CV_8UC1);
   return raster;
+}
+
+ElevationRaster
+readElevationRaster(const std::string& yaml_path)
+{
+  const YAML::Node root = loadYaml(yaml_path);
+  ElevationRaster raster;
+  readRasterGeometry(root, yaml_path, raster.resolution_m, raster.origin_m);
+  const auto image = get<std::string>(root, "image", yaml_path, "a file name");
+  const cv::Mat millimetres = readPng((fs::path(yaml_path).parent_path() / image).string(), cv::IMREAD_UNCHANGED, CV_16UC1);
+  millimetres.convertTo(raster.heights, CV_32FC1, 1.0 / millimetres_per_metre);
+  raster.heights.setTo(std::numeric_limits<float>::quiet_NaN(), millimetres == drive_no_height);
+  return raster;
+}
+
+std::optional<ElevationRaster>
+readDriveElevation(const std::string& directory)
+{
+  const fs::path yaml = fs::path(directory) / "elevation_map.yaml";
+  if (!fs::exists(yaml))
+    return std::nullopt;
+  return readElevationRaster(yaml.string());
 }
 
 Drive
@@ -425,6 +491,7 @@ readDrive(const std::string& directory, bool load_images)
   Drive drive;
   drive.info = readDriveInfo(directory);
   drive.terrain_map = readTerrainRaster((fs::path(directory) / "terrain_map.yaml").string());
+  drive.elevation_map = readDriveElevation(directory);
   drive.frames.reserve(drive.info.frames.size());
   for (std::size_t i = 0; i < drive.info.frames.size(); ++i)
     drive.frames.push_back(readDriveFrame(drive.info, i, load_images));
@@ -456,16 +523,36 @@ DriveWriter::writeTerrainMap(const TerrainRaster& raster)
 {
   const fs::path dir = info_.directory;
   writePng((dir / "terrain_map.png").string(), raster.classes);
-  YAML::Emitter out;
-  out << YAML::BeginMap;
-  out << YAML::Key << "image" << YAML::Value << "terrain_map.png";
-  out << YAML::Key << "resolution_m" << YAML::Value << raster.resolution_m;
-  out << YAML::Key << "origin_m" << YAML::Value << YAML::Flow << YAML::BeginSeq << raster.origin_m.x()
-      << raster.origin_m.y() << YAML::EndSeq;
-  out << YAML::Key << "classes" << YAML::Value << YAML::Flow << raster.class_names;
-  out << YAML::Key << "no_label" << YAML::Value << static_cast<int>(drive_no_label);
-  out << YAML::EndMap;
-  writeTextAtomically((dir / "terrain_map.yaml").string(), std::string(out.c_str()) + "\n");
+  writeRasterYaml(dir / "terrain_map.yaml", "terrain_map.png", raster.resolution_m, raster.origin_m, [&](YAML::Emitter& out) {
+    out << YAML::Key << "classes" << YAML::Value << YAML::Flow << raster.class_names;
+    out << YAML::Key << "no_label" << YAML::Value << static_cast<int>(drive_no_label);
+  });
+}
+
+void
+DriveWriter::writeElevationMap(const ElevationRaster& raster)
+{
+  if (raster.heights.type() != CV_32FC1)
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::io::DriveWriter::writeElevationMap] heights of type "
+                                            << raster.heights.type() << "; expected CV_32FC1 heights >= 0");
+  cv::Mat millimetres(raster.heights.size(), CV_16UC1);
+  for (int row = 0; row < raster.heights.rows; ++row)
+    for (int col = 0; col < raster.heights.cols; ++col) {
+      const float height = raster.heights.at<float>(row, col);
+      if (height < 0.0f)
+        PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::io::DriveWriter::writeElevationMap] height " << height
+                                                << " m at row " << row << ", column " << col
+                                                << "; expected CV_32FC1 heights >= 0");
+      millimetres.at<std::uint16_t>(row, col) =
+          std::isnan(height) ? drive_no_height
+                             : static_cast<std::uint16_t>(std::min<double>(std::round(height * millimetres_per_metre), drive_no_height - 1));
+    }
+  const fs::path dir = info_.directory;
+  writePng((dir / "elevation_map.png").string(), millimetres);
+  writeRasterYaml(dir / "elevation_map.yaml", "elevation_map.png", raster.resolution_m, raster.origin_m, [](YAML::Emitter& out) {
+    out << YAML::Key << "unit" << YAML::Value << "mm";
+    out << YAML::Key << "no_height" << YAML::Value << static_cast<int>(drive_no_height);
+  });
 }
 
 void

@@ -3,6 +3,9 @@
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/simulation/drive_simulator.h>
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cmath>
 
 namespace pcl_terrain::simulation {
@@ -80,14 +83,37 @@ DriveSimulator::next()
   return frame;
 }
 
+namespace {
+
+/** Rows and columns of a raster of the world's map extent at `resolution_m`. */
+cv::Size
+rasterSize(const World& world, double resolution_m, const char* function)
+{
+  if (!(resolution_m > 0.0))
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::simulation::" << function << "] resolution_m = " << resolution_m
+                                                                    << "; expected > 0");
+  return {static_cast<int>(std::ceil((world.map_max.x() - world.map_min.x()) / resolution_m)),
+          static_cast<int>(std::ceil((world.map_max.y() - world.map_min.y()) / resolution_m))};
+}
+
+/** Whether an obstacle's footprint covers (x, y). */
+bool
+covers(const Obstacle& obstacle, const Eigen::Vector2f& point)
+{
+  const Eigen::Vector2f offset = point - obstacle.centre;
+  if (obstacle.shape == Shape::cylinder)
+    return offset.norm() <= obstacle.size.x();
+  const Eigen::Vector2f local = Eigen::Rotation2Df(-obstacle.yaw_rad) * offset;
+  return std::abs(local.x()) <= 0.5f * obstacle.size.x() && std::abs(local.y()) <= 0.5f * obstacle.size.y();
+}
+
+} // namespace
+
 cv::Mat
 rasterizeTerrain(const World& world, double resolution_m)
 {
-  if (!(resolution_m > 0.0))
-    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::simulation::rasterizeTerrain] resolution_m = " << resolution_m
-                                                                                                     << "; expected > 0");
-  const int cols = static_cast<int>(std::ceil((world.map_max.x() - world.map_min.x()) / resolution_m));
-  const int rows = static_cast<int>(std::ceil((world.map_max.y() - world.map_min.y()) / resolution_m));
+  const cv::Size size = rasterSize(world, resolution_m, "rasterizeTerrain");
+  const int cols = size.width, rows = size.height;
   cv::Mat raster(rows, cols, CV_8UC1);
   const double y1 = world.map_min.y() + rows * resolution_m;
   for (int r = 0; r < rows; ++r) {
@@ -96,6 +122,36 @@ rasterizeTerrain(const World& world, double resolution_m)
     for (int c = 0; c < cols; ++c)
       out[c] = static_cast<std::uint8_t>(
           world.classAt(static_cast<float>(world.map_min.x() + (c + 0.5) * resolution_m), y));
+  }
+  return raster;
+}
+
+cv::Mat
+rasterizeElevation(const World& world, double resolution_m, float overhang_clearance_m)
+{
+  const cv::Size size = rasterSize(world, resolution_m, "rasterizeElevation");
+  cv::Mat raster(size, CV_32FC1, cv::Scalar(0.0f));
+  const double y1 = world.map_min.y() + size.height * resolution_m;
+  const auto centre_of = [&](int row, int col) {
+    return Eigen::Vector2f(static_cast<float>(world.map_min.x() + (col + 0.5) * resolution_m),
+                           static_cast<float>(y1 - (row + 0.5) * resolution_m));
+  };
+  // Each obstacle visits only the cells of its bounding square: a campus has hundreds of them.
+  for (const Obstacle& obstacle : world.obstacles) {
+    const float reach = obstacle.shape == Shape::cylinder ? obstacle.size.x() : 0.5f * obstacle.size.norm();
+    const int col0 = std::max(0, static_cast<int>(std::floor((obstacle.centre.x() - reach - world.map_min.x()) / resolution_m)));
+    const int col1 = std::min(size.width - 1, static_cast<int>(std::floor((obstacle.centre.x() + reach - world.map_min.x()) / resolution_m)));
+    const int row0 = std::max(0, static_cast<int>(std::floor((y1 - obstacle.centre.y() - reach) / resolution_m)));
+    const int row1 = std::min(size.height - 1, static_cast<int>(std::floor((y1 - obstacle.centre.y() + reach) / resolution_m)));
+    for (int row = row0; row <= row1; ++row)
+      for (int col = col0; col <= col1; ++col) {
+        const Eigen::Vector2f centre = centre_of(row, col);
+        const float ground = world.groundHeight(centre.x(), centre.y());
+        if (obstacle.z_min_m - ground > overhang_clearance_m || !covers(obstacle, centre))
+          continue;
+        float& height = raster.at<float>(row, col);
+        height = std::max(height, obstacle.z_max_m - ground);
+      }
   }
   return raster;
 }

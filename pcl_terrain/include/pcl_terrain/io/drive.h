@@ -11,6 +11,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -114,6 +115,25 @@ struct TerrainRaster {
   classAt(double x, double y) const;
 };
 
+/** \brief A raster of the true elevation (simulation::rasterizeElevation()): `elevation_map.png`
+ * (16-bit, millimetres above the local ground, drive_no_height = unknown) + `elevation_map.yaml`
+ * (resolution, origin), on the cells of the terrain raster (same row order).
+ * \details Drives written before it existed have none (Drive::elevation_map is then empty).
+ * \ingroup io
+ */
+struct ElevationRaster {
+  cv::Mat heights;                    ///< CV_32FC1 metres per cell, NaN = unknown
+  double resolution_m{0.05};          ///< cell side, metres
+  Eigen::Vector2d origin_m{0.0, 0.0}; ///< world (x, y) of the lower-left corner of the raster
+
+  /** \brief The true height at world (x, y), metres, or NaN outside the raster or unknown. */
+  float
+  heightAt(double x, double y) const;
+};
+
+/** \brief The 16-bit value of "unknown height" in `elevation_map.png`. \ingroup io */
+inline constexpr std::uint16_t drive_no_height = 65535;
+
 /** \brief Reads `drive.yaml` and `frames.csv` of a drive directory (no frame data).
  * \details frames.csv without the `scan_pattern` column (older drives) reads as pattern 0.
  * \throws IoError if the directory or a file is missing or unreadable
@@ -142,12 +162,27 @@ readDriveFrame(const DriveInfo& info, std::size_t index, bool load_images = true
 TerrainRaster
 readTerrainRaster(const std::string& yaml_path);
 
+/** \brief Reads an elevation raster from its YAML meta file (the 16-bit PNG is next to it).
+ * \throws IoError, InvalidInput as readTerrainRaster()
+ * \ingroup io
+ */
+ElevationRaster
+readElevationRaster(const std::string& yaml_path);
+
+/** \brief The true elevation raster of a drive directory, or std::nullopt for a drive that has none.
+ * \throws IoError, InvalidInput as readElevationRaster() for one that is corrupt
+ * \ingroup io
+ */
+std::optional<ElevationRaster>
+readDriveElevation(const std::string& directory);
+
 /** \brief A whole drive in memory.
  * \ingroup io
  */
 struct Drive {
   DriveInfo info;                 ///< header, calibration, frame records
   TerrainRaster terrain_map;      ///< the true terrain map
+  std::optional<ElevationRaster> elevation_map; ///< the true elevation; empty for older drives
   std::vector<DriveFrame> frames; ///< every frame, loaded
 };
 
@@ -159,7 +194,7 @@ struct Drive {
  * for (const auto& frame : drive.frames)
  *   use(frame.cloud, frame.labels, frame.image, frame.record.world_T_robot);
  * \endcode
- * \throws as readDriveInfo(), readDriveFrame(), readTerrainRaster()
+ * \throws as readDriveInfo(), readDriveFrame(), readTerrainRaster(), readDriveElevation()
  * \ingroup io
  */
 Drive
@@ -191,6 +226,13 @@ public:
    * \throws IoError on write failure */
   void
   writeTerrainMap(const TerrainRaster& raster);
+
+  /** \brief Writes the elevation raster as `elevation_map.png` (millimetres, heights above 65.534 m
+   * clipped) + `elevation_map.yaml`.
+   * \throws InvalidParameter for heights not CV_32FC1 or negative
+   * \throws IoError on write failure */
+  void
+  writeElevationMap(const ElevationRaster& raster);
 
   /** \brief Writes one frame's files; frames must come in order 0, 1, 2, …
    * \details frame.record.index and stamp are used; file names are assigned

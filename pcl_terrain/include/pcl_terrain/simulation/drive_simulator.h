@@ -117,6 +117,22 @@ private:
 cv::Mat
 rasterizeTerrain(const World& world, double resolution_m);
 
+/** \brief The true elevation of the world on the raster of rasterizeTerrain(): CV_32FC1, the height
+ * of the highest obstacle top over each cell's centre above the ground there, metres; 0 where no
+ * obstacle stands (the ground itself, kerbs and ramps included, is height 0).
+ * \details This is what the elevation layer of a map (§6.4) estimates: h above the local ground
+ * plane, an obstacle where h > τ. Only solids that reach down to the ground count: one whose
+ * bottom is more than `overhang_clearance_m` above the ground (a roof, a tree crown) is an
+ * overhang the robot passes under, and the FX6, pitched down, does not see it either.
+ * \param[in] resolution_m cell side, metres
+ * \param[in] overhang_clearance_m bottoms higher than this above the ground do not count, metres (1 m:
+ * bench seats count, the campus roof at 2.4 m and the crowns do not)
+ * \throws InvalidParameter for resolution_m ≤ 0
+ * \ingroup simulation
+ */
+cv::Mat
+rasterizeElevation(const World& world, double resolution_m, float overhang_clearance_m = 1.0f);
+
 /** \brief A seed for stream `stream` of frame `index` (a fixed integer mix of the three).
  * \ingroup simulation */
 std::uint32_t
