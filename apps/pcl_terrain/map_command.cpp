@@ -1,25 +1,22 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
-// `pcl_terrain map`: a drive → the spatio-temporal terrain + elevation map of §6.3–6.4.
+// `pcl_terrain map`: drives or SemanticKITTI-style sequences → the spatio-temporal terrain +
+// elevation map of §6.3–6.4, scored against the truth the inputs carry.
 
 #include "command.h"
+#include "input_files.h"
 
-#include <pcl_terrain/common/confusion_matrix.h>
 #include <pcl_terrain/common/error.h>
-#include <pcl_terrain/common/terrain_classes.h>
 #include <pcl_terrain/io/atomic_file.h>
 #include <pcl_terrain/io/classifier_io.h>
-#include <pcl_terrain/io/drive.h>
 #include <pcl_terrain/io/map_io.h>
+#include <pcl_terrain/io/mapping_run.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
-#include <pcl_terrain/pipeline/spatio_temporal_pipeline.h>
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -36,103 +33,130 @@ struct MapOptions {
   std::string camera_model_file;
   bool spatial{false};
   bool true_poses{false};
+  bool compare{false};
+  std::size_t png_every{0};
+  std::string labels;
   std::string config_file;
   std::string output_dir;
   std::string report_file;
 };
 
-/** The frames of a drive in order, with the sensor pose to map them at: odometry (the map is
- * then in the odometry frame, §6.3) or the true pose. The one place frames are read, so that a
- * FrameSource can replace it. */
-void
-forEachDriveFrame(const io::DriveInfo& info, bool load_images, bool true_poses,
-                  const std::function<void(const io::DriveFrame&, const Eigen::Isometry3d&)>& use)
+/** A rate for JSON: null where nothing was scored. */
+nlohmann::json
+rate(double value)
 {
-  for (std::size_t i = 0; i < info.frames.size(); ++i) {
-    const io::DriveFrame frame = io::readDriveFrame(info, i, load_images);
-    const Eigen::Vector3d& odometry = frame.record.odometry;
-    Eigen::Isometry3d odom_T_robot = Eigen::Isometry3d::Identity();
-    odom_T_robot.translation() = Eigen::Vector3d(odometry.x(), odometry.y(), 0.0);
-    odom_T_robot.linear() = Eigen::AngleAxisd(odometry.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    use(frame, true_poses ? frame.world_T_lidar : odom_T_robot * info.calibration.robot_T_lidar);
-  }
+  return std::isnan(value) ? nlohmann::json() : nlohmann::json(value);
 }
 
-/** Mean per-class true-positive rate (§4.6) of the map's cells against the drive's true terrain
- * raster, by the class under each cell's centre; NaN where nothing is scored. */
 nlohmann::json
-mapRate(const TerrainMap& map, const io::Drive& truth_source)
+scoreJson(const io::MapScore& score)
 {
-  const auto& names = map.parameters().class_names;
-  ConfusionMatrix confusion(map.classCount());
-  int scored = 0;
-  for (auto it = map.begin(); it != map.end(); ++it) {
-    const int label = map.mostProbableClass(it.linearIndex());
-    const TerrainMap::Position centre = map.position(*it);
-    const int truth = truth_source.terrain_map.classAt(centre.x(), centre.y());
-    if (label == no_class || truth == no_class)
-      continue;
-    const auto model_class = std::find(names.begin(), names.end(), truth_source.terrain_map.class_names[static_cast<std::size_t>(truth)]);
-    if (model_class == names.end())
-      continue; // a class the model does not know (e.g. obstacle) is not scored
-    confusion.add(static_cast<int>(model_class - names.begin()), label);
-    ++scored;
+  nlohmann::json json{{"truth", score.truth.empty() ? nlohmann::json() : nlohmann::json(score.truth)},
+                      {"classification_rate", rate(score.terrain.classificationRate())},
+                      {"scored_cells", static_cast<long long>(score.terrain.counts().sum())}};
+  if (score.elevation) {
+    const ElevationScore& e = *score.elevation;
+    json.update({{"elevation_rmse_m", rate(e.rmse_m)},
+                 {"obstacle_precision", rate(e.obstacle_precision)},
+                 {"obstacle_recall", rate(e.obstacle_recall)},
+                 {"elevation_cells", e.height_cells},
+                 {"true_obstacle_cells", e.true_obstacles},
+                 {"mapped_obstacle_cells", e.mapped_obstacles}});
   }
-  const double rate = confusion.classificationRate();
-  return {{"classification_rate", std::isnan(rate) ? nlohmann::json() : nlohmann::json(rate)}, {"scored_cells", scored}};
+  return json;
+}
+
+nlohmann::json
+methodsJson(const MethodConfusions& methods)
+{
+  return {{"cellwise", rate(methods.cellwise.classificationRate())},
+          {"spatial", rate(methods.spatial.classificationRate())},
+          {"temporal", rate(methods.temporal.classificationRate())},
+          {"spatio_temporal", rate(methods.spatio_temporal.classificationRate())},
+          {"scored_frames", methods.frames},
+          {"scored_cells", static_cast<long long>(methods.cellwise.counts().sum())}};
+}
+
+void
+printProgress(const io::MappingProgress& progress, const TerrainMap* map)
+{
+  std::cout << "frame " << progress.index + 1 << "/" << progress.frames << ": ";
+  if (progress.result == nullptr)
+    std::cout << "skipped: " << progress.error << "\n";
+  else
+    std::cout << progress.result->observation.cells.size() << " map cells updated in " << std::fixed << std::setprecision(3)
+              << progress.result->times.total() << " ms" << (progress.labelled ? ", scored" : "") << "; map "
+              << map->size().x() << " x " << map->size().y() << " cells\n"
+              << std::defaultfloat;
 }
 
 void
 runMap(const MapOptions& options)
 {
-  if (options.inputs.size() != 1 || !fs::is_regular_file(fs::path(options.inputs[0]) / "drive.yaml"))
-    PCL_TERRAIN_THROW(InvalidInput, "map: expected one drive directory (with drive.yaml); got " << options.inputs.size()
-                                        << " input(s), first '" << options.inputs[0]
-                                        << "' (SemanticKITTI sequences are not read yet)");
   const TerrainClassifier classifier =
       io::readTerrainClassifier({options.model_file, options.camera_model_file, options.spatial});
+  if (options.compare && !classifier.hasSpatialModel())
+    PCL_TERRAIN_THROW(InvalidParameter, "map --compare: the four methods of Tab. 6.1 need the CRF; expected --spatial "
+                                        "with a model trained with --spatial");
   const PipelineConfig config = options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
-  SpatioTemporalPipeline pipeline(config, classifier);
-  const io::DriveInfo info = io::readDriveInfo(options.inputs[0]);
-  const std::size_t frames = info.frames.size();
-  double total_ms = 0.0;
-  std::size_t failed = 0;
-  forEachDriveFrame(info, classifier.usesImage(), options.true_poses, [&](const io::DriveFrame& frame, const Eigen::Isometry3d& map_T_sensor) {
-    try {
-      const auto result = pipeline.process(frame.cloud, map_T_sensor, frame.record.stamp_s, frame.image, info.calibration.camera);
-      total_ms += result.times.total();
-      std::cout << "frame " << frame.record.index + 1 << "/" << frames << ": " << result.observation.cells.size()
-                << " map cells updated in " << std::fixed << std::setprecision(3) << result.times.total() << " ms; map "
-                << pipeline.map().size().x() << " x " << pipeline.map().size().y() << " cells\n";
-    }
-    catch (const InvalidInput& error) {
-      // A bad frame is reported and skipped; the map built so far survives it.
-      ++failed;
-      std::cout << "frame " << frame.record.index + 1 << "/" << frames << ": skipped: " << error.message() << "\n";
-    }
-  });
-  if (!pipeline.hasMap())
-    PCL_TERRAIN_THROW(InvalidInput, options.inputs[0] << ": no frame could be mapped");
-  TerrainMap& map = pipeline.map();
-  map.shrinkToFit();
+  io::FrameSourceOptions read;
+  read.read.label_map = options.labels;
+  read.load_images = classifier.usesImage();
+  const FrameSource source = io::openFrameSource(options.inputs, read);
+  const bool all_drives = std::all_of(options.inputs.begin(), options.inputs.end(), io::isDriveDirectory);
+  MappingSession session(config, classifier, {options.compare, !all_drives});
+
+  createOutputDirectory(options.output_dir);
+  io::MappingRunOptions run;
+  run.poses = options.true_poses ? io::MapPoses::true_pose : io::MapPoses::odometry;
+  run.png_every = options.png_every;
+  run.png_directory = (fs::path(options.output_dir) / "growth").string();
+  if (run.png_every > 0)
+    createOutputDirectory(run.png_directory);
+  run.progress = [&](const io::MappingProgress& progress) {
+    printProgress(progress, session.hasMap() ? &session.map() : nullptr);
+  };
+  const io::MappingRunSummary summary = io::mapFrames(source, session, run);
+  if (!session.hasMap())
+    PCL_TERRAIN_THROW(InvalidInput, options.inputs.front() << ": no frame could be mapped");
+
   io::MapSaveOptions save;
   save.obstacle_height = config.elevation.obstacle_height;
   save.config_yaml = io::pipelineConfigToYaml(config);
+  TerrainMap& map = session.map();
+  map.shrinkToFit();
   io::saveTerrainMap(map, options.output_dir, save);
-
+  const PointLabelTruth* point_truth = all_drives ? nullptr : &session.pointTruth();
+  const auto perFrame = [&](double total_ms) { return summary.mapped > 0 ? total_ms / static_cast<double>(summary.mapped) : 0.0; };
   nlohmann::json report{{"command", "map"},
-                        {"input", options.inputs[0]},
+                        {"inputs", options.inputs},
                         {"model", options.model_file},
                         {"spatial", options.spatial},
                         {"poses", options.true_poses ? "true" : "odometry"},
-                        {"frames", frames},
-                        {"failed", failed},
-                        {"mean_frame_ms", frames > failed ? total_ms / static_cast<double>(frames - failed) : 0.0},
+                        {"projection", config.map.centre_point ? "centre_point" : "clipped_area"},
+                        {"frames", summary.frames},
+                        {"failed", summary.failures.size()},
+                        {"failures", summary.failures},
+                        {"labelled_frames", summary.labelled},
+                        {"mean_frame_ms", perFrame(summary.total_ms)},
+                        {"mean_map_ms", perFrame(summary.map_ms)},
+                        {"mean_elevation_ms", perFrame(summary.elevation_ms)},
                         {"map", {{"directory", options.output_dir}, {"size", {map.size().x(), map.size().y()}}}}};
-  report.update(mapRate(map, io::readDrive(options.inputs[0], false)));
+  report.update(scoreJson(io::scoreMap(map, options.inputs, point_truth, save.obstacle_height)));
+  if (options.compare) {
+    report["methods"] = methodsJson(session.methodConfusions());
+    // The temporal map beside it: the same drive mapped without Eq. 6.7 (Fig. 6.6d, left).
+    TerrainMap& temporal = session.temporalMap();
+    temporal.shrinkToFit();
+    const std::string temporal_dir = (fs::path(options.output_dir) / "temporal").string();
+    io::saveTerrainMap(temporal, temporal_dir, save);
+    report["temporal_map"] = {{"directory", temporal_dir},
+                              {"classification_rate", rate(io::scoreMap(temporal, options.inputs, point_truth, save.obstacle_height)
+                                                               .terrain.classificationRate())}};
+  }
   const std::string report_path = options.report_file.empty() ? (fs::path(options.output_dir) / "report.json").string() : options.report_file;
   io::writeTextAtomically(report_path, report.dump(2) + "\n");
-  std::cout << "Mapped " << frames - failed << " of " << frames << " frames into " << options.output_dir << "/ ("
+  std::cout << "Mapped " << summary.mapped << " of " << summary.frames << " frames into " << options.output_dir << "/ ("
             << map.size().x() << " x " << map.size().y() << " cells); report: " << report_path << "\n";
 }
 
@@ -140,8 +164,10 @@ void
 setupMap(CLI::App& app)
 {
   auto options = std::make_shared<MapOptions>();
-  CLI::App* map = app.add_subcommand("map", "A drive → terrain + elevation map (spatio-temporal classification, §6.3–6.4)");
-  map->add_option("inputs", options->inputs, "A drive directory")->required()->check(CLI::ExistingPath);
+  CLI::App* map = app.add_subcommand("map", "Drives or sequences → terrain + elevation map (spatio-temporal classification, §6.3–6.4)");
+  map->add_option("inputs", options->inputs, "Drive directories or SemanticKITTI-style sequence folders, mapped in order into one map")
+      ->required()
+      ->check(CLI::ExistingPath);
   map->add_option("-m,--model", options->model_file, "Model of `pcl_terrain train -f lidar` (with --spatial for the CRF)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -149,15 +175,26 @@ setupMap(CLI::App& app)
       ->check(CLI::ExistingFile);
   map->add_flag("--spatial", options->spatial, "CRF and Eq. 6.7 before the map update (spatio-temporal; else temporal)");
   map->add_flag("--true-poses", options->true_poses, "Map at the simulator's true poses instead of odometry");
+  map->add_flag("--compare", options->compare,
+                "Score cell-wise, spatial, temporal and spatio-temporal classification per labelled frame (Tab. 6.1; needs --spatial)");
+  map->add_option("--png-every", options->png_every, "Write OUTPUT/growth/map_NNNNNN.png after every N-th frame (0: never)")
+      ->check(CLI::NonNegativeNumber);
+  map->add_option("--labels", options->labels, "Label map of a sequence's .label files (default semantickitti)");
   map->add_option("-c,--config", options->config_file, "Pipeline parameters (YAML; map: and elevation: sections)");
   map->add_option("-o,--output", options->output_dir, "Map directory (created if missing)")->required();
   map->add_option("--report", options->report_file, "JSON summary (default: OUTPUT/report.json)");
   map->footer(R"(Writes the map directory of docs/formats.md ("Map directory") and a report with the
-classification rate of the final map against the drive's true terrain raster (the class under
-each observed map cell's centre; with odometry poses the drift counts against the map).
+classification rate of the final map against the inputs' truth: for drives, the first drive's true
+terrain raster (the class under each map cell's centre; with odometry poses the drift counts
+against the map) and, where the drive has one, elevation_rmse_m and obstacle precision/recall
+against its true elevation raster; for sequences, their labelled points registered by their poses
+(the majority class per map cell). Frames without labels are mapped but not scored. --compare adds
+`methods` (the four rates of Tab. 6.1 on the same grid cells) and OUTPUT/temporal/, the map fused
+without Eq. 6.7.
 
-Example:
-  pcl_terrain map out/drive -m campus_crf.forest --spatial -c samples/config/fx6_dataset2.yaml -o out/map)");
+Examples:
+  pcl_terrain map out/drive -m campus_crf.forest --spatial --compare -c samples/config/fx6_dataset2.yaml -o out/map
+  pcl_terrain map kitti/00 -m kitti.forest -c samples/config/semantickitti.yaml --png-every 1 -o out/kitti_map)");
   map->callback([options] { runMap(*options); });
 }
 

@@ -2,4 +2,4 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # pcl_io: the tests write binary_compressed PCDs with stock PCL and use its loader as an oracle.
 pcl_terrain_add_test(test_io SOURCES test_label_map.cpp test_cloud_reader.cpp test_frame_source.cpp test_grid_output.cpp
-                     test_map_io.cpp LIBS pcl_io opencv_core opencv_imgcodecs yaml-cpp)
+                     test_map_io.cpp test_mapping_run.cpp LIBS pcl_io opencv_core opencv_imgcodecs yaml-cpp)

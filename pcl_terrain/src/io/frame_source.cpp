@@ -148,6 +148,7 @@ openDrive(const std::string& directory, const FrameSourceOptions& options)
                          frame.camera = camera;
                          frame.world_T_lidar = loaded.world_T_lidar;
                          frame.odometry = loaded.record.odometry;
+                         frame.robot_T_lidar = info->calibration.robot_T_lidar;
                          frame.stamp_s = loaded.record.stamp_s;
                          return frame;
                        }});

@@ -181,6 +181,32 @@ readGeoTiff(const std::string& path, const TerrainMap& map, int bands, Store sto
   }
 }
 
+/** The image row and column of a cell (rows north-up). */
+cv::Point
+imageCell(const TerrainMap& map, int cell)
+{
+  const std::size_t at = rasterIndex(map, cell);
+  const auto width = static_cast<std::size_t>(map.size().x());
+  return {static_cast<int>(at % width), static_cast<int>(at / width)};
+}
+
+/** The colour of a class, BGR. */
+cv::Vec3b
+classBgr(const TerrainMap& map, int label)
+{
+  const Rgb rgb = classColour(map.parameters().class_names[static_cast<std::size_t>(label)], label);
+  return {rgb[2], rgb[1], rgb[0]};
+}
+
+void
+writeImage(const fs::path& path, const cv::Mat& image)
+{
+  writeAtomically(path.string(), [&](const std::string& temporary) {
+    if (!cv::imwrite(temporary, image))
+      PCL_TERRAIN_THROW(IoError, path.string() << ": cannot write the image");
+  });
+}
+
 void
 writeImages(const TerrainMap& map, const fs::path& directory, const MapSaveOptions& options)
 {
@@ -193,12 +219,11 @@ writeImages(const TerrainMap& map, const fs::path& directory, const MapSaveOptio
     if (std::isfinite(map.heights()[cell]))
       highest = std::max(highest, map.heights()[cell]);
   for (int cell = 0; cell < map.cellCount(); ++cell) {
-    const std::size_t at = rasterIndex(map, cell);
-    const int row = static_cast<int>(at / static_cast<std::size_t>(width)), col = static_cast<int>(at % static_cast<std::size_t>(width));
+    const cv::Point at = imageCell(map, cell);
+    const int row = at.y, col = at.x;
     const int label = map.mostProbableClass(cell);
     if (label != no_class) {
-      const Rgb rgb = classColour(map.parameters().class_names[static_cast<std::size_t>(label)], label);
-      classes.at<cv::Vec3b>(row, col) = cv::Vec3b(rgb[2], rgb[1], rgb[0]);
+      classes.at<cv::Vec3b>(row, col) = classBgr(map, label);
       obstacles.at<std::uint8_t>(row, col) = free_value;
     }
     const float h = map.heights()[cell];
@@ -210,12 +235,6 @@ writeImages(const TerrainMap& map, const fs::path& directory, const MapSaveOptio
       obstacles.at<std::uint8_t>(row, col) = h > options.obstacle_height ? occupied_value : free_value;
     }
   }
-  auto writeImage = [](const fs::path& path, const cv::Mat& image) {
-    writeAtomically(path.string(), [&](const std::string& temporary) {
-      if (!cv::imwrite(temporary, image))
-        PCL_TERRAIN_THROW(IoError, path.string() << ": cannot write the image");
-    });
-  };
   writeImage(directory / classes_image, classes);
   writeImage(directory / elevation_image, elevation);
   writeImage(directory / obstacles_image, obstacles);
@@ -285,6 +304,25 @@ saveTerrainMap(const TerrainMap& map, const std::string& directory, const MapSav
     out << YAML::Key << "config" << YAML::Value << YAML::Literal << options.config_yaml;
   out << YAML::EndMap;
   writeTextAtomically((dir / map_yaml).string(), std::string(out.c_str()) + "\n");
+}
+
+void
+writeMapImage(const TerrainMap& map, const std::string& path, float obstacle_height, int pixels_per_cell)
+{
+  if (pixels_per_cell < 1 || pixels_per_cell > 16)
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::io::writeMapImage] pixels_per_cell = " << pixels_per_cell
+                                                                                             << "; expected 1 to 16");
+  cv::Mat image(map.size().y(), map.size().x(), CV_8UC3, cv::Scalar(0, 0, 0));
+  for (int cell = 0; cell < map.cellCount(); ++cell) {
+    const int label = map.mostProbableClass(cell);
+    if (map.heights()[cell] > obstacle_height)
+      image.at<cv::Vec3b>(imageCell(map, cell)) = cv::Vec3b(0, 0, 255);
+    else if (label != no_class)
+      image.at<cv::Vec3b>(imageCell(map, cell)) = classBgr(map, label);
+  }
+  if (pixels_per_cell > 1)
+    cv::resize(image, image, cv::Size(), pixels_per_cell, pixels_per_cell, cv::INTER_NEAREST);
+  writeImage(path, image);
 }
 
 TerrainMap

@@ -80,9 +80,7 @@ SpatioTemporalPipeline::process(const pcl::PointCloud<pcl::PointXYZI>::ConstPtr&
     map_.emplace(map_parameters_, map_T_sensor.translation().head<2>());
   const TerrainGrid& grid = result.lidar.grid;
   result.map_T_ground = map_T_sensor * grid.groundFromSensor().inverse().cast<double>();
-  std::vector<bool> classified(static_cast<std::size_t>(grid.size()));
-  for (std::size_t c = 0; c < classified.size(); ++c)
-    classified[c] = classification.cellwise[c] != no_class;
+  const std::vector<bool> classified = mappedCells(classification);
   const ProbabilityMatrix& entered =
       classifier_.hasSpatialModel() ? classification.spatial_probabilities : classification.probabilities.values;
   result.times.map_ms = timed([&] {
@@ -115,6 +113,21 @@ SpatioTemporalPipeline::reset()
 {
   lidar_.reset();
   map_.reset();
+}
+
+void
+SpatioTemporalPipeline::resetGroundPlane()
+{
+  lidar_.reset();
+}
+
+std::vector<bool>
+mappedCells(const TerrainClassification& classification)
+{
+  std::vector<bool> mapped(classification.cellwise.size());
+  for (std::size_t c = 0; c < mapped.size(); ++c)
+    mapped[c] = classification.cellwise[c] != no_class;
+  return mapped;
 }
 
 Eigen::Matrix3Xf

@@ -41,6 +41,7 @@ struct SourceFrame {
   std::shared_ptr<const CameraModel> camera;  ///< intrinsics and camera_T_lidar; null without camera
   std::optional<Eigen::Isometry3d> world_T_lidar; ///< true pose of the LiDAR in the world
   std::optional<Eigen::Vector3d> odometry;    ///< (x, y, yaw) of the robot in the odometry frame (m, m, rad)
+  std::optional<Eigen::Isometry3d> robot_T_lidar; ///< the LiDAR's mounting on the robot (with odometry)
   std::optional<double> stamp_s;              ///< time since the start of the run, seconds
 };
 

@@ -37,6 +37,18 @@ struct MapSaveOptions {
 void
 saveTerrainMap(const TerrainMap& map, const std::string& directory, const MapSaveOptions& options = MapSaveOptions());
 
+/** \brief Writes the terrain and elevation map as one colour PNG, as Fig. 6.6c draws it: each
+ * cell in its most probable class's colour, obstacle cells (h > τ) red, black without data; north up.
+ * \details For maps growing during a run and for figures; written atomically.
+ * \param[in] obstacle_height τ, metres
+ * \param[in] pixels_per_cell side of a cell in pixels, 1 to 16
+ * \throws InvalidParameter for pixels_per_cell outside 1 to 16
+ * \throws IoError if the file cannot be written
+ * \ingroup io
+ */
+void
+writeMapImage(const TerrainMap& map, const std::string& path, float obstacle_height, int pixels_per_cell = 1);
+
 /** \brief Loads a map saved by saveTerrainMap(), exactly.
  * \param[in] directory the map directory
  * \param[in] expected_classes when not empty, the classes the map must have, in order (the

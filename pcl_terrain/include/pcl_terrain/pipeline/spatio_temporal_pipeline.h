@@ -95,6 +95,10 @@ public:
   /** \brief Forgets the map and the ground plane (a new drive). */
   void
   reset();
+  /** \brief Forgets the ground plane but keeps the map: the next frame starts another drive
+   * through the same map. */
+  void
+  resetGroundPlane();
 
   /** \brief The classifier. */
   const TerrainClassifier&
@@ -107,6 +111,18 @@ public:
   elevation() const
   {
     return elevation_;
+  }
+  /** \brief How it enters grid cells into the map (map.centre_point). */
+  const CellProjector&
+  projector() const
+  {
+    return projector_;
+  }
+  /** \brief Its temporal update (map.min_probability). */
+  const TemporalFusion&
+  fusion() const
+  {
+    return fusion_;
   }
   /** \brief The parameters of the map it builds. */
   const TerrainMapParameters&
@@ -131,5 +147,12 @@ private:
  */
 Eigen::Matrix3Xf
 gridPointsInMap(const LidarGridFrame& frame, const Eigen::Isometry3d& map_T_sensor);
+
+/** \brief The grid cells that enter the map: those with a cell-wise label (classified, not
+ * obstacles), per cell of the grid.
+ * \ingroup pipeline
+ */
+std::vector<bool>
+mappedCells(const TerrainClassification& classification);
 
 } // namespace pcl_terrain

@@ -1,0 +1,231 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+// The library frame loop of `pcl_terrain map` (io::mapFrames) on a SemanticKITTI-style sequence
+// written in the test from the bundled drive's frames, and the map scores against its truth.
+#include <error_message.h>
+
+#include <pcl_terrain/common/terrain_classes.h>
+#include <pcl_terrain/io/mapping_run.h>
+
+#include "campus_drive.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using pcl_terrain::MappingSession;
+using pcl_terrain::TerrainClassifier;
+using pcl_terrain_test::CampusDrive;
+using pcl_terrain_test::errorMessage;
+constexpr auto npos = std::string::npos;
+
+class MappingRun : public ::testing::Test {
+protected:
+  void
+  SetUp() override
+  {
+    root_ = fs::temp_directory_path() / ("pcl_terrain_mapping_run_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void
+  TearDown() override
+  {
+    fs::remove_all(root_);
+  }
+
+  /** The drive's first `scans` frames as a KITTI-style sequence: finite points in .bin files,
+   * labels (the drive's ids) for the first `labelled` scans, the true LiDAR poses in poses.txt
+   * (no calib.txt: the poses are the LiDAR's) and the stamps in times.txt. */
+  fs::path
+  writeSequence(std::size_t scans, std::size_t labelled) const
+  {
+    const auto& drive = CampusDrive::get().drive;
+    const fs::path sequence = root_ / "sequence";
+    fs::create_directories(sequence / "velodyne");
+    fs::create_directories(sequence / "labels");
+    std::ofstream poses(sequence / "poses.txt");
+    std::ofstream times(sequence / "times.txt");
+    for (std::size_t f = 0; f < scans; ++f) {
+      const auto& frame = drive.frames[f];
+      char name[16];
+      std::snprintf(name, sizeof(name), "%06zu", f);
+      std::ofstream bin(sequence / "velodyne" / (std::string(name) + ".bin"), std::ios::binary);
+      std::ofstream label_file;
+      if (f < labelled)
+        label_file.open(sequence / "labels" / (std::string(name) + ".label"), std::ios::binary);
+      for (std::size_t i = 0; i < frame.cloud->size(); ++i) {
+        const auto& p = (*frame.cloud)[i];
+        if (!std::isfinite(p.x))
+          continue;
+        const float record[4] = {p.x, p.y, p.z, p.intensity};
+        bin.write(reinterpret_cast<const char*>(record), sizeof(record));
+        const std::uint32_t id = frame.labels[i] == pcl_terrain::no_class ? 255u : static_cast<std::uint32_t>(frame.labels[i]);
+        if (label_file)
+          label_file.write(reinterpret_cast<const char*>(&id), sizeof(id));
+      }
+      const Eigen::Matrix4d pose = frame.world_T_lidar.matrix();
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c)
+          poses << pose(r, c) << (r == 2 && c == 3 ? "\n" : " ");
+      times << frame.record.stamp_s << "\n";
+    }
+    poses.close();
+    return sequence;
+  }
+
+  pcl_terrain::FrameSource
+  open(const fs::path& sequence) const
+  {
+    pcl_terrain::io::FrameSourceOptions options;
+    options.read.label_map = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/drives/campus_default/label_map.yaml";
+    return pcl_terrain::io::openFrameSource({sequence.string()}, options);
+  }
+
+  static TerrainClassifier
+  spatialClassifier()
+  {
+    const CampusDrive& campus = CampusDrive::get();
+    TerrainClassifier classifier(campus.lidar_forest);
+    classifier.setSpatialModel(campus.spatial);
+    return classifier;
+  }
+
+  fs::path root_;
+};
+
+TEST_F(MappingRun, SequenceFramesWithoutLabelsAreMappedButNotScoredAndTheLoopEqualsTheSessionByHand)
+{
+  const fs::path sequence = writeSequence(6, 2);
+  const CampusDrive& campus = CampusDrive::get();
+  MappingSession session(campus.config, spatialClassifier(), {true, true});
+  pcl_terrain::io::MappingRunOptions options;
+  options.poses = pcl_terrain::io::MapPoses::true_pose;
+  options.png_every = 4;
+  options.png_directory = root_.string();
+  std::size_t reported = 0;
+  options.progress = [&](const pcl_terrain::io::MappingProgress& progress) {
+    EXPECT_EQ(progress.index, reported++);
+    EXPECT_EQ(progress.labelled, progress.index < 2);
+    EXPECT_NE(progress.result, nullptr) << progress.error;
+  };
+  const auto summary = pcl_terrain::io::mapFrames(open(sequence), session, options);
+  EXPECT_EQ(reported, 6u);
+  EXPECT_EQ(summary.frames, 6u);
+  EXPECT_EQ(summary.mapped, 6u);
+  EXPECT_EQ(summary.labelled, 2u);
+  EXPECT_TRUE(summary.failures.empty());
+  // After frames 4 and 6 (the last).
+  EXPECT_EQ(summary.pngs, 2u);
+  EXPECT_TRUE(fs::is_regular_file(root_ / "map_000004.png"));
+  EXPECT_TRUE(fs::is_regular_file(root_ / "map_000006.png"));
+  EXPECT_EQ(session.methodConfusions().frames, 2);
+
+  // The same frames through the session by hand, from the drive itself: the same map and scores.
+  MappingSession by_hand(campus.config, spatialClassifier(), {true, true});
+  const auto classes = by_hand.pipeline().mapParameters().class_names;
+  for (std::size_t f = 0; f < 6; ++f) {
+    const auto& frame = campus.drive.frames[f];
+    pcl::PointCloud<pcl::PointXYZI>::Ptr finite(new pcl::PointCloud<pcl::PointXYZI>);
+    std::vector<int> labels;
+    for (std::size_t i = 0; i < frame.cloud->size(); ++i)
+      if (std::isfinite((*frame.cloud)[i].x)) {
+        finite->push_back((*frame.cloud)[i]);
+        const int label = frame.labels[i];
+        const auto name = label == pcl_terrain::no_class ? std::string() : campus.drive.info.class_names[static_cast<std::size_t>(label)];
+        const auto found = std::find(classes.begin(), classes.end(), name);
+        labels.push_back(found == classes.end() ? pcl_terrain::no_class : static_cast<int>(found - classes.begin()));
+      }
+    by_hand.process(finite, frame.world_T_lidar, frame.record.stamp_s, f < 2 ? labels : std::vector<int>());
+  }
+  EXPECT_EQ(session.methodConfusions().cellwise.counts(), by_hand.methodConfusions().cellwise.counts());
+  EXPECT_EQ(session.methodConfusions().spatio_temporal.counts(), by_hand.methodConfusions().spatio_temporal.counts());
+  EXPECT_GT(session.methodConfusions().cellwise.counts().sum(), 40.0); // about 30 classified cells per FX6 frame
+  EXPECT_EQ(session.pointTruth().cellCount(), by_hand.pointTruth().cellCount());
+  EXPECT_TRUE((session.map().size() == by_hand.map().size()).all());
+
+  // The map against the labelled points (no drive among the inputs).
+  const auto score = pcl_terrain::io::scoreMap(session.map(), {sequence.string()}, &session.pointTruth(), 0.15f);
+  EXPECT_EQ(score.truth, "labelled points");
+  EXPECT_GT(score.terrain.counts().sum(), 40.0);
+  EXPECT_FALSE(score.elevation.has_value());
+  // The spatial and spatio-temporal labels are those of a CRF run: the four methods were all scored on the same cells.
+  const auto& methods = session.methodConfusions();
+  EXPECT_EQ(methods.spatial.counts().sum(), methods.cellwise.counts().sum());
+  EXPECT_EQ(methods.temporal.counts().sum(), methods.cellwise.counts().sum());
+  EXPECT_EQ(methods.spatio_temporal.counts().sum(), methods.cellwise.counts().sum());
+}
+
+TEST_F(MappingRun, AFrameThatCannotBeReadIsReportedAndTheOthersAreMapped)
+{
+  const fs::path sequence = writeSequence(3, 0);
+  const pcl_terrain::FrameSource source = open(sequence);
+  fs::resize_file(sequence / "velodyne" / "000001.bin", 10); // not a whole record
+  MappingSession session(CampusDrive::get().config, TerrainClassifier(CampusDrive::get().lidar_forest), {});
+  pcl_terrain::io::MappingRunOptions options;
+  options.poses = pcl_terrain::io::MapPoses::true_pose;
+  const auto summary = pcl_terrain::io::mapFrames(source, session, options);
+  EXPECT_EQ(summary.mapped, 2u);
+  ASSERT_EQ(summary.failures.size(), 1u);
+  EXPECT_NE(summary.failures[0].find("000001.bin"), npos) << summary.failures[0];
+  EXPECT_TRUE(session.hasMap());
+}
+
+TEST_F(MappingRun, BadInputsThrowOrFailWithClearMessages)
+{
+  pcl_terrain::SourceFrame bare;
+  bare.name = "scan.pcd";
+  EXPECT_NE(errorMessage<pcl_terrain::InvalidInput>([&] {
+              pcl_terrain::io::mapPoseOf(bare, pcl_terrain::io::MapPoses::odometry);
+            }).find("scan.pcd: no odometry or true pose; expected a drive frame or a sequence with poses.txt"),
+            npos);
+  EXPECT_NE(errorMessage<pcl_terrain::InvalidParameter>([&] {
+              MappingSession(CampusDrive::get().config, TerrainClassifier(CampusDrive::get().lidar_forest), {true, false});
+            }).find("compare_methods needs a classifier with a spatial model"),
+            npos);
+  MappingSession session(CampusDrive::get().config, TerrainClassifier(CampusDrive::get().lidar_forest), {});
+  const auto& frame = CampusDrive::get().drive.frames[0];
+  EXPECT_NE(errorMessage<pcl_terrain::InvalidInput>([&] {
+              session.process(frame.cloud, frame.world_T_lidar, 0.0, {0, 1});
+            }).find("2 labels for 1711 points; expected one per point or none"),
+            npos);
+  EXPECT_NE(errorMessage<pcl_terrain::InvalidInput>([&] { session.methodConfusions(); }).find("only with compare_methods"), npos);
+  EXPECT_NE(errorMessage<pcl_terrain::InvalidInput>([&] { session.pointTruth(); }).find("expected collect_point_truth"), npos);
+}
+
+TEST(MappingScore, DrivesAreScoredOnTheirTrueRasters)
+{
+  const CampusDrive& campus = CampusDrive::get();
+  MappingSession session(campus.config, TerrainClassifier(campus.lidar_forest), {});
+  const std::string drive = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/drives/campus_default";
+  pcl_terrain::io::MappingRunOptions options;
+  options.poses = pcl_terrain::io::MapPoses::true_pose;
+  const auto summary = pcl_terrain::io::mapFrames(pcl_terrain::io::openFrameSource({drive}), session, options);
+  EXPECT_EQ(summary.mapped, campus.drive.frames.size());
+  EXPECT_EQ(summary.labelled, campus.drive.frames.size());
+  const auto score = pcl_terrain::io::scoreMap(session.map(), {drive}, nullptr, 0.15f);
+  EXPECT_EQ(score.truth, "terrain raster of " + drive);
+  // The same count as scoreTerrainMap() with the raster by hand (classes by name).
+  const auto& names = session.map().parameters().class_names;
+  const auto by_hand = pcl_terrain::scoreTerrainMap(session.map(), [&](const pcl_terrain::TerrainMap::Position& centre) {
+    const int truth = campus.drive.terrain_map.classAt(centre.x(), centre.y());
+    if (truth == pcl_terrain::no_class)
+      return pcl_terrain::no_class;
+    const auto found = std::find(names.begin(), names.end(), campus.drive.info.class_names[static_cast<std::size_t>(truth)]);
+    return found == names.end() ? pcl_terrain::no_class : static_cast<int>(found - names.begin());
+  });
+  EXPECT_EQ(score.terrain.counts(), by_hand.counts());
+  EXPECT_GT(score.terrain.classificationRate(), 0.6);
+}
+
+} // namespace
