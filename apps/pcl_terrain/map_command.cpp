@@ -126,6 +126,7 @@ runMap(const MapOptions& options)
   TerrainMap& map = session.map();
   map.shrinkToFit();
   io::saveTerrainMap(map, options.output_dir, save);
+  io::writeMapImage(map, (fs::path(options.output_dir) / "map.png").string(), save.obstacle_height, 2);
   const PointLabelTruth* point_truth = all_drives ? nullptr : &session.pointTruth();
   const auto perFrame = [&](double total_ms) { return summary.mapped > 0 ? total_ms / static_cast<double>(summary.mapped) : 0.0; };
   nlohmann::json report{{"command", "map"},
@@ -150,6 +151,7 @@ runMap(const MapOptions& options)
     temporal.shrinkToFit();
     const std::string temporal_dir = (fs::path(options.output_dir) / "temporal").string();
     io::saveTerrainMap(temporal, temporal_dir, save);
+    io::writeMapImage(temporal, (fs::path(temporal_dir) / "map.png").string(), save.obstacle_height, 2);
     report["temporal_map"] = {{"directory", temporal_dir},
                               {"classification_rate", rate(io::scoreMap(temporal, options.inputs, point_truth, save.obstacle_height)
                                                                .terrain.classificationRate())}};
