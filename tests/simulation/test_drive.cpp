@@ -208,7 +208,8 @@ TEST(Drive, BadOrCorruptElevationRastersAreRejected)
   EXPECT_NE(errorMessage<InvalidParameter>([&] { writer.writeElevationMap(below); }).find("height -0.5 m at row 0, column 0"), std::string::npos);
   // An 8-bit PNG where the 16-bit millimetres belong.
   fs::copy_file(written.dir / "terrain_map.png", written.dir / "elevation_map.png", fs::copy_options::overwrite_existing);
-  EXPECT_NE(errorMessage<InvalidInput>([&] { io::readDriveElevation(written.dir.string()); }).find("elevation_map.png: unexpected pixel type"),
+  EXPECT_NE(errorMessage<IoError>([&] { io::readDriveElevation(written.dir.string()); })
+                .find("elevation_map.png: 1 channel(s) of depth 0; expected one 16-bit channel"),
             std::string::npos);
   fs::remove(written.dir / "elevation_map.yaml");
   EXPECT_FALSE(io::readDriveElevation(written.dir.string()).has_value());

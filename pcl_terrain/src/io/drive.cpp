@@ -5,9 +5,11 @@
 #include <pcl_terrain/io/atomic_file.h>
 #include <pcl_terrain/io/cloud_reader.h>
 #include <pcl_terrain/io/drive.h>
+#include <pcl_terrain/io/image_io.h>
 #include <pcl_terrain/io/input_limits.h>
 #include <pcl_terrain/simulation/camera_renderer.h>
 
+#include "yaml_blocks.h"
 #include "yaml_reading.h"
 
 #include <pcl/PCLPointCloud2.h>
@@ -42,40 +44,6 @@ constexpr const char* frames_header =
 // Drives written before the scan pattern was recorded: every frame pattern 0.
 constexpr const char* frames_header_without_pattern =
     "index,stamp_s,x,y,z,qw,qx,qy,qz,odom_x,odom_y,odom_yaw,cloud,image,label_image";
-
-void
-emitTransform(YAML::Emitter& out, const char* key, const Eigen::Isometry3d& transform)
-{
-  const Eigen::Quaterniond q(transform.linear());
-  const Eigen::Vector3d t = transform.translation();
-  out << YAML::Key << key << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "translation" << YAML::Value << YAML::Flow << YAML::BeginSeq << t.x() << t.y() << t.z()
-      << YAML::EndSeq;
-  out << YAML::Key << "rotation_wxyz" << YAML::Value << YAML::Flow << YAML::BeginSeq << q.w() << q.x() << q.y()
-      << q.z() << YAML::EndSeq;
-  out << YAML::EndMap;
-}
-
-Eigen::Isometry3d
-readTransform(const YAML::Node& map, const char* key, const std::string& file)
-{
-  const YAML::Node node = required(map, key, file);
-  const auto t = get<std::vector<double>>(node, "translation", file, "a list of 3 numbers");
-  const auto q = get<std::vector<double>>(node, "rotation_wxyz", file, "a list of 4 numbers");
-  if (t.size() != 3 || q.size() != 4)
-    PCL_TERRAIN_THROW(InvalidInput, where(file, node) << ": '" << key
-                                                      << "' needs translation (3 numbers) and rotation_wxyz (4)");
-  if (!std::all_of(t.begin(), t.end(), [](double v) { return std::isfinite(v); }) ||
-      !std::all_of(q.begin(), q.end(), [](double v) { return std::isfinite(v); }))
-    PCL_TERRAIN_THROW(InvalidInput, where(file, node) << ": '" << key << "' holds a NaN or infinite value; expected finite numbers");
-  const Eigen::Quaterniond quaternion(q[0], q[1], q[2], q[3]);
-  if (std::abs(quaternion.norm() - 1.0) > 1e-3)
-    PCL_TERRAIN_THROW(InvalidInput, where(file, node) << ": '" << key << "' rotation is not a unit quaternion");
-  Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
-  transform.linear() = quaternion.normalized().toRotationMatrix();
-  transform.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
-  return transform;
-}
 
 std::string
 frameName(std::size_t index)
@@ -168,16 +136,11 @@ readIdField(const pcl::PCLPointCloud2& blob, const std::string& path, const char
   return ids;
 }
 
+/** A drive's image of exactly `type` (our own files: anything else is a damaged drive). */
 cv::Mat
-readPng(const std::string& path, int flags, int type)
+readPng(const std::string& path, int type)
 {
-  if (!fs::is_regular_file(path))
-    PCL_TERRAIN_THROW(IoError, path << ": no such file");
-  if (const auto declared = imageHeaderSize(path))
-    requireImagePixels(declared->first, declared->second, default_max_image_pixels, path);
-  cv::Mat image = cv::imread(path, flags);
-  if (image.empty())
-    PCL_TERRAIN_THROW(InvalidInput, path << ": not a readable PNG");
+  const cv::Mat image = readImage(path);
   if (image.type() != type)
     PCL_TERRAIN_THROW(InvalidInput, path << ": unexpected pixel type (channels " << image.channels() << ")");
   return image;
@@ -317,27 +280,8 @@ readDriveInfo(const std::string& directory)
   calibration.robot_T_lidar = readTransform(lidar, "robot_T_lidar", file);
   const YAML::Node camera = required(root, "camera", file);
   calibration.has_camera = !camera.IsNull();
-  if (calibration.has_camera) {
-    CameraModel& model = calibration.camera;
-    model.width = get<int>(camera, "width", file, "an integer");
-    model.height = get<int>(camera, "height", file, "an integer");
-    model.fx = get<double>(camera, "fx", file, "a number");
-    model.fy = get<double>(camera, "fy", file, "a number");
-    model.cx = get<double>(camera, "cx", file, "a number");
-    model.cy = get<double>(camera, "cy", file, "a number");
-    const auto distortion = get<std::vector<double>>(camera, "distortion", file, "a list of 5 numbers");
-    if (distortion.size() != 5)
-      PCL_TERRAIN_THROW(InvalidInput, where(file, camera["distortion"]) << ": distortion has " << distortion.size()
-                                                                        << " values; expected 5 (k1 k2 p1 p2 k3)");
-    std::copy(distortion.begin(), distortion.end(), model.distortion.begin());
-    model.camera_T_lidar = readTransform(camera, "camera_T_lidar", file);
-    try {
-      model.validate("camera.");
-    }
-    catch (const InvalidParameter& e) {
-      PCL_TERRAIN_THROW(InvalidInput, where(file, camera) << ": " << e.message());
-    }
-  }
+  if (calibration.has_camera)
+    calibration.camera = readCameraBlock(camera, file, true);
 
   const std::string table = (fs::path(directory) / "frames.csv").string();
   requireRegularFile(table, "the frame table");
@@ -440,8 +384,8 @@ readDriveFrame(const DriveInfo& info, std::size_t index, bool load_images)
                                 "expected below " + std::to_string(max_instance));
   frame.world_T_lidar = frame.record.world_T_robot * c.robot_T_lidar;
   if (load_images && c.has_camera && !frame.record.image_file.empty()) {
-    frame.image = readPng((dir / frame.record.image_file).string(), cv::IMREAD_COLOR, CV_8UC3);
-    frame.label_image = readPng((dir / frame.record.label_image_file).string(), cv::IMREAD_UNCHANGED, CV_8UC1);
+    frame.image = readPng((dir / frame.record.image_file).string(), CV_8UC3);
+    frame.label_image = readPng((dir / frame.record.label_image_file).string(), CV_8UC1);
     for (const cv::Mat* image : {&frame.image, &frame.label_image})
       if (image->cols != c.camera.width || image->rows != c.camera.height)
         PCL_TERRAIN_THROW(InvalidInput, (dir / frame.record.image_file).string()
@@ -459,7 +403,7 @@ readTerrainRaster(const std::string& yaml_path)
   readRasterGeometry(root, yaml_path, raster.resolution_m, raster.origin_m);
   raster.class_names = get<std::vector<std::string>>(root, "classes", yaml_path, "a list of class names");
   const auto image = get<std::string>(root, "image", yaml_path, "a file name");
-  raster.classes = readPng((fs::path(yaml_path).parent_path() / image).string(), cv::IMREAD_UNCHANGED, CV_8UC1);
+  raster.classes = readPng((fs::path(yaml_path).parent_path() / image).string(), CV_8UC1);
   return raster;
 }
 
@@ -470,7 +414,7 @@ readElevationRaster(const std::string& yaml_path)
   ElevationRaster raster;
   readRasterGeometry(root, yaml_path, raster.resolution_m, raster.origin_m);
   const auto image = get<std::string>(root, "image", yaml_path, "a file name");
-  const cv::Mat millimetres = readPng((fs::path(yaml_path).parent_path() / image).string(), cv::IMREAD_UNCHANGED, CV_16UC1);
+  const cv::Mat millimetres = readImage16((fs::path(yaml_path).parent_path() / image).string());
   millimetres.convertTo(raster.heights, CV_32FC1, 1.0 / millimetres_per_metre);
   raster.heights.setTo(std::numeric_limits<float>::quiet_NaN(), millimetres == drive_no_height);
   return raster;
@@ -636,21 +580,8 @@ DriveWriter::finish()
   emitTransform(out, "robot_T_lidar", c.robot_T_lidar);
   out << YAML::EndMap;
   out << YAML::Key << "camera" << YAML::Value;
-  if (c.has_camera) {
-    out << YAML::BeginMap;
-    out << YAML::Key << "width" << YAML::Value << c.camera.width;
-    out << YAML::Key << "height" << YAML::Value << c.camera.height;
-    out << YAML::Key << "fx" << YAML::Value << c.camera.fx;
-    out << YAML::Key << "fy" << YAML::Value << c.camera.fy;
-    out << YAML::Key << "cx" << YAML::Value << c.camera.cx;
-    out << YAML::Key << "cy" << YAML::Value << c.camera.cy;
-    out << YAML::Key << "distortion" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (const double d : c.camera.distortion)
-      out << d;
-    out << YAML::EndSeq;
-    emitTransform(out, "camera_T_lidar", c.camera.camera_T_lidar);
-    out << YAML::EndMap;
-  }
+  if (c.has_camera)
+    emitCameraBlock(out, c.camera, true);
   else {
     out << YAML::Null;
   }

@@ -24,4 +24,13 @@ namespace pcl_terrain::io {
 cv::Mat
 readImage(const std::string& path, std::uint64_t max_pixels = default_max_image_pixels);
 
+/** \brief Reads a single-channel 16-bit image unscaled (a raster of millimetres, a depth image),
+ * with readImage()'s pixel budget.
+ * \return CV_16UC1
+ * \throws IoError as readImage(), and naming the path for any other pixel type
+ * \ingroup io
+ */
+cv::Mat
+readImage16(const std::string& path, std::uint64_t max_pixels = default_max_image_pixels);
+
 } // namespace pcl_terrain::io
