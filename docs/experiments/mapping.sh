@@ -15,7 +15,7 @@
 # 4. on SemanticKITTI 00 scans 0–5 (if SHARED_DATA_DIR/semantickitti-00-mini exists): trains on
 #    labelled scan 0, maps all six scans and scan 1 alone, both scored on scan 1's labels only;
 # 5. writes OUT/tables.md (also printed) from the JSON reports and the figures OUT/fig_6_6c.png,
-#    OUT/fig_6_6d_temporal.png (and the growth PNGs of each map in MAP/growth/).
+#    OUT/fig_6_6d_temporal.png, OUT/fig_6_6d_spatio_temporal.png (the same map as 6.6c).
 # Needs bash and python3 (standard library only). Results and reading: docs/results-mapping.md.
 #
 # Re-running with the same OUT reuses what is there (an interrupted run resumes). Environment
@@ -104,7 +104,7 @@ done
 FIRST=$OUT/maps/lidar_${TEST[0]}
 cp "$FIRST/map.png" "$OUT/fig_6_6c.png"
 cp "$FIRST/temporal/map.png" "$OUT/fig_6_6d_temporal.png"
-cp "$FIRST/classes.png" "$OUT/fig_6_6d_spatio_temporal_classes.png"
+cp "$FIRST/map.png" "$OUT/fig_6_6d_spatio_temporal.png"
 
 # SemanticKITTI 00, scans 0–5 ------------------------------------------------------------------
 KITTI=$DATA/semantickitti-00-mini
