@@ -50,8 +50,12 @@ rasterizePolygon(const std::vector<Eigen::Vector2d>& polygon, int width, int hei
   const int row_last = std::min(height - 1, static_cast<int>(std::floor(v_max - 0.5)));
   if (row_first > row_last)
     return patch;
-  std::vector<std::pair<int, int>> spans(static_cast<std::size_t>(row_last - row_first + 1), {0, 0}); // [first, last)
-  std::vector<std::vector<std::pair<int, int>>> row_spans(spans.size());
+  // One flat list of row spans [first, last): a list per image row cost an allocation per row,
+  // and every grid cell in view is rasterized each frame.
+  struct Span {
+    int v, first, last;
+  };
+  std::vector<Span> spans;
   std::vector<double> crossings;
   int u_min = width, u_max = -1;
   for (int v = row_first; v <= row_last; ++v) {
@@ -68,7 +72,7 @@ rasterizePolygon(const std::vector<Eigen::Vector2d>& polygon, int width, int hei
       const int first = std::max(0, static_cast<int>(std::ceil(crossings[i] - 0.5)));
       const int last = std::min(width, static_cast<int>(std::ceil(crossings[i + 1] - 0.5)));
       if (first < last) {
-        row_spans[static_cast<std::size_t>(v - row_first)].emplace_back(first, last);
+        spans.push_back({v, first, last});
         u_min = std::min(u_min, first);
         u_max = std::max(u_max, last - 1);
       }
@@ -76,20 +80,15 @@ rasterizePolygon(const std::vector<Eigen::Vector2d>& polygon, int width, int hei
   }
   if (u_max < u_min)
     return patch;
-  int v_first = -1, v_last = -1;
-  for (int v = row_first; v <= row_last; ++v)
-    if (!row_spans[static_cast<std::size_t>(v - row_first)].empty()) {
-      if (v_first < 0)
-        v_first = v;
-      v_last = v;
-    }
+  // Spans come in row order: the first and the last hold the patch's top and bottom rows.
+  const int v_first = spans.front().v, v_last = spans.back().v;
   patch.bounds = cv::Rect(u_min, v_first, u_max - u_min + 1, v_last - v_first + 1);
   patch.mask = cv::Mat::zeros(patch.bounds.size(), CV_8U);
-  for (int v = v_first; v <= v_last; ++v)
-    for (const auto& [first, last] : row_spans[static_cast<std::size_t>(v - row_first)]) {
-      std::memset(patch.mask.ptr<std::uint8_t>(v - v_first) + (first - u_min), 255, static_cast<std::size_t>(last - first));
-      patch.pixel_count += last - first;
-    }
+  for (const Span& span : spans) {
+    std::memset(patch.mask.ptr<std::uint8_t>(span.v - v_first) + (span.first - u_min), 255,
+                static_cast<std::size_t>(span.last - span.first));
+    patch.pixel_count += span.last - span.first;
+  }
   patch.usable = patch.pixel_count >= parameters.min_pixels && patch.bounds.width >= parameters.min_side &&
                  patch.bounds.height >= parameters.min_side;
   return patch;
