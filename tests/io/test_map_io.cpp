@@ -137,6 +137,31 @@ TEST_F(MapIo, ImagesAndTheRosObstacleMapShowTheLayers)
   EXPECT_EQ(meta["layers"]["terrain"].as<std::string>(), "terrain.tif");
 }
 
+TEST_F(MapIo, MapImageDrawsTerrainColoursObstaclesRedAndScales)
+{
+  const TerrainMap map = filledMap();
+  fs::create_directories(dir_);
+  pcl_terrain::io::writeMapImage(map, path("map.png"), 0.15f, 3);
+  const cv::Mat image = cv::imread(path("map.png"), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(image.size(), cv::Size(21, 12));
+  // Cell c = (ix, iy) covers pixels from (3 ix, 3 (3 − iy)): north up, 3 × 3 per cell.
+  auto pixel = [](int cell, int dx, int dy) { return cv::Point(3 * (cell % 7) + dx, 3 * (3 - cell / 7) + dy); };
+  const cv::Mat classes = [&] {
+    pcl_terrain::io::saveTerrainMap(map, dir_.string());
+    return cv::imread(path("classes.png"), cv::IMREAD_UNCHANGED);
+  }();
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_EQ(image.at<cv::Vec3b>(pixel(5, d, 2 - d)), cv::Vec3b(0, 0, 255)); // h = 0.8 > τ: red
+    EXPECT_EQ(image.at<cv::Vec3b>(pixel(3, d, d)), cv::Vec3b(0, 0, 0));       // no data: black
+    EXPECT_EQ(image.at<cv::Vec3b>(pixel(6, d, d)), classes.at<cv::Vec3b>(cv::Point(6, 3)));
+  }
+  EXPECT_NE(errorMessage<pcl_terrain::InvalidParameter>([&] { pcl_terrain::io::writeMapImage(map, path("x.png"), 0.15f, 0); })
+                .find("pixels_per_cell = 0; expected 1 to 16"),
+            std::string::npos);
+  EXPECT_NE(errorMessage<IoError>([&] { pcl_terrain::io::writeMapImage(map, path("none/x.png"), 0.15f); }).find("none/x.png"),
+            std::string::npos);
+}
+
 TEST_F(MapIo, ClassListOfAnotherModelIsRefused)
 {
   pcl_terrain::io::saveTerrainMap(filledMap(), dir_.string());

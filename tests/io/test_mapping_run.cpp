@@ -201,6 +201,8 @@ TEST_F(MappingRun, BadInputsThrowOrFailWithClearMessages)
             npos);
   EXPECT_NE(errorMessage<pcl_terrain::InvalidInput>([&] { session.methodConfusions(); }).find("only with compare_methods"), npos);
   EXPECT_NE(errorMessage<pcl_terrain::InvalidInput>([&] { session.pointTruth(); }).find("expected collect_point_truth"), npos);
+  EXPECT_NE(errorMessage<pcl_terrain::InvalidInput>([&] { session.temporalMap(); }).find("no temporal map: expected compare_methods"),
+            npos);
 }
 
 TEST(MappingScore, DrivesAreScoredOnTheirTrueRasters)

@@ -82,8 +82,8 @@ struct MappingRunSummary {
  * const auto summary = pcl_terrain::io::mapFrames(io::openFrameSource(inputs), session, {});
  * io::saveTerrainMap(session.map(), "out/map");
  * \endcode
- * \throws IoError if a PNG cannot be written; InvalidInput when a frame has no pose of the kind asked
- * for is reported as a failure of that frame
+ * \throws IoError if a map PNG cannot be written (a frame without the pose asked for is not
+ * thrown: it is one of the reported failures)
  * \ingroup io
  */
 MappingRunSummary
