@@ -475,7 +475,7 @@ TEST(SimulateCommand, AMapResolutionBeyondTheRasterBudgetExitsWithOneBeforeWriti
   EXPECT_EQ(WEXITSTATUS(status), 1);
   const std::string log = fileBytes(dir / "log.txt");
   EXPECT_NE(log.find("--map-resolution 0.010000 over the map of " + world.string() +
-                     ": a raster of 200000 x 200000 cells of 1 bytes needs 4e+10 bytes"),
+                     ": a raster of 200000 x 200000 cells of 5 bytes needs 2e+11 bytes"),
             std::string::npos)
       << log;
   EXPECT_NE(log.find("bytes; the budget is 2147483648 bytes (shrink the extent or coarsen the resolution)"),
