@@ -431,7 +431,7 @@ TEST(SimulateCommand, TwoRunsWithTheSameSeedAreByteIdentical)
   ASSERT_EQ(run(b, 5), 0);
   ASSERT_EQ(run(c, 6), 0);
   const auto files_a = treeBytes(a), files_b = treeBytes(b), files_c = treeBytes(c);
-  EXPECT_EQ(files_a.size(), 6u + 3u * 3u);
+  EXPECT_EQ(files_a.size(), 8u + 3u * 3u); // 8 drive files with elevation_map.png + .yaml
   EXPECT_TRUE(files_a == files_b);
   EXPECT_NE(files_a.at("frames/000001.pcd"), files_c.at("frames/000001.pcd"));
   const io::Drive drive = io::readDrive(a.string());
