@@ -57,8 +57,8 @@ struct LocalizeOptions {
   std::string report_file;
 };
 
-/** The drive the map was built from: --map-drive, else the `input` of the map's report.json when
- * that is a drive directory; empty if unknown. */
+/** The drive the map was built from: --map-drive, else the one entry of `inputs` in the map's
+ * report.json when that is a drive directory; empty if unknown (or several inputs). */
 std::string
 mappingDrive(const LocalizeOptions& options)
 {
@@ -69,9 +69,10 @@ mappingDrive(const LocalizeOptions& options)
     return "";
   std::ifstream in(report);
   const nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
-  if (json.is_discarded() || !json.contains("input") || !json["input"].is_string())
+  if (json.is_discarded() || !json.contains("inputs") || !json["inputs"].is_array() || json["inputs"].size() != 1 ||
+      !json["inputs"][0].is_string())
     return "";
-  const std::string input = json["input"];
+  const std::string input = json["inputs"][0];
   return io::isDriveDirectory(input) ? input : "";
 }
 
