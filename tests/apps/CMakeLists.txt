@@ -26,3 +26,14 @@ if(TARGET pcl_terrain_tool)
   pcl_terrain_add_test(test_localize_command SOURCES test_localize_command.cpp LIBS nlohmann_json::nlohmann_json)
   add_dependencies(test_localize_command pcl_terrain_tool)
 endif()
+if(TARGET pcl_terrain_tool)
+  # train, evaluate and classify as a user runs them.
+  pcl_terrain_add_test(test_classification_tool SOURCES test_classification_tool.cpp
+                       LIBS opencv_core opencv_imgcodecs nlohmann_json::nlohmann_json)
+  add_dependencies(test_classification_tool pcl_terrain_tool)
+endif()
+if(TARGET pcl_terrain_tool AND TARGET pcl_terrain_grabber)
+  # record and replay of the FX6 stream through the tool.
+  pcl_terrain_add_test(test_fx6_tool SOURCES test_fx6_tool.cpp LIBS pcl_terrain_grabber pcl_io LABELS grabber)
+  add_dependencies(test_fx6_tool pcl_terrain_tool)
+endif()
