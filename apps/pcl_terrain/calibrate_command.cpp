@@ -200,21 +200,10 @@ runCalibrate(const CalibrateOptions& options)
       found.push_back(result->corners);
   if (found.empty())
     PCL_TERRAIN_THROW(InvalidInput, "none of the " << samples.size() << " images could be read");
-  IntrinsicCalibration intrinsics;
-  if (options.intrinsics_file.empty()) {
-    intrinsics = calibrateIntrinsics(found, pattern);
-  }
-  else {
-    intrinsics.camera = io::readCameraYaml(options.intrinsics_file);
-    for (const auto& image : found) {
-      if (image.size != cv::Size(intrinsics.camera.width, intrinsics.camera.height))
-        PCL_TERRAIN_THROW(InvalidInput, image.name << ": image is " << image.size.width << " x " << image.size.height
-                                                   << " px; the calibration " << options.intrinsics_file << " is "
-                                                   << intrinsics.camera.width << " x " << intrinsics.camera.height);
-      intrinsics.views += static_cast<int>(image.boards.size());
-      intrinsics.images.push_back({image.name, static_cast<int>(image.boards.size()), 0.0});
-    }
-  }
+  const IntrinsicCalibration intrinsics =
+      options.intrinsics_file.empty()
+          ? calibrateIntrinsics(found, pattern)
+          : knownIntrinsics(io::readCameraYaml(options.intrinsics_file), found, options.intrinsics_file);
   std::cout << std::fixed << std::setprecision(3) << "Intrinsics "
             << (options.intrinsics_file.empty() ? "from " + std::to_string(intrinsics.views) + " boards"
                                                 : "of " + options.intrinsics_file)

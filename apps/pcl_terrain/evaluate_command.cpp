@@ -172,14 +172,8 @@ runSpatialModelTest(const EvaluateOptions& options)
   model.forest.requireFeatures(samples.lidar.schema.feature_set, samples.lidar.schema.feature_names);
   const std::vector<crf::CellTile> grids = training::spatialTiles(samples, data, spatial_data, 0);
   const std::vector<std::string>& classes = model.forest.schema().class_names;
-  const int k = static_cast<int>(classes.size());
-  ConfusionMatrix cellwise(k), spatial(k);
-  for (const auto& grid : grids) {
-    const crf::SpatialClassification result = crf::classifySpatially(
-        *model.spatial, grid.graph, model.forest.probabilities(grid.features).cast<double>(), grid.appearance);
-    cellwise.add(grid.truth, result.cellwise);
-    spatial.add(grid.truth, result.inference.labels);
-  }
+  const crf::SpatialModelTest test = crf::testSpatialModel(*model.spatial, model.forest, grids);
+  const ConfusionMatrix &cellwise = test.cellwise, &spatial = test.spatial;
   const std::string energy = model.spatial->energy == crf::PairwiseEnergy::contrast ? "Eq. 5.1" : "Eq. 5.2";
   const std::string table =
       ratesMarkdown({{"Cell-wise classification (random forest)", &cellwise},

@@ -54,6 +54,25 @@ protected:
   fs::path dir_;
 };
 
+/** The classification rate of §4.6 worked out from a report's confusion matrix (rows: truth): the
+ * mean true-positive rate of the classes that have cells. */
+double
+rateOf(const json& confusion)
+{
+  double sum = 0.0;
+  int present = 0;
+  for (std::size_t k = 0; k < confusion.size(); ++k) {
+    double row = 0.0;
+    for (const auto& count : confusion[k])
+      row += count.get<double>();
+    if (row > 0.0) {
+      sum += confusion[k][k].get<double>() / row;
+      ++present;
+    }
+  }
+  return sum / present;
+}
+
 TEST_F(SpatialCommands, ReportsCellwiseAndSpatialRatesOnTheSameCells)
 {
   const fs::path report = dir_ / "report.json", table = dir_ / "table.md";
@@ -66,10 +85,9 @@ TEST_F(SpatialCommands, ReportsCellwiseAndSpatialRatesOnTheSameCells)
   const json result = json::parse(in);
   EXPECT_EQ(result["tiles"], 6);
   for (const char* method : {"cellwise", "crf_eq_5_1", "crf_eq_5_2", "mrf_cellwise", "mrf"}) {
-    const double rate = result[method]["classification_rate"].get<double>();
-    EXPECT_GE(rate, 0.0) << method;
-    EXPECT_LE(rate, 1.0) << method;
     EXPECT_EQ(result[method]["confusion_matrix"].size(), 3u) << method;
+    EXPECT_NEAR(result[method]["classification_rate"].get<double>(), rateOf(result[method]["confusion_matrix"]), 1e-12)
+        << method;
   }
   EXPECT_DOUBLE_EQ(result["cellwise_classification_rate"].get<double>(),
                    result["cellwise"]["classification_rate"].get<double>());
@@ -149,7 +167,7 @@ TEST_F(SpatialCommands, TrainStoresTheCrfThatClassifyAndEvaluateUse)
   std::ifstream evaluate_in(report);
   const json tested = json::parse(evaluate_in);
   EXPECT_EQ(tested["grids"], 6);
-  EXPECT_GE(tested["classification_rate"].get<double>(), 0.0);
+  EXPECT_NEAR(tested["classification_rate"].get<double>(), rateOf(tested["crf"]["confusion_matrix"]), 1e-12);
   EXPECT_DOUBLE_EQ(tested["cellwise_classification_rate"].get<double>(),
                    tested["cellwise"]["classification_rate"].get<double>());
 

@@ -5,15 +5,14 @@
 // boards' normals span 3-D in the sensor frames while camera_T_lidar stays the rig's.
 #pragma once
 
-#include <pcl_terrain/io/drive.h>
+#include <pcl_terrain/io/input_limits.h>
+#include <pcl_terrain/io/simulated_drive.h>
 #include <pcl_terrain/io/world_reader.h>
 #include <pcl_terrain/simulation/drive_simulator.h>
 
 #include <Eigen/Geometry>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -66,16 +65,6 @@ calibrationWorld()
   return io::readWorld(calibrationWorldFile());
 }
 
-/** \brief The world's trajectory. */
-inline simulation::Trajectory
-calibrationTrajectory(const simulation::World& world)
-{
-  std::vector<Eigen::Vector2d> waypoints;
-  for (const Eigen::Vector2f& w : world.waypoints)
-    waypoints.push_back(w.cast<double>());
-  return simulation::Trajectory(waypoints, false);
-}
-
 /** \brief Simulates one drive of a world (default the calibration world) with the head tilted and
  * writes it as a drive directory, as `pcl_terrain simulate` would, with the regular LiDAR grid of
  * LidarModel::angularGrid(). */
@@ -84,40 +73,12 @@ writeTiltedDrive(const std::string& directory, const HeadTilt& tilt, std::size_t
                  const std::string& world_path = calibrationWorldFile())
 {
   const simulation::World world = io::readWorld(world_path);
-  simulation::DriveSimulator simulator(world, calibrationTrajectory(world), tiltedParameters(world, tilt, frames, image_every));
-  io::DriveInfo info;
-  info.class_names = world.classNames();
-  info.object_classes = world.object_classes;
-  info.setting = "morning";
-  info.generator = "pcl_terrain calibration test";
-  info.calibration.lidar_rows = simulator.parameters().lidar.rows;
-  info.calibration.lidar_columns = simulator.parameters().lidar.columns;
-  info.calibration.robot_T_lidar = simulator.parameters().rig.robot_T_lidar;
-  info.calibration.has_camera = true;
-  info.calibration.camera = simulator.camera();
-  std::ifstream world_file(world_path);
-  std::ostringstream world_text;
-  world_text << world_file.rdbuf();
-  io::DriveWriter writer(directory, info, world_text.str());
-  io::TerrainRaster raster;
-  raster.classes = simulation::rasterizeTerrain(world, 0.5);
-  raster.resolution_m = 0.5;
-  raster.origin_m = world.map_min.cast<double>();
-  raster.class_names = info.class_names;
-  writer.writeTerrainMap(raster);
-  while (!simulator.done()) {
-    simulation::SimulatedFrame frame = simulator.next();
-    io::DriveFrame out;
-    out.record.index = frame.index;
-    out.record.stamp_s = frame.robot.stamp_s;
-    out.record.world_T_robot = frame.robot.world_T_robot;
-    out.cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZI>>(std::move(frame.scan.cloud));
-    out.labels = std::move(frame.scan.labels);
-    out.image = frame.camera.image;
-    out.label_image = frame.camera.labels;
-    writer.writeFrame(out);
-  }
-  writer.finish();
+  simulation::DriveSimulator simulator(world, simulation::worldTrajectory(world),
+                                       tiltedParameters(world, tilt, frames, image_every));
+  io::SimulatedDriveOptions options;
+  options.map_resolution_m = 0.5;
+  options.generator = "pcl_terrain calibration test";
+  io::writeSimulatedDrive(directory, world, io::readTextFile(world_path, "the world file"), simulator, options);
 }
 
 } // namespace pcl_terrain::test

@@ -33,7 +33,7 @@ simulateScene(const std::vector<test::HeadTilt>& tilts)
   Scene s;
   const simulation::World world = test::calibrationWorld();
   for (const test::HeadTilt& tilt : tilts) {
-    simulation::DriveSimulator simulator(world, test::calibrationTrajectory(world), test::tiltedParameters(world, tilt, 0, 16));
+    simulation::DriveSimulator simulator(world, simulation::worldTrajectory(world), test::tiltedParameters(world, tilt, 0, 16));
     s.camera = simulator.camera();
     while (!simulator.done()) {
       simulation::SimulatedFrame frame = simulator.next();
@@ -168,6 +168,26 @@ TEST(CalibrateIntrinsics, ImagesOfDifferentSizesAndTooFewBoardsAreRejectedByName
   EXPECT_NE(pcl_terrain_test::errorMessage<InvalidInput>([&] { calibrateIntrinsics(images, CheckerboardPattern{}); })
                 .find("1 checkerboard views (7 x 7 inner corners) in 2 images; expected at least 3; no board found in empty.png"),
             std::string::npos);
+}
+
+TEST(KnownIntrinsics, CountsEveryBoardAsAViewAndRejectsAnImageOfAnotherSize)
+{
+  CameraModel camera;
+  camera.width = 640;
+  camera.height = 480;
+  camera.fx = camera.fy = 500.0;
+  const std::vector<CheckerboardCorners> two_boards(2), one_board(1);
+  const IntrinsicCalibration known =
+      knownIntrinsics(camera, {{"a.png", {640, 480}, two_boards}, {"b.png", {640, 480}, one_board}}, "cam.yaml");
+  EXPECT_EQ(known.views, 3);
+  EXPECT_EQ(known.camera.fx, 500.0);
+  EXPECT_EQ(known.rms_reprojection_px, 0.0);
+  ASSERT_EQ(known.images.size(), 2u);
+  EXPECT_EQ(known.images[1].name, "b.png");
+  EXPECT_EQ(known.images[1].boards, 1);
+  EXPECT_EQ(pcl_terrain_test::errorMessage<InvalidInput>(
+                [&] { knownIntrinsics(camera, {{"a.png", {640, 480}, two_boards}, {"c.png", {320, 240}, {}}}, "cam.yaml"); }),
+            "c.png: image is 320 x 240 px; the calibration cam.yaml is 640 x 480");
 }
 
 /** The image–scan pairs of frames [first, last) of the scene, boards found automatically. */

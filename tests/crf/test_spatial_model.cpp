@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 
@@ -318,6 +319,61 @@ TEST(EvaluateSpatial, FewerThanTwoTilesIsAnInputErrorNotAFoldRange)
   EXPECT_EQ(errorMessage<InvalidInput>([&] { evaluateSpatial({}, schema); }),
             "[pcl_terrain::crf::evaluateSpatial] 0 tiles; expected at least 2 to cross-validate in 5 folds (more "
             "frames or smaller tiles)");
+}
+
+/** How many cells a confusion matrix counted. */
+long
+countedCells(const ConfusionMatrix& confusion)
+{
+  return static_cast<long>(confusion.counts().sum());
+}
+
+TEST(EvaluateSpatial, TheCrfRepairsTheCellsTheForestGetsWrongOnTwoRegionGrids)
+{
+  std::mt19937 rng{5};
+  const std::vector<CellTile> tiles = tilesFromSamples(twoRegionGrids(10, rng), 6, 8, 0);
+  SpatialEvaluationOptions options;
+  options.forest.tree_count = 20;
+  const SpatialEvaluation result = evaluateSpatial(tiles, lidarSchema(2), options);
+  // Every row of the table counts the same 480 cells.
+  for (const ConfusionMatrix* confusion :
+       {&result.cellwise, &result.contrast, &result.adjacency, &result.mrf_cellwise, &result.mrf})
+    EXPECT_EQ(countedCells(*confusion), 480);
+  // i_mean = truth + 0.5 N(0, 1): the best cell-wise rule (threshold 0.5) is wrong with
+  // probability P(N > 1) = 15.9 %, so a cell-wise rate near 84 %.
+  EXPECT_NEAR(result.cellwise.classificationRate(), 0.841, 0.07);
+  EXPECT_NEAR(result.mrf_cellwise.classificationRate(), 0.841, 0.07);
+  // Two halves of one class each: neighbours outvote isolated mistakes (the chosen λ, β trade
+  // them against the cells along the border between the halves).
+  EXPECT_GT(result.adjacency.classificationRate(), result.cellwise.classificationRate() + 0.04);
+  EXPECT_GT(result.contrast.classificationRate(), result.cellwise.classificationRate() + 0.03);
+  EXPECT_GT(result.mrf.classificationRate(), result.mrf_cellwise.classificationRate() + 0.05);
+  EXPECT_NE(std::find(options.potts_betas.begin(), options.potts_betas.end(), result.potts_beta), options.potts_betas.end());
+}
+
+TEST(TestSpatialModel, CountsTheForestAndTheCrfOnTheSameTestCells)
+{
+  std::mt19937 rng{7};
+  const SampleSet training = twoRegionGrids(10, rng);
+  const SampleSet test_samples = twoRegionGrids(4, rng);
+  SpatialLearningOptions options;
+  options.forest.tree_count = 20;
+  const SpatialModel model = learnSpatialModel(tilesFromSamples(training, 6, 8, 0), lidarSchema(2), SpatialModel{}, options);
+  const RandomForest forest = RandomForest::train(training.values, training.labels, lidarSchema(2), options.forest);
+  const std::vector<CellTile> grids = tilesFromSamples(test_samples, 6, 8, 0);
+  const SpatialModelTest test = testSpatialModel(model, forest, grids);
+  // The cell-wise row is the forest's own prediction of the test cells.
+  ConfusionMatrix forest_alone(2);
+  forest_alone.add(test_samples.labels, forest.predict(test_samples.values));
+  EXPECT_EQ(test.cellwise.counts(), forest_alone.counts());
+  EXPECT_EQ(countedCells(test.spatial), 4 * 48);
+  EXPECT_GT(test.spatial.classificationRate(), test.cellwise.classificationRate() + 0.04);
+
+  CellTile short_truth = grids[0];
+  short_truth.truth.pop_back();
+  EXPECT_EQ(errorMessage<InvalidParameter>([&] { testSpatialModel(model, forest, {short_truth}); }),
+            "[pcl_terrain::crf::testSpatialModel] grid 'grid0': 48 feature rows and 47 true labels for 48 variables; "
+            "expected one each");
 }
 
 TEST_F(SpatialModelFile, AnInvalidSpatialSectionIsAClearError)

@@ -4,6 +4,7 @@
 
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/io/drive.h>
+#include <pcl_terrain/io/simulated_drive.h>
 #include <pcl_terrain/io/world_reader.h>
 #include <pcl_terrain/simulation/drive_simulator.h>
 
@@ -95,18 +96,8 @@ writeShortDrive(const std::string& name)
   out.parameters.camera.fx = out.parameters.camera.fy = 125.0;
   out.parameters.camera.cx = 79.5;
   out.parameters.camera.cy = 59.5;
-  std::vector<Eigen::Vector2d> waypoints;
-  for (const auto& w : out.world.waypoints)
-    waypoints.push_back(w.cast<double>());
-  DriveSimulator simulator(out.world, Trajectory(waypoints, false), out.parameters);
-  io::DriveInfo info;
-  info.class_names = out.world.classNames();
-  info.object_classes = out.world.object_classes;
-  info.setting = "midday";
-  info.seed = 11;
-  info.calibration.robot_T_lidar = simulator.parameters().rig.robot_T_lidar;
-  info.calibration.has_camera = true;
-  info.calibration.camera = simulator.camera();
+  DriveSimulator simulator(out.world, worldTrajectory(out.world), out.parameters);
+  const io::DriveInfo info = io::simulatedDriveInfo(out.world, simulator, "pcl_terrain drive test");
   io::DriveWriter writer(out.dir.string(), info, "# world\n");
   io::TerrainRaster raster;
   raster.classes = rasterizeTerrain(out.world, 0.1);
@@ -122,19 +113,7 @@ writeShortDrive(const std::string& name)
   writer.writeElevationMap(elevation);
   while (!simulator.done()) {
     SimulatedFrame frame = simulator.next();
-    io::DriveFrame f;
-    f.record.index = frame.index;
-    f.record.stamp_s = frame.robot.stamp_s;
-    f.record.world_T_robot = frame.robot.world_T_robot;
-    f.record.odometry = {frame.robot.odometry.x, frame.robot.odometry.y, frame.robot.odometry.yaw};
-    f.record.scan_pattern = frame.scan_pattern;
-    f.cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZI>>(frame.scan.cloud);
-    f.labels = frame.scan.labels;
-    f.objects = frame.scan.objects;
-    f.instances = frame.scan.instances;
-    f.image = frame.camera.image;
-    f.label_image = frame.camera.labels;
-    writer.writeFrame(f);
+    writer.writeFrame(io::toDriveFrame(frame));
     out.frames.push_back(std::move(frame));
   }
   writer.finish();
@@ -474,7 +453,7 @@ TEST(SimulateCommand, AMapResolutionBeyondTheRasterBudgetExitsWithOneBeforeWriti
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1);
   const std::string log = fileBytes(dir / "log.txt");
-  EXPECT_NE(log.find("--map-resolution 0.010000 over the map of " + world.string() +
+  EXPECT_NE(log.find("map resolution 0.01 m over the map of " + world.string() +
                      ": a raster of 200000 x 200000 cells of 5 bytes needs 2e+11 bytes"),
             std::string::npos)
       << log;

@@ -106,4 +106,21 @@ calibrateIntrinsics(const std::vector<CalibrationImageCorners>& images,
   return result;
 }
 
+IntrinsicCalibration
+knownIntrinsics(const CameraModel& camera, const std::vector<CalibrationImageCorners>& images,
+                const std::string& source)
+{
+  IntrinsicCalibration calibration;
+  calibration.camera = camera;
+  for (const auto& image : images) {
+    if (image.size != cv::Size(camera.width, camera.height))
+      PCL_TERRAIN_THROW(InvalidInput, image.name << ": image is " << image.size.width << " x " << image.size.height
+                                                 << " px; the calibration " << source << " is " << camera.width << " x "
+                                                 << camera.height);
+    calibration.views += static_cast<int>(image.boards.size());
+    calibration.images.push_back({image.name, static_cast<int>(image.boards.size()), 0.0});
+  }
+  return calibration;
+}
+
 } // namespace pcl_terrain

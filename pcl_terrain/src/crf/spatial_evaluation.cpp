@@ -80,4 +80,23 @@ evaluateSpatial(const std::vector<CellTile>& tiles, const ModelSchema& schema, c
   return result;
 }
 
+SpatialModelTest
+testSpatialModel(const SpatialModel& model, const RandomForest& forest, const std::vector<CellTile>& grids)
+{
+  const int classes = static_cast<int>(forest.schema().class_names.size());
+  SpatialModelTest result{ConfusionMatrix(classes), ConfusionMatrix(classes)};
+  for (const auto& grid : grids) {
+    if (grid.features.rows() != grid.graph.size() || grid.truth.size() != static_cast<std::size_t>(grid.graph.size()))
+      PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::crf::testSpatialModel] grid '"
+                                              << grid.group << "': " << grid.features.rows() << " feature rows and "
+                                              << grid.truth.size() << " true labels for " << grid.graph.size()
+                                              << " variables; expected one each");
+    const SpatialClassification classified =
+        classifySpatially(model, grid.graph, forest.probabilities(grid.features).cast<double>(), grid.appearance);
+    result.cellwise.add(grid.truth, classified.cellwise);
+    result.spatial.add(grid.truth, classified.inference.labels);
+  }
+  return result;
+}
+
 } // namespace pcl_terrain::crf

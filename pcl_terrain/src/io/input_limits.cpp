@@ -4,9 +4,11 @@
 #include <pcl_terrain/io/input_limits.h>
 
 #include <array>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace pcl_terrain::io {
 
@@ -88,6 +90,20 @@ requireRegularFile(const std::string& path, const std::string& what)
   if (error)
     PCL_TERRAIN_THROW(IoError, path << ": cannot read " << what << " (" << error.message() << ")");
   return size;
+}
+
+std::string
+readTextFile(const std::string& path, const std::string& what)
+{
+  requireRegularFile(path, what);
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    PCL_TERRAIN_THROW(IoError, path << ": cannot open " << what << " (" << std::strerror(errno) << ")");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad())
+    PCL_TERRAIN_THROW(IoError, path << ": cannot read " << what << " (" << std::strerror(errno) << ")");
+  return text.str();
 }
 
 void

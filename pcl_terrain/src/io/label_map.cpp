@@ -4,13 +4,12 @@
 #include <pcl_terrain/io/input_limits.h>
 #include <pcl_terrain/io/label_map.h>
 
+#include "yaml_reading.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <unordered_map>
@@ -27,24 +26,6 @@ namespace pcl_terrain::io {
 namespace {
 
 constexpr const char* builtin_suffix = " (built-in)";
-
-/** `SOURCE:LINE` (1-based), or just `SOURCE` when yaml-cpp has no position for the node. */
-std::string
-locate(const std::string& source, const YAML::Mark& mark)
-{
-  std::ostringstream out;
-  out << source;
-  if (!mark.is_null() && mark.line >= 0)
-    out << ':' << mark.line + 1;
-  return out.str();
-}
-
-int
-lineOf(const YAML::Node& node)
-{
-  const YAML::Mark mark = node.Mark();
-  return mark.is_null() ? 0 : mark.line + 1;
-}
 
 const char*
 typeName(const YAML::Node& node)
@@ -66,7 +47,7 @@ typeName(const YAML::Node& node)
 [[noreturn]] void
 fail(const std::string& source, const YAML::Node& node, const std::string& what)
 {
-  PCL_TERRAIN_THROW(InvalidParameter, locate(source, node.Mark()) << ": " << what);
+  PCL_TERRAIN_THROW(InvalidParameter, where(source, node) << ": " << what);
 }
 
 std::string
@@ -168,15 +149,7 @@ parseLabels(const std::string& source,
 LabelMap
 LabelMap::fromFile(const std::string& path)
 {
-  requireRegularFile(path, "label map");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    PCL_TERRAIN_THROW(IoError, path << ": cannot open label map (" << std::strerror(errno) << ")");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad())
-    PCL_TERRAIN_THROW(IoError, path << ": cannot read label map (" << std::strerror(errno) << ")");
-  return fromString(text.str(), path);
+  return fromString(readTextFile(path, "label map"), path);
 }
 
 LabelMap
@@ -188,7 +161,7 @@ LabelMap::fromString(const std::string& yaml_text, const std::string& source_nam
   }
   catch (const YAML::Exception& e) {
     PCL_TERRAIN_THROW(InvalidParameter,
-                      locate(source_name, e.mark) << ": invalid YAML: " << e.msg);
+                      where(source_name, e.mark) << ": invalid YAML: " << e.msg);
   }
   if (root.IsNull())
     PCL_TERRAIN_THROW(InvalidParameter,

@@ -403,15 +403,7 @@ writeModel(const std::string& path, const TerrainModel& model)
 TerrainModel
 readModel(const std::string& path)
 {
-  requireRegularFile(path, "the model file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    PCL_TERRAIN_THROW(IoError, path << ": cannot open the model file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad())
-    PCL_TERRAIN_THROW(IoError, path << ": cannot read the model file");
-  return modelFromBytes(buffer.str(), path);
+  return modelFromBytes(readTextFile(path, "the model file"), path);
 }
 
 void

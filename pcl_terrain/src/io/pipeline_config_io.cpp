@@ -4,12 +4,13 @@
 #include <pcl_terrain/io/input_limits.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
 
+#include "yaml_reading.h"
+
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <sstream>
@@ -99,18 +100,12 @@ fields()
   return table;
 }
 
-int
-lineOf(const YAML::Node& node)
-{
-  return node.Mark().line + 1;
-}
-
 /** Stores one scalar into its field, with a type error naming file, line and key. */
 void
 assign(const Field& field, const YAML::Node& node, PipelineConfig& config, const std::string& source)
 {
   const auto fail = [&](const char* expected) {
-    PCL_TERRAIN_THROW(InvalidParameter, source << ":" << lineOf(node) << ": " << field.key << ": expected "
+    PCL_TERRAIN_THROW(InvalidParameter, where(source, node) << ": " << field.key << ": expected "
                                                << expected << ", got '" << node.Scalar() << "'");
   };
   if (!node.IsScalar())
@@ -146,7 +141,7 @@ walk(const YAML::Node& node,
      std::map<std::string, int>& lines)
 {
   if (!node.IsMap())
-    PCL_TERRAIN_THROW(InvalidParameter, source << ":" << lineOf(node) << ": "
+    PCL_TERRAIN_THROW(InvalidParameter, where(source, node) << ": "
                                                << (prefix.empty() ? "the config" : prefix.substr(0, prefix.size() - 1))
                                                << ": expected a mapping of keys");
   for (const auto& entry : node) {
@@ -184,11 +179,11 @@ parsePipelineConfig(const std::string& yaml_text, const std::string& source_name
     root = YAML::Load(yaml_text);
   }
   catch (const YAML::DeepRecursion& e) {
-    PCL_TERRAIN_THROW(InvalidParameter, source_name << ":" << e.mark.line + 1 << ": nested deeper than "
+    PCL_TERRAIN_THROW(InvalidParameter, where(source_name, e.mark) << ": nested deeper than "
                                                     << e.depth() - 1 << " levels; expected a config of a few levels");
   }
   catch (const YAML::Exception& e) {
-    PCL_TERRAIN_THROW(InvalidParameter, source_name << ":" << e.mark.line + 1 << ": YAML syntax error: " << e.msg);
+    PCL_TERRAIN_THROW(InvalidParameter, where(source_name, e.mark) << ": YAML syntax error: " << e.msg);
   }
   PipelineConfig config;
   if (root.IsNull())
@@ -209,13 +204,7 @@ parsePipelineConfig(const std::string& yaml_text, const std::string& source_name
 PipelineConfig
 loadPipelineConfig(const std::string& path)
 {
-  requireRegularFile(path, "the config file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    PCL_TERRAIN_THROW(IoError, path << ": cannot open the config file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parsePipelineConfig(text.str(), path);
+  return parsePipelineConfig(readTextFile(path, "the config file"), path);
 }
 
 std::vector<std::string>

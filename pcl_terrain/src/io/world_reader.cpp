@@ -6,6 +6,8 @@
 #include <pcl_terrain/io/world_reader.h>
 #include <pcl_terrain/simulation/random_objects.h>
 
+#include "yaml_reading.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -59,7 +61,7 @@ public:
   [[noreturn]] void
   fail(const YAML::Node& node, const std::string& what) const
   {
-    PCL_TERRAIN_THROW(InvalidInput, source_ << ":" << node.Mark().line + 1 << ": " << what);
+    PCL_TERRAIN_THROW(InvalidInput, where(source_, node) << ": " << what);
   }
 
   void
@@ -429,7 +431,7 @@ public:
     // the world's candidate grid) count in the raster budget, before the float becomes an int.
     const std::size_t classes = request.classes.empty() ? simulation::randomObjectClasses().size() : request.classes.size();
     std::ostringstream objects;
-    objects << source_ << ":" << node["count_per_class"].Mark().line + 1 << ": " << what << ".count_per_class " << count
+    objects << where(source_, node["count_per_class"]) << ": " << what << ".count_per_class " << count
             << " asks for " << count << " x " << classes << " objects";
     requireRasterBudget(static_cast<double>(count) * static_cast<double>(classes), simulation::max_random_object_parts,
                         sizeof(simulation::Obstacle) + sizeof(int), default_raster_budget_bytes, objects.str());
@@ -458,7 +460,7 @@ public:
     constexpr std::uint64_t cell_bytes = sizeof(std::vector<int>) + 8;
     const Eigen::Vector2d size = extent.sizes().cast<double>() / cell_m;
     std::ostringstream what;
-    what << source_ << ":" << node.Mark().line + 1 << ": " << key << " makes the world's extent " << extent.sizes().x()
+    what << where(source_, node) << ": " << key << " makes the world's extent " << extent.sizes().x()
          << " x " << extent.sizes().y() << " m";
     requireRasterBudget(std::ceil(size.x()) + 1.0, std::ceil(size.y()) + 1.0, cell_bytes, default_raster_budget_bytes,
                         what.str());
@@ -601,7 +603,7 @@ parseWorld(const std::string& yaml_text, const std::string& source_name)
     root = YAML::Load(yaml_text);
   }
   catch (const YAML::ParserException& e) {
-    PCL_TERRAIN_THROW(InvalidInput, source_name << ":" << e.mark.line + 1 << ": " << e.msg);
+    PCL_TERRAIN_THROW(InvalidInput, where(source_name, e.mark) << ": " << e.msg);
   }
   return Reader(source_name).world(root);
 }
@@ -609,15 +611,7 @@ parseWorld(const std::string& yaml_text, const std::string& source_name)
 simulation::World
 readWorld(const std::string& path)
 {
-  requireRegularFile(path, "the world file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    PCL_TERRAIN_THROW(IoError, path << ": cannot open the world file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad())
-    PCL_TERRAIN_THROW(IoError, path << ": cannot read the world file");
-  return parseWorld(text.str(), path);
+  return parseWorld(readTextFile(path, "the world file"), path);
 }
 
 simulation::Trajectory

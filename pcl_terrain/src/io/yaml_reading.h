@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-// Reading the YAML files of io (drives, maps) with errors that name FILE:LINE and the key.
+// Reading the YAML files of io (drives, maps, configs, worlds, label maps) with errors that name
+// FILE:LINE and the key.
 
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/io/input_limits.h>
@@ -15,10 +16,26 @@
 
 namespace pcl_terrain::io {
 
+/** `FILE:LINE` (1-based) of a position in a YAML text, or just `FILE` when yaml-cpp has none. */
+inline std::string
+where(const std::string& file, const YAML::Mark& mark)
+{
+  return mark.is_null() || mark.line < 0 ? file : file + ":" + std::to_string(mark.line + 1);
+}
+
+/** `FILE:LINE` of a node (where(file, node.Mark())). */
 inline std::string
 where(const std::string& file, const YAML::Node& node)
 {
-  return file + ":" + std::to_string(node.Mark().line + 1);
+  return where(file, node.Mark());
+}
+
+/** The 1-based line of a node, 0 when yaml-cpp has no position for it. */
+inline int
+lineOf(const YAML::Node& node)
+{
+  const YAML::Mark mark = node.Mark();
+  return mark.is_null() || mark.line < 0 ? 0 : mark.line + 1;
 }
 
 /** \throws IoError for a missing or irregular file, InvalidInput for a syntax error */
@@ -30,7 +47,7 @@ loadYaml(const std::string& path)
     return YAML::LoadFile(path);
   }
   catch (const YAML::ParserException& e) {
-    PCL_TERRAIN_THROW(InvalidInput, path << ":" << e.mark.line + 1 << ": " << e.msg);
+    PCL_TERRAIN_THROW(InvalidInput, where(path, e.mark) << ": " << e.msg);
   }
   catch (const YAML::Exception& e) {
     PCL_TERRAIN_THROW(IoError, path << ": " << e.what());

@@ -109,6 +109,17 @@ covers(const Obstacle& obstacle, const Eigen::Vector2f& point)
 
 } // namespace
 
+Trajectory
+worldTrajectory(const World& world)
+{
+  if (world.waypoints.size() < 2)
+    PCL_TERRAIN_THROW(InvalidInput, "the world has " << world.waypoints.size() << " waypoints; expected at least 2 for a trajectory");
+  std::vector<Eigen::Vector2d> waypoints;
+  for (const Eigen::Vector2f& w : world.waypoints)
+    waypoints.push_back(w.cast<double>());
+  return Trajectory(std::move(waypoints), world.closed_loop);
+}
+
 cv::Mat
 rasterizeTerrain(const World& world, double resolution_m)
 {

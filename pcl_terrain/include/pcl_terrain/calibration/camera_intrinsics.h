@@ -82,4 +82,16 @@ calibrateIntrinsics(const std::vector<CalibrationImageCorners>& images,
                     const CheckerboardPattern& pattern,
                     const IntrinsicCalibrationOptions& options = IntrinsicCalibrationOptions{});
 
+/** \brief Known intrinsics (e.g. from a calibration file) in place of calibrateIntrinsics(), for
+ * the extrinsic step: every board of the images counts as a view, with no re-projection error.
+ * \param[in] camera the known intrinsics
+ * \param[in] images the checkerboard corners of the calibration images
+ * \param[in] source names the intrinsics in messages (e.g. their file)
+ * \throws InvalidInput naming the first image whose size is not the camera's
+ * \ingroup calibration
+ */
+IntrinsicCalibration
+knownIntrinsics(const CameraModel& camera, const std::vector<CalibrationImageCorners>& images,
+                const std::string& source);
+
 } // namespace pcl_terrain

@@ -48,4 +48,25 @@ evaluateSpatial(const std::vector<CellTile>& tiles,
                 const ModelSchema& schema,
                 const SpatialEvaluationOptions& options = {});
 
+/** \brief A trained model on test grids: its forest's labels against its CRF's on the same cells. */
+struct SpatialModelTest {
+  ConfusionMatrix cellwise{1}; ///< the forest alone
+  ConfusionMatrix spatial{1};  ///< after the model's CRF (§5.3)
+};
+
+/** \brief Classifies every test grid with a trained model's forest and then its CRF
+ * (classifySpatially()), and counts both against the grids' truth.
+ * \code
+ * const crf::SpatialModelTest test = crf::testSpatialModel(*model.spatial, model.forest, grids);
+ * std::cout << test.cellwise.classificationRate() << " -> " << test.spatial.classificationRate();
+ * \endcode
+ * \param[in] model the model's spatial part (learnSpatialModel())
+ * \param[in] forest the model's forest, of the classes the grids' truth indexes
+ * \param[in] grids whole test grids (tilesFromSamples() with tile_cells 0)
+ * \throws InvalidParameter for a grid whose features do not match the forest or its variables
+ * \ingroup crf
+ */
+SpatialModelTest
+testSpatialModel(const SpatialModel& model, const RandomForest& forest, const std::vector<CellTile>& grids);
+
 } // namespace pcl_terrain::crf

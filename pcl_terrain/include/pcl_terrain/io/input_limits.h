@@ -37,6 +37,16 @@ constexpr std::uint64_t default_max_image_pixels = std::uint64_t{64} << 20;
 std::uint64_t
 requireRegularFile(const std::string& path, const std::string& what);
 
+/** \brief The whole content of a regular file, read in binary.
+ * \param[in] path the file
+ * \param[in] what what the file is, for the message (e.g. "the world file")
+ * \throws IoError naming the path and `what` if it is not a regular file (requireRegularFile()),
+ * cannot be opened or cannot be read
+ * \ingroup io
+ */
+std::string
+readTextFile(const std::string& path, const std::string& what);
+
 /** \brief Checks that `count` items of at least `item_bytes` each fit in the `bytes_left` of a file.
  * \param[in] count the count as read from the file
  * \param[in] item_bytes the smallest size one item can have in the file, > 0

@@ -109,6 +109,13 @@ private:
   std::size_t next_index_{0};
 };
 
+/** \brief The world's own trajectory: its waypoints, closed when the world is a closed loop.
+ * \throws InvalidInput for a world with fewer than two waypoints
+ * \ingroup simulation
+ */
+Trajectory
+worldTrajectory(const World& world);
+
 /** \brief The true terrain class of the world on a raster: CV_8UC1, row 0 = largest y (north
  * up), column 0 = world.map_min.x(), cell (row, col) centred at (x0 + (col + ½)·res,
  * y1 − (row + ½)·res); 255 is never written (every cell has a class).
