@@ -12,6 +12,7 @@
 #include <pcl_terrain/io/classifier_io.h>
 #include <pcl_terrain/io/map_io.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
+#include <pcl_terrain/pipeline/localization_run.h>
 #include <pcl_terrain/visualization/grid_image.h>
 #include <pcl_terrain/visualization/scene_renderer.h>
 
@@ -37,6 +38,8 @@ struct LiveOptions {
   unsigned rate_hz{16};
   std::string config_file;
   io::TerrainClassifierFiles model;
+  std::string object_model;
+  std::string localize_on;
   std::string map_out;
   std::string view_dir;
   unsigned view_every{8};
@@ -86,10 +89,10 @@ statusLine(const LiveStatus& s, std::size_t capacity)
   line << std::fixed << std::setprecision(1) << "live " << s.elapsed_s << " s: in " << s.received << " ("
        << s.input_rate_hz << " Hz), out " << s.processed << " (" << s.output_rate_hz << " Hz), dropped " << s.dropped
        << ", failed " << s.failed << ", corrupt " << s.sensor.messages_corrupt << ", queue " << s.queued << "/"
-       << capacity << ", views " << s.views_rendered << ", rss " << s.rss_kb / 1024 << " MB" << std::setprecision(2)
-       << " | ms: lidar " << t.lidar.total()
+       << capacity << ", views " << s.views_rendered << ", objects " << s.objects << ", localized " << s.localized
+       << ", rss " << s.rss_kb / 1024 << " MB" << std::setprecision(2) << " | ms: lidar " << t.lidar.total()
        << " forest " << t.forest_ms << " camera " << t.camera_ms << " crf " << t.crf_ms << " map " << t.map_ms
-       << " elevation " << t.elevation_ms;
+       << " elevation " << t.elevation_ms << " objects " << t.objects_ms;
   return line.str();
 }
 
@@ -108,10 +111,24 @@ public:
       renderer_ = std::make_shared<SceneRenderer>();
     Scene scene = scene::classifiedFrame(view.result, *view.input.cloud, view.input.map_T_sensor, *view.map,
                                          view.input.image, obstacle_height_);
+    if (view.result.objects)
+      scene.boxes = scene::boxesFromObjects(*view.result.objects, view.result.map_T_ground,
+                                            view.map->parameters().object_class_names);
     std::ostringstream title;
-    title << std::fixed << std::setprecision(1) << options_.source << "  frame " << view.input.sequence << "  in "
+    // The source's last component: a world file's path would crowd the rates out of the line.
+    title << std::fixed << std::setprecision(1) << fs::path(options_.source).filename().string() << "  frame " << view.input.sequence << "  in "
           << view.status.input_rate_hz << " Hz, out " << view.status.output_rate_hz << " Hz, dropped "
           << view.status.dropped << "  |  pipeline " << std::setprecision(2) << view.result.times.total() << " ms";
+    if (view.localization) {
+      // The prior map, the live map and the world share one frame here (readSimulatedWorld()).
+      for (const Particle& particle : view.particles)
+        scene.localization.particles.push_back(particle.pose());
+      scene.localization.estimate = view.localization->result.pose;
+      scene.localization.truth = view.localization->true_pose;
+      const auto legend = scene::localizationLegend(scene.localization);
+      scene.legend.insert(scene.legend.end(), legend.begin(), legend.end());
+      title << "  |  MCL error " << view.localization->error_m << " m";
+    }
     scene.title = title.str();
     std::ostringstream name;
     name << "live_" << std::setw(6) << std::setfill('0') << view.input.sequence << ".png";
@@ -125,8 +142,40 @@ private:
   std::shared_ptr<SceneRenderer> renderer_; // shared: std::function copies the writer
 };
 
+/** The localization part of the report: the estimate and its error per frame, and their summary. */
 nlohmann::json
-reportJson(const LiveOptions& options, const LiveReport& report, const SpatioTemporalPipeline& pipeline)
+localizationJson(const LiveOptions& options, const LiveReport& report, const LocalizationRun& run)
+{
+  nlohmann::json frames = nlohmann::json::array();
+  for (const LocalizationFrameRecord& record : run.records())
+    frames.push_back({{"frame", record.frame},
+                      {"estimate", {record.estimate_in_world.x(), record.estimate_in_world.y(), record.estimate_in_world.z()}},
+                      {"error_m", record.error_m},
+                      {"odometry_error_m", record.odometry_error_m},
+                      {"effective_sample_size", record.result.effective_sample_size}});
+  const LocalizationSummary summary = run.summary();
+  const auto errors = [](const LocalizationScore& score) {
+    return nlohmann::json{{"mean", score.mean_position_error_m},
+                          {"max", score.max_position_error_m},
+                          {"final", score.final_position_error_m}};
+  };
+  return {{"map", options.localize_on},
+          {"localized", report.status.localized},
+          {"failed", report.status.localization_failed},
+          {"last_failure", report.last_localization_failure},
+          {"distance_m", summary.distance_m},
+          {"error_m", errors(summary.filter)},
+          {"odometry_error_m", errors(summary.odometry)},
+          {"mean_frame_ms", summary.mean_frame_ms},
+          {"mean_filter_ms", summary.mean_filter_ms},
+          {"frames", frames}};
+}
+
+nlohmann::json
+reportJson(const LiveOptions& options,
+           const LiveReport& report,
+           const SpatioTemporalPipeline& pipeline,
+           const std::optional<LocalizationRun>& localization)
 {
   const LiveStatus& s = report.status;
   nlohmann::json stages;
@@ -159,7 +208,29 @@ reportJson(const LiveOptions& options, const LiveReport& report, const SpatioTem
   if (pipeline.hasMap())
     json["map"] = {{"directory", options.map_out},
                    {"size", {pipeline.map().size().x(), pipeline.map().size().y()}}};
+  if (!options.object_model.empty()) {
+    nlohmann::json by_class = nlohmann::json::object();
+    const std::vector<std::string> names = pipeline.mapParameters().object_class_names;
+    for (std::size_t c = 0; c < names.size(); ++c)
+      by_class[names[c]] = c < report.objects_by_class.size() ? report.objects_by_class[c] : 0;
+    json["objects"] = {{"model", options.object_model}, {"found", s.objects}, {"by_class", by_class}};
+  }
+  if (localization)
+    json["localization"] = localizationJson(options, report, *localization);
   return json;
+}
+
+/** Monte Carlo localization on the prior map in `map_dir`, started around the robot's first true
+ * pose; the map's frame is the world's (a map of `live` or `map` on a drive of the same world). */
+LocalizationRun
+openLocalization(const std::string& map_dir, const PipelineConfig& config, const TerrainClassifier& classifier)
+{
+  const TerrainMap map = io::loadTerrainMap(map_dir, classifier.lidarForest().schema().class_names);
+  LocalizationRunParameters parameters;
+  parameters.filter.weighting.obstacle_height = config.elevation.obstacle_height;
+  // As `localize` tracks (docs/localization.md): no random particles for a belief that starts at the truth.
+  parameters.filter.alpha_slow = 0.0;
+  return LocalizationRun(config, classifier, map, std::nullopt, parameters);
 }
 
 void
@@ -173,10 +244,16 @@ runLive(const LiveOptions& options)
                                               << options.source << "' has none (only sim:WORLD.yaml simulates a camera here)");
   };
   require_camera(!options.model.camera_model.empty()); // before the models are read
+  if (!options.localize_on.empty() && !(world && world->robot))
+    PCL_TERRAIN_THROW(InvalidParameter, "--localize-on needs odometry and the robot's start pose; source '"
+                                            << options.source << "' has none (only sim:WORLD.yaml with a trajectory drives a robot here)");
   const PipelineConfig config = options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
-  SpatioTemporalPipeline pipeline(config, io::readTerrainClassifier(options.model));
+  SpatioTemporalPipeline pipeline(config, io::readTerrainClassifier(options.model), io::readObjectClassifier(options.object_model));
   const bool camera = pipeline.classifier().usesImage();
   require_camera(camera);
+  std::optional<LocalizationRun> localization;
+  if (!options.localize_on.empty())
+    localization.emplace(openLocalization(options.localize_on, config, pipeline.classifier()));
   if (!options.view_dir.empty())
     fs::create_directories(options.view_dir);
 
@@ -184,6 +261,7 @@ runLive(const LiveOptions& options)
   parameters.queue_capacity = options.queue;
   parameters.view_every = options.view_dir.empty() ? 0 : options.view_every;
   if (world) {
+    parameters.robot_T_lidar = world->robot_T_lidar;
     parameters.camera = simulatedCamera();
     parameters.annotate = simulatedWorldAnnotator(*world, camera ? std::optional<CameraModel>(parameters.camera) : std::nullopt);
   }
@@ -191,7 +269,7 @@ runLive(const LiveOptions& options)
   if (parameters.view_every > 0)
     view = LiveViewWriter(options, config.elevation.obstacle_height);
   const std::unique_ptr<Fx6Grabber> grabber = openGrabber(options, world);
-  LiveSession session(*grabber, pipeline, parameters, view);
+  LiveSession session(*grabber, pipeline, parameters, view, localization ? &*localization : nullptr);
 
   if (stop_signal == 0)
     session.start();
@@ -235,7 +313,7 @@ runLive(const LiveOptions& options)
   }
   if (!options.report_file.empty()) {
     try {
-      io::writeTextAtomically(options.report_file, reportJson(options, report, pipeline).dump(2) + "\n");
+      io::writeTextAtomically(options.report_file, reportJson(options, report, pipeline, localization).dump(2) + "\n");
       std::cout << "live: report in " << options.report_file << std::endl;
     }
     catch (const Error&) {
@@ -265,6 +343,12 @@ setupLive(CLI::App& app)
   live->add_option("--camera-model", options->model.camera_model, "Camera forest on the same classes (needs a camera: sim:WORLD.yaml)")
       ->check(CLI::ExistingFile);
   live->add_flag("--spatial", options->model.spatial, "CRF and Eq. 6.7 before the map update (spatio-temporal)");
+  live->add_option("--object-model", options->object_model,
+                   "Object model (train --objects): the frames' objects in the map's object layer and the views (§6.6)")
+      ->check(CLI::ExistingFile);
+  live->add_option("--localize-on", options->localize_on,
+                   "Map directory on the model's classes: Monte Carlo localization on it while driving (§6.5; needs sim:WORLD.yaml)")
+      ->check(CLI::ExistingDirectory);
   live->add_option("--map-out", options->map_out, "Map directory written atomically at the end (docs/formats.md)");
   live->add_option("--view", options->view_dir, "Folder for rendered views (live_NNNNNN.png), off-screen");
   live->add_option("--view-every", options->view_every, "Render every N-th processed frame")

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -32,6 +33,7 @@ stageReaders()
       {"crf", [](const SpatioTemporalTimes& t) { return t.crf_ms; }},
       {"map", [](const SpatioTemporalTimes& t) { return t.map_ms; }},
       {"elevation", [](const SpatioTemporalTimes& t) { return t.elevation_ms; }},
+      {"objects", [](const SpatioTemporalTimes& t) { return t.objects_ms; }},
       {"total", [](const SpatioTemporalTimes& t) { return t.total(); }}};
   return readers;
 }
@@ -124,6 +126,11 @@ simulatedWorldAnnotator(const fx6::SimulatedWorld& world,
     frame.map_T_sensor = (world.world_T_lidar ? world.world_T_lidar(frame.sequence)
                                               : fx6::SimulatedTransport::defaultPose())
                              .cast<double>();
+    if (world.robot) {
+      const simulation::RobotState robot = world.robot(frame.sequence);
+      frame.true_pose = Pose2d(robot.true_pose.x, robot.true_pose.y, robot.true_pose.yaw);
+      frame.odometry = Pose2d(robot.odometry.x, robot.odometry.y, robot.odometry.yaw);
+    }
     if (renderer)
       frame.image = renderer->render(frame.map_T_sensor * lidar_T_camera, frame.stamp_s,
                                      static_cast<std::uint32_t>(frame.sequence)).image;
@@ -142,9 +149,10 @@ LiveSessionParameters::validate(const std::string& prefix) const
 LiveSession::LiveSession(Fx6Grabber& grabber,
                          SpatioTemporalPipeline& pipeline,
                          LiveSessionParameters parameters,
-                         ViewCallback view)
+                         ViewCallback view,
+                         LocalizationRun* localization)
 : grabber_(grabber), pipeline_(pipeline), parameters_(std::move(parameters)), view_(std::move(view)),
-  stage_ms_(stageReaders().size())
+  localization_(localization), stage_ms_(stageReaders().size())
 {
   parameters_.validate();
   if (parameters_.view_every > 0 && !view_)
@@ -266,9 +274,10 @@ LiveSession::work()
       last_failure_ = ours != nullptr ? ours->message() : error.what();
       continue;
     }
+    std::optional<LocalizationFrameRecord> localized = localize(frame, result);
     std::unique_lock<std::mutex> lock(mutex_);
     ++processed_;
-    record(result.times);
+    record(result);
     const bool view_due = parameters_.view_every > 0 && processed_ % parameters_.view_every == 0;
     if (!view_due)
       continue;
@@ -280,8 +289,9 @@ LiveSession::work()
     lock.unlock();
     // The copy is taken here, between two frames: the view thread never sees a map being updated.
     auto map = std::make_shared<const TerrainMap>(pipeline_.map());
+    Particles particles = localization_ ? localization_->filter().particles() : Particles();
     lock.lock();
-    mailbox_ = LiveView{std::move(frame), std::move(result), std::move(map), status};
+    mailbox_ = LiveView{std::move(frame), std::move(result), std::move(map), status, std::move(localized), std::move(particles)};
     lock.unlock();
     mailbox_changed_.notify_one();
   }
@@ -324,13 +334,46 @@ LiveSession::renderViews()
   }
 }
 
-void
-LiveSession::record(const SpatioTemporalTimes& times)
+std::optional<LocalizationFrameRecord>
+LiveSession::localize(const LiveFrame& frame, const SpatioTemporalFrame& result)
 {
-  last_times_ = times;
+  if (!localization_)
+    return std::nullopt;
+  LocalizationFrameInput input;
+  input.camera = parameters_.camera;
+  // Without odometry the run rejects the frame with its own message (a non-finite pose).
+  input.odometry = frame.odometry.value_or(Pose2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  input.true_pose = frame.true_pose;
+  input.robot_T_lidar = parameters_.robot_T_lidar;
+  try {
+    LocalizationFrameRecord record = localization_->process(input, result.lidar, result.classification);
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++localized_;
+    return record;
+  }
+  catch (const Error& error) {
+    // The frame is mapped all the same; the filter is unchanged by a frame it rejects.
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++localization_failed_;
+    last_localization_failure_ = error.message();
+    return std::nullopt;
+  }
+}
+
+void
+LiveSession::record(const SpatioTemporalFrame& result)
+{
+  last_times_ = result.times;
   const auto& readers = stageReaders();
   for (std::size_t s = 0; s < readers.size(); ++s)
-    stage_ms_[s].push_back(static_cast<float>(readers[s].second(times)));
+    stage_ms_[s].push_back(static_cast<float>(readers[s].second(result.times)));
+  if (!result.objects)
+    return;
+  const auto classes = static_cast<std::size_t>(result.objects->probabilities.cols());
+  if (objects_by_class_.size() < classes)
+    objects_by_class_.resize(classes, 0);
+  for (const int object_class : result.objects->classes)
+    ++objects_by_class_[static_cast<std::size_t>(object_class)];
 }
 
 LiveStatus
@@ -345,6 +388,10 @@ LiveSession::statusLocked() const
   status.views_rendered = views_rendered_;
   status.views_skipped = views_skipped_;
   status.views_failed = views_failed_;
+  for (const std::uint64_t count : objects_by_class_)
+    status.objects += count;
+  status.localized = localized_;
+  status.localization_failed = localization_failed_;
   const auto end = ended_ ? end_time_ : std::chrono::steady_clock::now();
   status.elapsed_s = started_ ? std::chrono::duration<double>(end - start_time_).count() : 0.0;
   if (status.elapsed_s > 0.0) {
@@ -391,6 +438,8 @@ LiveSession::report() const
   }
   report.last_failure = last_failure_;
   report.last_view_error = last_view_error_;
+  report.last_localization_failure = last_localization_failure_;
+  report.objects_by_class = objects_by_class_;
   return report;
 }
 

@@ -46,25 +46,23 @@ makeScene(std::shared_ptr<const simulation::World> world)
   };
 }
 
-std::function<Eigen::Isometry3f(std::uint64_t frame)>
-makeTrajectoryPoses(std::shared_ptr<const simulation::World> world,
-                    simulation::Trajectory trajectory,
-                    const simulation::RobotParameters& robot,
-                    const simulation::SensorRig& rig,
-                    std::uint32_t seed)
+std::function<simulation::RobotState(std::uint64_t frame)>
+makeRobotStates(std::shared_ptr<const simulation::World> world,
+                simulation::Trajectory trajectory,
+                const simulation::RobotParameters& robot,
+                std::uint32_t seed)
 {
   if (!world)
-    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::fx6::makeTrajectoryPoses] world = null; expected a world");
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::fx6::makeRobotStates] world = null; expected a world");
   struct State {
     std::shared_ptr<const simulation::World> world;
     simulation::Trajectory trajectory;
     simulation::RobotParameters robot;
-    Eigen::Isometry3d robot_T_lidar;
     std::uint32_t seed;
     std::unique_ptr<simulation::RobotSimulator> simulator;
     std::uint64_t frame{0};
   };
-  auto state = std::make_shared<State>(State{world, std::move(trajectory), robot, rig.robot_T_lidar, seed, nullptr, 0});
+  auto state = std::make_shared<State>(State{world, std::move(trajectory), robot, seed, nullptr, 0});
   state->simulator = std::make_unique<simulation::RobotSimulator>(*state->world, state->trajectory, state->robot, seed);
   return [state](std::uint64_t frame) {
     if (frame < state->frame) {
@@ -74,8 +72,20 @@ makeTrajectoryPoses(std::shared_ptr<const simulation::World> world,
     }
     for (; state->frame < frame; ++state->frame)
       state->simulator->step();
-    return (state->simulator->state().world_T_robot * state->robot_T_lidar).cast<float>();
+    return state->simulator->state();
   };
+}
+
+std::function<Eigen::Isometry3f(std::uint64_t frame)>
+makeTrajectoryPoses(std::shared_ptr<const simulation::World> world,
+                    simulation::Trajectory trajectory,
+                    const simulation::RobotParameters& robot,
+                    const simulation::SensorRig& rig,
+                    std::uint32_t seed)
+{
+  auto states = makeRobotStates(std::move(world), std::move(trajectory), robot, seed);
+  const Eigen::Isometry3d robot_T_lidar = rig.robot_T_lidar;
+  return [states, robot_T_lidar](std::uint64_t frame) { return (states(frame).world_T_robot * robot_T_lidar).cast<float>(); };
 }
 
 simulation::SyntheticScene

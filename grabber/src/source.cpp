@@ -6,12 +6,16 @@
 #include <pcl_terrain/grabber/source.h>
 #include <pcl_terrain/grabber/usb_transport.h>
 #include <pcl_terrain/io/world_reader.h>
+#include <pcl_terrain/simulation/random_objects.h>
 
 #include <cstdlib>
 
 namespace pcl_terrain::fx6 {
 
 namespace {
+
+/** The seed of a simulated world's random objects and robot: `simulate`'s default. */
+constexpr std::uint32_t simulated_seed = 1;
 
 constexpr const char* expected_sources =
     "expected serial:DEVICE, usb:VID:PID (hex ids), sim[:flat|boxes|campus] or sim:WORLD.yaml";
@@ -83,7 +87,10 @@ readSimulatedWorld(const std::string& source, const SourceOptions& options)
     return std::nullopt;
   SimulatedWorld simulated;
   simulated.file = source.substr(prefix);
-  simulated.world = std::make_shared<const simulation::World>(io::readWorld(simulated.file));
+  simulation::World world = io::readWorld(simulated.file);
+  // The world's random objects where `simulate` puts them with its default seed: the same world.
+  simulation::placeRandomObjects(world, simulated_seed);
+  simulated.world = std::make_shared<const simulation::World>(std::move(world));
   if (simulated.world->waypoints.size() >= 2) {
     // The sensor rides the world's own trajectory, mounted as in data set II.
     std::vector<Eigen::Vector2d> waypoints;
@@ -92,9 +99,11 @@ readSimulatedWorld(const std::string& source, const SourceOptions& options)
     simulation::RobotParameters robot;
     robot.speed_mps = simulated.world->speed_mps;
     robot.rate_hz = options.rate_hz;
-    simulated.world_T_lidar =
-        makeTrajectoryPoses(simulated.world, simulation::Trajectory(std::move(waypoints), simulated.world->closed_loop),
-                            robot, simulation::SensorRig{}, 1);
+    simulated.robot =
+        makeRobotStates(simulated.world, simulation::Trajectory(std::move(waypoints), simulated.world->closed_loop), robot, simulated_seed);
+    simulated.world_T_lidar = [states = simulated.robot, robot_T_lidar = simulated.robot_T_lidar](std::uint64_t frame) {
+      return (states(frame).world_T_robot * robot_T_lidar).cast<float>();
+    };
   }
   return simulated;
 }

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -67,6 +68,32 @@ protected:
               frames["processed"].get<std::uint64_t>() + frames["dropped"].get<std::uint64_t>() +
                   frames["failed"].get<std::uint64_t>())
         << frames.dump();
+  }
+
+  /** An object model on the park's boxwood, car and stone, trained once (as test_object_commands does). */
+  static std::string
+  objectModel()
+  {
+    const fs::path model = dir_ / "objects.forest";
+    if (!fs::exists(model)) {
+      const std::string drive = (dir_ / "park").string();
+      const auto simulated = runTool("simulate " + samples_ + "/worlds/object_park.yaml --seed 3 --no-camera --frames 160 -o " + drive);
+      EXPECT_EQ(simulated.exit_code, 0) << simulated.output;
+      const auto trained = runTool("train " + drive + " --objects --classes boxwood,car,stone --bins 6 --trees 10 -o " + model.string());
+      EXPECT_EQ(trained.exit_code, 0) << trained.output;
+    }
+    return model.string();
+  }
+  /** A prior map of the campus loop's first metres, made once by `live` itself. */
+  static fs::path
+  priorMap()
+  {
+    const fs::path map = dir_ / "prior_map";
+    if (!fs::exists(map)) {
+      const auto mapped = runTool(live("--duration 6 --map-out " + map.string()));
+      EXPECT_EQ(mapped.exit_code, 0) << mapped.output;
+    }
+    return map;
   }
 
   static inline fs::path dir_;
@@ -156,6 +183,93 @@ TEST_F(LiveCommand, AFullDiskLeavesTheMapOfThePreviousRunIntact)
   EXPECT_NO_THROW(pcl_terrain::io::loadTerrainMap(map.string(), {"asphalt", "cobblestones"}));
   for (const auto& entry : fs::directory_iterator(dir_))
     EXPECT_EQ(entry.path().filename().string().find(".full_disk_map.tmp"), npos) << entry.path();
+}
+
+TEST_F(LiveCommand, ObjectModelPutsTheObjectsInTheMapTheViewsAndTheReport)
+{
+  const std::string objects = objectModel();
+  const fs::path map = dir_ / "objects_map", views = dir_ / "objects_views", json = dir_ / "objects.json";
+  const auto run = runTool("live --source sim:" + samples_ + "/worlds/object_park.yaml -m " + model() + config_ +
+                           " --object-model " + objects + " --duration 5 --map-out " + map.string() + " --view " +
+                           views.string() + " --view-every 16 --report " + json.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json r = report(json);
+  expectEveryFrameAccountedFor(r["frames"]);
+  EXPECT_GE(r["frames"]["processed"].get<int>(), 16 * 3);
+  // The park's benches, shrubs, stones and cars stand beside the path from its first metres.
+  const int found = r["objects"]["found"].get<int>();
+  EXPECT_GT(found, 0) << r["objects"].dump();
+  int by_class = 0;
+  for (const std::string name : {"boxwood", "car", "stone"})
+    by_class += r["objects"]["by_class"][name].get<int>();
+  EXPECT_EQ(by_class, found) << r["objects"].dump();
+  EXPECT_GT(r["stage_ms"]["objects"]["median"].get<double>(), 0.0);
+  const pcl_terrain::TerrainMap loaded = pcl_terrain::io::loadTerrainMap(map.string(), {"asphalt", "cobblestones"});
+  EXPECT_EQ(loaded.parameters().object_class_names, (std::vector<std::string>{"boxwood", "car", "stone"}));
+  EXPECT_FALSE(loaded.objectProbabilities().array().isNaN().all()); // the cells under the objects
+  EXPECT_GT(r["views"]["rendered"].get<int>(), 0);
+}
+
+TEST_F(LiveCommand, LocalizeOnAPriorMapTracksTheSimulatedRobotAndReportsEveryFrame)
+{
+  const fs::path prior = priorMap(), views = dir_ / "localize_views", json = dir_ / "localize.json";
+  const auto run = runTool(live("--duration 6 --localize-on " + prior.string() + " --view " + views.string() +
+                                " --view-every 16 --report " + json.string()));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json r = report(json);
+  expectEveryFrameAccountedFor(r["frames"]);
+  const nlohmann::json& l = r["localization"];
+  const int processed = r["frames"]["processed"].get<int>(), localized = l["localized"].get<int>();
+  EXPECT_EQ(localized + l["failed"].get<int>(), processed) << l.dump();
+  // The robot starts 0.4 m behind the map's first cells (the LiDAR looks ahead): those frames
+  // are rejected as off the map, the rest tracked.
+  EXPECT_GE(localized, processed - 16) << l["last_failure"];
+  ASSERT_EQ(l["frames"].size(), static_cast<std::size_t>(localized));
+  // The simulator knows the true pose: the estimate stays within a few cells of it on the 6 m driven.
+  EXPECT_LT(l["error_m"]["mean"].get<double>(), 0.3) << l["error_m"].dump();
+  EXPECT_LT(l["error_m"]["max"].get<double>(), 0.6) << l["error_m"].dump();
+  for (const auto& frame : l["frames"]) {
+    EXPECT_GE(frame["error_m"].get<double>(), 0.0);
+    EXPECT_GT(frame["effective_sample_size"].get<double>(), 0.0);
+  }
+  EXPECT_GT(l["distance_m"].get<double>(), 3.0);
+  EXPECT_GT(r["views"]["rendered"].get<int>(), 0);
+}
+
+TEST_F(LiveCommand, LocalizeOnABadMapExitsWithClearMessages)
+{
+  const fs::path other = dir_ / "other_classes_map";
+  fs::copy(priorMap(), other, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  std::string yaml = contentOf(other / "map.yaml");
+  yaml.replace(yaml.find("cobblestones"), 12, "gravel");
+  std::ofstream(other / "map.yaml") << yaml;
+  const auto other_classes = runTool(live("--duration 1 --localize-on " + other.string()));
+  EXPECT_EQ(other_classes.exit_code, 1);
+  EXPECT_NE(other_classes.output.find("map.yaml:7: the map's classes (asphalt gravel) differ from the model's (asphalt "
+                                      "cobblestones); expected the same classes in the same order"),
+            npos)
+      << other_classes.output;
+  const auto missing = runTool(live("--duration 1 --localize-on " + (dir_ / "no_such_map").string()));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("--localize-on: Directory does not exist: " + (dir_ / "no_such_map").string()), npos)
+      << missing.output;
+  const fs::path empty = dir_ / "empty_map";
+  fs::create_directories(empty);
+  const auto no_yaml = runTool(live("--duration 1 --localize-on " + empty.string()));
+  EXPECT_EQ(no_yaml.exit_code, 1);
+  EXPECT_NE(no_yaml.output.find("empty_map/map.yaml: cannot open YAML file (No such file or directory)"), npos)
+      << no_yaml.output;
+  const auto no_robot = runTool("live --source sim -m " + model() + " --localize-on " + priorMap().string());
+  EXPECT_EQ(no_robot.exit_code, 1);
+  EXPECT_NE(no_robot.output.find("--localize-on needs odometry and the robot's start pose; source 'sim' has none "
+                                 "(only sim:WORLD.yaml with a trajectory drives a robot here)"),
+            npos)
+      << no_robot.output;
+  const auto terrain_as_objects = runTool(live("--duration 1 --object-model " + model()));
+  EXPECT_EQ(terrain_as_objects.exit_code, 1);
+  EXPECT_NE(terrain_as_objects.output.find(model() + ": feature set 'lidar'; expected an object model (train --objects)"),
+            npos)
+      << terrain_as_objects.output;
 }
 
 TEST_F(LiveCommand, BadOptionsExitWithClearMessages)

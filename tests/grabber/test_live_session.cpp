@@ -81,7 +81,8 @@ TEST(LiveSession, AccountsForEveryFrameWhenThePipelineFallsBehind)
   EXPECT_TRUE(report.stream_error.empty()) << report.stream_error;
   ASSERT_TRUE(pipeline.hasMap());
   EXPECT_GT(pipeline.map().observations().maxCoeff(), 0u);
-  ASSERT_EQ(report.stages.size(), 10u);
+  ASSERT_EQ(report.stages.size(), 11u);
+  EXPECT_EQ(report.stages[9].first, "objects"); // zero without an object stage: the stage list is fixed
   EXPECT_EQ(report.stages.back().first, "total");
   const StageSummary& total = report.stages.back().second;
   EXPECT_GT(total.median_ms, 0.0);

@@ -6,6 +6,7 @@
 
 #include <pcl_terrain/grid/terrain_grid_builder.h>
 #include <pcl_terrain/mapping/terrain_map.h>
+#include <pcl_terrain/objects/object_classifier.h>
 #include <pcl_terrain/visualization/scene_renderer.h>
 
 #include <gtest/gtest.h>
@@ -469,6 +470,41 @@ TEST(SceneLayers, CloudByClassAndHeightUseTheClassColoursAndTheGridImageRamp)
   EXPECT_LT(by_height.colours[0][0], 20);
   EXPECT_GT(by_height.colours[1][0], 100);
   EXPECT_LT(by_height.colours[1][2], 20);
+}
+
+} // namespace
+
+namespace {
+
+TEST(SceneLayers, BoxesFromObjectsTakeEachBoxIntoTheWorldWithItsClass)
+{
+  pcl_terrain::ClassifiedObjects objects;
+  pcl_terrain::UprightBox box;
+  box.centre = {1.0f, 0.0f};
+  box.yaw_rad = 0.25f;
+  box.length_m = 2.0f;
+  box.width_m = 1.0f;
+  box.height_m = 1.5f;
+  objects.detected.features.boxes = {box};
+  objects.classes = {1};
+  // The ground frame 0.2 m up at (10, 5), turned a quarter left: its x axis is the world's y.
+  Eigen::Isometry3d world_T_ground = Eigen::Isometry3d::Identity();
+  world_T_ground.translation() = Eigen::Vector3d(10.0, 5.0, 0.2);
+  world_T_ground.linear() = Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const std::vector<std::string> names{"boxwood", "car", "stone"};
+  const auto boxes = pcl_terrain::scene::boxesFromObjects(objects, world_T_ground, names);
+  ASSERT_EQ(boxes.size(), 1u);
+  EXPECT_NEAR(boxes[0].centre.x(), 10.0f, 1e-5f);
+  EXPECT_NEAR(boxes[0].centre.y(), 6.0f, 1e-5f);
+  EXPECT_NEAR(boxes[0].centre.z(), 0.2f + 0.75f, 1e-5f);
+  EXPECT_NEAR(boxes[0].yaw_rad, static_cast<float>(M_PI / 2.0) + 0.25f, 1e-5f);
+  EXPECT_EQ(boxes[0].size, Eigen::Vector3f(2.0f, 1.0f, 1.5f));
+  EXPECT_EQ(boxes[0].label, "car");
+  EXPECT_EQ(boxes[0].colour, pcl_terrain::classColour("car", 1));
+
+  objects.classes = {3};
+  EXPECT_EQ(errorMessage<InvalidParameter>([&] { pcl_terrain::scene::boxesFromObjects(objects, world_T_ground, names); }),
+            "[pcl_terrain::scene::boxesFromObjects] object 0: class 3; expected an index below 3 (the object model's classes)");
 }
 
 } // namespace

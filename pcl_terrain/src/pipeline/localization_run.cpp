@@ -147,13 +147,29 @@ LocalizationFrameRecord
 LocalizationRun::process(const LocalizationFrameInput& frame)
 {
   const Clock::time_point start = Clock::now();
+  const LidarGridFrame lidar = lidar_.process(frame.cloud);
+  return localize(frame, lidar, classifier_.classify(lidar, frame.image, frame.camera), start);
+}
+
+LocalizationFrameRecord
+LocalizationRun::process(const LocalizationFrameInput& frame,
+                         const LidarGridFrame& lidar,
+                         const TerrainClassification& classification)
+{
+  return localize(frame, lidar, classification, Clock::now());
+}
+
+LocalizationFrameRecord
+LocalizationRun::localize(const LocalizationFrameInput& frame,
+                          const LidarGridFrame& lidar,
+                          const TerrainClassification& classification,
+                          Clock::time_point start)
+{
   if (!frame.odometry.allFinite())
     PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::LocalizationRun::process] frame " << records_.size() << ": odometry = ("
                                         << frame.odometry.transpose() << "); expected a finite pose");
   LocalizationFrameRecord record;
   record.frame = static_cast<int>(records_.size());
-  const LidarGridFrame lidar = lidar_.process(frame.cloud);
-  const TerrainClassification classification = classifier_.classify(lidar, frame.image, frame.camera);
   const Eigen::Isometry3d robot_T_ground = frame.robot_T_lidar * lidar.grid.groundFromSensor().inverse().cast<double>();
   const LocalizationObservation observation =
       makeLocalizationObservation(lidar.grid, observedLabels(classification), robot_T_ground);

@@ -5,6 +5,7 @@
 #include <pcl_terrain/grabber/fx6_grabber.h>
 #include <pcl_terrain/grabber/source.h>
 #include <pcl_terrain/mapping/terrain_map.h>
+#include <pcl_terrain/pipeline/localization_run.h>
 #include <pcl_terrain/pipeline/spatio_temporal_pipeline.h>
 #include <pcl_terrain/simulation/camera_renderer.h>
 
@@ -34,6 +35,8 @@ struct LiveFrame {
   double stamp_s{0.0};                              ///< host time, seconds
   cv::Mat image;                                    ///< BGR camera image of the frame, or empty
   std::uint64_t sequence{0};                        ///< 0-based number of the frame in the stream
+  std::optional<Pose2d> odometry;                   ///< robot (x, y, yaw) by odometry, where the source has it
+  std::optional<Pose2d> true_pose;                  ///< robot (x, y, yaw) in the world, where known (a simulator)
 };
 
 /** \brief Turns a cloud from the grabber into a LiveFrame (pose from odometry or a simulator,
@@ -51,7 +54,8 @@ CameraModel
 simulatedCamera();
 
 /** \brief The annotator of a `sim:WORLD.yaml` source: frame n (header.seq) at the simulator's
- * own pose world_T_lidar(n), so the map is in the world frame, and with `camera` the image of
+ * own pose world_T_lidar(n), so the map is in the world frame, with the robot's true pose and
+ * its drifting odometry (SimulatedWorld::robot) where the world has a trajectory, and with `camera` the image of
  * simulation::CameraRenderer from the camera's pose (world_T_lidar · camera_T_lidar⁻¹).
  * \details Without a trajectory the sensor stands at SimulatedTransport::defaultPose(). Rendering
  * the image runs on the grabber's thread, as a camera driver would deliver it.
@@ -79,6 +83,9 @@ struct LiveStatus {
   std::uint64_t views_rendered{0}; ///< views the view callback finished
   std::uint64_t views_skipped{0};  ///< views not rendered because the renderer was still busy
   std::uint64_t views_failed{0};   ///< views whose callback threw
+  std::uint64_t objects{0};        ///< objects the pipeline's object stage found, over all processed frames
+  std::uint64_t localized{0};      ///< processed frames the localization run took
+  std::uint64_t localization_failed{0}; ///< processed frames it rejected (mapped all the same)
   double elapsed_s{0.0};      ///< since start()
   double input_rate_hz{0.0};  ///< received / elapsed
   double output_rate_hz{0.0}; ///< processed / elapsed
@@ -91,7 +98,7 @@ struct LiveStatus {
  * ended it, if any. */
 struct LiveReport {
   LiveStatus status;
-  /** \brief Per stage (filter, ground, grid, features, forest, camera, crf, map, elevation, total). */
+  /** \brief Per stage (filter, ground, grid, features, forest, camera, crf, map, elevation, objects, total). */
   std::vector<std::pair<std::string, StageSummary>> stages;
   std::uint64_t rss_start_kb{0}; ///< resident memory at start(), KiB
   std::uint64_t rss_end_kb{0};   ///< at the end of stop(), KiB
@@ -100,6 +107,9 @@ struct LiveReport {
   std::string stream_error;      ///< why the stream ended (device lost, damaged recording), empty if stopped
   std::string last_failure;      ///< message of the last frame the pipeline rejected
   std::string last_view_error;   ///< message of the last view that failed
+  std::string last_localization_failure; ///< message of the last frame the localization run rejected
+  /** \brief Objects found per object class (index of the object model's classes); empty without an object stage. */
+  std::vector<std::uint64_t> objects_by_class;
 };
 
 /** \brief Parameters of a LiveSession. */
@@ -112,6 +122,8 @@ struct LiveSessionParameters {
   LiveFrameAnnotator annotate;
   /** \brief The camera model of the frames' images (intrinsics, camera_T_lidar). */
   CameraModel camera;
+  /** \brief The LiDAR's mounting on the robot, for the localization's observation. */
+  Eigen::Isometry3d robot_T_lidar{Eigen::Isometry3d::Identity()};
 
   /** \brief Throws InvalidParameter naming the first invalid field, as prefix + field name. */
   void
@@ -124,15 +136,23 @@ struct LiveView {
   SpatioTemporalFrame result;
   std::shared_ptr<const TerrainMap> map; ///< a copy: the worker goes on updating its own
   LiveStatus status;                     ///< the counters when the frame was done
+  /** \brief With a localization run: its record of the frame (empty if it rejected the frame). */
+  std::optional<LocalizationFrameRecord> localization;
+  /** \brief With a localization run: a copy of its particles after the frame, map frame. */
+  Particles particles;
 };
 
 /** \brief The live loop of DESIGN.md, "Live": Fx6Grabber → bounded queue → one pipeline worker
- * (SpatioTemporalPipeline: classification, map, elevation) → a view thread on every N-th result.
+ * (SpatioTemporalPipeline: classification, map, elevation, objects; optionally Monte Carlo
+ * localization on a prior map) → a view thread on every N-th result.
  * \details The grabber's callback annotates each cloud (pose, image) and queues it; when the
  * queue is full the oldest frame is dropped and counted, so the map follows the newest frames and
  * received = processed + failed + dropped once stop() has emptied the queue. The worker runs the
  * pipeline; a frame whose processing throws (InvalidInput for a bad frame) is counted as failed and
- * the map survives it. Every
+ * the map survives it. With a LocalizationRun the worker hands it each processed frame with the
+ * pipeline's grid and labels (LocalizationRun::process(frame, lidar, classification): classified
+ * once) and the frame's odometry and true pose; a frame it rejects is counted
+ * (localization_failed) and stays in the map. Every
  * view_every-th processed frame is copied with a snapshot of the map into a one-slot mailbox that
  * a thread of its own hands to the view callback (e.g. an off-screen renderer writing PNGs); when
  * the view thread is still busy the view is skipped and counted, never waited for. When the
@@ -161,11 +181,14 @@ public:
   using ViewCallback = std::function<void(const LiveView&)>;
 
   /** \brief Wires nothing yet.
+   * \param[in] localization optional: localizes every processed frame (it must outlive the
+   * session, and is the caller's again after stop())
    * \throws InvalidParameter as LiveSessionParameters::validate(), or for view_every > 0 without a callback */
   LiveSession(Fx6Grabber& grabber,
               SpatioTemporalPipeline& pipeline,
               LiveSessionParameters parameters,
-              ViewCallback view = ViewCallback());
+              ViewCallback view = ViewCallback(),
+              LocalizationRun* localization = nullptr);
   /** \brief stop(); never throws. */
   ~LiveSession() noexcept;
   LiveSession(const LiveSession&) = delete;
@@ -203,7 +226,10 @@ private:
   void
   renderViews();
   void
-  record(const SpatioTemporalTimes& times);
+  record(const SpatioTemporalFrame& result);
+  /** Localizes a processed frame; empty when the run rejects it (counted). */
+  std::optional<LocalizationFrameRecord>
+  localize(const LiveFrame& frame, const SpatioTemporalFrame& result);
   LiveStatus
   statusLocked() const;
 
@@ -211,6 +237,7 @@ private:
   SpatioTemporalPipeline& pipeline_;
   LiveSessionParameters parameters_;
   ViewCallback view_;
+  LocalizationRun* localization_;
 
   mutable std::mutex mutex_;
   std::condition_variable queue_changed_;
@@ -228,10 +255,14 @@ private:
   std::uint64_t views_rendered_{0};
   std::uint64_t views_skipped_{0};
   std::uint64_t views_failed_{0};
+  std::uint64_t localized_{0};
+  std::uint64_t localization_failed_{0};
+  std::vector<std::uint64_t> objects_by_class_;
   SpatioTemporalTimes last_times_;
   std::vector<std::vector<float>> stage_ms_; ///< per stage, one entry per processed frame
   std::string last_failure_;
   std::string last_view_error_;
+  std::string last_localization_failure_;
   std::uint64_t rss_start_kb_{0};
   std::uint64_t rss_end_kb_{0};
   double cpu_start_s_{0.0};

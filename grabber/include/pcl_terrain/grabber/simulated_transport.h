@@ -44,11 +44,23 @@ makeScene(const simulation::SyntheticScene& scene);
 Scene
 makeScene(std::shared_ptr<const simulation::World> world);
 
-/** \brief Poses of laser3d per ranging frame: a robot driving `trajectory` through `world` at the
- * speed and rate of `robot` (body shaking included), with the LiDAR mounted as in `rig`.
+/** \brief The robot's state per ranging frame (true pose with body shaking, odometry with its
+ * drift): a robot driving `trajectory` through `world` at the speed and rate of `robot`.
  * \details Frame n is the robot's state after n frame periods (simulation::RobotSimulator, so a
- * drive simulated with the same world, trajectory, parameters and seed has the same true poses).
- * Frames are expected in increasing order; asking for an earlier one replays from the start.
+ * drive simulated with the same world, trajectory, parameters and seed has the same true poses
+ * and odometry). Frames are expected in increasing order; asking for an earlier one replays from
+ * the start. Not thread-safe: one caller thread.
+ * \throws InvalidParameter for a null world or invalid robot parameters
+ * \ingroup grabber
+ */
+std::function<simulation::RobotState(std::uint64_t frame)>
+makeRobotStates(std::shared_ptr<const simulation::World> world,
+                simulation::Trajectory trajectory,
+                const simulation::RobotParameters& robot,
+                std::uint32_t seed);
+
+/** \brief Poses of laser3d per ranging frame: makeRobotStates() with the LiDAR mounted as in `rig`.
+ * \throws as makeRobotStates()
  * \ingroup grabber
  */
 std::function<Eigen::Isometry3f(std::uint64_t frame)>

@@ -5,6 +5,7 @@
 #include <pcl_terrain/grabber/fx6_scan_geometry.h>
 #include <pcl_terrain/grabber/transport.h>
 
+#include <pcl_terrain/simulation/robot.h>
 #include <pcl_terrain/simulation/world.h>
 
 #include <Eigen/Geometry>
@@ -50,12 +51,20 @@ makeTransport(const std::string& source, const SourceOptions& options = SourceOp
 /** \brief The world of a `sim:WORLD.yaml` source and where its simulated sensor is per frame. */
 struct SimulatedWorld {
   std::string file;                                ///< the world file
-  std::shared_ptr<const simulation::World> world;  ///< as io::readWorld() read it
+  /** \brief As io::readWorld() read it, its random objects placed with seed 1 (simulation::placeRandomObjects()),
+   * as `pcl_terrain simulate` places them by default. */
+  std::shared_ptr<const simulation::World> world;
   /** \brief world_T_lidar of ranging frame n (0-based from the start of ranging): the robot
    * riding the world's trajectory at its speed, the LiDAR mounted as in data set II
    * (simulation::SensorRig); empty for a world without a trajectory (the sensor then stands at
    * SimulatedTransport::defaultPose()). */
   std::function<Eigen::Isometry3f(std::uint64_t frame)> world_T_lidar;
+  /** \brief The robot's state at ranging frame n (true pose, odometry with its drift; the
+   * odometry frame is the world frame at frame 0), the same drive as world_T_lidar; empty
+   * without a trajectory. Called on one thread, as world_T_lidar. */
+  std::function<simulation::RobotState(std::uint64_t frame)> robot;
+  /** \brief The LiDAR's mounting on the robot (simulation::SensorRig, data set II). */
+  Eigen::Isometry3d robot_T_lidar{simulation::SensorRig{}.robot_T_lidar};
 };
 
 /** \brief The world behind a `sim:WORLD.yaml` source; std::nullopt for any other source.

@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include <chrono>
 #include <optional>
 #include <vector>
 
@@ -158,6 +159,15 @@ public:
   LocalizationFrameRecord
   process(const LocalizationFrameInput& frame);
 
+  /** \brief Localizes one frame that the caller has already run through the LiDAR pipeline and
+   * the classifier, e.g. SpatioTemporalPipeline::process() in `pcl_terrain live`, so that a frame
+   * that is mapped and localized is classified once; frame.cloud and frame.image are not read.
+   * \param[in] lidar the frame's grid (LidarGridPipeline::process() with this run's config)
+   * \param[in] classification its labels (TerrainClassifier::classify() with this run's classifier)
+   * \throws as process(frame), except the LiDAR pipeline's and the classifier's errors */
+  LocalizationFrameRecord
+  process(const LocalizationFrameInput& frame, const LidarGridFrame& lidar, const TerrainClassification& classification);
+
   /** \brief The figures over the frames processed so far. */
   LocalizationSummary
   summary() const;
@@ -177,6 +187,13 @@ public:
   }
 
 private:
+  /** Localizes a classified frame; `start` is when its processing began (for mean_frame_ms). */
+  LocalizationFrameRecord
+  localize(const LocalizationFrameInput& frame,
+           const LidarGridFrame& lidar,
+           const TerrainClassification& classification,
+           std::chrono::steady_clock::time_point start);
+
   /** Scores `record` against its truth. */
   void
   score(LocalizationFrameRecord& record) const;

@@ -21,6 +21,7 @@ namespace pcl_terrain {
 
 class TerrainMap;
 struct SpatioTemporalFrame;
+struct ClassifiedObjects;
 namespace io {
 struct TerrainRaster;
 }
@@ -220,6 +221,18 @@ mapFromTerrainMap(const TerrainMap& map, float obstacle_height_m);
  * cylinder becomes its bounding box. Colours: classColour() of the object class and its index. */
 std::vector<SceneBox>
 boxesFromWorld(const simulation::World& world);
+
+/** \brief A frame's classified objects (§6.6) as boxes labelled with their most probable object
+ * class, in classColour() of that class and its index.
+ * \param[in] objects e.g. SpatioTemporalFrame::objects; boxes in the frame's ground frame
+ * \param[in] world_T_ground the frame's ground frame in the scene's world (SpatioTemporalFrame::map_T_ground)
+ * \param[in] object_class_names the object model's classes (TerrainMapParameters::object_class_names)
+ * \throws InvalidParameter for a class index outside object_class_names
+ * \ingroup visualization */
+std::vector<SceneBox>
+boxesFromObjects(const ClassifiedObjects& objects,
+                 const Eigen::Isometry3d& world_T_ground,
+                 const std::vector<std::string>& object_class_names);
 
 /** \brief The scene of one frame of SpatioTemporalPipeline, as `pcl_terrain live` shows it: the
  * map so far (mapFromTerrainMap()), the cloud and the grid coloured by the predicted class (the

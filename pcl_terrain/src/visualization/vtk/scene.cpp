@@ -235,6 +235,32 @@ boxesFromWorld(const simulation::World& world)
   return boxes;
 }
 
+std::vector<SceneBox>
+boxesFromObjects(const ClassifiedObjects& objects,
+                 const Eigen::Isometry3d& world_T_ground,
+                 const std::vector<std::string>& object_class_names)
+{
+  std::vector<SceneBox> boxes;
+  const std::vector<UprightBox>& found = objects.detected.features.boxes;
+  for (std::size_t o = 0; o < found.size() && o < objects.classes.size(); ++o) {
+    const int object_class = objects.classes[o];
+    if (object_class < 0 || static_cast<std::size_t>(object_class) >= object_class_names.size())
+      PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::scene::boxesFromObjects] object " << o << ": class " << object_class
+                                              << "; expected an index below " << object_class_names.size()
+                                              << " (the object model's classes)");
+    const UprightBox& box = found[o];
+    const Eigen::Vector3d axis = world_T_ground.linear() * Eigen::Vector3d(std::cos(box.yaw_rad), std::sin(box.yaw_rad), 0.0);
+    SceneBox scene_box;
+    scene_box.centre = (world_T_ground * Eigen::Vector3d(box.centre.x(), box.centre.y(), 0.5 * box.height_m)).cast<float>();
+    scene_box.size = {box.length_m, box.width_m, box.height_m};
+    scene_box.yaw_rad = static_cast<float>(std::atan2(axis.y(), axis.x()));
+    scene_box.label = object_class_names[static_cast<std::size_t>(object_class)];
+    scene_box.colour = classColour(scene_box.label, object_class);
+    boxes.push_back(scene_box);
+  }
+  return boxes;
+}
+
 Scene
 classifiedFrame(const SpatioTemporalFrame& frame,
                 const pcl::PointCloud<pcl::PointXYZI>& cloud,
