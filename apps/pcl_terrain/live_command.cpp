@@ -43,6 +43,7 @@ struct LiveOptions {
   std::string map_out;
   std::string view_dir;
   unsigned view_every{8};
+  unsigned image_every{8};
   std::string viewpoint{"follow"};
   double duration_s{0.0};
   std::string report_file;
@@ -263,7 +264,9 @@ runLive(const LiveOptions& options)
   if (world) {
     parameters.robot_T_lidar = world->robot_T_lidar;
     parameters.camera = simulatedCamera();
-    parameters.annotate = simulatedWorldAnnotator(*world, camera ? std::optional<CameraModel>(parameters.camera) : std::nullopt);
+    parameters.annotate = simulatedWorldAnnotator(*world);
+    if (camera)
+      parameters.images = simulatedCameraImages(*world, parameters.camera, options.image_every);
   }
   LiveSession::ViewCallback view;
   if (parameters.view_every > 0)
@@ -349,6 +352,10 @@ setupLive(CLI::App& app)
   live->add_option("--localize-on", options->localize_on,
                    "Map directory on the model's classes: Monte Carlo localization on it while driving (§6.5; needs sim:WORLD.yaml)")
       ->check(CLI::ExistingDirectory);
+  live->add_option("--image-every", options->image_every,
+                   "The simulated camera's rate: an image every N-th frame (8: 2 Hz at 16 Hz, as the drives of data set II)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   live->add_option("--map-out", options->map_out, "Map directory written atomically at the end (docs/formats.md)");
   live->add_option("--view", options->view_dir, "Folder for rendered views (live_NNNNNN.png), off-screen");
   live->add_option("--view-every", options->view_every, "Render every N-th processed frame")

@@ -112,16 +112,9 @@ simulatedCamera()
 }
 
 LiveFrameAnnotator
-simulatedWorldAnnotator(const fx6::SimulatedWorld& world,
-                        const std::optional<CameraModel>& camera,
-                        simulation::Lighting lighting)
+simulatedWorldAnnotator(const fx6::SimulatedWorld& world)
 {
-  std::shared_ptr<const simulation::CameraRenderer> renderer;
-  if (camera)
-    renderer = std::make_shared<const simulation::CameraRenderer>(*world.world, *camera, lighting);
-  const Eigen::Isometry3d lidar_T_camera = camera ? camera->camera_T_lidar.inverse() : Eigen::Isometry3d::Identity();
-  // The renderer refers to the world: the lambda keeps both alive.
-  return [world, renderer, lidar_T_camera](const pcl::PointCloud<pcl::PointXYZI>::ConstPtr& cloud) {
+  return [world](const pcl::PointCloud<pcl::PointXYZI>::ConstPtr& cloud) {
     LiveFrame frame = staticSensorAnnotator()(cloud);
     frame.map_T_sensor = (world.world_T_lidar ? world.world_T_lidar(frame.sequence)
                                               : fx6::SimulatedTransport::defaultPose())
@@ -131,10 +124,25 @@ simulatedWorldAnnotator(const fx6::SimulatedWorld& world,
       frame.true_pose = Pose2d(robot.true_pose.x, robot.true_pose.y, robot.true_pose.yaw);
       frame.odometry = Pose2d(robot.odometry.x, robot.odometry.y, robot.odometry.yaw);
     }
-    if (renderer)
-      frame.image = renderer->render(frame.map_T_sensor * lidar_T_camera, frame.stamp_s,
-                                     static_cast<std::uint32_t>(frame.sequence)).image;
     return frame;
+  };
+}
+
+LiveImageSource
+simulatedCameraImages(const fx6::SimulatedWorld& world,
+                      const CameraModel& camera,
+                      unsigned image_every,
+                      simulation::Lighting lighting)
+{
+  if (image_every < 1)
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::simulatedCameraImages] image_every = 0; expected >= 1");
+  auto renderer = std::make_shared<const simulation::CameraRenderer>(*world.world, camera, lighting);
+  const Eigen::Isometry3d lidar_T_camera = camera.camera_T_lidar.inverse();
+  // The renderer refers to the world: the lambda keeps both alive.
+  return [world = world.world, renderer, lidar_T_camera, image_every](const LiveFrame& frame) {
+    if (frame.sequence % image_every != 0)
+      return cv::Mat();
+    return renderer->render(frame.map_T_sensor * lidar_T_camera, frame.stamp_s, static_cast<std::uint32_t>(frame.sequence)).image;
   };
 }
 
@@ -264,6 +272,8 @@ LiveSession::work()
     }
     SpatioTemporalFrame result;
     try {
+      if (parameters_.images && frame.image.empty())
+        frame.image = parameters_.images(frame);
       result = pipeline_.process(frame.cloud, frame.map_T_sensor, frame.stamp_s, frame.image, parameters_.camera);
     }
     catch (const std::exception& error) {

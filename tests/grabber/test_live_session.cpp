@@ -157,7 +157,7 @@ TEST(LiveSession, RefusesBadParametersAndASecondStart)
   session.stop();
 }
 
-TEST(LiveSession, SimulatedWorldAnnotatorPlacesFrameNAtTheSimulatorsPoseAndRendersTheCamera)
+TEST(LiveSession, SimulatedWorldAnnotatorPlacesFrameNAtTheSimulatorsPoseWithTheRobotsOdometry)
 {
   fx6::SimulatedWorld world;
   world.world = std::make_shared<const simulation::World>(
@@ -165,18 +165,50 @@ TEST(LiveSession, SimulatedWorldAnnotatorPlacesFrameNAtTheSimulatorsPoseAndRende
   world.world_T_lidar = [](std::uint64_t frame) {
     return Eigen::Isometry3f(Eigen::Translation3f(0.5f * static_cast<float>(frame), 1.0f, 0.5f));
   };
-  const CameraModel camera = simulatedCamera();
-  const LiveFrameAnnotator annotate = simulatedWorldAnnotator(world, camera);
+  world.robot = [](std::uint64_t frame) {
+    simulation::RobotState state;
+    state.true_pose = {0.5 * static_cast<double>(frame), 1.0, 0.25};
+    state.odometry = {0.5 * static_cast<double>(frame) + 0.1, 0.9, 0.2};
+    return state;
+  };
   auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZI>>();
   cloud->header.seq = 4;
   cloud->header.stamp = 2'500'000;
-  const LiveFrame frame = annotate(cloud);
+  const LiveFrame frame = simulatedWorldAnnotator(world)(cloud);
   EXPECT_EQ(frame.sequence, 4u);
   EXPECT_DOUBLE_EQ(frame.stamp_s, 2.5);
   EXPECT_TRUE(frame.map_T_sensor.translation().isApprox(Eigen::Vector3d(2.0, 1.0, 0.5)));
-  EXPECT_EQ(frame.image.cols, camera.width);
-  EXPECT_EQ(frame.image.rows, camera.height);
-  EXPECT_TRUE(simulatedWorldAnnotator(world, std::nullopt)(cloud).image.empty());
+  ASSERT_TRUE(frame.true_pose && frame.odometry);
+  EXPECT_TRUE(frame.true_pose->isApprox(Pose2d(2.0, 1.0, 0.25)));
+  EXPECT_TRUE(frame.odometry->isApprox(Pose2d(2.1, 0.9, 0.2)));
+  EXPECT_TRUE(frame.image.empty()); // images come from the camera, on the worker
+
+  world.robot = nullptr; // a world without a trajectory has no robot
+  EXPECT_FALSE(simulatedWorldAnnotator(world)(cloud).odometry);
+}
+
+TEST(LiveSession, SimulatedCameraRendersEveryNthFrameOnly)
+{
+  fx6::SimulatedWorld world;
+  world.world = std::make_shared<const simulation::World>(
+      io::readWorld(std::string(PCL_TERRAIN_SAMPLES_DIR) + "/drives/campus_default/world.yaml"));
+  const CameraModel camera = simulatedCamera();
+  const LiveImageSource images = simulatedCameraImages(world, camera, 4);
+  LiveFrame frame;
+  frame.map_T_sensor = fx6::SimulatedTransport::defaultPose().cast<double>();
+  for (const std::uint64_t sequence : {0u, 4u, 8u}) {
+    frame.sequence = sequence;
+    const cv::Mat image = images(frame);
+    EXPECT_EQ(image.cols, camera.width) << sequence;
+    EXPECT_EQ(image.rows, camera.height) << sequence;
+    EXPECT_EQ(image.type(), CV_8UC3);
+  }
+  for (const std::uint64_t sequence : {1u, 3u, 5u}) {
+    frame.sequence = sequence;
+    EXPECT_TRUE(images(frame).empty()) << sequence;
+  }
+  EXPECT_EQ(errorMessage<InvalidParameter>([&] { simulatedCameraImages(world, camera, 0); }),
+            "[pcl_terrain::simulatedCameraImages] image_every = 0; expected >= 1");
 }
 
 } // namespace

@@ -55,16 +55,32 @@ simulatedCamera();
 
 /** \brief The annotator of a `sim:WORLD.yaml` source: frame n (header.seq) at the simulator's
  * own pose world_T_lidar(n), so the map is in the world frame, with the robot's true pose and
- * its drifting odometry (SimulatedWorld::robot) where the world has a trajectory, and with `camera` the image of
- * simulation::CameraRenderer from the camera's pose (world_T_lidar · camera_T_lidar⁻¹).
- * \details Without a trajectory the sensor stands at SimulatedTransport::defaultPose(). Rendering
- * the image runs on the grabber's thread, as a camera driver would deliver it.
- * \param[in] camera e.g. simulatedCamera(); std::nullopt: no images
- * \throws InvalidParameter for an invalid camera model */
+ * its drifting odometry (SimulatedWorld::robot) where the world has a trajectory.
+ * \details Without a trajectory the sensor stands at SimulatedTransport::defaultPose(). Images
+ * come from simulatedCameraImages(), off the grabber's thread. */
 LiveFrameAnnotator
-simulatedWorldAnnotator(const fx6::SimulatedWorld& world,
-                        const std::optional<CameraModel>& camera,
-                        simulation::Lighting lighting = simulation::Lighting::midday);
+simulatedWorldAnnotator(const fx6::SimulatedWorld& world);
+
+/** \brief The image of a frame, taken on the pipeline worker just before the frame is processed
+ * (a camera's image of that moment, or a simulator's rendering); an empty Mat: the frame has none. */
+using LiveImageSource = std::function<cv::Mat(const LiveFrame&)>;
+
+/** \brief The simulated camera of a `sim:WORLD.yaml` source at its own rate: for every
+ * `image_every`-th frame (sequence % image_every == 0) the image of simulation::CameraRenderer
+ * from the camera's pose (map_T_sensor · camera_T_lidar⁻¹), none for the others — as
+ * `pcl_terrain simulate --image-every` and the drives of data set II, whose camera runs slower
+ * than the LiDAR.
+ * \details It runs on the pipeline worker, not on the grabber's thread: a camera renders in its
+ * own time, and the sensor's 16 Hz must not wait for it (rendered on the grabber's thread, one
+ * 640 × 480 image per frame held the simulated FX6 to 8–9 Hz on one core, docs/performance.md).
+ * \param[in] camera e.g. simulatedCamera()
+ * \param[in] image_every >= 1
+ * \throws InvalidParameter for image_every = 0 or an invalid camera model */
+LiveImageSource
+simulatedCameraImages(const fx6::SimulatedWorld& world,
+                      const CameraModel& camera,
+                      unsigned image_every,
+                      simulation::Lighting lighting = simulation::Lighting::midday);
 
 /** \brief Median, 99th percentile and mean of a stage's per-frame times, milliseconds. */
 struct StageSummary {
@@ -118,8 +134,11 @@ struct LiveSessionParameters {
   std::size_t queue_capacity{8};
   /** \brief Hand every N-th processed frame to `view` (0: none). */
   unsigned view_every{0};
-  /** \brief Pose and image of each frame; default staticSensorAnnotator(). */
+  /** \brief Pose (and image, if the sensor delivers one with it) of each frame, on the grabber's
+   * thread; default staticSensorAnnotator(). */
   LiveFrameAnnotator annotate;
+  /** \brief The image of a frame without one, on the pipeline worker; empty: none. */
+  LiveImageSource images;
   /** \brief The camera model of the frames' images (intrinsics, camera_T_lidar). */
   CameraModel camera;
   /** \brief The LiDAR's mounting on the robot, for the localization's observation. */
