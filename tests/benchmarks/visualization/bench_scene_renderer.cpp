@@ -6,7 +6,7 @@
 // coloured by class, the terrain grid with raised obstacles, legend and title, from each
 // viewpoint; beside it stock PCL's PCLVisualizer drawing the same coloured cloud off-screen and
 // our renderer drawing the cloud alone. Also the frame of the bundled drive with its true map
-// (1280 × 880 cells), obstacle boxes and pose, to show what a map costs. Each iteration builds the
+// (1280 × 880 cells), obstacle boxes and pose, to show what a map costs, also at 640 × 480. Each iteration builds the
 // scene's actors, renders and reads the image back. Checked once, outside timing: the views
 // show the class colours where the pipeline put the cells.
 
@@ -93,11 +93,11 @@ driveScene()
 }
 
 SceneRendererParameters
-viewSize()
+viewSize(int view_width = width, int view_height = height)
 {
   SceneRendererParameters parameters;
-  parameters.width = width;
-  parameters.height = height;
+  parameters.width = view_width;
+  parameters.height = view_height;
   return parameters;
 }
 
@@ -177,10 +177,13 @@ private:
 };
 
 void
-registerView(const std::string& name, std::shared_ptr<const Scene> scene, Viewpoint viewpoint)
+registerView(const std::string& name,
+             std::shared_ptr<const Scene> scene,
+             Viewpoint viewpoint,
+             const SceneRendererParameters& parameters = viewSize())
 {
-  benchmark::RegisterBenchmark(name.c_str(), [scene, viewpoint](benchmark::State& state) {
-    SceneRenderer renderer(viewSize());
+  benchmark::RegisterBenchmark(name.c_str(), [scene, viewpoint, parameters](benchmark::State& state) {
+    SceneRenderer renderer(parameters);
     renderer.render(*scene, viewpoint); // first render: window, shaders, the map's surface
     for (auto _ : state)
       benchmark::DoNotOptimize(renderer.render(*scene, viewpoint).data);
@@ -220,6 +223,8 @@ main(int argc, char** argv)
   auto drive_without_boxes = std::make_shared<Scene>(*drive);
   drive_without_boxes->boxes.clear();
   registerView("render/drive_frame/ours_map_cloud_grid/follow", drive_without_boxes, Viewpoint::follow);
+  // A smaller view for a map: the software renderer's cost is fill, about proportional to the pixels.
+  registerView("render/drive_frame/ours_map_boxes_cloud_grid/follow_640x480", drive, Viewpoint::follow, viewSize(640, 480));
 
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

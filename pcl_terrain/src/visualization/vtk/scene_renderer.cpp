@@ -15,7 +15,6 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkCubeSource.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkPointData.h>
@@ -314,24 +313,40 @@ mapActor(const SceneMap& map, const std::vector<std::string>& class_names)
 /** The props drawn for one frame; removed again before the next (VTK then frees their GPU copies). */
 using FrameProps = std::vector<vtkSmartPointer<vtkProp>>;
 
-void
-addBox(FrameProps& props, const SceneBox& box)
+/** The edges of all boxes as one actor of coloured lines: one mesh and one draw call however many
+ * boxes a scene has (an actor per box made the drive's 19 boxes cost more than its map). */
+vtkSmartPointer<vtkActor>
+boxesActor(const std::vector<SceneBox>& boxes)
 {
-  auto cube = make<vtkCubeSource>();
-  cube->SetXLength(box.size.x());
-  cube->SetYLength(box.size.y());
-  cube->SetZLength(box.size.z());
-  auto mapper = make<vtkPolyDataMapper>();
-  mapper->SetInputConnection(cube->GetOutputPort());
-  auto actor = make<vtkActor>();
-  actor->SetMapper(mapper);
-  actor->SetPosition(box.centre.x(), box.centre.y(), box.centre.z());
-  actor->RotateZ(degrees(box.yaw_rad));
-  actor->GetProperty()->SetRepresentationToWireframe();
+  auto points = make<vtkPoints>();
+  auto lines = make<vtkCellArray>();
+  auto colours = make<vtkUnsignedCharArray>();
+  colours->SetNumberOfComponents(3);
+  // Corner k has the signs of bits 0, 1, 2 along length, width and height; an edge joins corners
+  // that differ in one bit.
+  constexpr int edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  for (const SceneBox& box : boxes) {
+    const Eigen::Matrix3f rotation = Eigen::AngleAxisf(box.yaw_rad, Eigen::Vector3f::UnitZ()).toRotationMatrix();
+    const vtkIdType first = points->GetNumberOfPoints();
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3f sign((k & 1) ? 0.5f : -0.5f, (k & 2) ? 0.5f : -0.5f, (k & 4) ? 0.5f : -0.5f);
+      const Eigen::Vector3f corner = box.centre + rotation * sign.cwiseProduct(box.size);
+      points->InsertNextPoint(corner.x(), corner.y(), corner.z());
+    }
+    for (const auto& edge : edges) {
+      const vtkIdType ids[2] = {first + edge[0], first + edge[1]};
+      lines->InsertNextCell(2, ids);
+      colours->InsertNextTypedTuple(box.colour.data());
+    }
+  }
+  auto data = make<vtkPolyData>();
+  data->SetPoints(points);
+  data->SetLines(lines);
+  data->GetCellData()->SetScalars(colours);
+  auto actor = directColourActor(data, true);
   actor->GetProperty()->SetLineWidth(2.0f);
   actor->GetProperty()->LightingOff();
-  setColour(actor->GetProperty(), box.colour);
-  props.push_back(actor);
+  return actor;
 }
 
 /** The boxes' labels, kept in the renderer from frame to frame like the Overlay: label i of one
@@ -622,8 +637,8 @@ SceneRenderer::render(const Scene& scene, Viewpoint viewpoint)
     props.push_back(gridActor(*scene.grid, scene.class_names, scene.map != nullptr));
   if (!scene.cloud.positions.empty())
     props.push_back(pointsActor(scene.cloud.positions, scene.cloud.colours, parameters_.point_size_px));
-  for (const auto& box : scene.boxes)
-    addBox(props, box);
+  if (!scene.boxes.empty())
+    props.push_back(boxesActor(scene.boxes));
   vtk_->box_labels->update(scene.boxes);
   const SceneLocalization& localization = scene.localization;
   if (!localization.particles.empty()) {
