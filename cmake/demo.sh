@@ -52,5 +52,6 @@ echo "  localization of the second drive: success $(grep -o '"success": [a-z]*' 
      "in the true segment $(figure "$out/localization/report.json" segment_accuracy) of the frames"
 echo "  live: $(figure "$out/live.json" received) frames received, $(figure "$out/live.json" processed) processed, $(figure "$out/live.json" dropped) dropped;" \
      "median frame $(grep -A3 '"total"' "$out/live.json" | figure /dev/stdin median) ms;" \
-     "localized on the map with a mean error of $(grep -A4 '"error_m": {' "$out/live.json" | figure /dev/stdin mean) m"
+     "$(figure "$out/live.json" localized) frames localized on the map (the world's own path starts 7 m before it)" \
+     "with a mean error of $(grep -A4 '"error_m": {' "$out/live.json" | figure /dev/stdin mean) m"
 echo "Look at $out/map_top.png and $out/views/; 'build/apps/pcl_terrain --help' lists the commands."
