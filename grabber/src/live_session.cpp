@@ -59,6 +59,14 @@ summarize(std::vector<float> values)
   return summary;
 }
 
+/** The message of an exception: ours without the source location, any other's what(). */
+std::string
+messageOf(const std::exception& error)
+{
+  const auto* ours = dynamic_cast<const Error*>(&error);
+  return ours != nullptr ? ours->message() : error.what();
+}
+
 /** Resident set size now, KiB (/proc/self/statm), 0 where unavailable. */
 std::uint64_t
 residentKb()
@@ -278,10 +286,9 @@ LiveSession::work()
     }
     catch (const std::exception& error) {
       // A bad frame is counted and skipped; the map built so far survives it (and the worker too).
-      const auto* ours = dynamic_cast<const Error*>(&error);
       std::lock_guard<std::mutex> lock(mutex_);
       ++failed_;
-      last_failure_ = ours != nullptr ? ours->message() : error.what();
+      last_failure_ = messageOf(error);
       continue;
     }
     std::optional<LocalizationFrameRecord> localized = localize(frame, result);
@@ -361,11 +368,11 @@ LiveSession::localize(const LiveFrame& frame, const SpatioTemporalFrame& result)
     ++localized_;
     return record;
   }
-  catch (const Error& error) {
+  catch (const std::exception& error) {
     // The frame is mapped all the same; the filter is unchanged by a frame it rejects.
     std::lock_guard<std::mutex> lock(mutex_);
     ++localization_failed_;
-    last_localization_failure_ = error.message();
+    last_localization_failure_ = messageOf(error);
     return std::nullopt;
   }
 }
