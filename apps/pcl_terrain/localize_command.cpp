@@ -37,6 +37,8 @@ struct LocalizeOptions {
   std::vector<std::string> inputs;
   std::string model_file;
   std::string camera_model_file;
+  std::string object_model_file;
+  double object_share{ParticleWeightingParameters().object_share};
   bool spatial{false};
   std::string config_file;
   std::string map_drive;
@@ -114,7 +116,7 @@ csvHeader()
   return "frame,stamp_s,distance_m,map_x,map_y,map_yaw,x,y,yaw,cov_xx,cov_xy,cov_xyaw,cov_yy,cov_yyaw,cov_yawyaw,"
          "estimate_weight,particles,effective_sample_size,injected,true_x,true_y,true_yaw,error_m,"
          "odometry_x,odometry_y,odometry_yaw,odometry_error_m,true_segment,estimated_segment,odometry_segment,"
-         "in_true_segment,odometry_in_true_segment,kidnapped\n";
+         "in_true_segment,odometry_in_true_segment,kidnapped,labelled_cells,occupied_cells,objects,object_cells\n";
 }
 
 void
@@ -136,7 +138,8 @@ writeCsvRow(std::ostream& out, const LocalizationFrameRecord& record, double sta
   if (record.true_pose)
     out << record.odometry_error_m;
   out << ',' << record.true_segment << ',' << record.estimated_segment << ',' << record.odometry_segment << ','
-      << record.in_true_segment << ',' << record.odometry_in_true_segment << ',' << record.kidnapped << '\n';
+      << record.in_true_segment << ',' << record.odometry_in_true_segment << ',' << record.kidnapped << ','
+      << record.labelled_cells << ',' << record.occupied_cells << ',' << record.objects << ',' << record.object_cells << '\n';
 }
 
 /** The true pose in the map frame, for drawing. */
@@ -173,6 +176,7 @@ runLocalize(const LocalizeOptions& options)
   parameters.filter.particles = options.particles;
   parameters.filter.weighting.kappa = options.kappa;
   parameters.filter.weighting.obstacle_height = config.elevation.obstacle_height;
+  parameters.filter.weighting.object_share = options.object_share;
   parameters.filter.alpha_slow = options.alpha_slow;
   parameters.filter.alpha_fast = options.alpha_fast;
   parameters.filter.seed = options.seed;
@@ -194,7 +198,8 @@ runLocalize(const LocalizeOptions& options)
         localizationMapInWorld(info.frames.front().odometry, planarPose(info.frames.front().world_T_robot)).inverse();
 
   const io::TerrainRaster raster = io::readTerrainRaster((fs::path(drive) / "terrain_map.yaml").string());
-  LocalizationRun run(config, classifier, map, io::terrainMapOfRaster(raster, classes, map.resolution()), parameters);
+  LocalizationRun run(config, classifier, map, io::terrainMapOfRaster(raster, classes, map.resolution()), parameters,
+                      io::readObjectClassifier(options.object_model_file));
 
   fs::create_directories(options.output_dir);
   const fs::path out(options.output_dir);
@@ -274,6 +279,11 @@ runLocalize(const LocalizeOptions& options)
                         {"spatial", options.spatial},
                         {"particles", options.particles},
                         {"kappa", options.kappa},
+                        {"object_model", options.object_model_file.empty() ? nlohmann::json() : nlohmann::json(options.object_model_file)},
+                        {"object_share", options.object_model_file.empty() ? 0.0 : options.object_share},
+                        {"objects", summary.objects},
+                        {"object_cells", summary.object_cells},
+                        {"frames_with_object_cells", summary.frames_with_object_cells},
                         {"alpha_slow", options.alpha_slow},
                         {"alpha_fast", options.alpha_fast},
                         {"seed", options.seed},
@@ -312,6 +322,13 @@ setupLocalize(CLI::App& app)
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--camera-model", options->camera_model_file, "Camera model on the same classes")->check(CLI::ExistingFile);
+  cmd->add_option("--object-model", options->object_model_file,
+                  "Object model (train --objects) of the map's object layer: the frames' objects enter the weight (w_o, §6.6)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--object-share", options->object_share,
+                  "λ of w = (1 − λ)(κ w_t + (1 − κ) w_h) + λ w_o with --object-model")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--spatial", options->spatial, "CRF and Eq. 6.7 on each frame's grid before the observation");
   cmd->add_option("-c,--config", options->config_file, "Pipeline parameters (YAML; default: the config stored in the map)")
       ->check(CLI::ExistingFile);

@@ -39,12 +39,12 @@ protected:
     fs::remove_all(dir_);
   }
 
-  /** A LiDAR-only drive of the campus loop at 3 m/s. */
+  /** A LiDAR-only drive of the campus loop (or `world`) at 3 m/s. */
   std::string
-  simulate(const std::string& name, int seed, int frames)
+  simulate(const std::string& name, int seed, int frames, const std::string& world = "")
   {
     const std::string drive = (dir_ / name).string();
-    const auto result = runTool("simulate " + world_ + " --seed " + std::to_string(seed) + " --no-camera --speed 3 --frames " +
+    const auto result = runTool("simulate " + (world.empty() ? world_ : world) + " --seed " + std::to_string(seed) + " --no-camera --speed 3 --frames " +
                                 std::to_string(frames) + " -o " + drive);
     EXPECT_EQ(result.exit_code, 0) << result.output;
     return drive;
@@ -159,7 +159,7 @@ TEST_F(LocalizeCommand, FollowsASecondDriveOnTheMapOfTheFirstBetterThanOdometryA
   const std::vector<std::string> lines = csvLines(out / "frames.csv");
   ASSERT_EQ(lines.size(), 241u);
   const std::vector<std::string> header = csvFields(lines[0]);
-  EXPECT_EQ(header.size(), 33u);
+  EXPECT_EQ(header.size(), 37u);
   EXPECT_EQ(header[0], "frame");
   EXPECT_EQ(header[22], "error_m");
   EXPECT_EQ(header[27], "true_segment");
@@ -193,6 +193,104 @@ TEST_F(LocalizeCommand, GlobalStartConvergesAndReportsTheDistance)
   EXPECT_LT(report["converged_after_m"].get<double>(), 30.0);
   EXPECT_LT(report["final_position_error_m"].get<double>(), 1.0);
   EXPECT_TRUE(report["recovered_after_m"].is_null());
+}
+
+TEST_F(LocalizeCommand, ObjectsOfTheFramesAreWeighedAgainstTheMapsObjectLayer)
+{
+  // 160 frames (60 m) of the campus loop with objects: past the stones, bush and bench of the
+  // south side and the bush, tree and stone of the east side.
+  const std::string world = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/campus_loop_objects.yaml";
+  const std::string mapping = simulate("drive1", 1, 160, world);
+  const std::string localized = simulate("drive2", 2, 160, world);
+  const std::string terrain = (dir_ / "lidar.forest").string(), objects = (dir_ / "objects.forest").string();
+  ASSERT_EQ(runTool("train " + mapping + " --trees 5 -o " + terrain).exit_code, 0);
+  ASSERT_EQ(runTool("train " + mapping + " --objects --classes bench,bush,stone,tree --bins 6 --trees 10 -o " + objects).exit_code, 0);
+  const std::string map = (dir_ / "map").string();
+  ASSERT_EQ(runTool("map " + mapping + " -m " + terrain + " --object-model " + objects + " --true-poses -o " + map).exit_code, 0);
+
+  const fs::path out = dir_ / "localized";
+  const auto run = runTool("localize " + localized + " --map " + map + " -m " + terrain + " --object-model " + objects +
+                           " --object-share 0.3 -o " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream in(out / "report.json");
+  const auto report = nlohmann::json::parse(in);
+  EXPECT_EQ(report["object_model"], objects);
+  EXPECT_DOUBLE_EQ(report["object_share"].get<double>(), 0.3);
+  // Seen at commit time: 175 objects in 158 frames, 18 object cells in 11 frames (an object's
+  // cells are those whose centre its footprint holds, as in the map's layer; most clusters are a
+  // thin visible side), mean error 0.21 m against odometry's 0.76 m, worst 0.82 m, every frame
+  // in its true segment. The first two frames stand before the map's first cell and are skipped.
+  EXPECT_EQ(report["failed"], 2);
+  EXPECT_GT(report["objects"].get<int>(), 100);
+  EXPECT_GT(report["object_cells"].get<int>(), 5);
+  EXPECT_GT(report["frames_with_object_cells"].get<int>(), 3);
+  EXPECT_LE(report["frames_with_object_cells"].get<int>(), report["object_cells"].get<int>());
+  EXPECT_TRUE(report["success"].get<bool>());
+  EXPECT_LT(report["mean_position_error_m"].get<double>(), 0.4);
+  EXPECT_GT(report["odometry"]["mean_position_error_m"].get<double>(), 0.6);
+  EXPECT_LT(report["max_position_error_m"].get<double>(), 1.1);
+
+  // The CSV's per-frame counts add up to the report's.
+  const std::vector<std::string> lines = csvLines(out / "frames.csv");
+  ASSERT_EQ(lines.size(), 159u);
+  const std::vector<std::string> header = csvFields(lines[0]);
+  ASSERT_EQ(header[35], "objects");
+  ASSERT_EQ(header[36], "object_cells");
+  int objects_sum = 0, object_cells_sum = 0;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::vector<std::string> fields = csvFields(lines[i]);
+    objects_sum += std::stoi(fields[35]);
+    object_cells_sum += std::stoi(fields[36]);
+  }
+  EXPECT_EQ(objects_sum, report["objects"].get<int>());
+  EXPECT_EQ(object_cells_sum, report["object_cells"].get<int>());
+
+  // Without --object-model the same run has no object term.
+  const auto plain = runTool("localize " + localized + " --map " + map + " -m " + terrain + " -o " + (dir_ / "plain").string());
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  std::ifstream plain_in(dir_ / "plain" / "report.json");
+  const auto plain_report = nlohmann::json::parse(plain_in);
+  EXPECT_TRUE(plain_report["object_model"].is_null());
+  EXPECT_DOUBLE_EQ(plain_report["object_share"].get<double>(), 0.0);
+  EXPECT_EQ(plain_report["object_cells"], 0);
+  EXPECT_EQ(plain_report["objects"], 0);
+}
+
+TEST_F(LocalizeCommand, AnObjectModelOfOtherClassesOrWithoutAnObjectLayerIsRefused)
+{
+  smallDriveAndModel();
+  // An object model of two classes; the small drive of the campus loop passes a stone and a bush.
+  const std::string objects = (dir_ / "objects.forest").string();
+  const std::string world = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/campus_loop_objects.yaml";
+  const std::string park = simulate("park", 1, 120, world);
+  ASSERT_EQ(runTool("train " + park + " --objects --classes bush,stone --bins 6 --trees 3 -o " + objects).exit_code, 0);
+  const auto no_layer = localizeSmall(writeMap("map", {"asphalt", "cobblestones"}, true), "--object-model " + objects);
+  EXPECT_EQ(no_layer.exit_code, 1);
+  EXPECT_NE(no_layer.output.find("[pcl_terrain::MonteCarloLocalization] the map has no object layer; expected one for "
+                                 "observations of the object classes (bush, stone), from a map built with objects (§6.6)"),
+            npos)
+      << no_layer.output;
+
+  pcl_terrain::TerrainMapParameters parameters;
+  parameters.class_names = {"asphalt", "cobblestones"};
+  parameters.object_class_names = {"bench", "car", "stone"};
+  pcl_terrain::TerrainMap map(parameters, pcl_terrain::TerrainMap::Position(-5.0, -5.0), pcl_terrain::TerrainMap::Size(175, 50));
+  for (int cell = 0; cell < map.cellCount(); ++cell)
+    map.observations()[cell] = 1;
+  const std::string object_map = (dir_ / "object_map").string();
+  pcl_terrain::io::saveTerrainMap(map, object_map);
+  const auto other = localizeSmall(object_map, "--object-model " + objects);
+  EXPECT_EQ(other.exit_code, 1);
+  EXPECT_NE(other.output.find("[pcl_terrain::MonteCarloLocalization] the map's object classes (bench, car, stone) differ "
+                              "from the observations' (bush, stone); expected a map built with the same model"),
+            npos)
+      << other.output;
+
+  const auto terrain_model = localizeSmall(object_map, "--object-model " + small_model_);
+  EXPECT_EQ(terrain_model.exit_code, 1);
+  EXPECT_NE(terrain_model.output.find(small_model_ + ": feature set 'lidar'; expected an object model (train --objects)"), npos)
+      << terrain_model.output;
+  EXPECT_EQ(localizeSmall(object_map, "--object-model " + objects + " --object-share 1.5").exit_code, 2);
 }
 
 TEST_F(LocalizeCommand, AMapOfOtherClassesThanTheModelIsRefused)

@@ -249,9 +249,17 @@ TEST(MonteCarloLocalization, MapOfOtherClassesIsRefused)
   EXPECT_EQ(errorMessage<InvalidInput>([&] { MonteCarloLocalization(map, {"asphalt", "grass"}); }),
             "[pcl_terrain::MonteCarloLocalization] the map's terrain classes (asphalt, cobblestones, grass, gravel, "
             "tiles) differ from the observations' (asphalt, grass); expected a map built with the same model");
-  EXPECT_NE(errorMessage<InvalidInput>([&] { MonteCarloLocalization(map, worldClasses(), {}, {"car"}); })
-                .find("the map's object classes () differ from the observations' (car)"),
-            std::string::npos);
+  EXPECT_EQ(errorMessage<InvalidInput>([&] { MonteCarloLocalization(map, worldClasses(), {}, {"car", "stone"}); }),
+            "[pcl_terrain::MonteCarloLocalization] the map has no object layer; expected one for observations of the "
+            "object classes (car, stone), from a map built with objects (§6.6)");
+  pcl_terrain::TerrainMapParameters with_objects;
+  with_objects.class_names = worldClasses();
+  with_objects.object_class_names = {"car", "stone"};
+  TerrainMap object_map(with_objects, TerrainMap::Position(0.0, 0.0), TerrainMap::Size(4, 3));
+  object_map.observations()[0] = 1;
+  EXPECT_EQ(errorMessage<InvalidInput>([&] { MonteCarloLocalization(object_map, worldClasses(), {}, {"bench", "car"}); }),
+            "[pcl_terrain::MonteCarloLocalization] the map's object classes (car, stone) differ from the observations' "
+            "(bench, car); expected a map built with the same model");
 }
 
 TEST(MonteCarloLocalization, EmptyMapIsRefused)

@@ -97,6 +97,10 @@ MonteCarloLocalization::MonteCarloLocalization(const TerrainMap& map,
 , rng_(parameters.seed)
 {
   requireSameClasses(map.parameters().class_names, class_names, "terrain");
+  if (!object_class_names.empty() && map.objectClassCount() == 0)
+    PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::MonteCarloLocalization] the map has no object layer; expected one "
+                                    "for observations of the object classes ("
+                                        << joined(object_class_names) << "), from a map built with objects (§6.6)");
   if (!object_class_names.empty())
     requireSameClasses(map.parameters().object_class_names, object_class_names, "object");
   bin_counts_ = (map.length() / parameters_.estimate_radius_m).ceil().cast<int>().max(1);

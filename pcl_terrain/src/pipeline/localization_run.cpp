@@ -4,6 +4,7 @@
 #include <pcl_terrain/common/parameter_check.h>
 #include <pcl_terrain/common/terrain_classes.h>
 #include <pcl_terrain/localization/localization_observation.h>
+#include <pcl_terrain/pipeline/frame_objects.h>
 #include <pcl_terrain/pipeline/localization_run.h>
 
 #include <algorithm>
@@ -127,11 +128,14 @@ LocalizationRun::LocalizationRun(const PipelineConfig& config,
                                  TerrainClassifier classifier,
                                  const TerrainMap& map,
                                  const std::optional<TerrainMap>& true_terrain,
-                                 const LocalizationRunParameters& parameters)
+                                 const LocalizationRunParameters& parameters,
+                                 std::optional<ObjectClassifier> objects)
 : parameters_((parameters.validate(), parameters))
 , lidar_(config)
 , classifier_(std::move(classifier))
-, filter_(map, classifier_.lidarForest().schema().class_names, parameters.filter)
+, objects_(std::move(objects))
+, filter_(map, classifier_.lidarForest().schema().class_names, parameters.filter,
+          objects_ ? objects_->classNames() : std::vector<std::string>())
 {
   if (true_terrain) {
     requireSameClasses(true_terrain->parameters().class_names, classifier_.lidarForest().schema().class_names);
@@ -155,10 +159,17 @@ LocalizationRun::process(const LocalizationFrameInput& frame)
   const LidarGridFrame lidar = lidar_.process(frame.cloud);
   const TerrainClassification classification = classifier_.classify(lidar, frame.image, frame.camera);
   const Eigen::Isometry3d robot_T_ground = frame.robot_T_lidar * lidar.grid.groundFromSensor().inverse().cast<double>();
+  std::vector<int> object_labels;
+  if (objects_) {
+    const ClassifiedObjects objects = classifyObjects(lidar, *objects_);
+    record.objects = static_cast<int>(objects.classes.size());
+    object_labels = objectLabelsOfCells(lidar.grid, objects);
+  }
   const LocalizationObservation observation =
-      makeLocalizationObservation(lidar.grid, observedLabels(classification), robot_T_ground);
+      makeLocalizationObservation(lidar.grid, observedLabels(classification), robot_T_ground, object_labels);
   record.labelled_cells = static_cast<int>(observation.terrain_cells.cols());
   record.occupied_cells = static_cast<int>(observation.occupied_cells.cols());
+  record.object_cells = static_cast<int>(observation.object_cells.cols());
 
   if (records_.empty() && !parameters_.global && !parameters_.initial_pose) {
     if (!frame.true_pose)
@@ -226,8 +237,12 @@ LocalizationRun::summary() const
 {
   LocalizationSummary summary;
   summary.frames = static_cast<int>(records_.size());
-  for (const LocalizationFrameRecord& record : records_)
+  for (const LocalizationFrameRecord& record : records_) {
     summary.scored_frames += record.true_segment >= 0;
+    summary.objects += record.objects;
+    summary.object_cells += record.object_cells;
+    summary.frames_with_object_cells += record.object_cells > 0;
+  }
   summary.distance_m = records_.empty() ? 0.0 : records_.back().distance_m;
   summary.filter = scoreOf(records_, parameters_, false);
   summary.odometry = scoreOf(records_, parameters_, true);

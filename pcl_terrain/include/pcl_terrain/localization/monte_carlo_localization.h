@@ -115,10 +115,11 @@ public:
    * \param[in] map the prior map; copied into lookup tables
    * \param[in] class_names the terrain classes of observation labels, which must be the map's
    * \param[in] parameters the filter's parameters
-   * \param[in] object_class_names the object classes of object labels; empty: not checked
+   * \param[in] object_class_names the object classes of object labels, which must be those of the
+   * map's object layer; empty: no object observations
    * \throws InvalidParameter as MonteCarloLocalizationParameters::validate()
-   * \throws InvalidInput for a map of other classes or object classes, or without any cell with
-   * terrain data */
+   * \throws InvalidInput for a map of other classes or object classes (or without an object
+   * layer when object classes are given), or without any cell with terrain data */
   MonteCarloLocalization(const TerrainMap& map,
                          const std::vector<std::string>& class_names,
                          const MonteCarloLocalizationParameters& parameters = MonteCarloLocalizationParameters(),

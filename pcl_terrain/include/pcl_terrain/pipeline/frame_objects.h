@@ -23,4 +23,17 @@ detectObjects(const LidarGridFrame& frame, ObjectDetector& detector);
 ClassifiedObjects
 classifyObjects(const LidarGridFrame& frame, ObjectClassifier& classifier);
 
+/** \brief The object class of each cell of a frame's grid (§6.6, §6.7): the most probable class
+ * of the object whose footprint (its upright box, ground frame) holds the cell's centre, the
+ * more certain object's where footprints overlap, no_class elsewhere.
+ * \details The map's object layer takes an object's cells by the same rule (map cells whose
+ * centre lies in the footprint, TemporalFusion::updateObjects()), so that a frame's object
+ * cells compare with the layer like for like in the localization weight w_o.
+ * \param[in] grid the frame's grid (LidarGridFrame::grid)
+ * \param[in] objects the frame's objects, as classifyObjects() gives them
+ * \ingroup pipeline
+ */
+std::vector<int>
+objectLabelsOfCells(const TerrainGrid& grid, const ClassifiedObjects& objects);
+
 } // namespace pcl_terrain

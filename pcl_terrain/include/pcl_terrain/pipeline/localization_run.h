@@ -4,6 +4,7 @@
 
 #include <pcl_terrain/localization/monte_carlo_localization.h>
 #include <pcl_terrain/localization/terrain_segments.h>
+#include <pcl_terrain/objects/object_classifier.h>
 #include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
 #include <pcl_terrain/pipeline/terrain_classifier.h>
 
@@ -77,6 +78,8 @@ struct LocalizationFrameRecord {
   bool kidnapped{false};              ///< the belief was carried away before this frame's update
   int labelled_cells{0};              ///< |I_t| of the observation
   int occupied_cells{0};              ///< |I_h|
+  int objects{0};                     ///< objects found in the frame (with an object classifier)
+  int object_cells{0};                ///< grid cells under them: the object cells of w_o
 };
 
 /** \brief The figures of one estimator (the filter, or odometry alone) over a run (§6.7). */
@@ -101,6 +104,9 @@ struct LocalizationSummary {
   int frames{0};               ///< frames processed
   int scored_frames{0};        ///< frames with a true pose in a true terrain segment
   double distance_m{0.0};      ///< driven over the run
+  int objects{0};              ///< objects found over the run (with an object classifier)
+  int object_cells{0};         ///< object cells observed over the run
+  int frames_with_object_cells{0}; ///< frames whose observation had object cells
   LocalizationScore filter;    ///< the particle filter's estimate
   LocalizationScore odometry;  ///< odometry alone (no belief: never converges or recovers)
   double mean_frame_ms{0.0};   ///< classification + observation + filter, per frame
@@ -113,7 +119,10 @@ struct LocalizationSummary {
  * terrain classifier's steps (forest, camera fusion, CRF with Eq. 6.7 when the classifier has
  * them), the observation of the labelled and occupied cells (makeLocalizationObservation(), the
  * spatial labels where the CRF gave them), the motion update from the frame's odometry, the
- * sensor update and the estimate (MonteCarloLocalization). Where the frame carries its true pose
+ * sensor update and the estimate (MonteCarloLocalization). With an object classifier the frame's
+ * objects (classifyObjects(): clusters above the ground, classified by the object forest) label
+ * the grid cells under their footprints (objectLabelsOfCells()), which the filter weighs against
+ * the map's object layer (w_o, §6.6, ParticleWeighting). Where the frame carries its true pose
  * the estimate and the odometry alone are taken into the world frame and scored: position error
  * and the terrain segment of the true terrain map (TerrainSegments) at the truth, the estimate
  * and the odometry.
@@ -140,14 +149,18 @@ public:
    * \param[in] true_terrain the true terrain in the world frame (its segments score the run), or
    * an empty optional for a drive without truth
    * \param[in] parameters start, kidnapping and scoring
+   * \param[in] objects the object classifier whose objects enter the observation, its classes
+   * those of the map's object layer; empty: terrain and elevation only
    * \throws InvalidParameter as LocalizationRunParameters::validate() or PipelineConfig
-   * \throws InvalidInput as MonteCarloLocalization (a map of other classes, an empty map, an
-   * initial pose off the map) or for a true terrain map of other classes than the classifier's */
+   * \throws InvalidInput as MonteCarloLocalization (a map of other classes or object classes, a
+   * map without an object layer for an object classifier, an empty map, an initial pose off the
+   * map) or for a true terrain map of other classes than the classifier's */
   LocalizationRun(const PipelineConfig& config,
                   TerrainClassifier classifier,
                   const TerrainMap& map,
                   const std::optional<TerrainMap>& true_terrain,
-                  const LocalizationRunParameters& parameters = LocalizationRunParameters());
+                  const LocalizationRunParameters& parameters = LocalizationRunParameters(),
+                  std::optional<ObjectClassifier> objects = std::nullopt);
 
   /** \brief Localizes one frame.
    * \throws InvalidInput for the first frame without initial_pose, global or true pose (or a
@@ -189,6 +202,7 @@ private:
   LocalizationRunParameters parameters_;
   LidarGridPipeline lidar_;
   TerrainClassifier classifier_;
+  std::optional<ObjectClassifier> objects_;
   MonteCarloLocalization filter_;
   std::optional<TerrainSegments> segments_;
   std::vector<LocalizationFrameRecord> records_;
