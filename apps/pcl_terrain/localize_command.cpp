@@ -9,6 +9,7 @@
 #include <pcl_terrain/io/classifier_io.h>
 #include <pcl_terrain/io/drive.h>
 #include <pcl_terrain/io/frame_source.h>
+#include <pcl_terrain/io/localization_frames.h>
 #include <pcl_terrain/io/map_io.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
 #include <pcl_terrain/io/terrain_raster_map.h>
@@ -205,56 +206,44 @@ runLocalize(const LocalizeOptions& options)
   const fs::path out(options.output_dir);
   std::ostringstream csv;
   csv << std::setprecision(9) << csvHeader();
-  const FrameSource source = io::openFrameSource({drive}, {{}, classifier.usesImage(), false});
-  const Eigen::Isometry3d& robot_T_lidar = info.calibration.robot_T_lidar;
   const std::size_t moments[] = {0, frames / 3, 2 * frames / 3, frames - 1}; // the four panels of Fig. 6.6c
   std::vector<cv::Mat> moment_panels;
-  std::size_t failed = 0;
-  for (std::size_t i = 0; i < frames; ++i) {
-    try {
-      const SourceFrame frame = source.read(i);
-      LocalizationFrameInput input;
-      input.cloud = frame.cloud;
-      input.image = frame.image;
-      if (frame.camera)
-        input.camera = *frame.camera;
-      input.odometry = frame.odometry.value_or(Pose2d::Constant(std::numeric_limits<double>::quiet_NaN()));
-      if (frame.world_T_lidar)
-        input.true_pose = planarPose(*frame.world_T_lidar * robot_T_lidar.inverse());
-      input.robot_T_lidar = robot_T_lidar;
-      const LocalizationFrameRecord record = run.process(input);
-      writeCsvRow(csv, record, frame.stamp_s.value_or(0.0));
-      std::cerr << "frame " << i + 1 << "/" << frames << ": estimate (" << std::fixed << std::setprecision(2)
-                << record.estimate_in_world.x() << ", " << record.estimate_in_world.y() << ") error " << record.error_m
-                << " m (odometry " << record.odometry_error_m << " m), " << record.result.particles << " particles"
-                << (record.true_segment >= 0 ? (record.in_true_segment ? ", in the true segment" : ", OUTSIDE the true segment") : "")
-                << "\n";
-      const bool moment = std::find(std::begin(moments), std::end(moments), i) != std::end(moments);
-      const bool every = options.png_every > 0 && i % static_cast<std::size_t>(options.png_every) == 0;
-      if (moment || every) {
-        std::ostringstream title;
-        title << std::fixed << "frame " << i << ", " << std::setprecision(1) << record.distance_m << " m driven, error " << std::setprecision(2)
-              << record.error_m << " m";
-        const cv::Mat image = localization_image::particles(map, run.filter().particles(), record.result.pose,
-                                                            trueInMap(record, parameters.map_T_world), title.str(),
-                                                            config.elevation.obstacle_height);
-        if (every) {
-          std::ostringstream name;
-          name << "particles_" << std::setw(6) << std::setfill('0') << i << ".png";
-          grid_image::writePng((out / name.str()).string(), image);
-        }
-        if (moment && moment_panels.size() < 4)
-          moment_panels.push_back(image);
-      }
+  const auto report_frame = [&](const io::LocalizationProgress& progress) {
+    const std::size_t i = progress.index;
+    std::cerr << "frame " << i + 1 << "/" << frames << ": ";
+    if (progress.record == nullptr) {
+      std::cerr << "skipped: " << progress.error << "\n";
+      return;
     }
-    catch (const InvalidInput& error) {
-      // A bad frame is reported and skipped; the filter is unchanged by it.
-      ++failed;
-      std::cerr << "frame " << i + 1 << "/" << frames << ": skipped: " << error.message() << "\n";
+    const LocalizationFrameRecord& record = *progress.record;
+    writeCsvRow(csv, record, progress.stamp_s);
+    std::cerr << "estimate (" << std::fixed << std::setprecision(2) << record.estimate_in_world.x() << ", "
+              << record.estimate_in_world.y() << ") error " << record.error_m << " m (odometry " << record.odometry_error_m
+              << " m), " << record.result.particles << " particles"
+              << (record.true_segment >= 0 ? (record.in_true_segment ? ", in the true segment" : ", OUTSIDE the true segment") : "")
+              << "\n";
+    const bool moment = std::find(std::begin(moments), std::end(moments), i) != std::end(moments);
+    const bool every = options.png_every > 0 && i % static_cast<std::size_t>(options.png_every) == 0;
+    if (!moment && !every)
+      return;
+    std::ostringstream title;
+    title << std::fixed << "frame " << i << ", " << std::setprecision(1) << record.distance_m << " m driven, error "
+          << std::setprecision(2) << record.error_m << " m";
+    const cv::Mat image = localization_image::particles(map, run.filter().particles(), record.result.pose,
+                                                        trueInMap(record, parameters.map_T_world), title.str(),
+                                                        config.elevation.obstacle_height);
+    if (every) {
+      std::ostringstream name;
+      name << "particles_" << std::setw(6) << std::setfill('0') << i << ".png";
+      grid_image::writePng((out / name.str()).string(), image);
     }
-  }
+    if (moment && moment_panels.size() < 4)
+      moment_panels.push_back(image);
+  };
+  const std::vector<std::string> failures =
+      io::localizeFrames(io::openFrameSource({drive}, {{}, classifier.usesImage(), false}), run, report_frame);
   if (run.records().empty())
-    PCL_TERRAIN_THROW(InvalidInput, drive << ": no frame could be localized (" << failed << " of " << frames << " failed)");
+    PCL_TERRAIN_THROW(InvalidInput, drive << ": no frame could be localized (" << failures.size() << " of " << frames << " failed)");
   io::writeTextAtomically((out / "frames.csv").string(), csv.str());
   if (!moment_panels.empty())
     grid_image::writePng((out / "particles_moments.png").string(), grid_image::composePanels(moment_panels));
@@ -291,7 +280,8 @@ runLocalize(const LocalizeOptions& options)
                         {"kidnap_at", options.kidnap_at >= 0 ? nlohmann::json(options.kidnap_at) : nlohmann::json()},
                         {"segment_tolerance_m", options.segment_tolerance_m},
                         {"frames", frames},
-                        {"failed", failed},
+                        {"failed", failures.size()},
+                        {"failures", failures},
                         {"scored_frames", summary.scored_frames},
                         {"distance_m", summary.distance_m},
                         {"mean_frame_ms", summary.mean_frame_ms},

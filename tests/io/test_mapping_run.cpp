@@ -1,10 +1,12 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
-// The library frame loop of `pcl_terrain map` (io::mapFrames) on a SemanticKITTI-style sequence
-// written in the test from the bundled drive's frames, and the map scores against its truth.
+// The library frame loops of `pcl_terrain map` (io::mapFrames) on a SemanticKITTI-style sequence
+// written in the test from the bundled drive's frames, and the map scores against its truth; and
+// of `pcl_terrain localize` (io::localizeFrames) on the bundled drive.
 #include <error_message.h>
 
 #include <pcl_terrain/common/terrain_classes.h>
+#include <pcl_terrain/io/localization_frames.h>
 #include <pcl_terrain/io/mapping_run.h>
 
 #include "campus_drive.h"
@@ -231,3 +233,42 @@ TEST(MappingScore, DrivesAreScoredOnTheirTrueRasters)
 }
 
 } // namespace
+
+TEST_F(MappingRun, LocalizeFramesWalksADriveAsMapFramesDoesAndSkipsAFrameThatCannotBeRead)
+{
+  const CampusDrive& campus = CampusDrive::get();
+  const std::string bundled = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/drives/campus_default";
+  MappingSession session(campus.config, TerrainClassifier(campus.lidar_forest), {});
+  pcl_terrain::io::MappingRunOptions mapping;
+  mapping.poses = pcl_terrain::io::MapPoses::true_pose;
+  pcl_terrain::io::mapFrames(pcl_terrain::io::openFrameSource({bundled}), session, mapping);
+
+  const fs::path drive = root_ / "drive";
+  fs::copy(bundled, drive, fs::copy_options::recursive);
+  fs::resize_file(drive / "frames" / "000005.pcd", 10); // not a whole header
+  const pcl_terrain::FrameSource source = pcl_terrain::io::openFrameSource({drive.string()});
+  const pcl_terrain::SourceFrame first = source.read(0);
+  const pcl_terrain::LocalizationFrameInput input = pcl_terrain::io::localizationInputOf(first);
+  const auto& record = campus.drive.frames[0].record;
+  EXPECT_TRUE(input.odometry.isApprox(record.odometry, 1e-12)) << input.odometry.transpose();
+  ASSERT_TRUE(input.true_pose);
+  EXPECT_TRUE(input.true_pose->isApprox(pcl_terrain::planarPose(record.world_T_robot), 1e-9)) << input.true_pose->transpose();
+
+  pcl_terrain::LocalizationRunParameters parameters;
+  parameters.filter.particles = 200;
+  parameters.initial_pose = pcl_terrain::Pose2d(11.5, 0.0, 0.0); // the map starts 0.2 m ahead of the true start
+  pcl_terrain::LocalizationRun run(campus.config, TerrainClassifier(campus.lidar_forest), session.map(), std::nullopt, parameters);
+  std::vector<std::size_t> recorded, skipped;
+  const auto failures = pcl_terrain::io::localizeFrames(source, run, [&](const pcl_terrain::io::LocalizationProgress& progress) {
+    EXPECT_EQ(progress.frames, campus.drive.frames.size());
+    (progress.record != nullptr ? recorded : skipped).push_back(progress.index);
+    if (progress.record != nullptr) {
+      EXPECT_DOUBLE_EQ(progress.stamp_s, campus.drive.frames[progress.index].record.stamp_s);
+    }
+  });
+  ASSERT_EQ(failures.size(), 1u);
+  EXPECT_NE(failures[0].find("000005.pcd"), npos) << failures[0];
+  EXPECT_EQ(skipped, std::vector<std::size_t>{5});
+  EXPECT_EQ(recorded.size(), campus.drive.frames.size() - 1);
+  EXPECT_EQ(run.records().size(), campus.drive.frames.size() - 1);
+}

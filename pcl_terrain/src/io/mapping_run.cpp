@@ -69,6 +69,31 @@ labelsInClasses(const SourceFrame& frame, const std::vector<std::string>& classe
   return labels;
 }
 
+std::vector<std::string>
+forEachFrame(const FrameSource& source,
+             const std::function<void(std::size_t, const SourceFrame&)>& process,
+             const std::function<void(std::size_t, const std::string&)>& done)
+{
+  std::vector<std::string> failures;
+  for (std::size_t i = 0; i < source.size(); ++i) {
+    std::string error;
+    try {
+      process(i, source.read(i));
+    }
+    catch (const InvalidInput& e) {
+      error = e.message();
+    }
+    catch (const IoError& e) {
+      error = e.message();
+    }
+    if (!error.empty())
+      failures.push_back(source.name(i) + ": " + error);
+    if (done)
+      done(i, error);
+  }
+  return failures;
+}
+
 MappingRunSummary
 mapFrames(const FrameSource& source, MappingSession& session, const MappingRunOptions& options)
 {
@@ -76,45 +101,42 @@ mapFrames(const FrameSource& source, MappingSession& session, const MappingRunOp
   summary.frames = source.size();
   const auto& classes = session.pipeline().mapParameters().class_names;
   const float obstacle_height = session.pipeline().elevation().parameters().obstacle_height;
-  for (std::size_t i = 0; i < source.size(); ++i) {
-    MappingProgress progress;
-    progress.index = i;
-    progress.frames = source.size();
-    progress.name = &source.name(i);
-    std::optional<SpatioTemporalFrame> result;
-    try {
-      const SourceFrame frame = source.read(i);
-      if (!frame.continues_previous)
-        session.startRun();
-      const std::vector<int> labels = labelsInClasses(frame, classes);
-      const bool labelled = std::any_of(labels.begin(), labels.end(), [](int label) { return label != no_class; });
-      result = session.process(frame.cloud, mapPoseOf(frame, options.poses), frame.stamp_s.value_or(static_cast<double>(i)),
-                               labelled ? labels : std::vector<int>(), frame.image,
-                               frame.camera ? *frame.camera : CameraModel());
-      ++summary.mapped;
-      summary.labelled += labelled;
-      summary.total_ms += result->times.total();
-      summary.map_ms += result->times.map_ms;
-      summary.elevation_ms += result->times.elevation_ms;
-      progress.labelled = labelled;
-      progress.result = &*result;
-    }
-    catch (const InvalidInput& error) {
-      progress.error = error.message();
-    }
-    catch (const IoError& error) {
-      progress.error = error.message();
-    }
-    if (!progress.error.empty())
-      summary.failures.push_back(source.name(i) + ": " + progress.error);
+  std::optional<SpatioTemporalFrame> result;
+  bool labelled = false;
+  const auto process = [&](std::size_t i, const SourceFrame& frame) {
+    result.reset();
+    labelled = false;
+    if (!frame.continues_previous)
+      session.startRun();
+    const std::vector<int> labels = labelsInClasses(frame, classes);
+    const bool has_labels = std::any_of(labels.begin(), labels.end(), [](int label) { return label != no_class; });
+    result = session.process(frame.cloud, mapPoseOf(frame, options.poses), frame.stamp_s.value_or(static_cast<double>(i)),
+                             has_labels ? labels : std::vector<int>(), frame.image, frame.camera ? *frame.camera : CameraModel());
+    labelled = has_labels;
+    ++summary.mapped;
+    summary.labelled += labelled;
+    summary.total_ms += result->times.total();
+    summary.map_ms += result->times.map_ms;
+    summary.elevation_ms += result->times.elevation_ms;
+  };
+  const auto done = [&](std::size_t i, const std::string& error) {
     const bool last = i + 1 == source.size();
     if (options.png_every > 0 && session.hasMap() && ((i + 1) % options.png_every == 0 || last)) {
       writeProgressImage(session.map(), options, i + 1, obstacle_height);
       ++summary.pngs;
     }
-    if (options.progress)
-      options.progress(progress);
-  }
+    if (!options.progress)
+      return;
+    MappingProgress progress;
+    progress.index = i;
+    progress.frames = source.size();
+    progress.name = &source.name(i);
+    progress.error = error;
+    progress.labelled = error.empty() && labelled;
+    progress.result = error.empty() && result ? &*result : nullptr;
+    options.progress(progress);
+  };
+  summary.failures = forEachFrame(source, process, done);
   return summary;
 }
 

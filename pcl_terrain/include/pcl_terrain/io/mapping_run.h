@@ -38,6 +38,23 @@ mapPoseOf(const SourceFrame& frame, MapPoses poses);
 std::vector<int>
 labelsInClasses(const SourceFrame& frame, const std::vector<std::string>& classes);
 
+/** \brief The one walk over a source's frames of the tools (mapFrames(), localizeFrames()):
+ * each frame is read and handed to `process`, in order, and `done` is called after it with the
+ * reason it failed, empty when it did not.
+ * \details A frame whose files are missing or corrupt, or that `process` rejects (IoError,
+ * InvalidInput), is skipped: the state built so far survives it.
+ * \param[in] source the frames
+ * \param[in] process called with the position and the frame read
+ * \param[in] done called after every frame with its position and the failure's message (may be empty)
+ * \returns "NAME: message" per frame that was skipped
+ * \throws what `process` or `done` throw besides IoError and InvalidInput
+ * \ingroup io
+ */
+std::vector<std::string>
+forEachFrame(const FrameSource& source,
+             const std::function<void(std::size_t, const SourceFrame&)>& process,
+             const std::function<void(std::size_t, const std::string&)>& done = {});
+
 /** \brief What mapFrames() reports after each frame. \ingroup io */
 struct MappingProgress {
   std::size_t index{0};                        ///< frame position in the source
