@@ -79,18 +79,11 @@ mappingDrive(const LocalizeOptions& options)
   return io::isDriveDirectory(input) ? input : "";
 }
 
-/** The odometry drift of a drive: |odometry − true position| over its frames, metres. */
 nlohmann::json
-odometryDrift(const io::DriveInfo& info)
+driftJson(const io::DriveInfo& info)
 {
-  double sum = 0.0, max = 0.0, last = 0.0;
-  for (const io::DriveFrameRecord& record : info.frames) {
-    last = (record.odometry.head<2>() - record.world_T_robot.translation().head<2>()).norm();
-    sum += last;
-    max = std::max(max, last);
-  }
-  const double frames = static_cast<double>(std::max<std::size_t>(info.frames.size(), 1));
-  return {{"drive", info.directory}, {"mean_m", sum / frames}, {"max_m", max}, {"final_m", last}};
+  const io::OdometryDrift drift = io::odometryDrift(info);
+  return {{"drive", info.directory}, {"mean_m", drift.mean_m}, {"max_m", drift.max_m}, {"final_m", drift.final_m}};
 }
 
 nlohmann::json
@@ -109,38 +102,6 @@ scoreJson(const LocalizationScore& score)
           {"max_position_error_m", score.max_position_error_m},
           {"converged_after_m", optionalNumber(score.converged_after_m)},
           {"recovered_after_m", optionalNumber(score.recovered_after_m)}};
-}
-
-std::string
-csvHeader()
-{
-  return "frame,stamp_s,distance_m,map_x,map_y,map_yaw,x,y,yaw,cov_xx,cov_xy,cov_xyaw,cov_yy,cov_yyaw,cov_yawyaw,"
-         "estimate_weight,particles,effective_sample_size,injected,true_x,true_y,true_yaw,error_m,"
-         "odometry_x,odometry_y,odometry_yaw,odometry_error_m,true_segment,estimated_segment,odometry_segment,"
-         "in_true_segment,odometry_in_true_segment,kidnapped,labelled_cells,occupied_cells,objects,object_cells\n";
-}
-
-void
-writeCsvRow(std::ostream& out, const LocalizationFrameRecord& record, double stamp_s)
-{
-  const LocalizationResult& r = record.result;
-  const Eigen::Matrix3d& c = r.covariance;
-  out << record.frame << ',' << stamp_s << ',' << record.distance_m << ',' << r.pose.x() << ',' << r.pose.y() << ','
-      << r.pose.z() << ',' << record.estimate_in_world.x() << ',' << record.estimate_in_world.y() << ','
-      << record.estimate_in_world.z() << ',' << c(0, 0) << ',' << c(0, 1) << ',' << c(0, 2) << ',' << c(1, 1) << ','
-      << c(1, 2) << ',' << c(2, 2) << ',' << r.estimate_weight << ',' << r.particles << ',' << r.effective_sample_size
-      << ',' << r.injected << ',';
-  if (record.true_pose)
-    out << record.true_pose->x() << ',' << record.true_pose->y() << ',' << record.true_pose->z() << ',' << record.error_m;
-  else
-    out << ",,,";
-  out << ',' << record.odometry_in_world.x() << ',' << record.odometry_in_world.y() << ',' << record.odometry_in_world.z()
-      << ',';
-  if (record.true_pose)
-    out << record.odometry_error_m;
-  out << ',' << record.true_segment << ',' << record.estimated_segment << ',' << record.odometry_segment << ','
-      << record.in_true_segment << ',' << record.odometry_in_true_segment << ',' << record.kidnapped << ','
-      << record.labelled_cells << ',' << record.occupied_cells << ',' << record.objects << ',' << record.object_cells << '\n';
 }
 
 /** The true pose in the map frame, for drawing. */
@@ -192,7 +153,7 @@ runLocalize(const LocalizeOptions& options)
     const io::DriveInfo map_info = io::readDriveInfo(map_drive);
     if (!map_info.frames.empty())
       parameters.map_T_world = localizationMapInWorld(map_info.frames.front().odometry, planarPose(map_info.frames.front().world_T_robot));
-    drift = odometryDrift(map_info);
+    drift = driftJson(map_info);
   }
   if (!info.frames.empty())
     parameters.world_T_odometry =
@@ -205,7 +166,7 @@ runLocalize(const LocalizeOptions& options)
   fs::create_directories(options.output_dir);
   const fs::path out(options.output_dir);
   std::ostringstream csv;
-  csv << std::setprecision(9) << csvHeader();
+  csv << std::setprecision(9) << io::localizationCsvHeader();
   const std::size_t moments[] = {0, frames / 3, 2 * frames / 3, frames - 1}; // the four panels of Fig. 6.6c
   std::vector<cv::Mat> moment_panels;
   const auto report_frame = [&](const io::LocalizationProgress& progress) {
@@ -216,7 +177,7 @@ runLocalize(const LocalizeOptions& options)
       return;
     }
     const LocalizationFrameRecord& record = *progress.record;
-    writeCsvRow(csv, record, progress.stamp_s);
+    io::writeLocalizationCsvRow(csv, record, progress.stamp_s);
     std::cerr << "estimate (" << std::fixed << std::setprecision(2) << record.estimate_in_world.x() << ", "
               << record.estimate_in_world.y() << ") error " << record.error_m << " m (odometry " << record.odometry_error_m
               << " m), " << record.result.particles << " particles"

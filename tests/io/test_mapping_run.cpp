@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -271,4 +272,30 @@ TEST_F(MappingRun, LocalizeFramesWalksADriveAsMapFramesDoesAndSkipsAFrameThatCan
   EXPECT_EQ(skipped, std::vector<std::size_t>{5});
   EXPECT_EQ(recorded.size(), campus.drive.frames.size() - 1);
   EXPECT_EQ(run.records().size(), campus.drive.frames.size() - 1);
+}
+
+TEST(LocalizationOutput, OdometryDriftAndCsvRowsByHand)
+{
+  pcl_terrain::io::DriveInfo info;
+  info.frames.resize(2);
+  info.frames[0].world_T_robot.translation() = Eigen::Vector3d(3.0, 4.0, 0.5); // odometry (0, 0): 5 m off
+  info.frames[1].odometry = Eigen::Vector3d(1.0, 2.0, 0.3);
+  info.frames[1].world_T_robot.translation() = Eigen::Vector3d(1.0, 2.0, 0.0); // on the truth
+  const pcl_terrain::io::OdometryDrift drift = pcl_terrain::io::odometryDrift(info);
+  EXPECT_DOUBLE_EQ(drift.mean_m, 2.5);
+  EXPECT_DOUBLE_EQ(drift.max_m, 5.0);
+  EXPECT_DOUBLE_EQ(drift.final_m, 0.0);
+  EXPECT_DOUBLE_EQ(pcl_terrain::io::odometryDrift(pcl_terrain::io::DriveInfo()).mean_m, 0.0);
+
+  // Without truth the true pose and both errors are empty; the row has the header's columns.
+  pcl_terrain::LocalizationFrameRecord record;
+  record.frame = 7;
+  record.object_cells = 3;
+  std::ostringstream out;
+  pcl_terrain::io::writeLocalizationCsvRow(out, record, 0.875);
+  const std::string row = out.str(), header = pcl_terrain::io::localizationCsvHeader();
+  EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(header.begin(), header.end(), ','));
+  EXPECT_EQ(row.substr(0, 10), "7,0.875,0,");
+  EXPECT_NE(row.find(",0,0,0,0,0,,,,,"), npos) << row; // injected, then no truth
+  EXPECT_EQ(row.substr(row.size() - 3), ",3\n");
 }

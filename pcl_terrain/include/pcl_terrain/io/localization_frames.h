@@ -2,11 +2,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <pcl_terrain/io/drive.h>
 #include <pcl_terrain/io/frame_source.h>
 #include <pcl_terrain/pipeline/localization_run.h>
 
 #include <cstddef>
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -52,5 +54,27 @@ std::vector<std::string>
 localizeFrames(const FrameSource& source,
                LocalizationRun& run,
                const std::function<void(const LocalizationProgress&)>& progress = {});
+
+/** \brief The header line of `localize`'s frames.csv, one column per field of a
+ * LocalizationFrameRecord (docs/localization.md, "Output"). \ingroup io */
+std::string
+localizationCsvHeader();
+
+/** \brief One row of frames.csv under localizationCsvHeader(); true pose and errors are empty
+ * for a frame without truth. \param[in] stamp_s the frame's stamp \ingroup io */
+void
+writeLocalizationCsvRow(std::ostream& out, const LocalizationFrameRecord& record, double stamp_s);
+
+/** \brief How far a drive's odometry is from its true positions, |odometry − truth| in x, y. \ingroup io */
+struct OdometryDrift {
+  double mean_m{0.0};  ///< over the frames
+  double max_m{0.0};   ///< the worst frame
+  double final_m{0.0}; ///< the last frame
+};
+
+/** \brief The odometry drift of a drive over its frames (a map built from it at its odometry
+ * carries that drift; all zero for a drive without frames). \ingroup io */
+OdometryDrift
+odometryDrift(const DriveInfo& info);
 
 } // namespace pcl_terrain::io
