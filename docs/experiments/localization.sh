@@ -16,9 +16,9 @@
 #    SEEDS (2000 particles, κ = 0.5, Alg. 3 with selective resampling, no random particles):
 #    20 pairs × 5 seeds = 100 tests (§6.7 counts 80); odometry alone beside it; the 20 pairs once on the maps at
 #    the true poses,
-# 4. on the five pairs "map i, drive i+1" with each filter seed of SEEDS: κ ∈ {0, 0.25, 0.75, 1}
-#    (κ = 1 terrain only, κ = 0 elevation only; κ = 0.5 is step 3), 500 and 10 000 particles; with
-#    seed 1: a kidnapping at frame KIDNAP_AT, augmented MCL (α_slow = 0.001) and global
+# 4. on the five pairs "map i, drive i+1" with each filter seed of SWEEP_SEEDS: κ ∈ {0, 0.25, 0.75,
+#    1} (κ = 1 terrain only, κ = 0 elevation only; κ = 0.5 is step 3), 500 and 10 000 particles;
+#    with seed 1: a kidnapping at frame KIDNAP_AT, augmented MCL (α_slow = 0.001) and global
 #    localization (2000 and 10 000 particles) (the last three with α_slow = 0.001),
 # 5. "+ objects" on samples/worlds/campus_loop_objects.yaml (the loop with 16 objects beside the
 #    path, the same for every seed): five drives (seeds 1-5) and a sixth (seed 10) for an object
@@ -28,13 +28,15 @@
 #    objects (κ = 0.5, --object-model, λ = 0.25), the same drives, maps and seeds for the three,
 # 6. writes OUT/tables.md (also printed) from the JSON reports, and OUT/times.tsv.
 # Needs bash and python3 (standard library). Results: docs/results-localization.md.
-# Environment: SEEDS (default "1 2 3 4 5"), SPEED (3 m/s: 320 frames a loop), RATE (8 Hz),
+# Environment: SEEDS (default "1 2 3 4 5"), SWEEP_SEEDS (default "1"; "1 2 3 4 5" repeats the
+# κ and particle sweeps five times: 120 more localizations), SPEED (3 m/s: 320 frames a loop), RATE (8 Hz),
 # TREES (100), KIDNAP_AT (200: about 75 m into the 120 m loop at 3 m/s and 8 Hz).
 # Re-running with the same OUT reuses the drives, model, maps and reports already there.
 set -euo pipefail
 
 source "$(dirname "${BASH_SOURCE[0]}")/arguments.sh"
 SEEDS=${SEEDS:-"1 2 3 4 5"}
+SWEEP_SEEDS=${SWEEP_SEEDS:-1}
 SPEED=${SPEED:-3}
 RATE=${RATE:-8}
 TREES=${TREES:-100}
@@ -119,7 +121,7 @@ for m in "${DRIVES[@]}"; do
 done
 for m in "${DRIVES[@]}"; do
   l=$((m % 5 + 1))
-  for s in $SEEDS; do
+  for s in $SWEEP_SEEDS; do
     for k in 0 0.25 0.75 1; do
       localize "kappa${k}_m${m}_l${l}_s$s" "$m" "$l" --seed "$s" --kappa "$k"
     done
@@ -167,7 +169,8 @@ print()
 def seeds(runs):
     return ", ".join(str(s) for s in sorted({r["seed"] for r in runs}))
 
-subset = [r for r in main if int(r["input"][-1]) == int(r["map"][-1]) % 5 + 1]
+sweep_seeds = {r["seed"] for r in group("kappa1")}
+subset = [r for r in main if int(r["input"][-1]) == int(r["map"][-1]) % 5 + 1 and r["seed"] in sweep_seeds]
 print("## κ and particle count: pairs map i, drive i+1, seeds {}\n".format(seeds(subset)))
 print(header)
 for k in ["0", "0.25", "0.5", "0.75", "1"]:

@@ -151,6 +151,11 @@ TEST_F(LocalizeCommand, FollowsASecondDriveOnTheMapOfTheFirstBetterThanOdometryA
   EXPECT_TRUE(report["converged_after_m"].is_null());
   EXPECT_TRUE(report["recovered_after_m"].is_null());
   EXPECT_TRUE(report["odometry"]["converged_after_m"].is_null());
+  // Without --object-model: no object term.
+  EXPECT_TRUE(report["object_model"].is_null());
+  EXPECT_DOUBLE_EQ(report["object_share"].get<double>(), 0.0);
+  EXPECT_EQ(report["objects"], 0);
+  EXPECT_EQ(report["object_cells"], 0);
   // The mapping drive is named by the map's report.json; mapped at true poses, the odometry
   // drift is its own, not the map's, and is given beside the errors.
   EXPECT_EQ(report["map_drive_odometry_drift"]["drive"], mapping);
@@ -244,16 +249,6 @@ TEST_F(LocalizeCommand, ObjectsOfTheFramesAreWeighedAgainstTheMapsObjectLayer)
   }
   EXPECT_EQ(objects_sum, report["objects"].get<int>());
   EXPECT_EQ(object_cells_sum, report["object_cells"].get<int>());
-
-  // Without --object-model the same run has no object term.
-  const auto plain = runTool("localize " + localized + " --map " + map + " -m " + terrain + " -o " + (dir_ / "plain").string());
-  ASSERT_EQ(plain.exit_code, 0) << plain.output;
-  std::ifstream plain_in(dir_ / "plain" / "report.json");
-  const auto plain_report = nlohmann::json::parse(plain_in);
-  EXPECT_TRUE(plain_report["object_model"].is_null());
-  EXPECT_DOUBLE_EQ(plain_report["object_share"].get<double>(), 0.0);
-  EXPECT_EQ(plain_report["object_cells"], 0);
-  EXPECT_EQ(plain_report["objects"], 0);
 }
 
 TEST_F(LocalizeCommand, AnObjectModelOfOtherClassesOrWithoutAnObjectLayerIsRefused)

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Localization per frame (Tab. 6.2: 29.9 ms with 2000 particles): motion update, Eq. 6.8–6.10
 // for every particle, estimate and selective resampling, on a 36 m × 36 m patchwork map with
-// the 49 cells of an FX6-like view; and low-variance resampling beside multinomial resampling
+// the 49 cells of an FX6-like view (and with an object layer, the occupied cells also object
+// cells); and low-variance resampling beside multinomial resampling
 // by binary search on the cumulative weights. PCL has no Monte Carlo localization to set beside
 // the filter (pcl::tracking's particle filter tracks an object's 6-D pose against a cloud).
 
@@ -19,6 +20,7 @@
 #include <cstdlib>
 #include <numeric>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace {
@@ -55,13 +57,14 @@ lap()
   return frames;
 }
 
+/** The filter over the lap on `map`, one frame per iteration, N = state.range(0). */
 void
-BM_LocalizationFrame(benchmark::State& state)
+runLap(benchmark::State& state, const TerrainMap& map, const std::vector<LocalizationObservation>& observations,
+       const std::vector<std::string>& object_classes)
 {
-  static const TerrainMap map = pcl_terrain_test::makeWorldMap(world(), 36.0, 36.0);
   MonteCarloLocalizationParameters parameters;
   parameters.particles = static_cast<int>(state.range(0));
-  MonteCarloLocalization mcl(map, pcl_terrain_test::worldClasses(), parameters);
+  MonteCarloLocalization mcl(map, pcl_terrain_test::worldClasses(), parameters, object_classes);
   const Lap& frames = lap();
   mcl.initializeAround(frames.truth[0]);
   std::size_t k = 0;
@@ -69,19 +72,66 @@ BM_LocalizationFrame(benchmark::State& state)
   double error_sum = 0.0;
   for (auto _ : state) {
     // The truth is the odometry: the filter's own noise is what the particles spread by.
-    const LocalizationResult result = mcl.update(frames.truth[k], frames.observations[k]);
+    const LocalizationResult result = mcl.update(frames.truth[k], observations[k]);
     resampled += result.resampled ? 1 : 0;
     error_sum += (result.pose.head<2>() - frames.truth[k].head<2>()).norm();
     benchmark::DoNotOptimize(result.pose.data());
     k = (k + 1) % frames.truth.size();
   }
-  state.counters["cells"] = static_cast<double>(frames.observations[0].terrain_cells.cols() +
-                                                frames.observations[0].occupied_cells.cols());
+  double object_cells = 0.0;
+  for (const LocalizationObservation& observation : observations)
+    object_cells += static_cast<double>(observation.object_cells.cols());
+  state.counters["cells"] = static_cast<double>(observations[0].terrain_cells.cols() + observations[0].occupied_cells.cols());
+  state.counters["object_cells"] = object_cells / static_cast<double>(observations.size());
   state.counters["resampled"] = static_cast<double>(resampled) / static_cast<double>(state.iterations());
   state.counters["mean_error_m"] = error_sum / static_cast<double>(state.iterations());
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
+
+void
+BM_LocalizationFrame(benchmark::State& state)
+{
+  static const TerrainMap map = pcl_terrain_test::makeWorldMap(world(), 36.0, 36.0);
+  runLap(state, map, lap().observations, {});
+}
 BENCHMARK(BM_LocalizationFrame)->Arg(500)->Arg(2000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+/** The same with an object layer (§6.6) of two classes over the whole map, `wall` (p = 0.9) on
+ * the walls and `other` elsewhere, and eight object cells per frame, the first eight terrain cells
+ * labelled `other`: more than the two or three of a campus frame with objects
+ * (docs/results-localization.md), to show the term's cost per cell. */
+void
+BM_LocalizationFrameWithObjects(benchmark::State& state)
+{
+  static const TerrainMap map = [] {
+    const TerrainMap terrain = pcl_terrain_test::makeWorldMap(world(), 36.0, 36.0);
+    TerrainMapParameters parameters = terrain.parameters();
+    parameters.object_class_names = {"wall", "other"};
+    TerrainMap objects(parameters, terrain.origin(), terrain.size());
+    for (int cell = 0; cell < terrain.cellCount(); ++cell) {
+      objects.classProbabilities().col(cell) = terrain.classProbabilities().col(cell);
+      objects.heights()[cell] = terrain.heights()[cell];
+      objects.heightVariances()[cell] = terrain.heightVariances()[cell];
+      objects.observations()[cell] = terrain.observations()[cell];
+      if (terrain.heights()[cell] > 0.5f)
+        objects.objectProbabilities().col(cell) << 0.9f, 0.1f;
+      else
+        objects.objectProbabilities().col(cell) << 0.1f, 0.9f;
+    }
+    return objects;
+  }();
+  static const std::vector<LocalizationObservation> observations = [] {
+    std::vector<LocalizationObservation> with_objects = lap().observations;
+    for (LocalizationObservation& observation : with_objects) {
+      const Eigen::Index cells = std::min<Eigen::Index>(8, observation.terrain_cells.cols());
+      observation.object_cells = observation.terrain_cells.leftCols(cells);
+      observation.object_labels.assign(static_cast<std::size_t>(cells), 1);
+    }
+    return with_objects;
+  }();
+  runLap(state, map, observations, map.parameters().object_class_names);
+}
+BENCHMARK(BM_LocalizationFrameWithObjects)->Arg(2000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 /** Multinomial resampling: `count` independent uniforms, each placed on the cumulative weights
  * by binary search, O(count log N). */
