@@ -9,6 +9,7 @@
 #include <pcl_terrain/io/classifier_io.h>
 #include <pcl_terrain/io/drive.h>
 #include <pcl_terrain/io/frame_source.h>
+#include <pcl_terrain/io/localization_frames.h>
 #include <pcl_terrain/io/map_io.h>
 #include <pcl_terrain/io/pipeline_config_io.h>
 #include <pcl_terrain/io/terrain_raster_map.h>
@@ -37,6 +38,8 @@ struct LocalizeOptions {
   std::vector<std::string> inputs;
   std::string model_file;
   std::string camera_model_file;
+  std::string object_model_file;
+  double object_share{ParticleWeightingParameters().object_share};
   bool spatial{false};
   std::string config_file;
   std::string map_drive;
@@ -76,18 +79,11 @@ mappingDrive(const LocalizeOptions& options)
   return io::isDriveDirectory(input) ? input : "";
 }
 
-/** The odometry drift of a drive: |odometry − true position| over its frames, metres. */
 nlohmann::json
-odometryDrift(const io::DriveInfo& info)
+driftJson(const io::DriveInfo& info)
 {
-  double sum = 0.0, max = 0.0, last = 0.0;
-  for (const io::DriveFrameRecord& record : info.frames) {
-    last = (record.odometry.head<2>() - record.world_T_robot.translation().head<2>()).norm();
-    sum += last;
-    max = std::max(max, last);
-  }
-  const double frames = static_cast<double>(std::max<std::size_t>(info.frames.size(), 1));
-  return {{"drive", info.directory}, {"mean_m", sum / frames}, {"max_m", max}, {"final_m", last}};
+  const io::OdometryDrift drift = io::odometryDrift(info);
+  return {{"drive", info.directory}, {"mean_m", drift.mean_m}, {"max_m", drift.max_m}, {"final_m", drift.final_m}};
 }
 
 nlohmann::json
@@ -106,37 +102,6 @@ scoreJson(const LocalizationScore& score)
           {"max_position_error_m", score.max_position_error_m},
           {"converged_after_m", optionalNumber(score.converged_after_m)},
           {"recovered_after_m", optionalNumber(score.recovered_after_m)}};
-}
-
-std::string
-csvHeader()
-{
-  return "frame,stamp_s,distance_m,map_x,map_y,map_yaw,x,y,yaw,cov_xx,cov_xy,cov_xyaw,cov_yy,cov_yyaw,cov_yawyaw,"
-         "estimate_weight,particles,effective_sample_size,injected,true_x,true_y,true_yaw,error_m,"
-         "odometry_x,odometry_y,odometry_yaw,odometry_error_m,true_segment,estimated_segment,odometry_segment,"
-         "in_true_segment,odometry_in_true_segment,kidnapped\n";
-}
-
-void
-writeCsvRow(std::ostream& out, const LocalizationFrameRecord& record, double stamp_s)
-{
-  const LocalizationResult& r = record.result;
-  const Eigen::Matrix3d& c = r.covariance;
-  out << record.frame << ',' << stamp_s << ',' << record.distance_m << ',' << r.pose.x() << ',' << r.pose.y() << ','
-      << r.pose.z() << ',' << record.estimate_in_world.x() << ',' << record.estimate_in_world.y() << ','
-      << record.estimate_in_world.z() << ',' << c(0, 0) << ',' << c(0, 1) << ',' << c(0, 2) << ',' << c(1, 1) << ','
-      << c(1, 2) << ',' << c(2, 2) << ',' << r.estimate_weight << ',' << r.particles << ',' << r.effective_sample_size
-      << ',' << r.injected << ',';
-  if (record.true_pose)
-    out << record.true_pose->x() << ',' << record.true_pose->y() << ',' << record.true_pose->z() << ',' << record.error_m;
-  else
-    out << ",,,";
-  out << ',' << record.odometry_in_world.x() << ',' << record.odometry_in_world.y() << ',' << record.odometry_in_world.z()
-      << ',';
-  if (record.true_pose)
-    out << record.odometry_error_m;
-  out << ',' << record.true_segment << ',' << record.estimated_segment << ',' << record.odometry_segment << ','
-      << record.in_true_segment << ',' << record.odometry_in_true_segment << ',' << record.kidnapped << '\n';
 }
 
 /** The true pose in the map frame, for drawing. */
@@ -173,6 +138,7 @@ runLocalize(const LocalizeOptions& options)
   parameters.filter.particles = options.particles;
   parameters.filter.weighting.kappa = options.kappa;
   parameters.filter.weighting.obstacle_height = config.elevation.obstacle_height;
+  parameters.filter.weighting.object_share = options.object_share;
   parameters.filter.alpha_slow = options.alpha_slow;
   parameters.filter.alpha_fast = options.alpha_fast;
   parameters.filter.seed = options.seed;
@@ -187,69 +153,58 @@ runLocalize(const LocalizeOptions& options)
     const io::DriveInfo map_info = io::readDriveInfo(map_drive);
     if (!map_info.frames.empty())
       parameters.map_T_world = localizationMapInWorld(map_info.frames.front().odometry, planarPose(map_info.frames.front().world_T_robot));
-    drift = odometryDrift(map_info);
+    drift = driftJson(map_info);
   }
   if (!info.frames.empty())
     parameters.world_T_odometry =
         localizationMapInWorld(info.frames.front().odometry, planarPose(info.frames.front().world_T_robot)).inverse();
 
   const io::TerrainRaster raster = io::readTerrainRaster((fs::path(drive) / "terrain_map.yaml").string());
-  LocalizationRun run(config, classifier, map, io::terrainMapOfRaster(raster, classes, map.resolution()), parameters);
+  LocalizationRun run(config, classifier, map, io::terrainMapOfRaster(raster, classes, map.resolution()), parameters,
+                      io::readObjectClassifier(options.object_model_file));
 
   fs::create_directories(options.output_dir);
   const fs::path out(options.output_dir);
   std::ostringstream csv;
-  csv << std::setprecision(9) << csvHeader();
-  const FrameSource source = io::openFrameSource({drive}, {{}, classifier.usesImage(), false});
-  const Eigen::Isometry3d& robot_T_lidar = info.calibration.robot_T_lidar;
+  csv << std::setprecision(9) << io::localizationCsvHeader();
   const std::size_t moments[] = {0, frames / 3, 2 * frames / 3, frames - 1}; // the four panels of Fig. 6.6c
   std::vector<cv::Mat> moment_panels;
-  std::size_t failed = 0;
-  for (std::size_t i = 0; i < frames; ++i) {
-    try {
-      const SourceFrame frame = source.read(i);
-      LocalizationFrameInput input;
-      input.cloud = frame.cloud;
-      input.image = frame.image;
-      if (frame.camera)
-        input.camera = *frame.camera;
-      input.odometry = frame.odometry.value_or(Pose2d::Constant(std::numeric_limits<double>::quiet_NaN()));
-      if (frame.world_T_lidar)
-        input.true_pose = planarPose(*frame.world_T_lidar * robot_T_lidar.inverse());
-      input.robot_T_lidar = robot_T_lidar;
-      const LocalizationFrameRecord record = run.process(input);
-      writeCsvRow(csv, record, frame.stamp_s.value_or(0.0));
-      std::cerr << "frame " << i + 1 << "/" << frames << ": estimate (" << std::fixed << std::setprecision(2)
-                << record.estimate_in_world.x() << ", " << record.estimate_in_world.y() << ") error " << record.error_m
-                << " m (odometry " << record.odometry_error_m << " m), " << record.result.particles << " particles"
-                << (record.true_segment >= 0 ? (record.in_true_segment ? ", in the true segment" : ", OUTSIDE the true segment") : "")
-                << "\n";
-      const bool moment = std::find(std::begin(moments), std::end(moments), i) != std::end(moments);
-      const bool every = options.png_every > 0 && i % static_cast<std::size_t>(options.png_every) == 0;
-      if (moment || every) {
-        std::ostringstream title;
-        title << std::fixed << "frame " << i << ", " << std::setprecision(1) << record.distance_m << " m driven, error " << std::setprecision(2)
-              << record.error_m << " m";
-        const cv::Mat image = localization_image::particles(map, run.filter().particles(), record.result.pose,
-                                                            trueInMap(record, parameters.map_T_world), title.str(),
-                                                            config.elevation.obstacle_height);
-        if (every) {
-          std::ostringstream name;
-          name << "particles_" << std::setw(6) << std::setfill('0') << i << ".png";
-          grid_image::writePng((out / name.str()).string(), image);
-        }
-        if (moment && moment_panels.size() < 4)
-          moment_panels.push_back(image);
-      }
+  const auto report_frame = [&](const io::LocalizationProgress& progress) {
+    const std::size_t i = progress.index;
+    std::cerr << "frame " << i + 1 << "/" << frames << ": ";
+    if (progress.record == nullptr) {
+      std::cerr << "skipped: " << progress.error << "\n";
+      return;
     }
-    catch (const InvalidInput& error) {
-      // A bad frame is reported and skipped; the filter is unchanged by it.
-      ++failed;
-      std::cerr << "frame " << i + 1 << "/" << frames << ": skipped: " << error.message() << "\n";
+    const LocalizationFrameRecord& record = *progress.record;
+    io::writeLocalizationCsvRow(csv, record, progress.stamp_s);
+    std::cerr << "estimate (" << std::fixed << std::setprecision(2) << record.estimate_in_world.x() << ", "
+              << record.estimate_in_world.y() << ") error " << record.error_m << " m (odometry " << record.odometry_error_m
+              << " m), " << record.result.particles << " particles"
+              << (record.true_segment >= 0 ? (record.in_true_segment ? ", in the true segment" : ", OUTSIDE the true segment") : "")
+              << "\n";
+    const bool moment = std::find(std::begin(moments), std::end(moments), i) != std::end(moments);
+    const bool every = options.png_every > 0 && i % static_cast<std::size_t>(options.png_every) == 0;
+    if (!moment && !every)
+      return;
+    std::ostringstream title;
+    title << std::fixed << "frame " << i << ", " << std::setprecision(1) << record.distance_m << " m driven, error "
+          << std::setprecision(2) << record.error_m << " m";
+    const cv::Mat image = localization_image::particles(map, run.filter().particles(), record.result.pose,
+                                                        trueInMap(record, parameters.map_T_world), title.str(),
+                                                        config.elevation.obstacle_height);
+    if (every) {
+      std::ostringstream name;
+      name << "particles_" << std::setw(6) << std::setfill('0') << i << ".png";
+      grid_image::writePng((out / name.str()).string(), image);
     }
-  }
+    if (moment && moment_panels.size() < 4)
+      moment_panels.push_back(image);
+  };
+  const std::vector<std::string> failures =
+      io::localizeFrames(io::openFrameSource({drive}, {{}, classifier.usesImage(), false}), run, report_frame);
   if (run.records().empty())
-    PCL_TERRAIN_THROW(InvalidInput, drive << ": no frame could be localized (" << failed << " of " << frames << " failed)");
+    PCL_TERRAIN_THROW(InvalidInput, drive << ": no frame could be localized (" << failures.size() << " of " << frames << " failed)");
   io::writeTextAtomically((out / "frames.csv").string(), csv.str());
   if (!moment_panels.empty())
     grid_image::writePng((out / "particles_moments.png").string(), grid_image::composePanels(moment_panels));
@@ -274,6 +229,11 @@ runLocalize(const LocalizeOptions& options)
                         {"spatial", options.spatial},
                         {"particles", options.particles},
                         {"kappa", options.kappa},
+                        {"object_model", options.object_model_file.empty() ? nlohmann::json() : nlohmann::json(options.object_model_file)},
+                        {"object_share", options.object_model_file.empty() ? 0.0 : options.object_share},
+                        {"objects", summary.objects},
+                        {"object_cells", summary.object_cells},
+                        {"frames_with_object_cells", summary.frames_with_object_cells},
                         {"alpha_slow", options.alpha_slow},
                         {"alpha_fast", options.alpha_fast},
                         {"seed", options.seed},
@@ -281,7 +241,8 @@ runLocalize(const LocalizeOptions& options)
                         {"kidnap_at", options.kidnap_at >= 0 ? nlohmann::json(options.kidnap_at) : nlohmann::json()},
                         {"segment_tolerance_m", options.segment_tolerance_m},
                         {"frames", frames},
-                        {"failed", failed},
+                        {"failed", failures.size()},
+                        {"failures", failures},
                         {"scored_frames", summary.scored_frames},
                         {"distance_m", summary.distance_m},
                         {"mean_frame_ms", summary.mean_frame_ms},
@@ -312,6 +273,13 @@ setupLocalize(CLI::App& app)
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--camera-model", options->camera_model_file, "Camera model on the same classes")->check(CLI::ExistingFile);
+  cmd->add_option("--object-model", options->object_model_file,
+                  "Object model (train --objects) of the map's object layer: the frames' objects enter the weight (w_o, §6.6)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--object-share", options->object_share,
+                  "λ of w = (1 − λ)(κ w_t + (1 − κ) w_h) + λ w_o with --object-model")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--spatial", options->spatial, "CRF and Eq. 6.7 on each frame's grid before the observation");
   cmd->add_option("-c,--config", options->config_file, "Pipeline parameters (YAML; default: the config stored in the map)")
       ->check(CLI::ExistingFile);
