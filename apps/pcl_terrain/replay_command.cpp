@@ -10,7 +10,8 @@
 #include <pcl_terrain/grabber/recording.h>
 #include <pcl_terrain/io/atomic_file.h>
 
-#include <pcl/io/pcd_io.h>
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/conversions.h>
 
 #include <chrono>
 #include <cmath>
@@ -48,10 +49,9 @@ runReplay(const ReplayOptions& options)
         char name[32];
         std::snprintf(name, sizeof(name), "frame_%06zu.pcd", written);
         const std::string path = (fs::path(options.output) / name).string();
-        io::writeAtomically(path, [&](const std::string& temporary) {
-          if (pcl::io::savePCDFileBinary(temporary, *cloud) != 0)
-            PCL_TERRAIN_THROW(IoError, path << ": cannot write the PCD file");
-        });
+        pcl::PCLPointCloud2 blob;
+        pcl::toPCLPointCloud2(*cloud, blob);
+        io::writePcdAtomically(path, blob);
         std::size_t valid = 0;
         for (const auto& p : cloud->points)
           valid += std::isfinite(p.x) ? 1 : 0;

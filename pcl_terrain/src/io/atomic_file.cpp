@@ -3,6 +3,11 @@
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/io/atomic_file.h>
 
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/io/pcd_io.h>
+
+#include <opencv2/imgcodecs.hpp>
+
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -60,6 +65,32 @@ writeTextAtomically(const std::string& path, const std::string& text)
     out.flush();
     if (!out)
       PCL_TERRAIN_THROW(IoError, path << ": write failed");
+  });
+}
+
+void
+writeImageAtomically(const std::string& path, const cv::Mat& image, const std::vector<int>& parameters)
+{
+  writeAtomically(path, [&](const std::string& temporary) {
+    bool written = false;
+    try {
+      written = cv::imwrite(temporary, image, parameters);
+    }
+    catch (const cv::Exception& e) {
+      PCL_TERRAIN_THROW(IoError, path << ": cannot write the image: " << e.what());
+    }
+    if (!written)
+      PCL_TERRAIN_THROW(IoError, path << ": cannot write the image");
+  });
+}
+
+void
+writePcdAtomically(const std::string& path, const pcl::PCLPointCloud2& cloud)
+{
+  writeAtomically(path, [&](const std::string& temporary) {
+    pcl::PCDWriter writer;
+    if (writer.writeBinary(temporary, cloud) != 0)
+      PCL_TERRAIN_THROW(IoError, path << ": cannot write the PCD file");
   });
 }
 

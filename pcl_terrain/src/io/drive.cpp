@@ -64,12 +64,9 @@ number(double value)
 void
 writePng(const std::string& path, const cv::Mat& image)
 {
-  writeAtomically(path, [&](const std::string& temporary) {
-    // Run-length strategy (zlib level 1): a camera image in 10 ms instead of 31 ms at level 3,
-    // for 20 % more bytes; label images and the terrain map come out smaller than at level 3.
-    if (!cv::imwrite(temporary, image, {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_RLE}))
-      PCL_TERRAIN_THROW(IoError, path << ": cannot write the PNG");
-  });
+  // Run-length strategy (zlib level 1): a camera image in 10 ms instead of 31 ms at level 3,
+  // for 20 % more bytes; label images and the terrain map come out smaller than at level 3.
+  writeImageAtomically(path, image, {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_RLE});
 }
 
 /** A drive frame's PCD: x y z intensity (float32), label and object (uint32, drive_no_label =
@@ -104,11 +101,7 @@ writeFramePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZI>& cl
     std::memcpy(out, xyzi, sizeof(xyzi));
     std::memcpy(out + 16, ids, sizeof(ids));
   }
-  writeAtomically(path, [&](const std::string& temporary) {
-    pcl::PCDWriter writer;
-    if (writer.writeBinary(temporary, blob) != 0)
-      PCL_TERRAIN_THROW(IoError, path << ": cannot write the PCD file");
-  });
+  writePcdAtomically(path, blob);
 }
 
 /** A uint32 field of a drive frame's PCD, one value per point, `none` read as no_class (-1);

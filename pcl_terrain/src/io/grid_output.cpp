@@ -7,7 +7,6 @@
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/common/point_tests.h>
-#include <pcl/io/pcd_io.h>
 
 #include <cstring>
 #include <iomanip>
@@ -127,15 +126,6 @@ xyziBlob(const pcl::PointCloud<pcl::PointXYZI>& cloud, std::uint32_t extra_bytes
   return out;
 }
 
-void
-writePcdAtomically(const std::string& path, const pcl::PCLPointCloud2& blob)
-{
-  writeAtomically(path, [&](const std::string& temporary) {
-    pcl::PCDWriter writer;
-    if (writer.writeBinary(temporary, blob) != 0)
-      PCL_TERRAIN_THROW(IoError, path << ": cannot write the PCD file");
-  });
-}
 } // namespace
 
 void

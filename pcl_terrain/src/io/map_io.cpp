@@ -11,7 +11,6 @@
 #include <cpl_error.h>
 #include <gdal_frmts.h>
 #include <gdal_priv.h>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <yaml-cpp/yaml.h>
 
@@ -209,15 +208,6 @@ classBgr(const TerrainMap& map, int label)
 }
 
 void
-writeImage(const fs::path& path, const cv::Mat& image)
-{
-  writeAtomically(path.string(), [&](const std::string& temporary) {
-    if (!cv::imwrite(temporary, image))
-      PCL_TERRAIN_THROW(IoError, path.string() << ": cannot write the image");
-  });
-}
-
-void
 writeImages(const TerrainMap& map, const fs::path& directory, const MapSaveOptions& options)
 {
   const int width = map.size().x(), height = map.size().y();
@@ -245,9 +235,9 @@ writeImages(const TerrainMap& map, const fs::path& directory, const MapSaveOptio
       obstacles.at<std::uint8_t>(row, col) = h > options.obstacle_height ? occupied_value : free_value;
     }
   }
-  writeImage(directory / classes_image, classes);
-  writeImage(directory / elevation_image, elevation);
-  writeImage(directory / obstacles_image, obstacles);
+  writeImageAtomically((directory / classes_image).string(), classes);
+  writeImageAtomically((directory / elevation_image).string(), elevation);
+  writeImageAtomically((directory / obstacles_image).string(), obstacles);
 
   YAML::Emitter ros;
   ros.SetDoublePrecision(17);
@@ -332,7 +322,7 @@ writeMapImage(const TerrainMap& map, const std::string& path, float obstacle_hei
   }
   if (pixels_per_cell > 1)
     cv::resize(image, image, cv::Size(), pixels_per_cell, pixels_per_cell, cv::INTER_NEAREST);
-  writeImage(path, image);
+  writeImageAtomically(path.string(), image);
 }
 
 TerrainMap

@@ -7,7 +7,6 @@
 
 #include <pcl/common/point_tests.h>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <opencv2/imgproc.hpp>
 
@@ -370,17 +369,7 @@ composePanels(const std::vector<cv::Mat>& panels)
 void
 writePng(const std::string& path, const cv::Mat& image)
 {
-  io::writeAtomically(path, [&](const std::string& temporary) {
-    bool written = false;
-    try {
-      written = cv::imwrite(temporary, image);
-    }
-    catch (const cv::Exception& e) {
-      PCL_TERRAIN_THROW(IoError, path << ": cannot write the PNG image: " << e.what());
-    }
-    if (!written)
-      PCL_TERRAIN_THROW(IoError, path << ": cannot write the PNG image");
-  });
+  io::writeImageAtomically(path, image);
 }
 
 } // namespace pcl_terrain::grid_image

@@ -4,6 +4,14 @@
 
 #include <functional>
 #include <string>
+#include <vector>
+
+namespace cv {
+class Mat;
+}
+namespace pcl {
+struct PCLPointCloud2;
+}
 
 namespace pcl_terrain::io {
 
@@ -25,6 +33,23 @@ writeAtomically(const std::string& path, const std::function<void(const std::str
  */
 void
 writeTextAtomically(const std::string& path, const std::string& text);
+
+/** \brief Writes an image atomically with cv::imwrite (the format by the path's extension).
+ * \param[in] path the final path, e.g. `classes.png`
+ * \param[in] image the image
+ * \param[in] parameters cv::imwrite's flags (e.g. the PNG strategy)
+ * \throws IoError naming the path if OpenCV cannot write the image
+ * \ingroup io
+ */
+void
+writeImageAtomically(const std::string& path, const cv::Mat& image, const std::vector<int>& parameters = {});
+
+/** \brief Writes a binary PCD file atomically.
+ * \throws IoError naming the path if PCL cannot write it
+ * \ingroup io
+ */
+void
+writePcdAtomically(const std::string& path, const pcl::PCLPointCloud2& cloud);
 
 /** \brief Writes a directory so that `directory` holds either its old content or the complete
  * new one, never a mix: `write` fills a fresh sibling directory, which then replaces `directory`
