@@ -252,6 +252,54 @@ TEST(TerrainMap, ShrinkToFitOfAnEmptyMapLeavesOneCell)
   EXPECT_EQ(map.cellCount(), 1);
 }
 
+TEST(TerrainMap, CropKeepsTheCellsOverlappingTheWindowInPlace)
+{
+  TerrainMapParameters parameters = twoClasses();
+  parameters.resolution = 0.5;
+  TerrainMap map(parameters, TerrainMap::Position(0.0, 0.0), TerrainMap::Size(8, 6)); // x in [0, 4], y in [0, 3]
+  fillByPosition(map);
+  const TerrainMap before = map;
+  // x in [0.7, 2.0] touches cells 1 to 3 (2.0 is cell 4's lower edge: no area); y in [0.4, 1.2]
+  // cells 0 to 2.
+  map.crop(Eigen::AlignedBox2d(Eigen::Vector2d(0.7, 0.4), Eigen::Vector2d(2.0, 1.2)));
+  EXPECT_TRUE((map.size() == TerrainMap::Size(3, 3)).all());
+  EXPECT_TRUE(map.origin().isApprox(TerrainMap::Position(0.5, 0.0)));
+  expectFilledByPosition(map, before); // every kept cell as it was at its position
+  // A window reaching 1 m past the map on every side: the map's cells, and two rings of cells without data.
+  TerrainMap wider = before;
+  wider.crop(Eigen::AlignedBox2d(Eigen::Vector2d(-1.0, -1.0), Eigen::Vector2d(5.0, 4.0)));
+  EXPECT_TRUE((wider.size() == TerrainMap::Size(12, 10)).all());
+  EXPECT_TRUE(wider.origin().isApprox(TerrainMap::Position(-1.0, -1.0)));
+  expectFilledByPosition(before, wider);
+  EXPECT_EQ(cellsWithData(wider), before.cellCount());
+}
+
+TEST(TerrainMap, CropToAnEmptyOrOffTheMapWindowThrowsAndKeepsTheMap)
+{
+  TerrainMapParameters parameters = twoClasses();
+  parameters.resolution = 0.25; // exact in binary: the borders below are exact
+  parameters.max_cells = 400;
+  TerrainMap map(parameters, TerrainMap::Position(0.0, 0.0), TerrainMap::Size(8, 8)); // x, y in [0, 2]
+  const auto crop = [&](double x0, double y0, double x1, double y1) {
+    return [&map, x0, y0, x1, y1] { map.crop(Eigen::AlignedBox2d(Eigen::Vector2d(x0, y0), Eigen::Vector2d(x1, y1))); };
+  };
+  const std::string empty = errorMessage<InvalidParameter>(crop(1.0, 0.0, 1.0, 2.0));
+  EXPECT_NE(empty.find("[pcl_terrain::TerrainMap::crop] window x in [1, 1], y in [0, 2] m; expected finite bounds with min < max "
+                       "on both axes"),
+            std::string::npos)
+      << empty;
+  EXPECT_NE(errorMessage<InvalidParameter>(crop(0.0, 0.0, NAN, 1.0)).find("expected finite bounds"), std::string::npos);
+  // Touching the map's east border at x = 2 shares no area with it.
+  const std::string off = errorMessage<InvalidInput>(crop(2.0, 0.5, 3.0, 1.0));
+  EXPECT_NE(off.find("window x in [2, 3], y in [0.5, 1] m is off the map, which covers x in [0, 2], y in [0, 2] m; expected a "
+                     "window overlapping the map"),
+            std::string::npos)
+      << off;
+  const std::string too_large = errorMessage<InvalidInput>(crop(-1.0, -1.0, 5.0, 5.0));
+  EXPECT_NE(too_large.find("needs 24 x 24 cells; expected at most max_cells = 400"), std::string::npos) << too_large;
+  EXPECT_TRUE((map.size() == TerrainMap::Size(8, 8)).all());
+}
+
 TEST(TerrainMap, BytesPerCellCountEveryLayer)
 {
   // 2 classes + 1 object class + h + σ² as float, the count and the stamp.

@@ -151,6 +151,30 @@ TerrainMap::index(const Position& position, Index& index) const
   return true;
 }
 
+void
+TerrainMap::crop(const Eigen::AlignedBox2d& window)
+{
+  if (!window.min().allFinite() || !window.max().allFinite() || (window.min().array() >= window.max().array()).any())
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::TerrainMap::crop] window x in [" << window.min().x() << ", "
+                          << window.max().x() << "], y in [" << window.min().y() << ", " << window.max().y()
+                          << "] m; expected finite bounds with min < max on both axes");
+  // Cells [lo, hi]: the first whose square ends past window.min, the last that starts before window.max.
+  const Eigen::Array2d lo = ((window.min() - origin_).array() / resolution()).floor();
+  const Eigen::Array2d hi = ((window.max() - origin_).array() / resolution()).ceil() - 1.0;
+  if ((lo > (size_ - 1).cast<double>()).any() || (hi < 0.0).any())
+    PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::TerrainMap::crop] window x in [" << window.min().x() << ", "
+                          << window.max().x() << "], y in [" << window.min().y() << ", " << window.max().y()
+                          << "] m is off the map, which covers x in [" << origin_.x() << ", " << origin_.x() + length().x()
+                          << "], y in [" << origin_.y() << ", " << origin_.y() + length().y()
+                          << "] m; expected a window overlapping the map");
+  const Eigen::Array2d cells = hi - lo + 1.0;
+  if (cells.prod() > static_cast<double>(parameters_.max_cells))
+    PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::TerrainMap::crop] window x in [" << window.min().x() << ", "
+                          << window.max().x() << "], y in [" << window.min().y() << ", " << window.max().y() << "] m needs "
+                          << cells.x() << " x " << cells.y() << " cells; expected at most max_cells = " << parameters_.max_cells);
+  resize(cells.cast<int>(), -lo.cast<int>());
+}
+
 TerrainMap::Index
 TerrainMap::clampedIndex(const Position& position) const
 {

@@ -164,6 +164,17 @@ public:
   void
   shrinkToFit();
 
+  /** \brief Makes the map the cells that overlap `window` (map frame, metres), e.g. to show a
+   * class border at a readable scale (Fig. 6.6d); positions of the kept cells do not change.
+   * \details A cell overlaps when its square shares area with the window. Where the window
+   * reaches past the map, the cells there have no data, so that maps of one grid cropped to one
+   * window have the same size and origin.
+   * \throws InvalidParameter for a non-finite or empty window (min not below max on each axis)
+   * \throws InvalidInput if the window overlaps no cell of the map, or needs more than max_cells;
+   * the map is then unchanged */
+  void
+  crop(const Eigen::AlignedBox2d& window);
+
   /** \brief Number of growths so far (each may double in several directions). */
   int
   growthCount() const
