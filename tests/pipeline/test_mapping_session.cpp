@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 namespace {
@@ -53,6 +54,45 @@ TEST(MethodConfusions, EachMethodIsScoredWithItsOwnLabelOnTheSameCells)
   EXPECT_DOUBLE_EQ(methods.spatial.classificationRate(), 1.0);
   EXPECT_DOUBLE_EQ(methods.temporal.classificationRate(), 0.25);
   EXPECT_DOUBLE_EQ(methods.spatio_temporal.classificationRate(), 1.0);
+}
+
+TEST(MethodConfusions, PerClassRatesAreEachMethodsTruePositiveRatesByClass)
+{
+  // Two frames of the three cells (true asphalt, grass, grass), each method right on other cells.
+  const pcl_terrain::TerrainGrid grid = pcl_terrain_test::rowOfThreeCells({-1.0f, 0.0f, 1.0f});
+  pcl_terrain::TerrainClassification first, second;
+  first.cellwise = {0, 0, 1};
+  first.spatial = {0, 1, 1};
+  second.cellwise = {1, 1, 1};
+  second.spatial = {0, 1, 0};
+  MethodConfusions methods(2);
+  methods.add(grid, Eigen::Isometry3d::Identity(), {0, 1, 1}, first, mapOfClasses({1, 0, 1}), mapOfClasses({0, 1, 1}));
+  methods.add(grid, Eigen::Isometry3d::Identity(), {0, 1, 1}, second, mapOfClasses({0, 0, 0}), mapOfClasses({0, 1, 0}));
+  // Asphalt: 2 samples, grass: 4. Right on asphalt / grass: cell-wise 1 of 2 / 3 of 4, spatial
+  // 2 of 2 / 3 of 4, temporal 1 of 2 / 1 of 4, spatio-temporal 2 of 2 / 3 of 4.
+  const Eigen::Matrix<double, 4, Eigen::Dynamic> rates = methods.perClassRates();
+  ASSERT_EQ(rates.cols(), 2);
+  const double expected[4][2] = {{0.5, 0.75}, {1.0, 0.75}, {0.5, 0.25}, {1.0, 0.75}};
+  for (int m = 0; m < 4; ++m)
+    for (int k = 0; k < 2; ++k)
+      EXPECT_DOUBLE_EQ(rates(m, k), expected[m][k]) << MethodConfusions::method_names[static_cast<std::size_t>(m)] << ", class " << k;
+  // Their mean is the rate of Tab. 6.1.
+  EXPECT_DOUBLE_EQ(rates.row(2).mean(), methods.temporal.classificationRate());
+}
+
+TEST(MethodConfusions, PerClassRateOfAClassWithoutSamplesIsNaN)
+{
+  const pcl_terrain::TerrainGrid grid = pcl_terrain_test::rowOfThreeCells({-1.0f, 0.0f, 1.0f});
+  pcl_terrain::TerrainClassification classification;
+  classification.cellwise = {1, 1, 1};
+  MethodConfusions methods(2);
+  const TerrainMap grass = mapOfClasses({1, 1, 1});
+  methods.add(grid, Eigen::Isometry3d::Identity(), {1, 1, 1}, classification, grass, grass);
+  const Eigen::Matrix<double, 4, Eigen::Dynamic> rates = methods.perClassRates();
+  for (int m = 0; m < 4; ++m) {
+    EXPECT_TRUE(std::isnan(rates(m, 0))) << m;
+    EXPECT_DOUBLE_EQ(rates(m, 1), 1.0) << m;
+  }
 }
 
 TEST(MethodConfusions, CellsWithoutTruthLabelOrMapDataAreSkippedByAllFour)

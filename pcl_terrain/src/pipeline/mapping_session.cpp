@@ -78,6 +78,18 @@ MappingSession::score(const SpatioTemporalFrame& frame, const Eigen::Isometry3d&
                   frame.classification, *temporal_map_, map);
 }
 
+Eigen::Matrix<double, 4, Eigen::Dynamic>
+MethodConfusions::perClassRates() const
+{
+  const std::array<const ConfusionMatrix*, 4> methods{&cellwise, &spatial, &temporal, &spatio_temporal};
+  const auto classes = static_cast<int>(cellwise.counts().rows());
+  Eigen::Matrix<double, 4, Eigen::Dynamic> rates(4, classes);
+  for (int m = 0; m < 4; ++m)
+    for (int k = 0; k < classes; ++k)
+      rates(m, k) = methods[static_cast<std::size_t>(m)]->truePositiveRate(k);
+  return rates;
+}
+
 void
 MethodConfusions::add(const TerrainGrid& grid,
                       const Eigen::Isometry3d& map_T_ground,

@@ -6,6 +6,7 @@
 #include <pcl_terrain/mapping/map_evaluation.h>
 #include <pcl_terrain/pipeline/spatio_temporal_pipeline.h>
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -50,6 +51,15 @@ struct MethodConfusions {
       const TerrainClassification& classification,
       const TerrainMap& temporal_map,
       const TerrainMap& spatio_temporal_map);
+
+  /** \brief The four methods as the map report names them, in the rows of perClassRates(). */
+  static constexpr std::array<const char*, 4> method_names{"cellwise", "spatial", "temporal", "spatio_temporal"};
+
+  /** \brief True-positive rate of each method (rows, in method_names order) for each true class
+   * (columns): the rates whose mean over the classes with samples is the method's
+   * classification rate; NaN for a class without samples. */
+  Eigen::Matrix<double, 4, Eigen::Dynamic>
+  perClassRates() const;
 
   ConfusionMatrix cellwise;
   ConfusionMatrix spatial;
