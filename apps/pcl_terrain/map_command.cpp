@@ -20,6 +20,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace pcl_terrain::apps {
 
@@ -37,6 +38,7 @@ struct MapOptions {
   bool compare{false};
   std::size_t png_every{0};
   std::string labels;
+  std::vector<double> region; ///< X0, Y0, X1, Y1 (map frame, metres); empty: none
   std::string config_file;
   std::string output_dir;
   std::string report_file;
@@ -68,14 +70,52 @@ scoreJson(const io::MapScore& score)
 }
 
 nlohmann::json
-methodsJson(const MethodConfusions& methods)
+methodsJson(const MethodConfusions& methods, const std::vector<std::string>& class_names)
 {
-  return {{"cellwise", rate(methods.cellwise.classificationRate())},
-          {"spatial", rate(methods.spatial.classificationRate())},
-          {"temporal", rate(methods.temporal.classificationRate())},
-          {"spatio_temporal", rate(methods.spatio_temporal.classificationRate())},
-          {"scored_frames", methods.frames},
-          {"scored_cells", static_cast<long long>(methods.cellwise.counts().sum())}};
+  nlohmann::json json{{"cellwise", rate(methods.cellwise.classificationRate())},
+                      {"spatial", rate(methods.spatial.classificationRate())},
+                      {"temporal", rate(methods.temporal.classificationRate())},
+                      {"spatio_temporal", rate(methods.spatio_temporal.classificationRate())},
+                      {"scored_frames", methods.frames},
+                      {"scored_cells", static_cast<long long>(methods.cellwise.counts().sum())}};
+  const Eigen::Matrix<double, 4, Eigen::Dynamic> rates = methods.perClassRates();
+  for (std::size_t m = 0; m < MethodConfusions::method_names.size(); ++m)
+    for (std::size_t k = 0; k < class_names.size(); ++k)
+      json["per_class"][MethodConfusions::method_names[m]][class_names[k]] =
+          rate(rates(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(k)));
+  return json;
+}
+
+/** The --region window, checked before any frame is mapped. */
+Eigen::AlignedBox2d
+regionWindow(const std::vector<double>& region)
+{
+  const Eigen::AlignedBox2d window(Eigen::Vector2d(region[0], region[1]), Eigen::Vector2d(region[2], region[3]));
+  if (!window.min().allFinite() || !window.max().allFinite() || (window.min().array() >= window.max().array()).any())
+    PCL_TERRAIN_THROW(InvalidParameter, "--region " << region[0] << "," << region[1] << "," << region[2] << "," << region[3]
+                                                    << ": expected X0,Y0,X1,Y1 in metres of the map frame with X0 < X1 and Y0 < Y1");
+  return window;
+}
+
+/** A map cropped to the --region window: DIRECTORY/region.png at a scale where cells show
+ * (Fig. 6.6d), and the window's classification rate, overall and per class. */
+nlohmann::json
+regionJson(const TerrainMap& map, const Eigen::AlignedBox2d& window, const std::string& directory,
+           const std::vector<std::string>& inputs, const PointLabelTruth* point_truth, float obstacle_height)
+{
+  constexpr int pixels_per_cell = 8;
+  TerrainMap cropped = map;
+  cropped.crop(window);
+  const std::string image = (fs::path(directory) / "region.png").string();
+  io::writeMapImage(cropped, image, obstacle_height, pixels_per_cell);
+  const io::MapScore score = io::scoreMap(cropped, inputs, point_truth, obstacle_height);
+  nlohmann::json json{{"image", image},
+                      {"size", {cropped.size().x(), cropped.size().y()}},
+                      {"classification_rate", rate(score.terrain.classificationRate())},
+                      {"scored_cells", static_cast<long long>(score.terrain.counts().sum())}};
+  for (int k = 0; k < cropped.classCount(); ++k)
+    json["per_class"][cropped.parameters().class_names[static_cast<std::size_t>(k)]] = rate(score.terrain.truePositiveRate(k));
+  return json;
 }
 
 void
@@ -99,6 +139,8 @@ runMap(const MapOptions& options)
   if (options.compare && !classifier.hasSpatialModel())
     PCL_TERRAIN_THROW(InvalidParameter, "map --compare: the four methods of Tab. 6.1 need the CRF; expected --spatial "
                                         "with a model trained with --spatial");
+  const std::optional<Eigen::AlignedBox2d> window =
+      options.region.empty() ? std::nullopt : std::optional<Eigen::AlignedBox2d>(regionWindow(options.region));
   const PipelineConfig config = options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
   io::FrameSourceOptions read;
   read.read.label_map = options.labels;
@@ -145,8 +187,11 @@ runMap(const MapOptions& options)
                         {"mean_elevation_ms", perFrame(summary.elevation_ms)},
                         {"map", {{"directory", options.output_dir}, {"size", {map.size().x(), map.size().y()}}}}};
   report.update(scoreJson(io::scoreMap(map, options.inputs, point_truth, save.obstacle_height)));
+  if (window)
+    report["region"] = {{"window", options.region},
+                        {"map", regionJson(map, *window, options.output_dir, options.inputs, point_truth, save.obstacle_height)}};
   if (options.compare) {
-    report["methods"] = methodsJson(session.methodConfusions());
+    report["methods"] = methodsJson(session.methodConfusions(), map.parameters().class_names);
     // The temporal map beside it: the same drive mapped without Eq. 6.7 (Fig. 6.6d, left).
     TerrainMap& temporal = session.temporalMap();
     temporal.shrinkToFit();
@@ -156,6 +201,8 @@ runMap(const MapOptions& options)
     report["temporal_map"] = {{"directory", temporal_dir},
                               {"classification_rate", rate(io::scoreMap(temporal, options.inputs, point_truth, save.obstacle_height)
                                                                .terrain.classificationRate())}};
+    if (window)
+      report["region"]["temporal_map"] = regionJson(temporal, *window, temporal_dir, options.inputs, point_truth, save.obstacle_height);
   }
   const std::string report_path = options.report_file.empty() ? (fs::path(options.output_dir) / "report.json").string() : options.report_file;
   io::writeTextAtomically(report_path, report.dump(2) + "\n");
@@ -185,6 +232,11 @@ setupMap(CLI::App& app)
                 "Score cell-wise, spatial, temporal and spatio-temporal classification per labelled frame (Tab. 6.1; needs --spatial)");
   map->add_option("--png-every", options->png_every, "Write OUTPUT/growth/map_NNNNNN.png after every N-th frame (0: never)")
       ->check(CLI::NonNegativeNumber);
+  map->add_option("--region", options->region,
+                  "X0,Y0,X1,Y1: also crop the finished map(s) to this window of the map frame, metres, as "
+                  "OUTPUT/region.png (and OUTPUT/temporal/region.png with --compare) at 8 pixels per cell, scored alone")
+      ->delimiter(',')
+      ->expected(4);
   map->add_option("--labels", options->labels, "Label map of a sequence's .label files (default semantickitti)");
   map->add_option("-c,--config", options->config_file, "Pipeline parameters (YAML; map: and elevation: sections)");
   map->add_option("-o,--output", options->output_dir, "Map directory (created if missing)")->required();
@@ -196,10 +248,11 @@ against the map) and, where the drive has one, elevation_rmse_m and obstacle pre
 against its true elevation raster; for sequences, their labelled points registered by their poses
 (the majority class per map cell). Frames without labels are mapped but not scored. --compare adds
 `methods` (the four rates of Tab. 6.1 on the same grid cells) and OUTPUT/temporal/, the map fused
-without Eq. 6.7.
+without Eq. 6.7. --region adds `region`: the rates of the window alone, for each map written.
 
 Examples:
   pcl_terrain map out/drive -m campus_crf.forest --spatial --compare -c samples/config/fx6_dataset2.yaml -o out/map
+  pcl_terrain map out/drive -m campus_crf.forest --spatial --compare --region -2,4,2,12 -o out/map
   pcl_terrain map kitti/00 -m kitti.forest -c samples/config/semantickitti.yaml --png-every 1 -o out/kitti_map)");
   map->callback([options] { runMap(*options); });
 }
