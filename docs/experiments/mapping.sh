@@ -8,14 +8,18 @@
 #
 # 1. simulates laps of samples/worlds/campus_loop.yaml with different seeds and lighting settings
 #    (camera images every IMAGE_EVERY frames, so that the lighting shows in the camera runs);
-# 2. trains the LiDAR forest + CRF (Eq. 5.2) and an LTP camera forest on the TRAIN drives;
+# 2. trains the LiDAR forest + CRF (Eq. 5.2) on the TRAIN drives and an LTP camera forest on
+#    CAMERA_TRAIN, one drive per lighting setting (morning, midday, dusk, night), so that no test
+#    drive's lighting is unseen;
 # 3. maps each TEST drive with `pcl_terrain map --compare` (the four methods of Tab. 6.1 on the
 #    same grid cells), LiDAR only at odometry and at the true poses, with the camera, and once
 #    more with the centre-point rule instead of Sutherland–Hodgman clipping;
 # 4. on SemanticKITTI 00 scans 0–5 (if SHARED_DATA_DIR/semantickitti-00-mini exists): trains on
 #    labelled scan 0, maps all six scans and scan 1 alone, both scored on scan 1's labels only;
 # 5. writes OUT/tables.md (also printed) from the JSON reports and the figures OUT/fig_6_6c.png,
-#    OUT/fig_6_6d_temporal.png, OUT/fig_6_6d_spatio_temporal.png (the same map as 6.6c).
+#    OUT/fig_6_6d_temporal.png, OUT/fig_6_6d_spatio_temporal.png (the same map as 6.6c) and
+#    Fig. 6.6d as the dissertation shows it, a grass border cropped out of both maps (REGION):
+#    OUT/fig_6_6d_region_temporal.png, OUT/fig_6_6d_region_spatio_temporal.png.
 # Needs bash and python3 (standard library only). Results and reading: docs/results-mapping.md.
 #
 # Re-running with the same OUT reuses what is there (an interrupted run resumes). Environment
@@ -43,7 +47,12 @@ FRAMES=${FRAMES:-}
 TREES=${TREES:-100}
 CLASSES=asphalt,cobblestones,grass,gravel,tiles
 TRAIN=(midday_21 morning_22)
+CAMERA_TRAIN=(midday_21 morning_22 dusk_26 night_27)
 TEST=(dusk_23 night_24 midday_25)
+# Fig. 6.6d's window (map frame = world frame at the start, metres): the west side of the loop,
+# where the asphalt path (x in [-1.5, 1.5]) crosses a strip of lawn (y in [7, 9]): two grass
+# borders across the path, with asphalt north and south of them.
+REGION=-2,4,2,12
 
 mkdir -p "$OUT/drives" "$OUT/models" "$OUT/maps" "$OUT/logs"
 TIMES=$OUT/times.tsv
@@ -66,20 +75,23 @@ run() {
 }
 
 # Drives: NAME = SETTING_SEED ------------------------------------------------------------------
-for drive in "${TRAIN[@]}" "${TEST[@]}"; do
+# CAMERA_TRAIN holds TRAIN.
+for drive in "${CAMERA_TRAIN[@]}" "${TEST[@]}"; do
   run "simulate_$drive" "$OUT/drives/$drive/drive.yaml" \
     "$TOOL" simulate "$WORLD" --setting "${drive%_*}" --seed "${drive#*_}" --speed "$SPEED" \
     --image-every "$IMAGE_EVERY" ${FRAMES:+--frames "$FRAMES"} -o "$OUT/drives/$drive"
 done
 TRAIN_DRIVES=()
 for drive in "${TRAIN[@]}"; do TRAIN_DRIVES+=("$OUT/drives/$drive"); done
+CAMERA_TRAIN_DRIVES=()
+for drive in "${CAMERA_TRAIN[@]}"; do CAMERA_TRAIN_DRIVES+=("$OUT/drives/$drive"); done
 
 # Models ----------------------------------------------------------------------------------------
 run train_lidar_crf "$OUT/models/lidar_crf.forest" \
   "$TOOL" train "${TRAIN_DRIVES[@]}" -c "$CONFIG" --classes "$CLASSES" --trees "$TREES" --spatial \
   --tile-cells 40 -o "$OUT/models/lidar_crf.forest"
 run train_camera_ltp "$OUT/models/camera_ltp.forest" \
-  "$TOOL" train "${TRAIN_DRIVES[@]}" -c "$CONFIG" --classes "$CLASSES" --trees "$TREES" -f ltp \
+  "$TOOL" train "${CAMERA_TRAIN_DRIVES[@]}" -c "$CONFIG" --classes "$CLASSES" --trees "$TREES" -f ltp \
   -o "$OUT/models/camera_ltp.forest"
 
 # Maps --------------------------------------------------------------------------------------------
@@ -88,7 +100,7 @@ CENTRE_CONFIG=$OUT/centre_point.yaml
 for drive in "${TEST[@]}"; do
   run "map_lidar_$drive" "$OUT/maps/lidar_$drive/report.json" \
     "$TOOL" map "$OUT/drives/$drive" -m "$OUT/models/lidar_crf.forest" --spatial --compare -c "$CONFIG" \
-    --png-every 1000000 -o "$OUT/maps/lidar_$drive"
+    --png-every 1000000 --region "$REGION" -o "$OUT/maps/lidar_$drive"
   run "map_truepose_$drive" "$OUT/maps/truepose_$drive/report.json" \
     "$TOOL" map "$OUT/drives/$drive" -m "$OUT/models/lidar_crf.forest" --spatial --compare -c "$CONFIG" --true-poses \
     -o "$OUT/maps/truepose_$drive"
@@ -105,6 +117,8 @@ FIRST=$OUT/maps/lidar_${TEST[0]}
 cp "$FIRST/map.png" "$OUT/fig_6_6c.png"
 cp "$FIRST/temporal/map.png" "$OUT/fig_6_6d_temporal.png"
 cp "$FIRST/map.png" "$OUT/fig_6_6d_spatio_temporal.png"
+cp "$FIRST/temporal/region.png" "$OUT/fig_6_6d_region_temporal.png"
+cp "$FIRST/region.png" "$OUT/fig_6_6d_region_spatio_temporal.png"
 
 # SemanticKITTI 00, scans 0–5 ------------------------------------------------------------------
 KITTI=$DATA/semantickitti-00-mini
@@ -160,6 +174,34 @@ for kind, label in (("lidar", "LiDAR"), ("truepose", "LiDAR, true poses"), ("cam
               f"{pct(m['spatio_temporal'])} | {pct(r['classification_rate'])} | {pct(r['temporal_map']['classification_rate'])} | "
               f"{m['scored_cells']} |")
 print("| dissertation (Tab. 6.1) | LiDAR + camera | 82.0 | 96.8 | 92.2 | 98.4 | | | |")
+
+METHODS = (("cellwise", "cell-wise"), ("spatial", "spatial"), ("temporal", "temporal"), ("spatio_temporal", "spatio-temporal"))
+classes = None
+print("\n## Per-class true-positive rates of the four methods (%)\n")
+for kind, label in (("lidar", "LiDAR"), ("camera", "LiDAR + camera")):
+    for drive in tests:
+        r = report(f"{kind}_{drive}")
+        if r is None:
+            continue
+        per_class = r["methods"]["per_class"]
+        if classes is None:
+            classes = list(per_class["cellwise"])
+            print("| drive | sensors | method | " + " | ".join(classes) + " |")
+            print("|---|---|---|" + "---:|" * len(classes))
+        for method, name in METHODS:
+            print(f"| {drive} | {label} | {name} | " + " | ".join(pct(per_class[method][c]) for c in classes) + " |")
+
+print("\n## Fig. 6.6d's window, scored alone (LiDAR, odometry poses; %)\n")
+print("| drive | map | window (cells) | scored cells | rate | " + " | ".join(classes or []) + " |")
+print("|---|---|---|---:|---:|" + "---:|" * len(classes or []))
+for drive in tests:
+    r = report(f"lidar_{drive}")
+    if r is None or "region" not in r:
+        continue
+    for key, name in (("map", "spatio-temporal (with Eq. 6.7)"), ("temporal_map", "temporal (without Eq. 6.7)")):
+        w = r["region"][key]
+        print(f"| {drive} | {name} | {w['size'][0]} x {w['size'][1]} | {w['scored_cells']} | {pct(w['classification_rate'])} | "
+              + " | ".join(pct(w["per_class"][c]) for c in classes) + " |")
 
 print("\n## Elevation against the true raster (LiDAR runs)\n")
 print("| drive | poses | RMSE (m) | obstacle precision | obstacle recall | cells with a height | true obstacle cells |")
