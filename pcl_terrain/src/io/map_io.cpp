@@ -322,7 +322,7 @@ writeMapImage(const TerrainMap& map, const std::string& path, float obstacle_hei
   }
   if (pixels_per_cell > 1)
     cv::resize(image, image, cv::Size(), pixels_per_cell, pixels_per_cell, cv::INTER_NEAREST);
-  writeImageAtomically(path.string(), image);
+  writeImageAtomically(path, image);
 }
 
 TerrainMap
