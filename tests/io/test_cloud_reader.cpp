@@ -569,7 +569,7 @@ const BadPcd bad_pcds[] = {
     {"PointsNotWidthTimesHeight", replaced(xyziHeader(3, 2, "ascii"), "POINTS 6", "POINTS 5"),
      ":9: WIDTH 3 x HEIGHT 2 = 6 but POINTS = 5"},
     {"InvalidFieldType", replaced(xyziHeader(1, 1, "ascii"), "SIZE 4 4 4 4", "SIZE 4 4 4 3") + "1 2 3 4\n",
-     ": field 'intensity' has an invalid SIZE/TYPE/COUNT"},
+     ":3: SIZE '3' of field 'intensity'; expected 1, 2, 4 or 8 bytes"},
     {"PlainText", "hello world\nthis is not a point cloud\n", ": not a PCD file: no FIELDS line"},
     {"ZeroBytes", "", ": not a PCD file: no FIELDS line"},
     {"UnknownDataKind", xyziHeader(1, 1, "binaryish") + "1 2 3 4\n",
@@ -602,6 +602,18 @@ const BadPcd bad_pcds[] = {
      ": header claims 100000 points of 4000012 bytes"},
     {"PointsNegative", replaced(xyziHeader(1, 1, "ascii"), "POINTS 1", "POINTS -1") + "1 2 3 4\n",
      ":9: POINTS '-1'; expected a non-negative integer"},
+    // pcl::PCDReader::readHeader reads the kind with vector::at(1) and threw std::out_of_range
+    // (fuzz_pcd, corpus pcd/readheader_out_of_range).
+    {"DataLineWithoutKind", replaced(xyziHeader(1, 1, "ascii"), "DATA ascii\n", "DATA\n") + "1 2 3 4\n",
+     ":10: DATA without a kind; expected ascii, binary or binary_compressed"},
+    // PCL sizes its buffer from SIZE x COUNT in int: a size of 10^50 became 2^31 bytes a point, and
+    // 4 points of it took 8.6 GB before the field was refused (fuzz_pcd, corpus pcd/size_beyond_int).
+    {"SizeBeyondIntInAnAsciiFile", replaced(xyziHeader(4, 1, "ascii"), "SIZE 4 4 4 4", "SIZE 4 4 4 1" + std::string(50, '0')),
+     ":3: SIZE '1" + std::string(50, '0') + "' of field 'intensity'; expected 1, 2, 4 or 8 bytes"},
+    {"NegativeSize", replaced(xyziHeader(1, 1, "binary"), "SIZE 4 4 4 4", "SIZE 4 -4 4 4") + std::string(16, '\0'),
+     ":3: SIZE '-4' of field 'y'; expected 1, 2, 4 or 8 bytes"},
+    {"CountBeyondInt", replaced(xyziHeader(1, 1, "binary"), "COUNT 1 1 1 1", "COUNT 1 1 1 2147483648") + std::string(16, '\0'),
+     ":5: COUNT '2147483648' of field 'intensity'; expected a count from 1 to 2147483647"},
     {"NoDataLineAfterAHugeClaim", replaced(xyziHeader(1000000000, 1, "ascii"), "DATA ascii\n", ""),
      ": no DATA line in the header"},
 };

@@ -372,8 +372,11 @@ diagnoseHeader(const std::vector<std::uint8_t>& bytes)
            << " = " << width * height << " but POINTS = " << points << "; expected them equal";
     return reason.str();
   }
-  if (lines.find("DATA") == lines.end())
+  const auto data = lines.find("DATA");
+  if (data == lines.end())
     return no_data_line;
+  if (data->second.tokens.empty())
+    return ":" + std::to_string(data->second.number) + ": DATA without a kind; expected ascii, binary or binary_compressed";
   return ": malformed header (rejected by pcl::PCDReader::readHeader)";
 }
 
@@ -468,21 +471,32 @@ checkHeaderClaims(const std::string& path, const std::vector<std::uint8_t>& byte
     return value;
   };
   const std::uint64_t points = std::max(count("POINTS"), count("WIDTH") * std::max<std::uint64_t>(count("HEIGHT"), 1));
-  // Bytes and values per point; entries that do not parse are left to PCL's own diagnosis.
+  // Bytes and values per point, as PCL sizes its buffer: SIZE x COUNT of each field, in int
+  // arithmetic that a size beyond 8 bytes, a negative or a huge entry wraps into gigabytes
+  // (found by fuzz_pcd, corpus pcd/size_beyond_int). Such a field is invalid anyway: refused here.
+  const std::vector<std::string>& fields = header.at("FIELDS").tokens;
+  const auto entry = [&](const char* keyword, std::size_t f, bool (*valid)(std::uint64_t),
+                         const char* expected) -> std::uint64_t {
+    const auto line = header.find(keyword);
+    if (line == header.end() || f >= line->second.tokens.size())
+      return 1; // a missing entry is left to PCL's own diagnosis
+    const std::string& token = line->second.tokens[f];
+    std::uint64_t value = 0;
+    const auto result = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (result.ec != std::errc() || result.ptr != token.data() + token.size() || !valid(value))
+      PCL_TERRAIN_THROW(InvalidInput, path << ":" << line->second.number << ": " << keyword << " '" << token
+                                           << "' of field '" << fields[f] << "'; expected " << expected);
+    return value;
+  };
   std::uint64_t point_bytes = 0, values = 0;
-  const auto sizes = header.find("SIZE"), counts = header.find("COUNT");
-  if (sizes != header.end())
-    for (std::size_t f = 0; f < sizes->second.tokens.size(); ++f) {
-      std::uint64_t size = 0, elements = 1;
-      const std::string& s = sizes->second.tokens[f];
-      std::from_chars(s.data(), s.data() + s.size(), size);
-      if (counts != header.end() && f < counts->second.tokens.size()) {
-        const std::string& c = counts->second.tokens[f];
-        std::from_chars(c.data(), c.data() + c.size(), elements);
-      }
-      point_bytes += std::min<std::uint64_t>(size, 8) * std::min<std::uint64_t>(elements, 1u << 20);
-      values += std::min<std::uint64_t>(elements, 1u << 20);
-    }
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    const std::uint64_t size = entry("SIZE", f, [](std::uint64_t v) { return v == 1 || v == 2 || v == 4 || v == 8; },
+                                     "1, 2, 4 or 8 bytes");
+    const std::uint64_t elements = entry("COUNT", f, [](std::uint64_t v) { return v >= 1 && v <= std::numeric_limits<std::int32_t>::max(); },
+                                         "a count from 1 to 2147483647");
+    point_bytes += size * elements;
+    values += elements;
+  }
   // Small claims are left to the row counts and truncation figures further on.
   constexpr std::uint64_t small_claim_bytes = 1u << 20;
   if (points <= small_claim_bytes / std::max<std::uint64_t>(point_bytes, 1))
