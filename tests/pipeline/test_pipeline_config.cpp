@@ -159,6 +159,13 @@ TEST(PipelineConfig, DeepNestingNamesTheDepth)
                  "test.yaml:1: nested deeper than 499 levels; expected a config of a few levels");
 }
 
+TEST(PipelineConfig, KeyThatIsAListOrAMappingNamesTheLine)
+{
+  // yaml-cpp's "bad conversion" escaped (fuzz_pipeline_config, corpus pipeline_config/key_that_is_a_list).
+  expectRejected("grid:\n  [3, 4]: 1\n", "test.yaml:2: a key of grid is a list or a mapping; expected a name");
+  expectRejected("? {a: 1}\n: 2\n", "test.yaml:1: a key of the config is a list or a mapping; expected a name");
+}
+
 TEST(PipelineConfig, FolderOrDeviceAsConfigIsAnIoErrorNamingIt)
 {
   const std::string folder = std::filesystem::temp_directory_path().string();

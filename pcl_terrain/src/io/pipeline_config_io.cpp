@@ -145,11 +145,15 @@ walk(const YAML::Node& node,
      const std::string& source,
      std::map<std::string, int>& lines)
 {
+  const std::string section = prefix.empty() ? "the config" : prefix.substr(0, prefix.size() - 1);
   if (!node.IsMap())
-    PCL_TERRAIN_THROW(InvalidParameter, source << ":" << lineOf(node) << ": "
-                                               << (prefix.empty() ? "the config" : prefix.substr(0, prefix.size() - 1))
-                                               << ": expected a mapping of keys");
+    PCL_TERRAIN_THROW(InvalidParameter, source << ":" << lineOf(node) << ": " << section << ": expected a mapping of keys");
   for (const auto& entry : node) {
+    // A YAML key can itself be a list or a mapping, which as<std::string>() refuses with yaml-cpp's
+    // "bad conversion" (found by fuzz_pipeline_config, corpus pipeline_config/key_that_is_a_list).
+    if (entry.first.IsSequence() || entry.first.IsMap())
+      PCL_TERRAIN_THROW(InvalidParameter, source << ":" << lineOf(entry.first) << ": a key of " << section
+                                                 << " is a list or a mapping; expected a name");
     const std::string key = prefix + entry.first.as<std::string>();
     lines[key] = lineOf(entry.first);
     if (entry.second.IsMap()) {
