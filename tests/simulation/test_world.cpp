@@ -133,6 +133,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadWorld{"elevation_key", "default_class: asphalt\nregions: []\nelevations:\n  - {rectangle: [0, 0, 1, 1], height: 0, "
                                   "tilt: 3}\n",
                  4, "unknown key 'tilt' in elevations[0]"},
+        // yaml-cpp's "bad conversion" escaped for a key that is a flow list (fuzz_world, corpus
+        // world/key_that_is_a_list).
+        BadWorld{"key_that_is_a_list", "default_class: asphalt\nregions:\n  - {class: grass, [3, -20]: 1}\n", 3,
+                 "a key of regions[0] is a list or a mapping; expected a name"},
         BadWorld{"syntax", "default_class: asphalt\nregions: [\n", 3, ""},
         // Far-away items sized rasters of hundreds of GB (issue 15).
         BadWorld{"far_region", "default_class: asphalt\nregions:\n  - class: grass\n    rectangle: [0, 0, 1, 1]\n"

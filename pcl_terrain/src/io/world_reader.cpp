@@ -70,7 +70,7 @@ public:
     for (const auto& entry : map) {
       // A key can be a list or a mapping in YAML; as<std::string>() would throw yaml-cpp's
       // "bad conversion" (found by fuzz_world, corpus world/key_that_is_a_list).
-      if (!entry.first.IsScalar())
+      if (entry.first.IsSequence() || entry.first.IsMap())
         fail(entry.first, "a key of " + what + " is a list or a mapping; expected a name");
       const std::string key = entry.first.as<std::string>();
       if (std::none_of(allowed.begin(), allowed.end(), [&](const char* k) { return key == k; })) {
