@@ -32,7 +32,10 @@ board(const Eigen::Isometry3d& camera_T_lidar, const Eigen::Vector3d& centre_c, 
   }
   const Eigen::Isometry3d lidar_T_camera = camera_T_lidar.inverse();
   for (int i = 0; i < 150; ++i) {
-    const Eigen::Vector3d p_c = centre_c + side(rng) * u + side(rng) * v + along(rng) * normal;
+    // One draw a statement: the operands of + are evaluated in an unspecified order (gcc from the
+    // right, clang from the left), and the figures asserted below are those of gcc's draws.
+    const double off_plane = along(rng), along_v = side(rng), along_u = side(rng);
+    const Eigen::Vector3d p_c = centre_c + along_u * u + along_v * v + off_plane * normal;
     observation.lidar_points.push_back(lidar_T_camera * p_c);
   }
   return observation;
