@@ -142,8 +142,21 @@ trainWithLittleAddressSpace(const FeatureMatrix& x, const std::vector<int>& y, c
   std::_Exit(0);
 }
 
+// AddressSanitizer's operator new reports an out-of-memory and aborts instead of throwing
+// std::bad_alloc (allocator_may_return_null covers malloc only), so there is nothing to catch.
+#if defined(__SANITIZE_ADDRESS__)
+#define PCL_TERRAIN_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PCL_TERRAIN_UNDER_ASAN 1
+#endif
+#endif
+
 TEST(RandomForestDeathTest, OutOfAddressSpaceAtTheDefaultDepthSaysWhatToDo)
 {
+#ifdef PCL_TERRAIN_UNDER_ASAN
+  GTEST_SKIP() << "under AddressSanitizer a failed operator new aborts instead of throwing std::bad_alloc";
+#endif
   // As under `ulimit -v 4G`: OpenCV's 3.4 GB reservation for a depth-25 tree cannot be had.
   FeatureMatrix x;
   std::vector<int> y;
