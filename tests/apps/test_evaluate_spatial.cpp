@@ -136,10 +136,9 @@ TEST_F(SpatialCommands, TrainStoresTheCrfThatClassifyAndEvaluateUse)
   const json frame = json::parse(report_in)["frames"][0];
   EXPECT_EQ(frame["crf"]["variables"].get<int>(), frame["lidar_cells"].get<int>()); // every classified cell
   EXPECT_LE(frame["crf"]["energy"].get<double>(), frame["crf"]["initial_energy"].get<double>());
-  for (const char* rate : {"classification_rate", "cellwise_classification_rate"}) {
-    EXPECT_GE(frame[rate].get<double>(), 0.0) << rate;
-    EXPECT_LE(frame[rate].get<double>(), 1.0) << rate;
-  }
+  // scan1 is one of the training scans: its cells are classified far better than the 1/3 of chance.
+  for (const char* rate : {"classification_rate", "cellwise_classification_rate"})
+    EXPECT_GT(frame[rate].get<double>(), 0.8) << rate;
   // The table holds the CRF's class and the Eq. 6.7 probabilities, which sum to 1 per cell.
   std::ifstream csv(out / "scan1.probabilities.csv");
   std::string header, row;

@@ -367,7 +367,16 @@ TEST(TestSpatialModel, CountsTheForestAndTheCrfOnTheSameTestCells)
   forest_alone.add(test_samples.labels, forest.predict(test_samples.values));
   EXPECT_EQ(test.cellwise.counts(), forest_alone.counts());
   EXPECT_EQ(countedCells(test.spatial), 4 * 48);
-  EXPECT_GT(test.spatial.classificationRate(), test.cellwise.classificationRate() + 0.04);
+  // The spatial row counts the model's CRF labels of each grid against that grid's own truth.
+  ConfusionMatrix crf_labels(2);
+  for (std::size_t g = 0; g < grids.size(); ++g) {
+    std::vector<int> truth(test_samples.labels.begin() + static_cast<long>(g * 48),
+                           test_samples.labels.begin() + static_cast<long>((g + 1) * 48));
+    crf_labels.add(truth, classifySpatially(model, grids[g].graph, forest.probabilities(grids[g].features).cast<double>(),
+                                            grids[g].appearance)
+                              .inference.labels);
+  }
+  EXPECT_EQ(test.spatial.counts(), crf_labels.counts());
 
   CellTile short_truth = grids[0];
   short_truth.truth.pop_back();
