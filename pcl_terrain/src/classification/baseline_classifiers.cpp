@@ -20,7 +20,7 @@ baselineClassifier(const std::string& name)
     return BaselineClassifier::svm;
   if (name == "tree")
     return BaselineClassifier::tree;
-  PCL_TERRAIN_THROW(InvalidParameter, "classifier '" << name << "'; expected forest, mlp, logistic, svm or tree");
+  PCL_TERRAIN_THROW(InvalidParameter, "baseline classifier '" << name << "'; expected mlp, logistic, svm or tree");
 }
 
 namespace {
