@@ -228,7 +228,6 @@ openLocalization(const std::string& map_dir, const PipelineConfig& config, const
 {
   const TerrainMap map = io::loadTerrainMap(map_dir, classifier.lidarForest().schema().class_names);
   LocalizationRunParameters parameters;
-  parameters.filter.weighting.obstacle_height = config.elevation.obstacle_height;
   // As `localize` tracks (docs/localization.md): no random particles for a belief that starts at the truth.
   parameters.filter.alpha_slow = 0.0;
   return LocalizationRun(config, classifier, map, std::nullopt, parameters);

@@ -137,7 +137,6 @@ runLocalize(const LocalizeOptions& options)
   LocalizationRunParameters parameters;
   parameters.filter.particles = options.particles;
   parameters.filter.weighting.kappa = options.kappa;
-  parameters.filter.weighting.obstacle_height = config.elevation.obstacle_height;
   parameters.filter.weighting.object_share = options.object_share;
   parameters.filter.alpha_slow = options.alpha_slow;
   parameters.filter.alpha_fast = options.alpha_fast;

@@ -15,6 +15,14 @@ namespace pcl_terrain {
 
 namespace {
 
+/** The filter's parameters with the τ of Eq. 6.9 the map's obstacles were marked with. */
+MonteCarloLocalizationParameters
+filterParameters(MonteCarloLocalizationParameters filter, const PipelineConfig& config)
+{
+  filter.weighting.obstacle_height = config.elevation.obstacle_height;
+  return filter;
+}
+
 using Clock = std::chrono::steady_clock;
 
 double
@@ -134,7 +142,7 @@ LocalizationRun::LocalizationRun(const PipelineConfig& config,
 , lidar_(config)
 , classifier_(std::move(classifier))
 , objects_(std::move(objects))
-, filter_(map, classifier_.lidarForest().schema().class_names, parameters.filter,
+, filter_(map, classifier_.lidarForest().schema().class_names, filterParameters(parameters.filter, config),
           objects_ ? objects_->classNames() : std::vector<std::string>())
 {
   if (true_terrain) {

@@ -144,7 +144,9 @@ struct LocalizationSummary {
 class LocalizationRun {
 public:
   /** \brief A run on `map` for `classifier`'s classes.
-   * \param[in] config the pipeline parameters (ground, grid; as the map was built with)
+   * \param[in] config the pipeline parameters (ground, grid; as the map was built with); its
+   * `elevation.obstacle_height` is the τ of the filter's height weight (Eq. 6.9), as of the map's
+   * obstacle layer, in place of parameters.filter.weighting.obstacle_height
    * \param[in] classifier the terrain classifier; its classes must be the map's
    * \param[in] map the prior map, map frame
    * \param[in] true_terrain the true terrain in the world frame (its segments score the run), or
