@@ -3,6 +3,7 @@
 // `pcl_terrain train` and `pcl_terrain evaluate` run as a user would, through the built executable.
 
 #include "run_tool.h"
+#include "scratch_directory.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -26,19 +27,8 @@ using pcl_terrain::test::runTool;
 
 const std::string sample_frame = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/data/fx6_campus_frame.pcd";
 
-class ClassificationTool : public ::testing::Test {
+class ClassificationTool : public pcl_terrain_test::ScratchDirectoryTest {
 protected:
-  void
-  SetUp() override
-  {
-    dir_ = fs::temp_directory_path() / ("pcl_terrain_cls_tool_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void
-  TearDown() override
-  {
-    fs::remove_all(dir_);
-  }
   /** Two texture classes: vertical stripes and seeded noise, `n` crops each. */
   std::string
   textureFolder(int n)
@@ -58,7 +48,6 @@ protected:
     }
     return (dir_ / "textures").string();
   }
-  fs::path dir_;
 };
 
 TEST_F(ClassificationTool, TrainThenEvaluateTheModelOnALabelledFrame)

@@ -4,6 +4,7 @@
 // on scans of the synthetic campus patch.
 
 #include "run_tool.h"
+#include "scratch_directory.h"
 
 #include <pcl_terrain/common/terrain_classes.h>
 #include <pcl_terrain/io/grid_output.h>
@@ -23,15 +24,12 @@ using nlohmann::json;
 
 using pcl_terrain::test::runTool;
 
-class SpatialCommands : public ::testing::Test {
+class SpatialCommands : public pcl_terrain_test::ScratchDirectoryTest {
 protected:
   void
   SetUp() override
   {
     // ctest runs the tests of this suite in parallel: one directory each.
-    dir_ = fs::temp_directory_path() /
-           ("pcl_terrain_spatial_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
     fs::create_directories(dir_ / "scans");
     // Six scans of the same scene with different noise, labelled with the fx6sim classes (its
     // gravel and tiles bands lie beyond the cells with ten points).
@@ -46,12 +44,6 @@ protected:
     }
     std::ofstream(dir_ / "mounted.yaml") << "ground:\n  mounting: {height: 0.5, pitch_deg: 25}\n";
   }
-  void
-  TearDown() override
-  {
-    fs::remove_all(dir_);
-  }
-  fs::path dir_;
 };
 
 /** The classification rate of §4.6 worked out from a report's confusion matrix (rows: truth): the

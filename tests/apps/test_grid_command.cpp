@@ -3,6 +3,7 @@
 // `pcl_terrain grid` run as a user would: through the built executable, checking its outputs.
 
 #include "run_tool.h"
+#include "scratch_directory.h"
 
 #include <pcl_terrain/io/grid_output.h>
 
@@ -36,21 +37,8 @@ readText(const fs::path& path)
 
 const std::string sample_frame = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/data/fx6_campus_frame.pcd";
 
-class GridCommand : public ::testing::Test {
+class GridCommand : public pcl_terrain_test::ScratchDirectoryTest {
 protected:
-  void
-  SetUp() override
-  {
-    dir_ = fs::temp_directory_path() /
-           ("pcl_terrain_grid_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void
-  TearDown() override
-  {
-    fs::remove_all(dir_);
-  }
   /** Writes an unorganized PCD of the given points. */
   std::string
   writePcd(const std::string& name, const std::vector<pcl::PointXYZI>& points) const
@@ -63,7 +51,6 @@ protected:
     pcl_terrain::io::writeLabeledPcd(path, cloud, {});
     return path;
   }
-  fs::path dir_;
 };
 
 TEST_F(GridCommand, WritesCsvPngCloudAndReportForTheSampleFrame)

@@ -4,7 +4,9 @@
 // recording that breaks off mid-stream, a full disk under the map, and bad options.
 #include <pcl_terrain/io/map_io.h>
 
+#include "file_text.h"
 #include "run_tool.h"
+#include "scratch_directory.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -12,10 +14,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 namespace {
 
@@ -23,25 +24,19 @@ namespace fs = std::filesystem;
 using pcl_terrain::test::runTool;
 constexpr auto npos = std::string::npos;
 
-std::string
-contentOf(const fs::path& file)
-{
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 class LiveCommand : public ::testing::Test {
 protected:
+  // One directory for the suite: the models and maps the tests share are made once per process.
   static void
   SetUpTestSuite()
   {
-    dir_ = fs::temp_directory_path() / ("pcl_terrain_live_command_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    scratch_ = std::make_unique<pcl_terrain_test::ScratchDirectory>();
+    dir_ = scratch_->path();
   }
   static void
   TearDownTestSuite()
   {
-    fs::remove_all(dir_);
+    scratch_.reset();
   }
   /** The demo's bundled LiDAR model with its CRF (asphalt, cobblestones; samples/models/train.sh). */
   static std::string
@@ -96,6 +91,7 @@ protected:
     return map;
   }
 
+  static inline std::unique_ptr<pcl_terrain_test::ScratchDirectory> scratch_;
   static inline fs::path dir_;
   static inline const std::string samples_ = PCL_TERRAIN_SAMPLES_DIR;
   static inline const std::string config_ = " -c " + std::string(PCL_TERRAIN_SAMPLES_DIR) + "/config/fx6_dataset2.yaml";
@@ -171,15 +167,15 @@ TEST_F(LiveCommand, AFullDiskLeavesTheMapOfThePreviousRunIntact)
   const fs::path map = dir_ / "full_disk_map";
   const auto first = runTool(live("--duration 2 --map-out " + map.string()));
   ASSERT_EQ(first.exit_code, 0) << first.output;
-  const std::string map_yaml = contentOf(map / "map.yaml"), terrain = contentOf(map / "terrain.tif");
+  const std::string map_yaml = pcl_terrain_test::fileText(map / "map.yaml"), terrain = pcl_terrain_test::fileText(map / "terrain.tif");
   // RLIMIT_FSIZE of 4 KiB with SIGXFSZ ignored: writes beyond it fail with EFBIG, as on a full disk.
   const std::string tool = PCL_TERRAIN_TOOL;
   const auto full = runTool("--version > /dev/null; trap '' XFSZ; ulimit -f 4; " + tool + " " +
                             live("--duration 2 --map-out " + map.string()));
   EXPECT_EQ(full.exit_code, 1) << full.output;
   EXPECT_NE(full.output.find("error: "), npos) << full.output;
-  EXPECT_EQ(contentOf(map / "map.yaml"), map_yaml);
-  EXPECT_EQ(contentOf(map / "terrain.tif"), terrain);
+  EXPECT_EQ(pcl_terrain_test::fileText(map / "map.yaml"), map_yaml);
+  EXPECT_EQ(pcl_terrain_test::fileText(map / "terrain.tif"), terrain);
   EXPECT_NO_THROW(pcl_terrain::io::loadTerrainMap(map.string(), {"asphalt", "cobblestones"}));
   for (const auto& entry : fs::directory_iterator(dir_))
     EXPECT_EQ(entry.path().filename().string().find(".full_disk_map.tmp"), npos) << entry.path();
@@ -240,7 +236,7 @@ TEST_F(LiveCommand, LocalizeOnABadMapExitsWithClearMessages)
 {
   const fs::path other = dir_ / "other_classes_map";
   fs::copy(priorMap(), other, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
-  std::string yaml = contentOf(other / "map.yaml");
+  std::string yaml = pcl_terrain_test::fileText(other / "map.yaml");
   yaml.replace(yaml.find("cobblestones"), 12, "gravel");
   std::ofstream(other / "map.yaml") << yaml;
   const auto other_classes = runTool(live("--duration 1 --localize-on " + other.string()));

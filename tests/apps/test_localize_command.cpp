@@ -6,6 +6,7 @@
 #include <pcl_terrain/io/map_io.h>
 
 #include "run_tool.h"
+#include "scratch_directory.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -16,29 +17,14 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 namespace {
 
 namespace fs = std::filesystem;
 using pcl_terrain::test::runTool;
 constexpr auto npos = std::string::npos;
 
-class LocalizeCommand : public ::testing::Test {
+class LocalizeCommand : public pcl_terrain_test::ScratchDirectoryTest {
 protected:
-  void
-  SetUp() override
-  {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("pcl_terrain_localize_" + std::to_string(::getpid()) + "_" + test->name());
-    fs::create_directories(dir_);
-  }
-  void
-  TearDown() override
-  {
-    fs::remove_all(dir_);
-  }
-
   /** A LiDAR-only drive of the campus loop (or `world`) at 3 m/s. */
   std::string
   simulate(const std::string& name, int seed, int frames, const std::string& world = "")
@@ -87,7 +73,6 @@ protected:
                    " " + extra);
   }
 
-  fs::path dir_;
   const std::string world_ = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/campus_loop.yaml";
   std::string small_drive_, small_model_;
 };

@@ -4,6 +4,7 @@
 #include <pcl_terrain/io/map_io.h>
 
 #include "run_tool.h"
+#include "scratch_directory.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -14,28 +15,14 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 namespace {
 
 namespace fs = std::filesystem;
 using pcl_terrain::test::runTool;
 constexpr auto npos = std::string::npos;
 
-class MapCommand : public ::testing::Test {
+class MapCommand : public pcl_terrain_test::ScratchDirectoryTest {
 protected:
-  void
-  SetUp() override
-  {
-    dir_ = fs::temp_directory_path() / ("pcl_terrain_map_command_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void
-  TearDown() override
-  {
-    fs::remove_all(dir_);
-  }
-  fs::path dir_;
   const std::string drive_ = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/drives/campus_default";
   const std::string config_ = " -c " + std::string(PCL_TERRAIN_SAMPLES_DIR) + "/config/fx6_dataset2.yaml";
 };

@@ -4,6 +4,7 @@
 #include <pcl_terrain/io/map_io.h>
 
 #include "run_tool.h"
+#include "scratch_directory.h"
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
@@ -16,8 +17,6 @@
 #include <fstream>
 #include <string>
 
-#include <unistd.h>
-
 namespace {
 
 namespace fs = std::filesystem;
@@ -25,20 +24,8 @@ using pcl_terrain::test::runTool;
 constexpr auto npos = std::string::npos;
 const std::string samples_dir = PCL_TERRAIN_SAMPLES_DIR;
 
-class ObjectCommands : public ::testing::Test {
+class ObjectCommands : public pcl_terrain_test::ScratchDirectoryTest {
 protected:
-  void
-  SetUp() override
-  {
-    dir_ = fs::temp_directory_path() / ("pcl_terrain_object_commands_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void
-  TearDown() override
-  {
-    fs::remove_all(dir_);
-  }
-
   /** A short drive past the object park (its first 20 m: no birch or roses yet) and an object
    * forest trained on three of its classes. */
   std::string
@@ -53,7 +40,6 @@ protected:
     EXPECT_EQ(trained.exit_code, 0) << trained.output;
     return model;
   }
-  fs::path dir_;
 };
 
 TEST_F(ObjectCommands, ClassifyWritesTheObjectsOfEachFrameAsCsvJsonPcdAndPng)

@@ -3,6 +3,7 @@
 // `pcl_terrain view` run as a user would, without a display: its PNGs and videos checked by pixel.
 
 #include "run_tool.h"
+#include "scratch_directory.h"
 
 #include <pcl_terrain/common/terrain_classes.h>
 #include <pcl_terrain/io/cloud_reader.h>
@@ -27,23 +28,13 @@ const std::string samples = PCL_TERRAIN_SAMPLES_DIR;
 const std::string sample_frame = samples + "/data/fx6_campus_frame.pcd";
 const std::string sample_drive = samples + "/drives/campus_default";
 
-class ViewCommand : public ::testing::Test {
+class ViewCommand : public pcl_terrain_test::ScratchDirectoryTest {
 protected:
   void
   SetUp() override
   {
     ::unsetenv("DISPLAY"); // the tool must start its own Xvfb
-    dir_ = fs::temp_directory_path() /
-           ("pcl_terrain_view_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
   }
-  void
-  TearDown() override
-  {
-    fs::remove_all(dir_);
-  }
-  fs::path dir_;
 };
 
 TEST_F(ViewCommand, TopDownViewOfTheSampleFrameShowsEachObstacleCellRedAboveIt)

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <error_message.h>
+#include <scratch_directory.h>
 
 #include <pcl_terrain/classification/opencv_forest.h>
 #include <pcl_terrain/classification/random_forest.h>
@@ -362,10 +363,10 @@ protected:
 
 TEST_F(ModelFile, RoundTripKeepsSchemaAndVotes)
 {
-  const auto path = (std::filesystem::temp_directory_path() / "pcl_terrain_test_model.forest").string();
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const auto path = scratch.file("model.forest");
   pcl_terrain::io::writeForest(path, forest_);
   const auto loaded = pcl_terrain::io::readForest(path);
-  std::filesystem::remove(path);
   EXPECT_EQ(loaded.schema().feature_set, "test");
   EXPECT_EQ(loaded.schema().feature_names, forest_.schema().feature_names);
   EXPECT_EQ(loaded.schema().class_names, forest_.schema().class_names);

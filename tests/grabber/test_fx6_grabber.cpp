@@ -5,6 +5,8 @@
 #include <pcl_terrain/grabber/recording.h>
 #include <pcl_terrain/grabber/simulated_transport.h>
 
+#include <scratch_directory.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -76,16 +78,6 @@ fastSim()
   p.realtime = false;
   p.start_stamp_us = 1700000000000000ull;
   return p;
-}
-
-fs::path
-freshDirectory(const std::string& name)
-{
-  const fs::path dir = fs::temp_directory_path() /
-                       ("pcl_terrain_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
 }
 
 bool
@@ -183,7 +175,8 @@ TEST(Fx6Grabber, StreamsTheSimulatedSensorAt16HzOntoTheScene)
 
 TEST(Fx6Grabber, ReplayReproducesTheRecordingBitExactly)
 {
-  const fs::path dir = freshDirectory("grabber_replay");
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const fs::path& dir = scratch.path();
   Fx6Grabber::Statistics live_stats;
   const auto live = recordFast(dir, 40, &live_stats);
   ASSERT_EQ(live.size(), 40u);
@@ -201,12 +194,12 @@ TEST(Fx6Grabber, ReplayReproducesTheRecordingBitExactly)
   EXPECT_EQ(replay.getStatistics().frames_received, live_stats.frames_received);
   EXPECT_EQ(replay.getStatistics().frames_dropped, live_stats.frames_dropped);
   EXPECT_NEAR(replay.getFramesPerSecond(), 16.0f, 1e-3f) << "from the recorded stamps";
-  fs::remove_all(dir);
 }
 
 TEST(Fx6Grabber, ATruncatedRecordingEndsWithAnErrorNamingTheOffset)
 {
-  const fs::path dir = freshDirectory("grabber_truncated");
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const fs::path& dir = scratch.path();
   recordFast(dir, 20);
   const fs::path stream = dir / raw_stream_file_name;
   fs::resize_file(stream, fs::file_size(stream) / 2);
@@ -224,7 +217,6 @@ TEST(Fx6Grabber, ATruncatedRecordingEndsWithAnErrorNamingTheOffset)
   EXPECT_GT(collector.clouds.size(), 3u) << "frames before the damage are delivered";
   EXPECT_LT(collector.clouds.size(), 20u);
   replay.stop();
-  fs::remove_all(dir);
 }
 
 TEST(Fx6Grabber, ADeviceLostMidStreamEndsTheStreamWithAnError)

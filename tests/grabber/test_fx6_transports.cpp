@@ -9,6 +9,7 @@
 #include <pcl_terrain/grabber/usb_transport.h>
 
 #include <error_message.h>
+#include <scratch_directory.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -26,16 +27,6 @@ using pcl_terrain_test::errorMessage;
 using std::chrono::milliseconds;
 
 namespace {
-
-fs::path
-freshDirectory(const std::string& name)
-{
-  const fs::path dir = fs::temp_directory_path() / ("pcl_terrain_test_" + name + "_" +
-                                                     std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 // What readEvents() saw of one event: views into the decoder do not outlive the next feed().
 struct Seen {
@@ -87,7 +78,8 @@ TEST(Fx6SerialTransport, PermissionDeniedSaysHowToFixIt)
 {
   if (::geteuid() == 0)
     GTEST_SKIP() << "running as root: file permissions do not apply";
-  const fs::path dir = freshDirectory("serial_permission");
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const fs::path& dir = scratch.path();
   const fs::path device = dir / "ttyLocked";
   std::ofstream(device.string()) << "x";
   fs::permissions(device, fs::perms::none);
@@ -95,7 +87,6 @@ TEST(Fx6SerialTransport, PermissionDeniedSaysHowToFixIt)
   const std::string message = errorMessage<DeviceError>([&] { transport.open(); });
   EXPECT_NE(message.find("permission denied"), std::string::npos) << message;
   EXPECT_NE(message.find("dialout"), std::string::npos) << message;
-  fs::remove_all(dir);
 }
 
 TEST(Fx6SerialTransport, RejectsAnUnknownBaudRate)
@@ -279,7 +270,8 @@ recordSimulatedChunks(const fs::path& path)
 
 TEST(Fx6ReplayTransport, ReportsMissingBadAndTruncatedFiles)
 {
-  const fs::path dir = freshDirectory("replay_errors");
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const fs::path& dir = scratch.path();
   EXPECT_THROW(ReplayTransport((dir / "missing.fx6raw").string()).open(), IoError);
 
   const fs::path bad = dir / "bad.fx6raw";
@@ -310,13 +302,13 @@ TEST(Fx6ReplayTransport, ReportsMissingBadAndTruncatedFiles)
   EXPECT_NE(message.find("cut.fx6raw: chunk at byte offset "), std::string::npos) << message;
   EXPECT_NE(message.find("truncated (payload "), std::string::npos) << message;
   EXPECT_GT(total, 0u) << "chunks before the damage are delivered";
-  fs::remove_all(dir);
 }
 
 
 TEST(Fx6ReplayTransport, RealTimeReplayShortensAnHourLongGapInTheTimestamps)
 {
-  const fs::path dir = freshDirectory("replay_gap");
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const fs::path& dir = scratch.path();
   const fs::path path = dir / "stream.fx6raw";
   recordSimulatedChunks(path);
   // Move every chunk after the third an hour later: chunk headers are stamp (u64 LE), size (u32 LE), …
@@ -357,5 +349,4 @@ TEST(Fx6ReplayTransport, RealTimeReplayShortensAnHourLongGapInTheTimestamps)
   }
   EXPECT_EQ(replay.shortenedGaps(), 1u);
   EXPECT_GT(total, 0u);
-  fs::remove_all(dir);
 }

@@ -5,11 +5,10 @@
 #include <pcl_terrain/io/drive.h>
 
 #include "../common/error_message.h"
+#include "../common/scratch_directory.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -38,28 +37,7 @@ tiltedCamera()
   return camera;
 }
 
-class CameraYaml : public ::testing::Test {
-protected:
-  void
-  SetUp() override
-  {
-    dir_ = fs::temp_directory_path() / ("pcl_terrain_camera_yaml_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void
-  TearDown() override
-  {
-    fs::remove_all(dir_);
-  }
-  std::string
-  write(const std::string& name, const std::string& text) const
-  {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path) << text;
-    return path;
-  }
-  fs::path dir_;
-};
+using CameraYaml = pcl_terrain_test::ScratchDirectoryTest;
 
 } // namespace
 

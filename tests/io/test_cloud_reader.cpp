@@ -1,5 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
+#include <file_text.h>
+#include <scratch_directory.h>
 #include <test_clouds.h>
 
 #include <pcl_terrain/common/error.h>
@@ -26,7 +28,6 @@
 #include <vector>
 
 #include <sys/stat.h>
-#include <unistd.h>
 
 namespace {
 
@@ -146,36 +147,8 @@ expectOrganizedLabeledCloud(const LabeledCloud& scan)
     }
 }
 
-/** Each test gets its own directory in the system temp dir, removed afterwards. */
-class CloudReaderTest : public ::testing::Test {
+class CloudReaderTest : public pcl_terrain_test::ScratchDirectoryTest {
 protected:
-  void
-  SetUp() override
-  {
-    std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    std::replace(test.begin(), test.end(), '/', '_'); // parameterized tests: Name/0
-    dir_ = fs::temp_directory_path() / ("pcl_terrain_test_io_" + std::to_string(::getpid()) + "_" + test);
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-
-  void
-  TearDown() override
-  {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-  }
-
-  /** Writes `bytes` to `name` (which may contain sub-directories) below the test's directory. */
-  std::string
-  write(const std::string& name, const std::string& bytes) const
-  {
-    const fs::path path = dir_ / name;
-    fs::create_directories(path.parent_path());
-    std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    return path.string();
-  }
-
   /** Expects readCloud(path, options) to throw ExceptionT whose message contains every part. */
   template <typename ExceptionT>
   void
@@ -194,8 +167,6 @@ protected:
     for (const auto& part : parts)
       EXPECT_PRED_FORMAT2(testing::IsSubstring, part, message);
   }
-
-  fs::path dir_;
 };
 
 } // namespace
@@ -645,8 +616,7 @@ TEST_F(CloudReaderTest, PcdBinaryCompressedTruncatedGivesFigures)
   const std::string full = (dir_ / "full.pcd").string();
   pcl::PCDWriter writer;
   ASSERT_EQ(writer.writeBinaryCompressed(full, organizedLabeledCloud()), 0);
-  std::ifstream in(full, std::ios::binary);
-  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string bytes = pcl_terrain_test::fileText(full);
   // PCL pads the file to a page: cut inside the compressed block (after its two size words).
   const std::size_t body = bytes.find("DATA binary_compressed\n") + 23;
   const std::string path = write("cut.pcd", bytes.substr(0, body + 8 + 5));

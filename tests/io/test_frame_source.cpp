@@ -8,10 +8,12 @@
 
 #include <pcl/io/pcd_io.h>
 
+#include "file_text.h"
+#include "scratch_directory.h"
+
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -30,22 +32,8 @@ using pcl_terrain_test::errorMessage;
 
 const std::string campus_drive = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/drives/campus_default";
 
-class FrameSourceTest : public ::testing::Test {
+class FrameSourceTest : public pcl_terrain_test::ScratchDirectoryTest {
 protected:
-  void
-  SetUp() override
-  {
-    root_ = fs::temp_directory_path() / ("pcl_terrain_frame_source_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-
-  void
-  TearDown() override
-  {
-    fs::remove_all(root_);
-  }
-
   /** A PCD of `points` points whose x is `first_x`, first_x + 1, … */
   std::string
   writePcd(const fs::path& path, int points, float first_x)
@@ -75,7 +63,7 @@ protected:
   fs::path
   writeSequence(int scans, int pose_lines, bool calib = true)
   {
-    const fs::path sequence = root_ / "sequence";
+    const fs::path sequence = dir_ / "sequence";
     for (int i = 0; i < scans; ++i) {
       char name[16];
       std::snprintf(name, sizeof(name), "%06d.bin", i);
@@ -95,13 +83,11 @@ protected:
       times << 0.1 * i << "\n";
     return sequence;
   }
-
-  fs::path root_;
 };
 
 TEST_F(FrameSourceTest, CloudFileGivesItsCloudAndNothingElse)
 {
-  const std::string file = writePcd(root_ / "scan.pcd", 4, 1.0f);
+  const std::string file = writePcd(dir_ / "scan.pcd", 4, 1.0f);
   const FrameSource source = pcl_terrain::io::openFrameSource({file});
   ASSERT_EQ(source.size(), 1u);
   const SourceFrame frame = source.read(0);
@@ -121,16 +107,16 @@ TEST_F(FrameSourceTest, CloudFileGivesItsCloudAndNothingElse)
 
 TEST_F(FrameSourceTest, FoldersGiveTheirCloudsByNameWithUniqueStems)
 {
-  writePcd(root_ / "a" / "2.pcd", 2, 20.0f);
-  writePcd(root_ / "a" / "1.pcd", 1, 10.0f);
-  std::ofstream(root_ / "a" / "notes.txt") << "not a cloud";
-  writePcd(root_ / "b" / "1.pcd", 3, 30.0f);
+  writePcd(dir_ / "a" / "2.pcd", 2, 20.0f);
+  writePcd(dir_ / "a" / "1.pcd", 1, 10.0f);
+  std::ofstream(dir_ / "a" / "notes.txt") << "not a cloud";
+  writePcd(dir_ / "b" / "1.pcd", 3, 30.0f);
   pcl_terrain::io::FrameSourceOptions options;
   options.clouds_in_sequence = true;
-  const FrameSource source = pcl_terrain::io::openFrameSource({(root_ / "a").string(), (root_ / "b").string()}, options);
+  const FrameSource source = pcl_terrain::io::openFrameSource({(dir_ / "a").string(), (dir_ / "b").string()}, options);
   ASSERT_EQ(source.size(), 3u);
-  EXPECT_EQ(source.names(), (std::vector<std::string>{(root_ / "a" / "1.pcd").string(), (root_ / "a" / "2.pcd").string(),
-                                                       (root_ / "b" / "1.pcd").string()}));
+  EXPECT_EQ(source.names(), (std::vector<std::string>{(dir_ / "a" / "1.pcd").string(), (dir_ / "a" / "2.pcd").string(),
+                                                       (dir_ / "b" / "1.pcd").string()}));
   EXPECT_EQ(source.read(0).stem, "1");
   EXPECT_EQ(source.read(1).stem, "2");
   EXPECT_EQ(source.read(2).stem, "1_2");
@@ -230,7 +216,7 @@ TEST_F(FrameSourceTest, DriveGivesImagesCameraPosesOdometryAndStamps)
 
 TEST_F(FrameSourceTest, MixedInputsKeepTheirOrder)
 {
-  const std::string file = writePcd(root_ / "scan.pcd", 2, 0.0f);
+  const std::string file = writePcd(dir_ / "scan.pcd", 2, 0.0f);
   const FrameSource source = pcl_terrain::io::openFrameSource({file, campus_drive});
   EXPECT_EQ(source.name(0), file);
   EXPECT_EQ(source.name(1), campus_drive + "#0");
@@ -240,10 +226,10 @@ TEST_F(FrameSourceTest, MixedInputsKeepTheirOrder)
 TEST_F(FrameSourceTest, BadInputsNameTheFileAndWhatWasExpected)
 {
   using pcl_terrain::io::openFrameSource;
-  EXPECT_NE(errorMessage<IoError>([&] { openFrameSource({(root_ / "missing.pcd").string()}); }).find("missing.pcd: no such file or directory"),
+  EXPECT_NE(errorMessage<IoError>([&] { openFrameSource({(dir_ / "missing.pcd").string()}); }).find("missing.pcd: no such file or directory"),
             std::string::npos);
-  fs::create_directories(root_ / "empty");
-  EXPECT_NE(errorMessage<InvalidInput>([&] { openFrameSource({(root_ / "empty").string()}); })
+  fs::create_directories(dir_ / "empty");
+  EXPECT_NE(errorMessage<InvalidInput>([&] { openFrameSource({(dir_ / "empty").string()}); })
                 .find("empty: folder holds no input file (.pcd, .bin)"),
             std::string::npos);
   const FrameSource none;
@@ -284,19 +270,19 @@ TEST_F(FrameSourceTest, MalformedPosesAndCalibrationNameFileAndLine)
   EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::io::openFrameSource({sequence.string()}); })
                 .find("times.txt:1: 2 numbers; expected one stamp in seconds"),
             std::string::npos);
-  EXPECT_NE(errorMessage<IoError>([&] { pcl_terrain::io::readKittiPoses((root_ / "none.txt").string()); })
+  EXPECT_NE(errorMessage<IoError>([&] { pcl_terrain::io::readKittiPoses((dir_ / "none.txt").string()); })
                 .find("none.txt: cannot open the poses"),
             std::string::npos);
 }
 
 TEST_F(FrameSourceTest, PosesFifoAndCalibrationFolderAreIoErrorsNotAHang)
 {
-  const fs::path fifo = root_ / "poses.txt";
+  const fs::path fifo = dir_ / "poses.txt";
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_NE(errorMessage<IoError>([&] { pcl_terrain::io::readKittiPoses(fifo.string()); })
                 .find(fifo.string() + ": cannot read the poses: is a FIFO; expected a regular file"),
             std::string::npos);
-  const fs::path folder = root_ / "calib.txt";
+  const fs::path folder = dir_ / "calib.txt";
   fs::create_directories(folder);
   EXPECT_NE(errorMessage<IoError>([&] { pcl_terrain::io::readKittiLidarToCamera(folder.string()); })
                 .find(folder.string() + ": cannot read the calibration: is a directory; expected a regular file"),
@@ -305,11 +291,9 @@ TEST_F(FrameSourceTest, PosesFifoAndCalibrationFolderAreIoErrorsNotAHang)
 
 TEST_F(FrameSourceTest, DriveWithoutAHeaderFieldIsRejectedWhenOpened)
 {
-  const fs::path drive = root_ / "drive";
+  const fs::path drive = dir_ / "drive";
   fs::copy(campus_drive, drive, fs::copy_options::recursive);
-  std::ifstream in(drive / "drive.yaml");
-  std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
+  std::string yaml = pcl_terrain_test::fileText(drive / "drive.yaml");
   const auto at = yaml.find("classes:");
   yaml.erase(at, yaml.find('\n', at) - at + 1);
   std::ofstream(drive / "drive.yaml") << yaml;
@@ -321,7 +305,7 @@ TEST_F(FrameSourceTest, DriveWithoutAHeaderFieldIsRejectedWhenOpened)
 
 TEST_F(FrameSourceTest, DriveFrameWhoseFileIsMissingFailsAloneWhenRead)
 {
-  const fs::path drive = root_ / "drive";
+  const fs::path drive = dir_ / "drive";
   fs::copy(campus_drive, drive, fs::copy_options::recursive);
   fs::remove(drive / "frames" / "000002.pcd");
   const FrameSource source = pcl_terrain::io::openFrameSource({drive.string()});

@@ -2,26 +2,27 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <error_message.h>
 #include <hand_grids.h>
+#include <scratch_directory.h>
 
 #include <pcl_terrain/common/terrain_classes.h>
-#include <pcl_terrain/io/atomic_file.h>
 #include <pcl_terrain/io/grid_output.h>
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/io/pcd_io.h>
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <stdexcept>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <string>
+#include <vector>
 
 namespace {
 
-namespace fs = std::filesystem;
 using pcl_terrain::FeatureMatrix;
 using pcl_terrain::no_class;
+using GridCloud = pcl_terrain_test::ScratchDirectoryTest;
 
 TEST(GridOutput, ProbabilityTableHasARowPerClassifiedCell)
 {
@@ -60,36 +61,61 @@ TEST(GridOutput, ProbabilityTableRejectsSizesOtherThanTheGrids)
             std::string::npos);
 }
 
-TEST(AtomicFile, FailureMidWriteLeavesTheOldFileAndNoTemporary)
+// Seven points, one of each fate: three in the cells 0, 1, 2 of the 1 m row, one kept but beyond
+// the grid, one filtered as an outlier, one non-finite and one of intensity 0 (both invalid).
+TEST_F(GridCloud, EachPointCarriesItsCellLabelAndStatus)
 {
-  const fs::path dir = fs::temp_directory_path() / ("pcl_terrain_atomic_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const fs::path file = dir / "report.json";
-  pcl_terrain::io::writeTextAtomically(file.string(), "old\n");
-  EXPECT_THROW(pcl_terrain::io::writeAtomically(file.string(),
-                                                [](const std::string& temporary) {
-                                                  std::ofstream(temporary) << "half of the new";
-                                                  throw std::runtime_error("disk full");
-                                                }),
-               std::runtime_error);
-  const auto text = [&] {
-    std::ifstream in(file);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
-  EXPECT_EQ(text(), "old\n");
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
-  pcl_terrain::io::writeTextAtomically(file.string(), "new\n");
-  EXPECT_EQ(text(), "new\n");
-  fs::remove_all(dir);
+  pcl::PointCloud<pcl::PointXYZI> cloud;
+  for (const float y : {-1.0f, 0.0f, 1.0f, 5.0f, 0.2f})
+    cloud.push_back(pcl::PointXYZI(0.5f, y, 0.1f * y, 10.0f + y));
+  cloud.push_back(pcl::PointXYZI(std::numeric_limits<float>::quiet_NaN(), 0.0f, 0.0f, 1.0f));
+  cloud.push_back(pcl::PointXYZI(0.5f, 0.3f, 0.0f, 0.0f));
+  const pcl::Indices kept{0, 1, 2, 3};
+  pcl_terrain::TerrainGridBuilder<pcl::PointXYZI> builder;
+  builder.setGeometry({0.0f, 1.0f, -1.5f, 1.5f, 1.0f});
+  builder.setInputCloud(cloud.makeShared());
+  builder.setIndices(pcl::make_shared<pcl::Indices>(kept));
+  pcl_terrain::TerrainGrid grid;
+  builder.compute(grid);
+
+  const std::string file = path("grid.pcd");
+  pcl_terrain::io::writeGridCloud(file, cloud, kept, grid, {4, 5, 6, 7, 8, 9, no_class});
+  pcl::PCLPointCloud2 blob;
+  ASSERT_EQ(pcl::io::loadPCDFile(file, blob), 0);
+  std::vector<std::string> fields;
+  for (const auto& field : blob.fields)
+    fields.push_back(field.name);
+  EXPECT_EQ(fields, (std::vector<std::string>{"x", "y", "z", "intensity", "cell", "label", "status"}));
+  ASSERT_EQ(blob.width * blob.height, 7u);
+  const std::vector<std::int32_t> cells{0, 1, 2, -1, -1, -1, -1}, labels{4, 5, 6, 7, 8, 9, -1};
+  const std::vector<int> status{3, 3, 3, 2, 1, 0, 0};
+  for (std::size_t i = 0; i < 7; ++i) {
+    const std::uint8_t* point = blob.data.data() + i * blob.point_step;
+    std::int32_t cell = 0, label = 0;
+    float y = 0.0f;
+    std::memcpy(&y, point + blob.fields[1].offset, 4);
+    std::memcpy(&cell, point + blob.fields[4].offset, 4);
+    std::memcpy(&label, point + blob.fields[5].offset, 4);
+    EXPECT_EQ(cell, cells[i]) << "point " << i;
+    EXPECT_EQ(label, labels[i]) << "point " << i;
+    EXPECT_EQ(point[blob.fields[6].offset], status[i]) << "point " << i;
+    if (i < 5) {
+      EXPECT_FLOAT_EQ(y, cloud[i].y) << "point " << i;
+    }
+  }
 }
 
-TEST(AtomicFile, UnwritableDirectoryIsAnIoErrorNamingThePath)
+TEST_F(GridCloud, WithoutLabelsEveryPointHasLabelMinusOne)
 {
-  const std::string path = "/nonexistent_pcl_terrain_dir/report.json";
-  const std::string message = pcl_terrain_test::errorMessage<pcl_terrain::IoError>(
-      [&] { pcl_terrain::io::writeTextAtomically(path, "text"); });
-  EXPECT_NE(message.find("/nonexistent_pcl_terrain_dir/"), std::string::npos) << message;
+  const auto grid = pcl_terrain_test::rowOfThreeCells({0.0f});
+  pcl::PointCloud<pcl::PointXYZI> cloud;
+  cloud.push_back(pcl::PointXYZI(0.5f, 0.0f, 0.0f, 1.0f));
+  pcl_terrain::io::writeGridCloud(path("grid.pcd"), cloud, {0}, grid, {});
+  pcl::PCLPointCloud2 blob;
+  ASSERT_EQ(pcl::io::loadPCDFile(path("grid.pcd"), blob), 0);
+  std::int32_t label = 0;
+  std::memcpy(&label, blob.data.data() + blob.fields[5].offset, 4);
+  EXPECT_EQ(label, -1);
 }
 
 } // namespace

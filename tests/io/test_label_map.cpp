@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <error_message.h>
+#include <scratch_directory.h>
 
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/io/label_map.h>
@@ -12,8 +13,6 @@
 #include <ostream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 namespace {
 
@@ -28,28 +27,23 @@ parseError(const std::string& yaml)
   return errorMessage<pcl_terrain::InvalidParameter>([&] { LabelMap::fromString(yaml, "bad.yaml"); });
 }
 
-/** A file in the temp dir, removed when the test ends. */
+/** A file in a scratch directory of its own, removed when the test ends. */
 class TempFile {
 public:
-  TempFile(const std::string& name, const std::string& text)
-  : path_(std::filesystem::temp_directory_path() /
-          ("pcl_terrain_test_label_map_" + std::to_string(::getpid()) + "_" + name))
+  TempFile(const std::string& name, const std::string& text) : path_(directory_.file(name))
   {
     std::ofstream(path_) << text;
   }
-  ~TempFile() { std::filesystem::remove(path_); }
-  TempFile(const TempFile&) = delete;
-  TempFile&
-  operator=(const TempFile&) = delete;
 
-  std::string
+  const std::string&
   path() const
   {
-    return path_.string();
+    return path_;
   }
 
 private:
-  std::filesystem::path path_;
+  pcl_terrain_test::ScratchDirectory directory_;
+  std::string path_;
 };
 
 const char* const valid_map = "classes: [road, grass, obstacle]\n"

@@ -10,10 +10,9 @@
 #include <pcl_terrain/io/mapping_run.h>
 
 #include "campus_drive.h"
+#include "scratch_directory.h"
 
 #include <gtest/gtest.h>
-
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
@@ -32,21 +31,8 @@ using pcl_terrain_test::CampusDrive;
 using pcl_terrain_test::errorMessage;
 constexpr auto npos = std::string::npos;
 
-class MappingRun : public ::testing::Test {
+class MappingRun : public pcl_terrain_test::ScratchDirectoryTest {
 protected:
-  void
-  SetUp() override
-  {
-    root_ = fs::temp_directory_path() / ("pcl_terrain_mapping_run_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void
-  TearDown() override
-  {
-    fs::remove_all(root_);
-  }
-
   /** The drive's first `scans` frames as a KITTI-style sequence: finite points in .bin files,
    * labels (the drive's ids) for the first `labelled` scans, the true LiDAR poses in poses.txt
    * (no calib.txt: the poses are the LiDAR's) and the stamps in times.txt. */
@@ -54,7 +40,7 @@ protected:
   writeSequence(std::size_t scans, std::size_t labelled) const
   {
     const auto& drive = CampusDrive::get().drive;
-    const fs::path sequence = root_ / "sequence";
+    const fs::path sequence = dir_ / "sequence";
     fs::create_directories(sequence / "velodyne");
     fs::create_directories(sequence / "labels");
     std::ofstream poses(sequence / "poses.txt");
@@ -103,8 +89,6 @@ protected:
     classifier.setSpatialModel(campus.spatial);
     return classifier;
   }
-
-  fs::path root_;
 };
 
 TEST_F(MappingRun, SequenceFramesWithoutLabelsAreMappedButNotScoredAndTheLoopEqualsTheSessionByHand)
@@ -115,7 +99,7 @@ TEST_F(MappingRun, SequenceFramesWithoutLabelsAreMappedButNotScoredAndTheLoopEqu
   pcl_terrain::io::MappingRunOptions options;
   options.poses = pcl_terrain::io::MapPoses::true_pose;
   options.png_every = 4;
-  options.png_directory = root_.string();
+  options.png_directory = dir_.string();
   std::size_t reported = 0;
   options.progress = [&](const pcl_terrain::io::MappingProgress& progress) {
     EXPECT_EQ(progress.index, reported++);
@@ -130,8 +114,8 @@ TEST_F(MappingRun, SequenceFramesWithoutLabelsAreMappedButNotScoredAndTheLoopEqu
   EXPECT_TRUE(summary.failures.empty());
   // After frames 4 and 6 (the last).
   EXPECT_EQ(summary.pngs, 2u);
-  EXPECT_TRUE(fs::is_regular_file(root_ / "map_000004.png"));
-  EXPECT_TRUE(fs::is_regular_file(root_ / "map_000006.png"));
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "map_000004.png"));
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "map_000006.png"));
   EXPECT_EQ(session.methodConfusions().frames, 2);
 
   // The same frames through the session by hand, from the drive itself: the same map and scores.
@@ -244,7 +228,7 @@ TEST_F(MappingRun, LocalizeFramesWalksADriveAsMapFramesDoesAndSkipsAFrameThatCan
   mapping.poses = pcl_terrain::io::MapPoses::true_pose;
   pcl_terrain::io::mapFrames(pcl_terrain::io::openFrameSource({bundled}), session, mapping);
 
-  const fs::path drive = root_ / "drive";
+  const fs::path drive = dir_ / "drive";
   fs::copy(bundled, drive, fs::copy_options::recursive);
   fs::resize_file(drive / "frames" / "000005.pcd", 10); // not a whole header
   const pcl_terrain::FrameSource source = pcl_terrain::io::openFrameSource({drive.string()});

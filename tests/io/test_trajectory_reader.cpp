@@ -4,6 +4,7 @@
 #include <pcl_terrain/io/world_reader.h>
 
 #include "../common/error_message.h"
+#include "../common/scratch_directory.h"
 
 #include <gtest/gtest.h>
 
@@ -17,14 +18,14 @@ namespace {
 
 TEST(ReadTrajectory, FileWithABadLineNamesIt)
 {
-  const std::string path = (std::filesystem::temp_directory_path() / "pcl_terrain_bad_trajectory.csv").string();
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const std::string path = scratch.file("trajectory.csv");
   std::ofstream(path) << "# x, y\n0,0\n1 1\n2;2\n";
   EXPECT_NE(errorMessage<InvalidInput>([&] { io::readTrajectory(path, false); }).find(path + ":4: '2;2' is not 'x,y'"),
             std::string::npos);
   std::ofstream(path) << "0,0\n3,4 # comment\n";
   EXPECT_DOUBLE_EQ(io::readTrajectory(path, false).length(), 5.0);
   EXPECT_DOUBLE_EQ(io::readTrajectory(path, true).length(), 10.0); // closed: back to the first waypoint
-  std::filesystem::remove(path);
 }
 
 TEST(ReadTrajectory, MissingFileOrFolderIsAnIoError)
@@ -36,13 +37,13 @@ TEST(ReadTrajectory, MissingFileOrFolderIsAnIoError)
 
 TEST(ReadTrajectory, OneWaypointOrARepeatedOneIsRefused)
 {
-  const std::string path = (std::filesystem::temp_directory_path() / "pcl_terrain_short_trajectory.csv").string();
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const std::string path = scratch.file("trajectory.csv");
   std::ofstream(path) << "1,1\n";
   EXPECT_NE(errorMessage<InvalidInput>([&] { io::readTrajectory(path, false); }).find("1 waypoints; expected at least 2"),
             std::string::npos);
   std::ofstream(path) << "1,1\n1,1\n";
   EXPECT_NE(errorMessage<InvalidInput>([&] { io::readTrajectory(path, false); }).find("coincide"), std::string::npos);
-  std::filesystem::remove(path);
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <error_message.h>
+#include <scratch_directory.h>
 #include <test_clouds.h>
 
 #include <pcl_terrain/common/error.h>
@@ -170,7 +171,8 @@ TEST(WriteObjectCloud, EveryPointCarriesItsClusterOrMinusOne)
 {
   const auto cloud = scene();
   const ClassifiedObjects objects = classifiedScene();
-  const fs::path path = fs::temp_directory_path() / "pcl_terrain_object_cloud.pcd";
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const fs::path path = scratch.path() / "objects.pcd";
   pcl_terrain::io::writeObjectCloud(path.string(), *cloud, objects.detected.clusters);
   pcl::PCLPointCloud2 blob;
   ASSERT_EQ(pcl::io::loadPCDFile(path.string(), blob), 0);
@@ -189,7 +191,6 @@ TEST(WriteObjectCloud, EveryPointCarriesItsClusterOrMinusOne)
   EXPECT_EQ(expected[0], -1);   // ground
   EXPECT_EQ(expected[110], 1);  // the post's first point
   EXPECT_EQ(expected.back(), 0); // the wall's last
-  fs::remove(path);
   std::vector<pcl::PointIndices> bad(1);
   bad[0].indices = {5, 1000};
   EXPECT_EQ(errorMessage<pcl_terrain::InvalidParameter>(

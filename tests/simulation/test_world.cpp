@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <error_message.h>
+#include <scratch_directory.h>
 
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/io/world_reader.h>
@@ -22,11 +23,11 @@ using pcl_terrain_test::errorMessage;
 
 const std::string worlds_dir = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/";
 
-/** Writes `text` to a temporary world file and returns its path. */
+/** Writes `text` to the world file `name`.yaml in `scratch` and returns its path. */
 std::string
-writeWorld(const std::string& name, const std::string& text)
+writeWorld(const pcl_terrain_test::ScratchDirectory& scratch, const std::string& name, const std::string& text)
 {
-  const std::string path = (std::filesystem::temp_directory_path() / ("pcl_terrain_" + name + ".yaml")).string();
+  const std::string path = scratch.file(name + ".yaml");
   std::ofstream(path) << text;
   return path;
 }
@@ -96,7 +97,8 @@ class WorldReaderBadFile : public ::testing::TestWithParam<BadWorld> {};
 TEST_P(WorldReaderBadFile, NamesFileAndLine)
 {
   const BadWorld& bad = GetParam();
-  const std::string path = writeWorld(bad.name, bad.text);
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const std::string path = writeWorld(scratch, bad.name, bad.text);
   const std::string message = errorMessage<InvalidInput>([&] { io::readWorld(path); });
   EXPECT_NE(message.find(path + ":" + std::to_string(bad.line) + ":"), std::string::npos) << message;
   EXPECT_NE(message.find(bad.expected), std::string::npos) << message;
@@ -226,7 +228,8 @@ TEST(WorldCastRay, KerbTopHasItsHeightAndItsFaceStopsLowRays)
 
 TEST(WorldReader, ElevationsAndObstaclesStandOnTheGround)
 {
-  const std::string path = writeWorld("elevations", R"(default_class: asphalt
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const std::string path = writeWorld(scratch, "elevations", R"(default_class: asphalt
 regions: []
 elevations:
   - {rectangle: [0, -5, 10, 5], height: 0, slope: [0.05, 0], origin: [0, 0]}

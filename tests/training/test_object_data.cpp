@@ -3,6 +3,7 @@
 #include <error_message.h>
 #include <kitti_scan.h>
 #include <run_tool.h>
+#include <scratch_directory.h>
 #include <test_clouds.h>
 
 #include <pcl_terrain/common/error.h>
@@ -71,8 +72,8 @@ TEST(ObjectTruthOf, UnlabelledCloudsAreRejected)
 // class the sample carries; the clusters are pure.
 TEST(LoadObjectSamples, SimulatedDriveGivesSamplesGroupedByTrueObject)
 {
-  const fs::path drive = fs::temp_directory_path() / "pcl_terrain_object_park_drive";
-  fs::remove_all(drive);
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const fs::path drive = scratch.path() / "drive";
   const auto simulated = pcl_terrain::test::runTool("simulate " + samples_dir +
                                                     "/worlds/object_park.yaml --seed 3 --no-camera --frames 160 -o " +
                                                     drive.string());

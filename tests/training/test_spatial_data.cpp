@@ -1,12 +1,11 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <error_message.h>
+#include <scratch_directory.h>
 
 #include <pcl_terrain/training/spatial_data.h>
 
 #include <gtest/gtest.h>
-
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -68,7 +67,8 @@ TEST(SpatialData, MeanRgbAppearanceReadsTheColoursOfTheSameClasses)
 
 TEST(SpatialData, FailingInputIsCountedAndSkipped)
 {
-  const fs::path bad = fs::temp_directory_path() / ("pcl_terrain_spatial_bad_" + std::to_string(::getpid()) + ".csv");
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const fs::path bad = scratch.path() / "bad.csv";
   std::ofstream(bad) << "not,a,cell,table\n";
   std::vector<std::string> errors;
   const auto samples = pcl_terrain::training::loadSpatialSamples(
@@ -76,7 +76,6 @@ TEST(SpatialData, FailingInputIsCountedAndSkipped)
         if (!error.empty())
           errors.push_back(error);
       });
-  fs::remove(bad);
   EXPECT_EQ(samples.failed, 1u);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_NE(errors[0].find("no column 'h_max'"), std::string::npos) << errors[0];

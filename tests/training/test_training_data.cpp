@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <error_message.h>
+#include <scratch_directory.h>
 
 #include <pcl_terrain/classification/evaluation.h>
 #include <pcl_terrain/io/drive.h>
@@ -22,30 +23,18 @@ using pcl_terrain::InvalidInput;
 using pcl_terrain_test::errorMessage;
 constexpr auto npos = std::string::npos;
 
-class TrainingData : public ::testing::Test {
+class TrainingData : public pcl_terrain_test::ScratchDirectoryTest {
 protected:
-  void
-  SetUp() override
-  {
-    root_ = fs::temp_directory_path() / ("pcl_terrain_training_data_" + std::to_string(::getpid()));
-    fs::create_directories(root_);
-  }
-  void
-  TearDown() override
-  {
-    fs::remove_all(root_);
-  }
   std::string
   writeCsv(const std::string& name, const std::vector<std::string>& rows)
   {
-    std::ofstream out(root_ / name);
+    std::ofstream out(dir_ / name);
     out << "cell,row,col,x,y,h_max,h_sigma,i_min,i_max,i_range,i_mean,i_median,i_sigma,distance,incidence_angle,n_points,"
            "obstacle,classifiable,ground_truth\n";
     for (const auto& row : rows)
       out << row << "\n";
-    return (root_ / name).string();
+    return (dir_ / name).string();
   }
-  fs::path root_;
 };
 
 TEST_F(TrainingData, CellTableRowsBecomeSamplesGroupedByFileOrTile)
@@ -87,9 +76,9 @@ TEST_F(TrainingData, EmptySetMissingClassAndCorruptRowsAreClearErrors)
       {bad, one}, {}, [&](const std::string&, int, const std::string& error) { reported += error; });
   EXPECT_EQ(samples.size(), 1);
   EXPECT_NE(reported.find("bad.csv:2: column 'h_max' = 'abc'; expected a finite number"), npos);
-  std::ofstream(root_ / "foreign.csv") << "a,b,c\n1,2,3\n";
+  std::ofstream(dir_ / "foreign.csv") << "a,b,c\n1,2,3\n";
   reported.clear();
-  EXPECT_THROW(pcl_terrain::training::loadTrainingData({(root_ / "foreign.csv").string()}, {},
+  EXPECT_THROW(pcl_terrain::training::loadTrainingData({(dir_ / "foreign.csv").string()}, {},
                                                  [&](const std::string&, int, const std::string& e) { reported += e; }),
                InvalidInput);
   EXPECT_NE(reported.find("no column 'h_max'"), npos);
@@ -98,23 +87,23 @@ TEST_F(TrainingData, EmptySetMissingClassAndCorruptRowsAreClearErrors)
 TEST_F(TrainingData, ImageFoldersGiveOneSamplePerImageAndClassMapMergesFolders)
 {
   for (const char* name : {"sett", "cobblestone", "grass"}) {
-    fs::create_directories(root_ / "images" / name);
+    fs::create_directories(dir_ / "images" / name);
     for (int i = 0; i < 2; ++i) {
       cv::Mat image(24, 32, CV_8UC3);
       cv::randu(image, cv::Scalar::all(0), cv::Scalar::all(255));
       // A PNG written under a .jpg name: images are decoded by content.
-      cv::imwrite((root_ / "images" / name / ("crop" + std::to_string(i) + ".png")).string(), image);
-      fs::rename(root_ / "images" / name / ("crop" + std::to_string(i) + ".png"),
-                 root_ / "images" / name / ("crop" + std::to_string(i) + ".jpg"));
+      cv::imwrite((dir_ / "images" / name / ("crop" + std::to_string(i) + ".png")).string(), image);
+      fs::rename(dir_ / "images" / name / ("crop" + std::to_string(i) + ".png"),
+                 dir_ / "images" / name / ("crop" + std::to_string(i) + ".jpg"));
     }
   }
-  std::ofstream(root_ / "images" / "grass" / "broken.png") << "not an image";
+  std::ofstream(dir_ / "images" / "grass" / "broken.png") << "not an image";
   pcl_terrain::training::TrainingDataOptions options;
   options.features = "ltp";
   options.class_map = {{"sett", "cobblestones"}, {"cobblestone", "cobblestones"}};
   int failures = 0;
   const auto samples = pcl_terrain::training::loadTrainingData(
-      {(root_ / "images").string()}, options,
+      {(dir_ / "images").string()}, options,
       [&](const std::string&, int, const std::string& error) { failures += !error.empty(); });
   EXPECT_EQ(failures, 1);
   EXPECT_EQ(samples.size(), 6);
@@ -123,7 +112,7 @@ TEST_F(TrainingData, ImageFoldersGiveOneSamplePerImageAndClassMapMergesFolders)
   EXPECT_EQ(samples.schema.class_names, (std::vector<std::string>{"cobblestones", "grass"}));
   EXPECT_EQ(samples.group_names.size(), 6u); // one group per image
   options.features = "lidar";
-  EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::training::loadTrainingData({(root_ / "images").string()}, options); })
+  EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::training::loadTrainingData({(dir_ / "images").string()}, options); })
                 .find("no inputs for feature set 'lidar'"),
             npos);
 }
@@ -136,13 +125,13 @@ TEST_F(TrainingData, ImagesAboveThePixelBudgetAreRefusedBeforeDecoding)
   const unsigned char jpeg[] = {0xFF, 0xD8, 0xFF, 0xE0, 0, 4, 0, 0, 0xFF, 0xC0, 0, 17, 8, 0x4E, 0x20, 0x4E, 0x20, 3};
   for (const auto& [name, bytes, size] :
        {std::make_tuple("huge.png", png, sizeof(png)), std::make_tuple("huge.jpg", jpeg, sizeof(jpeg))}) {
-    const std::string path = (root_ / name).string();
+    const std::string path = (dir_ / name).string();
     std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes), static_cast<std::streamsize>(size));
     EXPECT_EQ(errorMessage<InvalidInput>([&] { pcl_terrain::io::readImage(path); }),
               path + ": 20000 x 20000 = 400000000 pixels; expected at most 67108864 (raise max_image_pixels)");
   }
   // The budget is the caller's: a real 8 x 8 image against 50 pixels.
-  const std::string small = (root_ / "small.png").string();
+  const std::string small = (dir_ / "small.png").string();
   cv::imwrite(small, cv::Mat(8, 8, CV_8UC3, cv::Scalar(1, 2, 3)));
   EXPECT_EQ(pcl_terrain::io::readImage(small).cols, 8);
   EXPECT_EQ(errorMessage<InvalidInput>([&] { pcl_terrain::io::readImage(small, 50); }),

@@ -1,6 +1,11 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
+// The drive format (io/drive.h): what DriveWriter writes of a simulated drive reads back the same,
+// and damaged drives are refused naming the file, the line and the value.
 #include <error_message.h>
+#include <file_text.h>
+#include <scratch_directory.h>
+#include <two_pattern_lidar.h>
 
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/io/drive.h>
@@ -14,16 +19,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
-#include <map>
 #include <sstream>
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace {
 
@@ -31,50 +30,12 @@ namespace fs = std::filesystem;
 using namespace pcl_terrain;
 using namespace pcl_terrain::simulation;
 using pcl_terrain_test::errorMessage;
+using pcl_terrain_test::fileText;
+using pcl_terrain_test::twoPatternLidar;
 
 const std::string worlds_dir = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/";
 
-fs::path
-freshDirectory(const std::string& name)
-{
-  const fs::path dir = fs::temp_directory_path() / ("pcl_terrain_test_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
-
-std::string
-fileBytes(const fs::path& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-/** Every regular file under `dir` by relative path, with its bytes. */
-std::map<std::string, std::string>
-treeBytes(const fs::path& dir)
-{
-  std::map<std::string, std::string> files;
-  for (const auto& entry : fs::recursive_directory_iterator(dir))
-    if (entry.is_regular_file())
-      files[fs::relative(entry.path(), dir).string()] = fileBytes(entry.path());
-  return files;
-}
-
-/** A LiDAR with two scan patterns like the FX6's: the regular grid and its rows mirrored. */
-LidarModel
-twoPatternLidar()
-{
-  LidarModel model = LidarModel::angularGrid();
-  std::vector<Eigen::Vector3f> mirrored(model.directions.size());
-  for (int row = 0; row < model.rows; ++row)
-    for (int col = 0; col < model.columns; ++col)
-      mirrored[static_cast<std::size_t>(row * model.columns + col)] =
-          model.directions[static_cast<std::size_t>((model.rows - 1 - row) * model.columns + col)];
-  model.extra_patterns = {mirrored};
-  return model;
-}
-
-/** A short drive simulated in memory and written with DriveWriter. */
+/** A short drive simulated in memory and written with DriveWriter into `scratch`. */
 struct WrittenDrive {
   fs::path dir;
   World world;
@@ -83,10 +44,10 @@ struct WrittenDrive {
 };
 
 WrittenDrive
-writeShortDrive(const std::string& name)
+writeShortDrive(const pcl_terrain_test::ScratchDirectory& scratch)
 {
   WrittenDrive out;
-  out.dir = freshDirectory(name);
+  out.dir = scratch.path() / "drive";
   out.world = io::readWorld(worlds_dir + "two_patches.yaml");
   out.parameters.frames = 4;
   out.parameters.seed = 11;
@@ -128,7 +89,8 @@ sameImage(const cv::Mat& a, const cv::Mat& b)
 
 TEST(Drive, ReadBackEqualsWhatWasSimulated)
 {
-  const WrittenDrive written = writeShortDrive("roundtrip");
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const WrittenDrive written = writeShortDrive(scratch);
   const io::Drive drive = io::readDrive(written.dir.string());
   ASSERT_EQ(drive.frames.size(), 4u);
   EXPECT_EQ(drive.info.class_names, written.world.classNames());
@@ -176,7 +138,8 @@ TEST(Drive, ReadBackEqualsWhatWasSimulated)
 
 TEST(Drive, BadOrCorruptElevationRastersAreRejected)
 {
-  const WrittenDrive written = writeShortDrive("elevation_bad");
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const WrittenDrive written = writeShortDrive(scratch);
   io::DriveWriter writer((written.dir / "again").string(), io::readDriveInfo(written.dir.string()), "# world\n");
   io::ElevationRaster bytes;
   bytes.heights = cv::Mat(2, 2, CV_8UC1, cv::Scalar(1));
@@ -194,58 +157,10 @@ TEST(Drive, BadOrCorruptElevationRastersAreRejected)
   EXPECT_FALSE(io::readDriveElevation(written.dir.string()).has_value());
 }
 
-TEST(RasterizeElevation, ObstacleTopsAboveTheLocalGroundByHand)
-{
-  World world = World::flat(0);
-  world.map_min = {0.0f, 0.0f};
-  world.map_max = {4.0f, 2.0f};
-  // A plateau 0.3 m high over x ≥ 2 with a 1 m box on it, turned 90° (a square: the same
-  // footprint); a post of radius 0.4 m and 0.5 m height on the ground at (1, 1).
-  Elevation plateau;
-  plateau.polygon = {{2, -1}, {5, -1}, {5, 3}, {2, 3}};
-  plateau.height_m = 0.3f;
-  world.elevations = {plateau};
-  Obstacle box;
-  box.centre = {3.0f, 1.0f};
-  box.size = {1.0f, 0.6f};
-  box.yaw_rad = 1.5707963f; // 0.6 along x, 1.0 along y: covers x ∈ [2.7, 3.3], y ∈ [0.5, 1.5]
-  box.z_min_m = 0.3f;
-  box.z_max_m = 1.3f;
-  Obstacle post;
-  post.shape = Shape::cylinder;
-  post.centre = {1.0f, 1.0f};
-  post.size = {0.4f, 0.0f};
-  post.z_max_m = 0.5f;
-  Obstacle roof; // 1.2 m above the ground, over the post: an overhang that does not count
-  roof.centre = {1.0f, 1.0f};
-  roof.size = {2.0f, 2.0f};
-  roof.z_min_m = 1.2f;
-  roof.z_max_m = 1.4f;
-  world.obstacles = {box, post, roof};
-  world.finalize();
-  const cv::Mat heights = rasterizeElevation(world, 0.5);
-  ASSERT_EQ(heights.type(), CV_32FC1);
-  ASSERT_EQ(heights.cols, 8);
-  ASSERT_EQ(heights.rows, 4);
-  // Cell centres lie at 0.25 + 0.5 k; row 0 is the north row.
-  const auto at = [&](double x, double y) { return heights.at<float>(3 - static_cast<int>(y / 0.5), static_cast<int>(x / 0.5)); };
-  EXPECT_NEAR(at(2.75, 0.75), 1.0f, 1e-6f); // the box's 1.3 m top above the plateau's 0.3 m
-  EXPECT_NEAR(at(3.25, 1.25), 1.0f, 1e-6f);
-  EXPECT_EQ(at(2.25, 0.75), 0.0f);          // x = 2.25 < 2.7: beside the box, the plateau is height 0
-  EXPECT_EQ(at(3.25, 1.75), 0.0f);          // y = 1.75 > 1.5
-  EXPECT_EQ(at(0.75, 0.75), 0.5f);          // 0.354 m from the post's axis
-  EXPECT_EQ(at(1.25, 1.25), 0.5f);
-  EXPECT_EQ(at(0.25, 0.75), 0.0f);          // 0.79 m away, under the roof only
-  // With a clearance above the roof's 1.2 m it stands like the others.
-  const cv::Mat low_clearance = rasterizeElevation(world, 0.5, 1.5f);
-  EXPECT_NEAR(low_clearance.at<float>(3 - 1, 0), 1.4f, 1e-6f); // (0.25, 0.75) under the roof
-  EXPECT_NE(errorMessage<InvalidParameter>([&] { rasterizeElevation(world, 0.0); }).find("resolution_m = 0; expected > 0"),
-            std::string::npos);
-}
-
 TEST(Drive, LabelImageAgreesWithThePointLabelsProjected)
 {
-  const WrittenDrive written = writeShortDrive("projection");
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const WrittenDrive written = writeShortDrive(scratch);
   const io::Drive drive = io::readDrive(written.dir.string());
   const CameraModel& camera = drive.info.calibration.camera;
   int checked = 0, agree = 0;
@@ -266,9 +181,10 @@ TEST(Drive, LabelImageAgreesWithThePointLabelsProjected)
 
 TEST(Drive, IncompleteOrCorruptDrivesAreRejected)
 {
-  const WrittenDrive written = writeShortDrive("corrupt");
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const WrittenDrive written = writeShortDrive(scratch);
   const fs::path yaml = written.dir / "drive.yaml";
-  const std::string header = fileBytes(yaml);
+  const std::string header = fileText(yaml);
   fs::remove(yaml);
   EXPECT_NE(errorMessage<IoError>([&] { io::readDriveInfo(written.dir.string()); }).find("incomplete drive"),
             std::string::npos);
@@ -296,18 +212,16 @@ TEST(Drive, IncompleteOrCorruptDrivesAreRejected)
             std::string::npos);
 }
 
-namespace {
-
 /** readDriveInfo's message for the shipped drive's header and frame table with `from` replaced
  * by `to` in one of them (issue 15: each was accepted although wrong). */
 std::string
 damagedDriveError(const std::string& file, const std::string& from, const std::string& to)
 {
   const fs::path shipped = fs::path(PCL_TERRAIN_SAMPLES_DIR) / "drives" / "campus_default";
-  const fs::path dir = fs::temp_directory_path() / ("pcl_terrain_damaged_drive_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const fs::path& dir = scratch.path();
   for (const char* name : {"drive.yaml", "frames.csv"}) {
-    std::string text = fileBytes(shipped / name);
+    std::string text = fileText(shipped / name);
     if (file == name) {
       const std::size_t at = text.find(from);
       if (at == std::string::npos)
@@ -316,12 +230,8 @@ damagedDriveError(const std::string& file, const std::string& from, const std::s
     }
     std::ofstream(dir / name, std::ios::binary) << text;
   }
-  const std::string message = errorMessage<InvalidInput>([&] { io::readDriveInfo(dir.string()); });
-  fs::remove_all(dir);
-  return message;
+  return errorMessage<InvalidInput>([&] { io::readDriveInfo(dir.string()); });
 }
-
-} // namespace
 
 TEST(Drive, WrongValuesInTheHeaderAreRejectedNamingTheLine)
 {
@@ -358,33 +268,11 @@ TEST(Drive, NonFiniteOrZeroPosesInTheFrameTableAreRejectedNamingTheLine)
             std::string::npos);
 }
 
-TEST(DriveSimulator, AlternatesScanPatternsFrameByFrame)
-{
-  const World world = io::readWorld(worlds_dir + "two_patches.yaml");
-  DriveSimulationParameters parameters;
-  parameters.frames = 4;
-  parameters.with_camera = false;
-  parameters.lidar = twoPatternLidar();
-  DriveSimulator simulator(world, Trajectory({{0.0, 0.0}, {5.0, 0.0}}, false), parameters);
-  const LidarSimulator lidar(world, parameters.lidar);
-  for (std::size_t k = 0; k < 4; ++k) {
-    const SimulatedFrame frame = simulator.next();
-    EXPECT_EQ(frame.scan_pattern, k % 2);
-    // The same scan as the LiDAR alone with that pattern, pose and seed.
-    const LidarScan alone = lidar.scan(frame.world_T_lidar.cast<float>(), deriveSeed(parameters.seed, k, 2), k % 2);
-    EXPECT_EQ(std::memcmp(frame.scan.cloud.points.data(), alone.cloud.points.data(),
-                          alone.cloud.size() * sizeof(pcl::PointXYZI)),
-              0);
-  }
-  EXPECT_NE(errorMessage<InvalidParameter>([&] { lidar.scan(Eigen::Isometry3f::Identity(), 1, 2); })
-                .find("pattern = 2; expected < 2"),
-            std::string::npos);
-}
-
 TEST(Drive, FrameTableWithoutScanPatternsReadsAsPatternZero)
 {
-  const WrittenDrive written = writeShortDrive("old_frames_csv");
-  std::istringstream table(fileBytes(written.dir / "frames.csv"));
+  const pcl_terrain_test::ScratchDirectory scratch;
+  const WrittenDrive written = writeShortDrive(scratch);
+  std::istringstream table(fileText(written.dir / "frames.csv"));
   std::ostringstream old;
   for (std::string line; std::getline(table, line);)
     old << line.substr(0, line.rfind(',')) << "\n"; // drop the last column
@@ -394,79 +282,6 @@ TEST(Drive, FrameTableWithoutScanPatternsReadsAsPatternZero)
   for (const io::DriveFrameRecord& r : info.frames)
     EXPECT_EQ(r.scan_pattern, 0u);
 }
-
-TEST(SimulateCommand, TwoRunsWithTheSameSeedAreByteIdentical)
-{
-  const std::string tool = PCL_TERRAIN_TOOL;
-  if (tool.empty())
-    GTEST_SKIP() << "the pcl_terrain tool is not built";
-  const fs::path a = freshDirectory("simulate_a"), b = freshDirectory("simulate_b"), c = freshDirectory("simulate_c");
-  auto run = [&](const fs::path& out, int seed) {
-    const std::string command = "\"" + tool + "\" simulate \"" + worlds_dir + "campus_loop.yaml\" --frames 3 --seed " +
-                                std::to_string(seed) + " --setting dusk -o \"" + out.string() + "\" > /dev/null";
-    return std::system(command.c_str());
-  };
-  ASSERT_EQ(run(a, 5), 0);
-  ASSERT_EQ(run(b, 5), 0);
-  ASSERT_EQ(run(c, 6), 0);
-  const auto files_a = treeBytes(a), files_b = treeBytes(b), files_c = treeBytes(c);
-  EXPECT_EQ(files_a.size(), 8u + 3u * 3u); // 8 drive files with elevation_map.png + .yaml
-  EXPECT_TRUE(files_a == files_b);
-  EXPECT_NE(files_a.at("frames/000001.pcd"), files_c.at("frames/000001.pcd"));
-  const io::Drive drive = io::readDrive(a.string());
-  EXPECT_EQ(drive.frames.size(), 3u);
-  EXPECT_EQ(drive.info.setting, "dusk");
-  EXPECT_EQ(drive.info.calibration.lidar_columns, 29);
-}
-
-TEST(SimulateCommand, BadWorldFileExitsWithOneAndNamesTheLine)
-{
-  const std::string tool = PCL_TERRAIN_TOOL;
-  if (tool.empty())
-    GTEST_SKIP() << "the pcl_terrain tool is not built";
-  const fs::path dir = freshDirectory("simulate_bad");
-  fs::create_directories(dir);
-  const fs::path world = dir / "bad.yaml";
-  std::ofstream(world) << "default_class: asphalt\nregions:\n  - class: lava\n    rectangle: [0, 0, 1, 1]\n";
-  const std::string command = "\"" + tool + "\" simulate \"" + world.string() + "\" -o \"" + (dir / "out").string() +
-                              "\" > \"" + (dir / "log.txt").string() + "\" 2>&1";
-  const int status = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 1);
-  EXPECT_NE(fileBytes(dir / "log.txt").find(world.string() + ":3: unknown class 'lava'"), std::string::npos);
-}
-
-TEST(SimulateCommand, AMapResolutionBeyondTheRasterBudgetExitsWithOneBeforeWriting)
-{
-  // A 2 km map at 1 cm: 4e10 cells, a 40 GB terrain map (issue 15: 1 km at 1 cm asked 10 GB).
-  const std::string tool = PCL_TERRAIN_TOOL;
-  if (tool.empty())
-    GTEST_SKIP() << "the pcl_terrain tool is not built";
-  const fs::path dir = freshDirectory("simulate_budget");
-  fs::create_directories(dir);
-  const fs::path world = dir / "wide.yaml";
-  std::ofstream(world) << "default_class: asphalt\nregions:\n  - {class: grass, rectangle: [0, 0, 4, 4]}\n"
-                          "trajectory:\n  waypoints: [[0, 2], [10, 2]]\nmap: {min: [0, 0], max: [2000, 2000]}\n";
-  const std::string command = "\"" + tool + "\" simulate \"" + world.string() + "\" --map-resolution 0.01 -o \"" +
-                              (dir / "out").string() + "\" > \"" + (dir / "log.txt").string() + "\" 2>&1";
-  const int status = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 1);
-  const std::string log = fileBytes(dir / "log.txt");
-  EXPECT_NE(log.find("map resolution 0.01 m over the map of " + world.string() +
-                     ": a raster of 200000 x 200000 cells of 5 bytes needs 2e+11 bytes"),
-            std::string::npos)
-      << log;
-  EXPECT_NE(log.find("bytes; the budget is 2147483648 bytes (shrink the extent or coarsen the resolution)"),
-            std::string::npos)
-      << log;
-  EXPECT_FALSE(fs::exists(dir / "out" / "drive.yaml"));
-  EXPECT_FALSE(fs::exists(dir / "out" / "frames"));
-}
-
-} // namespace
-
-namespace {
 
 TEST(DefaultDrive, ShippedDriveReadsWithImagesEveryTwelfthFrame)
 {

@@ -3,25 +3,21 @@
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/io/atomic_file.h>
 
+#include "error_message.h"
+#include "file_text.h"
+#include "scratch_directory.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
-#include <iterator>
+#include <stdexcept>
 #include <string>
-
-#include <unistd.h>
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string
-contentOf(const fs::path& file)
-{
-  std::ifstream in(file);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using pcl_terrain_test::fileText;
 
 void
 writeFile(const fs::path& file, const std::string& text)
@@ -29,50 +25,38 @@ writeFile(const fs::path& file, const std::string& text)
   std::ofstream(file) << text;
 }
 
-class AtomicDirectory : public ::testing::Test {
+class AtomicDirectory : public pcl_terrain_test::ScratchDirectoryTest {
 protected:
-  void
-  SetUp() override
-  {
-    root_ = fs::temp_directory_path() / ("pcl_terrain_atomic_directory_" + std::to_string(::getpid()));
-    fs::create_directories(root_);
-  }
-  void
-  TearDown() override
-  {
-    fs::remove_all(root_);
-  }
-  /** Everything in root_ but `name`: temporary directories left behind. */
+  /** Everything in dir_ but `name`: temporary directories left behind. */
   int
   leftovers(const std::string& name) const
   {
     int count = 0;
-    for (const auto& entry : fs::directory_iterator(root_))
+    for (const auto& entry : fs::directory_iterator(dir_))
       count += entry.path().filename() != name;
     return count;
   }
-  fs::path root_;
 };
 
 TEST_F(AtomicDirectory, CreatesThenReplacesTheWholeDirectory)
 {
-  const fs::path map = root_ / "map";
+  const fs::path map = dir_ / "map";
   pcl_terrain::io::writeDirectoryAtomically(map.string(), [](const std::string& dir) {
     writeFile(fs::path(dir) / "a.txt", "old a");
     writeFile(fs::path(dir) / "b.txt", "old b");
   });
-  EXPECT_EQ(contentOf(map / "a.txt"), "old a");
+  EXPECT_EQ(fileText(map / "a.txt"), "old a");
   pcl_terrain::io::writeDirectoryAtomically(map.string() + "/", [](const std::string& dir) {
     writeFile(fs::path(dir) / "a.txt", "new a");
   });
-  EXPECT_EQ(contentOf(map / "a.txt"), "new a");
+  EXPECT_EQ(fileText(map / "a.txt"), "new a");
   EXPECT_FALSE(fs::exists(map / "b.txt")); // the old content went with the old directory
   EXPECT_EQ(leftovers("map"), 0);
 }
 
 TEST_F(AtomicDirectory, AFailingWriteLeavesTheOldDirectoryUntouched)
 {
-  const fs::path map = root_ / "map";
+  const fs::path map = dir_ / "map";
   fs::create_directories(map);
   writeFile(map / "a.txt", "old a");
   EXPECT_THROW(pcl_terrain::io::writeDirectoryAtomically(map.string(),
@@ -81,13 +65,13 @@ TEST_F(AtomicDirectory, AFailingWriteLeavesTheOldDirectoryUntouched)
                                                            PCL_TERRAIN_THROW(pcl_terrain::IoError, dir << ": disk full");
                                                          }),
                pcl_terrain::IoError);
-  EXPECT_EQ(contentOf(map / "a.txt"), "old a");
+  EXPECT_EQ(fileText(map / "a.txt"), "old a");
   EXPECT_EQ(leftovers("map"), 0);
 }
 
 TEST_F(AtomicDirectory, AMissingParentIsAnIoErrorNamingTheDirectory)
 {
-  const std::string map = (root_ / "missing" / "map").string();
+  const std::string map = (dir_ / "missing" / "map").string();
   try {
     pcl_terrain::io::writeDirectoryAtomically(map, [](const std::string&) {});
     FAIL() << "expected IoError";
@@ -95,6 +79,32 @@ TEST_F(AtomicDirectory, AMissingParentIsAnIoErrorNamingTheDirectory)
   catch (const pcl_terrain::IoError& error) {
     EXPECT_EQ(error.message().rfind(map + ": cannot write (temporary directory ", 0), 0u) << error.message();
   }
+}
+
+using AtomicFile = pcl_terrain_test::ScratchDirectoryTest;
+
+TEST_F(AtomicFile, FailureMidWriteLeavesTheOldFileAndNoTemporary)
+{
+  const fs::path file = dir_ / "report.json";
+  pcl_terrain::io::writeTextAtomically(file.string(), "old\n");
+  EXPECT_THROW(pcl_terrain::io::writeAtomically(file.string(),
+                                                [](const std::string& temporary) {
+                                                  std::ofstream(temporary) << "half of the new";
+                                                  throw std::runtime_error("disk full");
+                                                }),
+               std::runtime_error);
+  EXPECT_EQ(fileText(file), "old\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
+  pcl_terrain::io::writeTextAtomically(file.string(), "new\n");
+  EXPECT_EQ(fileText(file), "new\n");
+}
+
+TEST_F(AtomicFile, UnwritableDirectoryIsAnIoErrorNamingThePath)
+{
+  const std::string path = "/nonexistent_pcl_terrain_dir/report.json";
+  const std::string message = pcl_terrain_test::errorMessage<pcl_terrain::IoError>(
+      [&] { pcl_terrain::io::writeTextAtomically(path, "text"); });
+  EXPECT_NE(message.find("/nonexistent_pcl_terrain_dir/"), std::string::npos) << message;
 }
 
 } // namespace
