@@ -123,10 +123,9 @@ runLocalize(const LocalizeOptions& options)
       io::readTerrainClassifier({options.model_file, options.camera_model_file, options.spatial});
   const std::vector<std::string>& classes = classifier.lidarForest().schema().class_names;
   const TerrainMap map = io::loadTerrainMap(options.map_dir, classes);
-  const std::string map_config = io::readMapConfig(options.map_dir);
-  const PipelineConfig config = !options.config_file.empty() ? io::loadPipelineConfig(options.config_file)
-                                : !map_config.empty() ? io::parsePipelineConfig(map_config, options.map_dir + "/map.yaml")
-                                                      : PipelineConfig();
+  const PipelineConfig config = !options.config_file.empty()
+                                    ? io::loadPipelineConfig(options.config_file)
+                                    : io::readMapPipelineConfig(options.map_dir).value_or(PipelineConfig());
 
   const std::string& drive = options.inputs[0];
   const io::DriveInfo info = io::readDriveInfo(drive);
@@ -207,18 +206,8 @@ runLocalize(const LocalizeOptions& options)
   io::writeTextAtomically((out / "frames.csv").string(), csv.str());
   if (!moment_panels.empty())
     grid_image::writePng((out / "particles_moments.png").string(), grid_image::composePanels(moment_panels));
-  localization_image::Series with_map{"with the map (MCL)", {}, {}, cv::Scalar(200, 80, 0)};
-  localization_image::Series odometry{"odometry alone", {}, {}, cv::Scalar(0, 0, 200)};
-  for (const LocalizationFrameRecord& record : run.records())
-    if (record.true_pose) {
-      with_map.x.push_back(record.distance_m);
-      with_map.y.push_back(record.error_m);
-      odometry.x.push_back(record.distance_m);
-      odometry.y.push_back(record.odometry_error_m);
-    }
   grid_image::writePng((out / "error.png").string(),
-                       localization_image::plot({with_map, odometry}, "position error over distance driven: " + drive,
-                                                "distance driven [m]", "error [m]"));
+                       localization_image::errorOverDistance(run.records(), "position error over distance driven: " + drive));
 
   const LocalizationSummary summary = run.summary();
   nlohmann::json report{{"command", "localize"},

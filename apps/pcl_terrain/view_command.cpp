@@ -250,40 +250,16 @@ private:
     cloud.class_names = classifier_->lidarForest().schema().class_names;
   }
 
-  /** A saved map on its own: the robot at the map's centre facing north (so that the top view
-   * is north-up like the map's PNGs), the view scaled to show the whole map. */
+  /** A saved map on its own (scene::wholeMap()), the view scaled to show all of it. */
   cv::Mat
   renderMap(const ViewedFrame& source) const
   {
     const TerrainMap map = io::loadTerrainMap(source.map_directory);
-    const std::string stored_config = io::readMapConfig(source.map_directory);
     // τ of the obstacle cells: the one the map was built with, else the -c / default config's.
-    const float obstacle_height =
-        stored_config.empty() ? config_.elevation.obstacle_height
-                              : io::parsePipelineConfig(stored_config, source.map_directory + "/map.yaml")
-                                    .elevation.obstacle_height;
-    Scene scene;
-    scene.class_names = scene::mapClassNames(map);
-    scene.map = std::make_shared<const SceneMap>(scene::mapFromTerrainMap(map, obstacle_height));
-    scene.legend = scene::classLegend(scene.class_names);
-    const Eigen::Vector2d centre = map.origin() + 0.5 * map.length().matrix();
-    scene.world_T_robot = Eigen::Translation3d(centre.x(), centre.y(), 0.0) *
-                          Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitZ());
-    scene.world_T_sensor = scene.world_T_robot * Eigen::Translation3d(0.0, 0.0, 1.0);
-    std::ostringstream title;
-    title << std::fixed << std::setprecision(1) << directoryName(source.map_directory) << "  map " << map.size().x()
-          << " x " << map.size().y() << " cells of " << map.resolution() << " m  (" << map.length().x() << " x "
-          << map.length().y() << " m)";
-    scene.title = title.str();
-
-    SceneRendererParameters parameters = rendererParameters(options_);
-    const double width_m = map.length().x(), height_m = map.length().y();
-    const double aspect = static_cast<double>(parameters.width) / parameters.height;
-    parameters.look_ahead_m = 0.0;
-    parameters.top_down_half_height_m = 0.55 * std::max(height_m, width_m / aspect);
-    parameters.follow_distance_m = parameters.follow_height_m = 0.6 * std::max(width_m, height_m);
-    SceneRenderer renderer(parameters);
-    return renderer.render(scene, viewpoint_);
+    const std::optional<PipelineConfig> built_with = io::readMapPipelineConfig(source.map_directory);
+    const float obstacle_height = built_with.value_or(config_).elevation.obstacle_height;
+    SceneRenderer renderer(wholeMapFraming(map, rendererParameters(options_)));
+    return renderer.render(scene::wholeMap(map, obstacle_height, directoryName(source.map_directory)), viewpoint_);
   }
 
   static SceneRendererParameters

@@ -3,6 +3,8 @@
 #include <pcl_terrain/io/map_io.h>
 
 #include "error_message.h"
+#include "file_text.h"
+#include "scratch_directory.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -14,7 +16,6 @@
 #include <random>
 #include <string>
 
-#include <unistd.h>
 
 namespace {
 
@@ -57,26 +58,14 @@ sameFloat(double a, double b)
   return a == b || (std::isnan(a) && std::isnan(b));
 }
 
-class MapIo : public ::testing::Test {
+/** Each test saves into a directory of its own, which does not exist yet (saving creates it). */
+class MapIo : public pcl_terrain_test::ScratchDirectoryTest {
 protected:
   void
   SetUp() override
   {
-    dir_ = fs::temp_directory_path() / ("pcl_terrain_map_io_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    fs::remove(dir_);
   }
-  void
-  TearDown() override
-  {
-    fs::remove_all(dir_);
-  }
-  std::string
-  path(const std::string& name) const
-  {
-    return (dir_ / name).string();
-  }
-  fs::path dir_;
 };
 
 TEST_F(MapIo, SaveThenLoadIsExact)
@@ -103,6 +92,25 @@ TEST_F(MapIo, SaveThenLoadIsExact)
     EXPECT_TRUE(sameFloat(loaded.stamps()[cell], saved.stamps()[cell])) << cell;
   }
   EXPECT_EQ(pcl_terrain::io::readMapConfig(dir_.string()), options.config_yaml);
+}
+
+TEST_F(MapIo, StoredPipelineConfigIsParsedOrAbsentOrNamesMapYaml)
+{
+  pcl_terrain::io::saveTerrainMap(filledMap(), dir_.string());
+  EXPECT_FALSE(pcl_terrain::io::readMapPipelineConfig(dir_.string()).has_value());
+  pcl_terrain::io::MapSaveOptions options;
+  options.config_yaml = "elevation:\n  obstacle_height: 0.25\n";
+  pcl_terrain::io::saveTerrainMap(filledMap(), dir_.string(), options);
+  const auto config = pcl_terrain::io::readMapPipelineConfig(dir_.string());
+  ASSERT_TRUE(config.has_value());
+  EXPECT_FLOAT_EQ(config->elevation.obstacle_height, 0.25f);
+  EXPECT_FLOAT_EQ(config->grid.geometry.cell_size, 0.2f); // the rest: the defaults
+  options.config_yaml = "elevation:\n  obstacle_hieght: 0.25\n";
+  pcl_terrain::io::saveTerrainMap(filledMap(), dir_.string(), options);
+  const std::string message =
+      errorMessage<pcl_terrain::InvalidParameter>([&] { pcl_terrain::io::readMapPipelineConfig(dir_.string()); });
+  EXPECT_NE(message.find(path("map.yaml")), std::string::npos) << message;
+  EXPECT_NE(message.find("obstacle_hieght"), std::string::npos) << message;
 }
 
 TEST_F(MapIo, ImagesAndTheRosObstacleMapShowTheLayers)
@@ -229,11 +237,7 @@ TEST_F(MapIo, BadMapYamlIsRefused)
   EXPECT_NE(errorMessage<IoError>([&] { pcl_terrain::io::loadTerrainMap(dir_.string()); }).find("map.yaml: cannot open YAML file"),
             std::string::npos);
   pcl_terrain::io::saveTerrainMap(filledMap(), dir_.string());
-  std::string text;
-  {
-    std::ifstream in(path("map.yaml"));
-    text.assign(std::istreambuf_iterator<char>(in), {});
-  }
+  const std::string text = pcl_terrain_test::fileText(path("map.yaml"));
   auto rewrite = [&](const std::string& from, const std::string& to) {
     std::string changed = text;
     changed.replace(changed.find(from), from.size(), to);

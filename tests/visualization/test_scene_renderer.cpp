@@ -18,6 +18,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -261,6 +262,49 @@ TEST(SceneLayers, MapFromTerrainMapPutsRowZeroNorthAndMarksObstacleCells)
   EXPECT_EQ(errorMessage<InvalidParameter>(
                 [&] { pcl_terrain::scene::mapFromTerrainMap(map, std::numeric_limits<float>::quiet_NaN()); }),
             "[pcl_terrain::scene::mapFromTerrainMap] obstacle_height_m = nan; expected a finite height");
+}
+
+TEST(SceneLayers, WholeMapStandsTheRobotAtTheCentreFacingNorthAndFramesAllOfIt)
+{
+  const pcl_terrain::TerrainMap map = knownTerrainMap();
+  const Scene scene = pcl_terrain::scene::wholeMap(map, 0.15f, "campus");
+  EXPECT_EQ(scene.class_names, pcl_terrain::scene::mapClassNames(map));
+  ASSERT_TRUE(scene.map);
+  EXPECT_EQ(scene.map->classes(1, 1), 5); // the obstacle cell, as mapFromTerrainMap() gives it
+  EXPECT_EQ(scene.legend.size(), scene.class_names.size());
+  EXPECT_TRUE(scene.world_T_robot.translation().isApprox(Eigen::Vector3d(2.0, 0.0, 0.0)));
+  EXPECT_TRUE(scene.world_T_robot.linear().col(0).isApprox(Eigen::Vector3d::UnitY())); // heading north
+  EXPECT_EQ(scene.title, "campus  map 4 x 4 cells of 1.0 m  (4.0 x 4.0 m)");
+
+  SceneRendererParameters parameters;
+  parameters.width = 400;
+  parameters.height = 300;
+  const SceneRendererParameters framed = pcl_terrain::wholeMapFraming(map, parameters);
+  EXPECT_EQ(framed.look_ahead_m, 0.0);
+  EXPECT_DOUBLE_EQ(framed.top_down_half_height_m, 0.55 * 4.0); // the 4 m side, taller than 4 m / (4 / 3)
+  EXPECT_DOUBLE_EQ(framed.follow_distance_m, 0.6 * 4.0);
+  EXPECT_EQ(framed.width, 400);
+}
+
+TEST(SceneRendererWholeMap, TopViewCentresTheMapNorthUp)
+{
+  ::unsetenv("DISPLAY");
+  const pcl_terrain::TerrainMap map = knownTerrainMap();
+  SceneRendererParameters parameters;
+  parameters.width = 400;
+  parameters.height = 300;
+  SceneRenderer renderer(pcl_terrain::wholeMapFraming(map, parameters));
+  const Scene scene = pcl_terrain::scene::wholeMap(map, 0.15f, "campus");
+  const cv::Mat image = renderer.render(scene, Viewpoint::top_down);
+  // Orthographic, north up, centred on the robot at (2, 0): u = W/2 + (x − 2) k, v = H/2 − y k.
+  const double k = 300 / (2.0 * 0.55 * 4.0);
+  for (const auto& [ix, iy] : {std::pair{1, 1}, std::pair{2, 1}, std::pair{1, 2}, std::pair{2, 2}}) {
+    const int c = ix == 1 && iy == 2 ? 5 : (ix + 2 * iy) % 5;
+    const double x = ix + 0.5, y = -2.0 + iy + 0.5;
+    const int u = static_cast<int>(200 + (x - 2.0) * k), v = static_cast<int>(150 - y * k);
+    EXPECT_TRUE(near(pixel(image, u, v), pcl_terrain::classColour(scene.class_names[c], c)))
+        << "cell (" << ix << ", " << iy << ") at (" << u << ", " << v << ")";
+  }
 }
 
 TEST_F(SceneRendererTest, TopDownTerrainMapShowsEachCellsMostProbableClassAndTheObstacleRed)

@@ -5,6 +5,7 @@
 #include <pcl_terrain/io/atomic_file.h>
 #include <pcl_terrain/io/input_limits.h>
 #include <pcl_terrain/io/map_io.h>
+#include <pcl_terrain/io/pipeline_config_io.h>
 
 #include "yaml_reading.h"
 
@@ -395,6 +396,15 @@ readMapConfig(const std::string& directory)
   const std::string file = (fs::path(directory) / map_yaml).string();
   const YAML::Node root = loadYaml(file);
   return root["config"] ? as<std::string>(root["config"], "config", file, "a text") : std::string();
+}
+
+std::optional<PipelineConfig>
+readMapPipelineConfig(const std::string& directory)
+{
+  const std::string text = readMapConfig(directory);
+  if (text.empty())
+    return std::nullopt;
+  return parsePipelineConfig(text, (fs::path(directory) / map_yaml).string());
 }
 
 } // namespace pcl_terrain::io

@@ -147,4 +147,19 @@ plot(const std::vector<Series>& series, const std::string& title, const std::str
   return image;
 }
 
+cv::Mat
+errorOverDistance(const std::vector<LocalizationFrameRecord>& records, const std::string& title)
+{
+  Series with_map{"with the map (MCL)", {}, {}, cv::Scalar(200, 80, 0)};
+  Series odometry{"odometry alone", {}, {}, cv::Scalar(0, 0, 200)};
+  for (const LocalizationFrameRecord& record : records)
+    if (record.true_pose) {
+      with_map.x.push_back(record.distance_m);
+      with_map.y.push_back(record.error_m);
+      odometry.x.push_back(record.distance_m);
+      odometry.y.push_back(record.odometry_error_m);
+    }
+  return plot({with_map, odometry}, title, "distance driven [m]", "error [m]");
+}
+
 } // namespace pcl_terrain::localization_image

@@ -3,8 +3,10 @@
 #pragma once
 
 #include <pcl_terrain/mapping/terrain_map.h>
+#include <pcl_terrain/pipeline/pipeline_config.h>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -72,5 +74,14 @@ loadTerrainMap(const std::string& directory,
  */
 std::string
 readMapConfig(const std::string& directory);
+
+/** \brief The pipeline config a map was built with (readMapConfig(), parsed), e.g. for the τ of
+ * its obstacle cells; nullopt for a map that stores none.
+ * \throws as readMapConfig(), and as parsePipelineConfig() for a bad stored config, whose
+ * messages then name map.yaml
+ * \ingroup io
+ */
+std::optional<PipelineConfig>
+readMapPipelineConfig(const std::string& directory);
 
 } // namespace pcl_terrain::io

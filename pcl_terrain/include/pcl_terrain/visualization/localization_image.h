@@ -4,6 +4,7 @@
 
 #include <pcl_terrain/localization/particle.h>
 #include <pcl_terrain/mapping/terrain_map.h>
+#include <pcl_terrain/pipeline/localization_run.h>
 
 #include <opencv2/core/mat.hpp>
 
@@ -53,6 +54,15 @@ plot(const std::vector<Series>& series,
      const std::string& y_label,
      int width = 800,
      int height = 400);
+
+/** \brief The position error over the distance driven of a localization run (§6.7): the filter's
+ * ("with the map (MCL)", blue) beside odometry alone (red), over the records with a true pose, as
+ * plot() draws them; records without a true pose are left out.
+ * \param[in] records LocalizationRun::records()
+ * \ingroup visualization
+ */
+cv::Mat
+errorOverDistance(const std::vector<LocalizationFrameRecord>& records, const std::string& title);
 
 } // namespace localization_image
 } // namespace pcl_terrain

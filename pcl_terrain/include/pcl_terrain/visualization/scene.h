@@ -217,6 +217,22 @@ mapClassNames(const TerrainMap& map);
 SceneMap
 mapFromTerrainMap(const TerrainMap& map, float obstacle_height_m);
 
+/** \brief A saved map on its own, as `pcl_terrain view MAP_DIR` shows it: mapFromTerrainMap(),
+ * the class legend, the robot at the map's centre facing north (so that the top view is north-up
+ * like the map's PNGs) and a title naming the map and its size. Render it with the framing of
+ * wholeMapFraming(), which fits the whole map into the view.
+ * \param[in] obstacle_height_m τ of the map's obstacle cells (the one it was built with)
+ * \param[in] name shown in the title, e.g. the map directory's name
+ * \throws InvalidParameter as mapFromTerrainMap()
+ * \code
+ * const pcl_terrain::TerrainMap map = pcl_terrain::io::loadTerrainMap("out/map");
+ * pcl_terrain::SceneRenderer renderer(pcl_terrain::wholeMapFraming(map, {}));
+ * cv::Mat top = renderer.render(pcl_terrain::scene::wholeMap(map, 0.15f, "map"), pcl_terrain::Viewpoint::top_down);
+ * \endcode
+ * \ingroup visualization */
+Scene
+wholeMap(const TerrainMap& map, float obstacle_height_m, const std::string& name);
+
 /** \brief The obstacles of a simulated world as boxes labelled with their object class; a
  * cylinder becomes its bounding box. Colours: classColour() of the object class and its index. */
 std::vector<SceneBox>

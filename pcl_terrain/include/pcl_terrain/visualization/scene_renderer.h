@@ -89,4 +89,12 @@ private:
   std::unique_ptr<Vtk> vtk_;
 };
 
+/** \brief `parameters` with the distances of every viewpoint set to show the whole of `map` in a
+ * view of parameters.width × parameters.height: the top view's half height 0.55 × the map's
+ * longer side (in view proportions), the follow camera 0.6 × that side back and up, no look-ahead
+ * (the robot of scene::wholeMap() stands at the map's centre).
+ * \ingroup visualization */
+SceneRendererParameters
+wholeMapFraming(const TerrainMap& map, SceneRendererParameters parameters);
+
 } // namespace pcl_terrain

@@ -10,6 +10,8 @@
 #include <pcl_terrain/visualization/scene.h>
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 namespace pcl_terrain {
 
@@ -259,6 +261,25 @@ boxesFromObjects(const ClassifiedObjects& objects,
     boxes.push_back(scene_box);
   }
   return boxes;
+}
+
+Scene
+wholeMap(const TerrainMap& map, float obstacle_height_m, const std::string& name)
+{
+  Scene scene;
+  scene.class_names = mapClassNames(map);
+  scene.map = std::make_shared<const SceneMap>(mapFromTerrainMap(map, obstacle_height_m));
+  scene.legend = classLegend(scene.class_names);
+  const Eigen::Vector2d centre = map.origin() + 0.5 * map.length().matrix();
+  scene.world_T_robot =
+      Eigen::Translation3d(centre.x(), centre.y(), 0.0) * Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitZ());
+  // No sensor: a point above the robot, so that the sensor view looks over the map.
+  scene.world_T_sensor = scene.world_T_robot * Eigen::Translation3d(0.0, 0.0, 1.0);
+  std::ostringstream title;
+  title << std::fixed << std::setprecision(1) << name << "  map " << map.size().x() << " x " << map.size().y()
+        << " cells of " << map.resolution() << " m  (" << map.length().x() << " x " << map.length().y() << " m)";
+  scene.title = title.str();
+  return scene;
 }
 
 Scene

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <pcl_terrain/common/parameter_check.h>
+#include <pcl_terrain/mapping/terrain_map.h>
 #include <pcl_terrain/visualization/grid_image.h>
 #include <pcl_terrain/visualization/headless_display.h>
 #include <pcl_terrain/visualization/scene_renderer.h>
@@ -671,6 +672,17 @@ SceneRenderer::render(const Scene& scene, Viewpoint viewpoint)
   if (scene.camera_panel.empty())
     return bgr;
   return grid_image::composePanels({bgr, scene.camera_panel});
+}
+
+SceneRendererParameters
+wholeMapFraming(const TerrainMap& map, SceneRendererParameters parameters)
+{
+  const double width_m = map.length().x(), height_m = map.length().y();
+  const double aspect = static_cast<double>(parameters.width) / parameters.height;
+  parameters.look_ahead_m = 0.0;
+  parameters.top_down_half_height_m = 0.55 * std::max(height_m, width_m / aspect);
+  parameters.follow_distance_m = parameters.follow_height_m = 0.6 * std::max(width_m, height_m);
+  return parameters;
 }
 
 } // namespace pcl_terrain
