@@ -21,7 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using pcl_terrain::test::runTool;
-constexpr auto npos = std::string::npos;
 
 std::string
 contentOf(const fs::path& file)
@@ -104,17 +103,17 @@ protected:
 TEST_F(LiveCommand, SoakAt16HzAccountsForEveryFrameAndWritesMapViewsAndReport)
 {
   // CI's soak: 12 s, so that the test stays under 25 s on a loaded machine (the 10-minute run by hand is in docs/reliability.md).
-  const fs::path map = dir_ / "soak_map", views = dir_ / "soak_views", json = dir_ / "soak.json";
+  const fs::path map = dir_ / "soak_map", views = dir_ / "soak_views", report_path = dir_ / "soak.json";
   const auto run = runTool(live("--rate 16 --duration 12 --map-out " + map.string() + " --view " + views.string() +
-                                " --view-every 8 --report " + json.string()));
+                                " --view-every 8 --report " + report_path.string()));
   ASSERT_EQ(run.exit_code, 0) << run.output;
   // The status line once a second: 12 in 12 s, give or take the timing of a loaded machine.
   int status_lines = 0;
-  for (auto at = run.output.find(" s: in "); at != npos; at = run.output.find(" s: in ", at + 1))
+  for (auto at = run.output.find(" s: in "); at != std::string::npos; at = run.output.find(" s: in ", at + 1))
     ++status_lines;
   EXPECT_GE(status_lines, 9) << run.output;
   EXPECT_LE(status_lines, 14) << run.output;
-  const nlohmann::json r = report(json);
+  const nlohmann::json r = report(report_path);
   expectEveryFrameAccountedFor(r["frames"]);
   // 16 Hz for 12 s, less the start-up of the sensor handshake.
   EXPECT_GE(r["frames"]["received"].get<int>(), 16 * 10);
@@ -133,13 +132,13 @@ TEST_F(LiveCommand, SoakAt16HzAccountsForEveryFrameAndWritesMapViewsAndReport)
 
 TEST_F(LiveCommand, SigintMidRunFinishesTheQueueAndWritesTheMapAndTheReport)
 {
-  const fs::path map = dir_ / "sigint_map", json = dir_ / "sigint.json";
+  const fs::path map = dir_ / "sigint_map", report_path = dir_ / "sigint.json";
   const std::string tool = PCL_TERRAIN_TOOL;
-  const auto run = runTool("--version > /dev/null; " + tool + " " + live("--map-out " + map.string() + " --report " + json.string()) +
+  const auto run = runTool("--version > /dev/null; " + tool + " " + live("--map-out " + map.string() + " --report " + report_path.string()) +
                            " & pid=$!; sleep 6; kill -INT $pid; wait $pid");
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find("live: stopped by signal 2; the queue was processed"), npos) << run.output;
-  const nlohmann::json r = report(json);
+  EXPECT_NE(run.output.find("live: stopped by signal 2; the queue was processed"), std::string::npos) << run.output;
+  const nlohmann::json r = report(report_path);
   expectEveryFrameAccountedFor(r["frames"]);
   EXPECT_GT(r["frames"]["processed"].get<int>(), 16);
   EXPECT_TRUE(fs::is_regular_file(map / "map.yaml"));
@@ -148,18 +147,18 @@ TEST_F(LiveCommand, SigintMidRunFinishesTheQueueAndWritesTheMapAndTheReport)
 
 TEST_F(LiveCommand, ARecordingThatBreaksOffEndsWithAnErrorAfterSavingTheMapSoFar)
 {
-  const fs::path recording = dir_ / "recording", map = dir_ / "broken_map", json = dir_ / "broken.json";
+  const fs::path recording = dir_ / "recording", map = dir_ / "broken_map", report_path = dir_ / "broken.json";
   const auto record = runTool("record --source sim:" + samples_ + "/worlds/campus_loop.yaml --duration 2 -o " + recording.string());
   ASSERT_EQ(record.exit_code, 0) << record.output;
   // Cut the stream in the middle of a message, as an unplugged device leaves it.
   const fs::path stream = recording / "stream.fx6raw";
   fs::resize_file(stream, fs::file_size(stream) * 2 / 3 + 17);
   const auto run = runTool("live --source replay:" + recording.string() + " -m " + model() + config_ + " --map-out " +
-                           map.string() + " --report " + json.string());
+                           map.string() + " --report " + report_path.string());
   EXPECT_EQ(run.exit_code, 1) << run.output;
-  EXPECT_NE(run.output.find("error: the stream ended: "), npos) << run.output;
-  EXPECT_NE(run.output.find("the map and the report so far were written"), npos) << run.output;
-  const nlohmann::json r = report(json);
+  EXPECT_NE(run.output.find("error: the stream ended: "), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("the map and the report so far were written"), std::string::npos) << run.output;
+  const nlohmann::json r = report(report_path);
   expectEveryFrameAccountedFor(r["frames"]);
   EXPECT_GT(r["frames"]["processed"].get<int>(), 5);
   EXPECT_FALSE(r["stream_error"].get<std::string>().empty());
@@ -177,23 +176,23 @@ TEST_F(LiveCommand, AFullDiskLeavesTheMapOfThePreviousRunIntact)
   const auto full = runTool("--version > /dev/null; trap '' XFSZ; ulimit -f 4; " + tool + " " +
                             live("--duration 2 --map-out " + map.string()));
   EXPECT_EQ(full.exit_code, 1) << full.output;
-  EXPECT_NE(full.output.find("error: "), npos) << full.output;
+  EXPECT_NE(full.output.find("error: "), std::string::npos) << full.output;
   EXPECT_EQ(contentOf(map / "map.yaml"), map_yaml);
   EXPECT_EQ(contentOf(map / "terrain.tif"), terrain);
   EXPECT_NO_THROW(pcl_terrain::io::loadTerrainMap(map.string(), {"asphalt", "cobblestones"}));
   for (const auto& entry : fs::directory_iterator(dir_))
-    EXPECT_EQ(entry.path().filename().string().find(".full_disk_map.tmp"), npos) << entry.path();
+    EXPECT_EQ(entry.path().filename().string().find(".full_disk_map.tmp"), std::string::npos) << entry.path();
 }
 
 TEST_F(LiveCommand, ObjectModelPutsTheObjectsInTheMapTheViewsAndTheReport)
 {
   const std::string objects = objectModel();
-  const fs::path map = dir_ / "objects_map", views = dir_ / "objects_views", json = dir_ / "objects.json";
+  const fs::path map = dir_ / "objects_map", views = dir_ / "objects_views", report_path = dir_ / "objects.json";
   const auto run = runTool("live --source sim:" + samples_ + "/worlds/object_park.yaml -m " + model() + config_ +
                            " --object-model " + objects + " --duration 5 --map-out " + map.string() + " --view " +
-                           views.string() + " --view-every 16 --report " + json.string());
+                           views.string() + " --view-every 16 --report " + report_path.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  const nlohmann::json r = report(json);
+  const nlohmann::json r = report(report_path);
   expectEveryFrameAccountedFor(r["frames"]);
   EXPECT_GE(r["frames"]["processed"].get<int>(), 16 * 3);
   // The park's benches, shrubs, stones and cars stand beside the path from its first metres.
@@ -212,11 +211,11 @@ TEST_F(LiveCommand, ObjectModelPutsTheObjectsInTheMapTheViewsAndTheReport)
 
 TEST_F(LiveCommand, LocalizeOnAPriorMapTracksTheSimulatedRobotAndReportsEveryFrame)
 {
-  const fs::path prior = priorMap(), views = dir_ / "localize_views", json = dir_ / "localize.json";
+  const fs::path prior = priorMap(), views = dir_ / "localize_views", report_path = dir_ / "localize.json";
   const auto run = runTool(live("--duration 6 --localize-on " + prior.string() + " --view " + views.string() +
-                                " --view-every 16 --report " + json.string()));
+                                " --view-every 16 --report " + report_path.string()));
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  const nlohmann::json r = report(json);
+  const nlohmann::json r = report(report_path);
   expectEveryFrameAccountedFor(r["frames"]);
   const nlohmann::json& l = r["localization"];
   const int processed = r["frames"]["processed"].get<int>(), localized = l["localized"].get<int>();
@@ -247,28 +246,28 @@ TEST_F(LiveCommand, LocalizeOnABadMapExitsWithClearMessages)
   EXPECT_EQ(other_classes.exit_code, 1);
   EXPECT_NE(other_classes.output.find("map.yaml:7: the map's classes (asphalt gravel) differ from the model's (asphalt "
                                       "cobblestones); expected the same classes in the same order"),
-            npos)
+            std::string::npos)
       << other_classes.output;
   const auto missing = runTool(live("--duration 1 --localize-on " + (dir_ / "no_such_map").string()));
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.output.find("--localize-on: Directory does not exist: " + (dir_ / "no_such_map").string()), npos)
+  EXPECT_NE(missing.output.find("--localize-on: Directory does not exist: " + (dir_ / "no_such_map").string()), std::string::npos)
       << missing.output;
   const fs::path empty = dir_ / "empty_map";
   fs::create_directories(empty);
   const auto no_yaml = runTool(live("--duration 1 --localize-on " + empty.string()));
   EXPECT_EQ(no_yaml.exit_code, 1);
-  EXPECT_NE(no_yaml.output.find("empty_map/map.yaml: cannot open YAML file (No such file or directory)"), npos)
+  EXPECT_NE(no_yaml.output.find("empty_map/map.yaml: cannot open YAML file (No such file or directory)"), std::string::npos)
       << no_yaml.output;
   const auto no_robot = runTool("live --source sim -m " + model() + " --localize-on " + priorMap().string());
   EXPECT_EQ(no_robot.exit_code, 1);
   EXPECT_NE(no_robot.output.find("--localize-on needs odometry and the robot's start pose; source 'sim' has none "
                                  "(only sim:WORLD.yaml with a trajectory drives a robot here)"),
-            npos)
+            std::string::npos)
       << no_robot.output;
   const auto terrain_as_objects = runTool(live("--duration 1 --object-model " + model()));
   EXPECT_EQ(terrain_as_objects.exit_code, 1);
   EXPECT_NE(terrain_as_objects.output.find(model() + ": feature set 'lidar'; expected an object model (train --objects)"),
-            npos)
+            std::string::npos)
       << terrain_as_objects.output;
 }
 
@@ -277,11 +276,11 @@ TEST_F(LiveCommand, BadOptionsExitWithClearMessages)
   const auto camera_without_images = runTool("live --source sim -m " + model() + " --camera-model " + model());
   EXPECT_EQ(camera_without_images.exit_code, 1);
   EXPECT_NE(camera_without_images.output.find("needs camera images; source 'sim' has none (only sim:WORLD.yaml simulates a camera here)"),
-            npos)
+            std::string::npos)
       << camera_without_images.output;
   const auto bad_source = runTool("live --source tcp:1234 -m " + model());
   EXPECT_EQ(bad_source.exit_code, 1);
-  EXPECT_NE(bad_source.output.find("source = 'tcp:1234'; expected serial:DEVICE"), npos) << bad_source.output;
+  EXPECT_NE(bad_source.output.find("source = 'tcp:1234'; expected serial:DEVICE"), std::string::npos) << bad_source.output;
   const auto no_model = runTool("live --source sim");
   EXPECT_EQ(no_model.exit_code, 2) << no_model.output;
   const auto bad_rate = runTool("live --source sim -m " + model() + " --rate 10");

@@ -20,7 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using pcl_terrain::test::runTool;
-constexpr auto npos = std::string::npos;
 
 class MapCommand : public ::testing::Test {
 protected:
@@ -48,7 +47,7 @@ TEST_F(MapCommand, MapsADriveIntoADirectoryThatLoadsBackWithTheModelsClasses)
   const fs::path out = dir_ / "map";
   const auto mapped = runTool("map " + drive_ + " -m " + model + " --spatial --true-poses" + config_ + " -o " + out.string());
   ASSERT_EQ(mapped.exit_code, 0) << mapped.output;
-  EXPECT_NE(mapped.output.find("frame 43/43: "), npos) << mapped.output;
+  EXPECT_NE(mapped.output.find("frame 43/43: "), std::string::npos) << mapped.output;
 
   std::ifstream in(out / "report.json");
   const auto report = nlohmann::json::parse(in);
@@ -63,7 +62,7 @@ TEST_F(MapCommand, MapsADriveIntoADirectoryThatLoadsBackWithTheModelsClasses)
   EXPECT_EQ(map.size().x(), report["map"]["size"][0].get<int>());
   for (const char* file : {"classes.png", "elevation.png", "obstacles.pgm", "obstacles.yaml", "terrain.tif"})
     EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
-  EXPECT_NE(pcl_terrain::io::readMapConfig(out.string()).find("mounting:"), npos);
+  EXPECT_NE(pcl_terrain::io::readMapConfig(out.string()).find("mounting:"), std::string::npos);
 }
 
 TEST_F(MapCommand, CompareScoresTheFourMethodsOnTheSameCellsAndWritesTheMapGrowing)
@@ -146,26 +145,26 @@ TEST_F(MapCommand, BadInputsExitWithClearMessages)
   ASSERT_EQ(train.exit_code, 0) << train.output;
   const auto no_crf = runTool("map " + drive_ + " -m " + model + " --compare -o " + (dir_ / "m").string());
   EXPECT_EQ(no_crf.exit_code, 1);
-  EXPECT_NE(no_crf.output.find("map --compare: the four methods of Tab. 6.1 need the CRF; expected --spatial"), npos) << no_crf.output;
+  EXPECT_NE(no_crf.output.find("map --compare: the four methods of Tab. 6.1 need the CRF; expected --spatial"), std::string::npos) << no_crf.output;
   // Cloud files carry no pose: every frame is reported, and nothing is mapped.
   const fs::path clouds = dir_ / "clouds";
   fs::create_directories(clouds);
   fs::copy_file(drive_ + "/frames/000000.pcd", clouds / "a.pcd");
   const auto no_pose = runTool("map " + clouds.string() + " -m " + model + " -o " + (dir_ / "m").string());
   EXPECT_EQ(no_pose.exit_code, 1);
-  EXPECT_NE(no_pose.output.find("a.pcd: no odometry or true pose; expected a drive frame or a sequence with poses.txt"), npos)
+  EXPECT_NE(no_pose.output.find("a.pcd: no odometry or true pose; expected a drive frame or a sequence with poses.txt"), std::string::npos)
       << no_pose.output;
-  EXPECT_NE(no_pose.output.find("no frame could be mapped"), npos) << no_pose.output;
+  EXPECT_NE(no_pose.output.find("no frame could be mapped"), std::string::npos) << no_pose.output;
   // A region that is empty is refused before mapping; one off the map after it.
   const auto empty_region = runTool("map " + drive_ + " -m " + model + " --region 2,0,1,1 -o " + (dir_ / "m").string());
   EXPECT_EQ(empty_region.exit_code, 1);
-  EXPECT_NE(empty_region.output.find("--region 2,0,1,1: expected X0,Y0,X1,Y1 in metres of the map frame with X0 < X1 and Y0 < Y1"), npos)
+  EXPECT_NE(empty_region.output.find("--region 2,0,1,1: expected X0,Y0,X1,Y1 in metres of the map frame with X0 < X1 and Y0 < Y1"), std::string::npos)
       << empty_region.output;
-  EXPECT_EQ(empty_region.output.find("frame 1/"), npos) << empty_region.output;
+  EXPECT_EQ(empty_region.output.find("frame 1/"), std::string::npos) << empty_region.output;
   const auto off_map = runTool("map " + drive_ + " -m " + model + config_ + " --region 500,500,510,510 -o " + (dir_ / "m").string());
   EXPECT_EQ(off_map.exit_code, 1);
-  EXPECT_NE(off_map.output.find("window x in [500, 510], y in [500, 510] m is off the map, which covers x in ["), npos) << off_map.output;
-  EXPECT_NE(off_map.output.find("expected a window overlapping the map"), npos) << off_map.output;
+  EXPECT_NE(off_map.output.find("window x in [500, 510], y in [500, 510] m is off the map, which covers x in ["), std::string::npos) << off_map.output;
+  EXPECT_NE(off_map.output.find("expected a window overlapping the map"), std::string::npos) << off_map.output;
   const auto three_numbers = runTool("map " + drive_ + " -m " + model + " --region 1,2,3 -o " + (dir_ / "m").string());
   EXPECT_EQ(three_numbers.exit_code, 2) << three_numbers.output;
   const auto no_output = runTool("map " + drive_ + " -m " + drive_ + "/drive.yaml");

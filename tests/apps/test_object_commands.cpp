@@ -22,7 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using pcl_terrain::test::runTool;
-constexpr auto npos = std::string::npos;
 const std::string samples_dir = PCL_TERRAIN_SAMPLES_DIR;
 
 class ObjectCommands : public ::testing::Test {
@@ -80,10 +79,10 @@ TEST_F(ObjectCommands, ClassifyWritesTheObjectsOfEachFrameAsCsvJsonPcdAndPng)
       ++rows;
     EXPECT_EQ(rows, objects);
     std::ifstream json_file(frame["outputs"]["json"].get<std::string>());
-    const auto json = nlohmann::json::parse(json_file);
-    ASSERT_EQ(json["objects"].size(), static_cast<std::size_t>(objects));
+    const auto frame_json = nlohmann::json::parse(json_file);
+    ASSERT_EQ(frame_json["objects"].size(), static_cast<std::size_t>(objects));
     std::size_t points = 0;
-    for (const auto& object : json["objects"]) {
+    for (const auto& object : frame_json["objects"]) {
       EXPECT_EQ(object["box"]["footprint"].size(), 4u);
       double sum = 0.0;
       for (const auto& p : object["probabilities"])
@@ -131,16 +130,16 @@ TEST_F(ObjectCommands, BadModelsAndOptionsAreNamed)
   ASSERT_EQ(runTool("train " + drive + " --trees 5 -o " + terrain).exit_code, 0);
   const auto wrong_model = runTool("classify " + drive + " --objects -m " + terrain + " -o " + (dir_ / "o").string());
   EXPECT_EQ(wrong_model.exit_code, 1);
-  EXPECT_NE(wrong_model.output.find(terrain + ": feature set 'lidar'; expected an object model (train --objects)"), npos)
+  EXPECT_NE(wrong_model.output.find(terrain + ": feature set 'lidar'; expected an object model (train --objects)"), std::string::npos)
       << wrong_model.output;
   const auto wrong_map = runTool("map " + drive + " -m " + terrain + " --object-model " + terrain + " -o " +
                                  (dir_ / "m").string());
   EXPECT_EQ(wrong_map.exit_code, 1);
-  EXPECT_NE(wrong_map.output.find("expected an object model"), npos) << wrong_map.output;
+  EXPECT_NE(wrong_map.output.find("expected an object model"), std::string::npos) << wrong_map.output;
   const auto spatial = runTool("classify " + drive + " --objects --spatial -m " + terrain + " -o " + (dir_ / "o").string());
   EXPECT_EQ(spatial.exit_code, 1);
   EXPECT_NE(spatial.output.find("classify --objects: --spatial, --camera-model and --save-cloud are for terrain models"),
-            npos)
+            std::string::npos)
       << spatial.output;
 }
 

@@ -4,6 +4,7 @@
 
 // Seeded input clouds shared by the unit tests and the benchmarks.
 
+#include <pcl/PointIndices.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -12,6 +13,7 @@
 #include <cstddef>
 #include <limits>
 #include <random>
+#include <utility>
 
 namespace pcl_terrain_test {
 
@@ -25,6 +27,15 @@ makePoint(float x, float y, float z, float intensity = 0.5f)
   point.z = z;
   point.intensity = intensity;
   return point;
+}
+
+/** \brief A cluster of the given point indices. */
+inline pcl::PointIndices
+clusterOf(pcl::Indices indices)
+{
+  pcl::PointIndices cluster;
+  cluster.indices = std::move(indices);
+  return cluster;
 }
 
 /** \brief A cloud of `size` points in the cube [0, extent]³: half of them in a few Gaussian

@@ -12,7 +12,7 @@ namespace {
 using namespace pcl_terrain::crf;
 
 GridGraph
-fullGrid(int rows, int cols)
+allCellsGrid(int rows, int cols)
 {
   return GridGraph(rows, cols, std::vector<bool>(static_cast<std::size_t>(rows * cols), true));
 }
@@ -60,7 +60,7 @@ classificationRate(const std::vector<int>& labels, const std::vector<int>& truth
 
 TEST(Inference, InitializationTakesTheMostProbableLabel)
 {
-  const GridGraph graph = fullGrid(1, 3);
+  const GridGraph graph = allCellsGrid(1, 3);
   Eigen::MatrixXd p(3, 3);
   p << 0.2, 0.5, 0.3, 0.6, 0.3, 0.1, 0.1, 0.1, 0.8;
   const GridCrf crf = GridCrf::contrast(graph, p, Eigen::MatrixXd::Zero(3, 1), 1.0, 1.0);
@@ -72,7 +72,7 @@ TEST(Inference, AnnealingReachesTheExactMinimumForMostSeedsAndNeverEndsAboveItsS
   std::mt19937 rng{42};
   int exact = 0, runs = 0;
   for (int problem_index = 0; problem_index < 8; ++problem_index) {
-    const GridGraph graph = fullGrid(3, 3);
+    const GridGraph graph = allCellsGrid(3, 3);
     const RandomProblem problem = randomProblem(9, 3, rng);
     const GridCrf contrast = GridCrf::contrast(graph, problem.probabilities, problem.appearance, 0.5, 2.0);
     const GridCrf adjacency = GridCrf::adjacency(
@@ -97,7 +97,7 @@ TEST(Inference, AnnealingReachesTheExactMinimumForMostSeedsAndNeverEndsAboveItsS
 TEST(Inference, IcmDescendsFromTheInitialization)
 {
   std::mt19937 rng{7};
-  const GridGraph graph = fullGrid(4, 4);
+  const GridGraph graph = allCellsGrid(4, 4);
   const RandomProblem problem = randomProblem(16, 4, rng);
   const GridCrf crf = GridCrf::contrast(graph, problem.probabilities, problem.appearance, 0.5, 1.0);
   const InferenceResult result = icm(crf);
@@ -113,7 +113,7 @@ TEST(Inference, IcmDescendsFromTheInitialization)
 TEST(Inference, AnnealingIsDeterministicForASeedInBothVisitOrders)
 {
   std::mt19937 rng{3};
-  const GridGraph graph = fullGrid(5, 5);
+  const GridGraph graph = allCellsGrid(5, 5);
   const RandomProblem problem = randomProblem(25, 4, rng);
   const GridCrf crf = GridCrf::contrast(graph, problem.probabilities, problem.appearance, 0.5, 2.0);
   for (const bool random_order : {false, true}) {
@@ -129,7 +129,7 @@ TEST(Inference, AnnealingIsDeterministicForASeedInBothVisitOrders)
 
 TEST(Inference, RecomputedProbabilitiesFollowEq67AndSumToOne)
 {
-  const GridGraph graph = fullGrid(1, 2);
+  const GridGraph graph = allCellsGrid(1, 2);
   Eigen::MatrixXd p(2, 2);
   p << 0.7, 0.3, 0.2, 0.8;
   AdjacencyModel model;
@@ -143,7 +143,7 @@ TEST(Inference, RecomputedProbabilitiesFollowEq67AndSumToOne)
   EXPECT_NEAR(q(0, 0), a / (a + b), 1e-12);
   EXPECT_NEAR(q(0, 1), b / (a + b), 1e-12);
   std::mt19937 rng{5};
-  const GridGraph big = fullGrid(4, 5);
+  const GridGraph big = allCellsGrid(4, 5);
   const RandomProblem problem = randomProblem(20, 3, rng);
   AdjacencyModel three = AdjacencyModel::count({big}, {std::vector<int>(20, 1)}, 3);
   const Eigen::MatrixXd rows = recomputeProbabilities(big, problem.probabilities, std::vector<int>(20, 2), three);
@@ -157,7 +157,7 @@ TEST(Inference, RecomputedProbabilitiesFollowEq67AndSumToOne)
 TEST(Inference, Fig53AdjacencyEnergyRepairsWhatContrastEnergyMakesWorse)
 {
   constexpr int asphalt = 0, grass = 2, gravel = 3, classes = 4, rows = 4, cols = 6;
-  const GridGraph graph = fullGrid(rows, cols);
+  const GridGraph graph = allCellsGrid(rows, cols);
   std::vector<int> truth(rows * cols);
   Eigen::MatrixXd p(rows * cols, classes), appearance(rows * cols, 3);
   for (int i = 0; i < rows * cols; ++i) {
@@ -195,7 +195,7 @@ TEST(Inference, Fig53AdjacencyEnergyRepairsWhatContrastEnergyMakesWorse)
 
 TEST(Inference, RejectsBadAnnealingParameters)
 {
-  const GridGraph graph = fullGrid(1, 2);
+  const GridGraph graph = allCellsGrid(1, 2);
   const GridCrf crf = GridCrf::contrast(graph, Eigen::MatrixXd::Constant(2, 2, 0.5), Eigen::MatrixXd::Zero(2, 1), 1, 1);
   const auto message = [&](AnnealingParameters parameters) {
     try {
@@ -215,7 +215,7 @@ TEST(Inference, RejectsBadAnnealingParameters)
   p = {};
   p.initial_temperature = -2.0;
   EXPECT_NE(message(p).find("initial_temperature = -2"), std::string::npos) << message(p);
-  EXPECT_THROW(exactMinimum(GridCrf::contrast(fullGrid(5, 5), Eigen::MatrixXd::Constant(25, 4, 0.25),
+  EXPECT_THROW(exactMinimum(GridCrf::contrast(allCellsGrid(5, 5), Eigen::MatrixXd::Constant(25, 4, 0.25),
                                               Eigen::MatrixXd::Zero(25, 1), 1, 1)),
                pcl_terrain::InvalidParameter);
 }

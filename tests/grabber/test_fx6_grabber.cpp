@@ -5,6 +5,7 @@
 #include <pcl_terrain/grabber/recording.h>
 #include <pcl_terrain/grabber/simulated_transport.h>
 
+#include <fresh_directory.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,6 +19,7 @@ using namespace pcl_terrain::fx6;
 namespace fs = std::filesystem;
 using Cloud = pcl::PointCloud<pcl::PointXYZI>;
 using std::chrono::milliseconds;
+using pcl_terrain_test::freshDirectory;
 
 namespace {
 
@@ -76,16 +78,6 @@ fastSim()
   p.realtime = false;
   p.start_stamp_us = 1700000000000000ull;
   return p;
-}
-
-fs::path
-freshDirectory(const std::string& name)
-{
-  const fs::path dir = fs::temp_directory_path() /
-                       ("pcl_terrain_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
 }
 
 bool

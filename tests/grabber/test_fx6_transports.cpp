@@ -9,6 +9,7 @@
 #include <pcl_terrain/grabber/usb_transport.h>
 
 #include <error_message.h>
+#include <fresh_directory.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -23,19 +24,10 @@ using namespace pcl_terrain;
 using namespace pcl_terrain::fx6;
 namespace fs = std::filesystem;
 using pcl_terrain_test::errorMessage;
+using pcl_terrain_test::freshDirectory;
 using std::chrono::milliseconds;
 
 namespace {
-
-fs::path
-freshDirectory(const std::string& name)
-{
-  const fs::path dir = fs::temp_directory_path() / ("pcl_terrain_test_" + name + "_" +
-                                                     std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 // What readEvents() saw of one event: views into the decoder do not outlive the next feed().
 struct Seen {

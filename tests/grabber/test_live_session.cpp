@@ -43,7 +43,7 @@ campusPipeline()
 }
 
 void
-waitFor(const std::function<bool()>& done)
+waitUntil(const std::function<bool()>& done)
 {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
   while (!done() && std::chrono::steady_clock::now() < deadline)
@@ -66,7 +66,7 @@ TEST(LiveSession, AccountsForEveryFrameWhenThePipelineFallsBehind)
     ++views;
   });
   session.start();
-  waitFor([&] { return session.status().received >= 200; });
+  waitUntil([&] { return session.status().received >= 200; });
   session.stop();
   const LiveReport report = session.report();
   const LiveStatus& s = report.status;
@@ -99,7 +99,7 @@ TEST(LiveSession, ADeviceLostMidStreamEndsTheStreamAndKeepsTheMapSoFar)
   parameters.queue_capacity = 64; // nothing dropped: every frame before the loss reaches the map
   LiveSession session(*grabber, pipeline, parameters);
   session.start();
-  waitFor([&] { return !session.streaming(); });
+  waitUntil([&] { return !session.streaming(); });
   EXPECT_FALSE(session.streaming());
   session.stop();
   const LiveReport report = session.report();
@@ -127,7 +127,7 @@ TEST(LiveSession, AFrameThePipelineRejectsIsCountedAndTheMapSurvivesIt)
   };
   LiveSession session(*grabber, pipeline, parameters);
   session.start();
-  waitFor([&] { return !session.streaming(); });
+  waitUntil([&] { return !session.streaming(); });
   session.stop();
   const LiveReport report = session.report();
   EXPECT_EQ(report.status.received, 20u);

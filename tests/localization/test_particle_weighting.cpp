@@ -22,7 +22,7 @@ using pcl_terrain::Pose2d;
 using pcl_terrain::TerrainMap;
 using pcl_terrain_test::errorMessage;
 
-const float nan = std::numeric_limits<float>::quiet_NaN();
+const float float_nan = std::numeric_limits<float>::quiet_NaN();
 
 /** 3 × 3 cells of 1 m from (0, 0), classes (asphalt, grass). p(asphalt) by row iy:
  *   iy = 2: 0.6 0.3 0.5       heights: 0.2 0.1 0
@@ -38,8 +38,8 @@ handMap(bool with_objects = false)
   if (with_objects)
     parameters.object_class_names = {"bench", "car"};
   TerrainMap map(parameters, TerrainMap::Position(0.0, 0.0), TerrainMap::Size(3, 3));
-  const float asphalt[9] = {0.9f, 0.8f, 0.1f, 0.7f, nan, 0.2f, 0.6f, 0.3f, 0.5f};
-  const float heights[9] = {0.0f, 0.0f, 0.0f, 0.0f, nan, 0.5f, 0.2f, 0.1f, 0.0f};
+  const float asphalt[9] = {0.9f, 0.8f, 0.1f, 0.7f, float_nan, 0.2f, 0.6f, 0.3f, 0.5f};
+  const float heights[9] = {0.0f, 0.0f, 0.0f, 0.0f, float_nan, 0.5f, 0.2f, 0.1f, 0.0f};
   for (int cell = 0; cell < 9; ++cell) {
     map.classProbabilities()(0, cell) = asphalt[cell];
     map.classProbabilities()(1, cell) = 1.0f - asphalt[cell];
@@ -160,7 +160,7 @@ TEST(ParticleWeighting, BadObservationsAreRefused)
   EXPECT_EQ(errorMessage<InvalidInput>([&] { weighting.setObservation(observation); }),
             "[pcl_terrain::ParticleWeighting::setObservation] 2 terrain labels for 3 cells; expected one per cell");
   observation = handObservation();
-  observation.occupied_cells(0, 1) = nan;
+  observation.occupied_cells(0, 1) = float_nan;
   EXPECT_EQ(errorMessage<InvalidInput>([&] { weighting.setObservation(observation); }),
             "[pcl_terrain::ParticleWeighting::setObservation] occupied cell centres are not finite");
 }

@@ -14,7 +14,7 @@ using pcl_terrain::TerrainSegments;
  *   iy = 1: 1 0 1 −
  *   iy = 0: 0 0 1 0 */
 TerrainMap
-handMap()
+segmentsMap()
 {
   pcl_terrain::TerrainMapParameters parameters;
   parameters.resolution = 1.0;
@@ -39,7 +39,7 @@ at(const TerrainSegments& segments, int ix, int iy)
 
 TEST(TerrainSegments, FourConnectedRegionsOfOneClass)
 {
-  const TerrainSegments segments(handMap());
+  const TerrainSegments segments(segmentsMap());
   // Numbered by first cell: 0 = the asphalt on the left, 1 = the grass column and its top-right
   // cell, 2 = the lone asphalt cell at (3, 0), 3 = the lone grass cell at (0, 1).
   ASSERT_EQ(segments.segmentCount(), 4);
@@ -57,7 +57,7 @@ TEST(TerrainSegments, FourConnectedRegionsOfOneClass)
 
 TEST(TerrainSegments, NoDataAndOffTheMapBelongToNoSegment)
 {
-  const TerrainSegments segments(handMap());
+  const TerrainSegments segments(segmentsMap());
   EXPECT_EQ(at(segments, 3, 1), -1);
   EXPECT_EQ(segments.segmentAt(TerrainMap::Position(-0.1, 0.5)), -1);
   EXPECT_EQ(segments.segmentAt(TerrainMap::Position(4.0, 0.5)), -1);
@@ -66,7 +66,7 @@ TEST(TerrainSegments, NoDataAndOffTheMapBelongToNoSegment)
 
 TEST(TerrainSegments, IsNearWithinTheToleranceOfASegmentsCells)
 {
-  const TerrainSegments segments(handMap());
+  const TerrainSegments segments(segmentsMap());
   const int right_column = at(segments, 2, 1); // the grass column ix = 2 (with (3, 2))
   const TerrainMap::Position inside(2.5, 1.5), left_of_it(1.7, 1.5), far_left(0.5, 0.5);
   EXPECT_TRUE(segments.isNear(inside, right_column, 0.0));

@@ -18,6 +18,7 @@ namespace {
 using Cloud = pcl::PointCloud<pcl::PointXYZI>;
 using pcl_terrain::ObjectFeatureExtractor;
 using pcl_terrain::ObjectFeatures;
+using pcl_terrain_test::clusterOf;
 using pcl_terrain_test::errorMessage;
 using pcl_terrain_test::makePoint;
 
@@ -46,14 +47,6 @@ featuresOf(const Cloud::Ptr& cloud, const std::vector<pcl::PointIndices>& cluste
   ObjectFeatures objects;
   extractor.compute(clusters, objects);
   return objects;
-}
-
-pcl::PointIndices
-clusterOf(pcl::Indices indices)
-{
-  pcl::PointIndices cluster;
-  cluster.indices = std::move(indices);
-  return cluster;
 }
 
 TEST(ObjectFeatureExtractor, FivePointClusterByHand)

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <error_message.h>
+#include <test_clouds.h>
 
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/common/terrain_classes.h>
@@ -17,15 +18,8 @@ using pcl_terrain::ClusteringScores;
 using pcl_terrain::ObjectFeatures;
 using pcl_terrain::ObjectSampleCollector;
 using pcl_terrain::ObjectTruth;
+using pcl_terrain_test::clusterOf;
 using pcl_terrain_test::errorMessage;
-
-pcl::PointIndices
-clusterOf(pcl::Indices indices)
-{
-  pcl::PointIndices cluster;
-  cluster.indices = std::move(indices);
-  return cluster;
-}
 
 // 14 points: object 1 (a car) at 0–4, object 2 (a stone) at 5–7, object 3 (a bench) at 8–9,
 // ground returns above the threshold at 10–13.

@@ -30,7 +30,7 @@ using pcl_terrain::GroundPlane;
 using pcl_terrain::GroundPlaneEstimate;
 using pcl_terrain::SensorMounting;
 
-constexpr float deg = 3.14159265358979f / 180.0f;
+constexpr float degree = 3.14159265358979f / 180.0f;
 
 // Builds a sensor-frame cloud from surfaces described in the ground frame of a known mounting.
 class Scene {
@@ -107,7 +107,7 @@ private:
 float
 angleBetweenDeg(const Eigen::Vector3f& a, const Eigen::Vector3f& b)
 {
-  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0f, 1.0f)) / deg;
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0f, 1.0f)) / degree;
 }
 
 GroundPlaneEstimate
@@ -143,13 +143,13 @@ sampleVariance(const std::vector<float>& values)
 
 TEST(GroundPlaneTracker, RecoversTiltedPlaneWithinOneCentimetreAndHalfADegree)
 {
-  const SensorMounting true_mounting{0.62f, 18.0f * deg, -4.0f * deg};
+  const SensorMounting true_mounting{0.62f, 18.0f * degree, -4.0f * degree};
   const float sigma = 0.01f;
   Scene scene(true_mounting, 42);
   const std::vector<float> noise = scene.addGround(1500, 0.3f, 2.5f, -1.2f, 1.2f, sigma);
   for (const bool with_mounting : {true, false}) {
     SCOPED_TRACE(with_mounting ? "initialized from a mounting 1 cm / 1° off" : "no mounting");
-    Tracker tracker(with_mounting ? withMounting({0.61f, 19.0f * deg, -3.0f * deg}) : Tracker::Parameters());
+    Tracker tracker(with_mounting ? withMounting({0.61f, 19.0f * degree, -3.0f * degree}) : Tracker::Parameters());
     const GroundPlaneEstimate estimate = segment(tracker, scene.cloud());
     ASSERT_TRUE(estimate.fitted);
     EXPECT_TRUE(estimate.reference_updated);
@@ -166,10 +166,10 @@ TEST(GroundPlaneTracker, RecoversTiltedPlaneWithinOneCentimetreAndHalfADegree)
 
 TEST(GroundPlaneTracker, EstimateIsConsistentWithBruteForce)
 {
-  Scene scene({0.5f, 25.0f * deg, 0.0f}, 7);
+  Scene scene({0.5f, 25.0f * degree, 0.0f}, 7);
   scene.addGround(800, 0.3f, 3.0f, -1.5f, 1.5f, 0.02f);
   scene.addBlob(300, {1.0f, -0.5f, 0.05f}, {1.5f, 0.5f, 0.8f}); // a bush, partly near the ground
-  const Tracker::Parameters parameters = withMounting({0.5f, 25.0f * deg, 0.0f});
+  const Tracker::Parameters parameters = withMounting({0.5f, 25.0f * degree, 0.0f});
   Tracker tracker(parameters);
   const GroundPlane reference = *tracker.referencePlane();
   const GroundPlaneEstimate estimate = segment(tracker, scene.cloud());
@@ -233,7 +233,7 @@ TEST(GroundPlaneTracker, FitIsExactlyPclSacSegmentationMsac)
   std::uniform_real_distribution<float> noise(0.0f, 0.08f), height(0.2f, 2.0f), pitch(-30.0f, 40.0f);
   int compared = 0, without_plane = 0;
   for (int trial = 0; trial < 60; ++trial) {
-    const SensorMounting mounting{height(rng), pitch(rng) * deg, 0.3f * pitch(rng) * deg};
+    const SensorMounting mounting{height(rng), pitch(rng) * degree, 0.3f * pitch(rng) * degree};
     Scene scene(mounting, 1000 + trial);
     scene.addGround(trial < 5 ? trial : ground_count(rng), 0.3f, 3.0f, -1.5f, 1.5f, noise(rng));
     scene.addBlob(clutter_count(rng), {0.5f, -1.5f, 0.0f}, {3.0f, 1.5f, 1.5f});
@@ -303,7 +303,7 @@ TEST(GroundPlaneTracker, FitIsExactlyPclSacSegmentationMsac)
 
 TEST(GroundPlaneTracker, KeepsTheGroundWhereASingleFitPicksALargerWall)
 {
-  const SensorMounting mounting{0.5f, 25.0f * deg, 0.0f};
+  const SensorMounting mounting{0.5f, 25.0f * degree, 0.0f};
   Scene scene(mounting, 42);
   scene.addGround(500, 0.3f, 1.9f, -1.5f, 1.5f, 0.01f);
   scene.addWall(1200, 2.0f, -1.5f, 1.5f, 0.0f, 2.0f); // more points than the ground
@@ -387,13 +387,13 @@ expectSamePlane(const GroundPlane& actual, const GroundPlane& expected, float to
 
 TEST(GroundPlaneTracker, ReferenceIsTheMeanOfTheAcceptedFits)
 {
-  Tracker tracker(withMounting({0.5f, 25.0f * deg, 0.0f}));
+  Tracker tracker(withMounting({0.5f, 25.0f * degree, 0.0f}));
   std::vector<Eigen::Vector4f> accepted;
   for (int frame = 0; frame < 8; ++frame) {
     // The robot shakes: each frame has its own true plane.
     const SensorMounting shaken{0.5f + 0.01f * static_cast<float>(frame % 3),
-                                (25.0f + 0.4f * static_cast<float>(frame % 4)) * deg,
-                                (0.3f * static_cast<float>(frame % 2)) * deg};
+                                (25.0f + 0.4f * static_cast<float>(frame % 4)) * degree,
+                                (0.3f * static_cast<float>(frame % 2)) * degree};
     Scene scene(shaken, 100 + frame);
     scene.addGround(400, 0.3f, 2.5f, -1.2f, 1.2f, 0.01f);
     if (frame == 4) // an obstacle-dominated frame: fitted, but not accepted
@@ -416,12 +416,12 @@ TEST(GroundPlaneTracker, ReferenceIsTheMeanOfTheAcceptedFits)
 
 TEST(GroundPlaneTracker, MaxAverageCountTurnsTheMeanIntoAMovingAverage)
 {
-  Tracker::Parameters parameters = withMounting({0.5f, 25.0f * deg, 0.0f});
+  Tracker::Parameters parameters = withMounting({0.5f, 25.0f * degree, 0.0f});
   parameters.max_average_count = 2;
   Tracker tracker(parameters);
   Eigen::Vector4f expected = Eigen::Vector4f::Zero();
   for (int frame = 0; frame < 5; ++frame) {
-    Scene scene({0.5f + 0.02f * static_cast<float>(frame), 25.0f * deg, 0.0f}, 200 + frame);
+    Scene scene({0.5f + 0.02f * static_cast<float>(frame), 25.0f * degree, 0.0f}, 200 + frame);
     scene.addGround(400, 0.3f, 2.5f, -1.2f, 1.2f, 0.005f);
     const GroundPlaneEstimate estimate = segment(tracker, scene.cloud());
     ASSERT_TRUE(estimate.reference_updated);
@@ -435,7 +435,7 @@ TEST(GroundPlaneTracker, MaxAverageCountTurnsTheMeanIntoAMovingAverage)
 
 TEST(GroundPlaneTracker, MinCandidateFractionRejectsObstacleDominatedFrame)
 {
-  const SensorMounting mounting{0.5f, 25.0f * deg, 0.0f};
+  const SensorMounting mounting{0.5f, 25.0f * degree, 0.0f};
   Tracker tracker(withMounting(mounting));
   Scene ground(mounting, 1);
   ground.addGround(600, 0.3f, 2.5f, -1.2f, 1.2f, 0.01f);
@@ -443,7 +443,7 @@ TEST(GroundPlaneTracker, MinCandidateFractionRejectsObstacleDominatedFrame)
   const GroundPlane before = *tracker.referencePlane();
 
   // A large obstacle right in front: 100 ground points, 1000 well above the ground.
-  Scene blocked({0.53f, 27.0f * deg, 1.0f * deg}, 2);
+  Scene blocked({0.53f, 27.0f * degree, 1.0f * degree}, 2);
   blocked.addGround(100, 0.3f, 1.0f, -0.5f, 0.5f, 0.01f);
   blocked.addBlob(1000, {1.0f, -1.0f, 0.3f}, {1.6f, 1.0f, 1.5f});
   const GroundPlaneEstimate estimate = segment(tracker, blocked.cloud());
@@ -464,7 +464,7 @@ TEST(GroundPlaneTracker, MinCandidateFractionRejectsObstacleDominatedFrame)
 
 TEST(GroundPlaneTracker, CandidateFractionEqualToThresholdIsAccepted)
 {
-  const SensorMounting mounting{0.5f, 25.0f * deg, 0.0f};
+  const SensorMounting mounting{0.5f, 25.0f * degree, 0.0f};
   Scene scene(mounting, 3);
   scene.addGround(50, 0.3f, 2.0f, -1.0f, 1.0f, 0.0f);
   scene.addBlob(200, {1.0f, -1.0f, 0.5f}, {2.0f, 1.0f, 1.5f});
@@ -487,8 +487,8 @@ TEST(GroundPlaneTracker, EmptyOrAllInvalidCloudGivesNoFitAndNoThrow)
     p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
   invalid->is_dense = false;
 
-  const SensorMounting mounting{0.5f, 25.0f * deg, 0.0f};
-  const GroundPlane mounted = GroundPlane::fromMounting(0.5f, 25.0f * deg, 0.0f);
+  const SensorMounting mounting{0.5f, 25.0f * degree, 0.0f};
+  const GroundPlane mounted = GroundPlane::fromMounting(0.5f, 25.0f * degree, 0.0f);
   for (const auto& cloud : {empty, invalid})
     for (const bool with_mounting : {true, false}) {
       SCOPED_TRACE(std::to_string(cloud->size()) + " points" + (with_mounting ? ", mounting" : ""));
@@ -598,10 +598,10 @@ TEST(GroundPlaneTracker, InvalidParametersAreRejectedNamingTheField)
 
 TEST(GroundPlaneTracker, ResetReturnsToTheMounting)
 {
-  const SensorMounting mounting{0.5f, 25.0f * deg, 0.0f};
+  const SensorMounting mounting{0.5f, 25.0f * degree, 0.0f};
   Tracker tracker(withMounting(mounting));
   const GroundPlane initial = *tracker.referencePlane();
-  Scene scene({0.55f, 22.0f * deg, 2.0f * deg}, 5);
+  Scene scene({0.55f, 22.0f * degree, 2.0f * degree}, 5);
   scene.addGround(400, 0.3f, 2.5f, -1.2f, 1.2f, 0.005f);
   segment(tracker, scene.cloud());
   EXPECT_GT(std::abs(tracker.referencePlane()->distance - initial.distance), 0.03f);
@@ -617,7 +617,7 @@ TEST(GroundPlaneTracker, ResetReturnsToTheMounting)
 
 TEST(GroundPlaneTracker, HonoursIndices)
 {
-  const SensorMounting mounting{0.5f, 25.0f * deg, 0.0f};
+  const SensorMounting mounting{0.5f, 25.0f * degree, 0.0f};
   Scene scene(mounting, 42);
   scene.addGround(500, 0.3f, 1.9f, -1.5f, 1.5f, 0.01f);
   scene.addWall(1200, 2.0f, -1.5f, 1.5f, 0.0f, 2.0f);
@@ -637,7 +637,7 @@ TEST(GroundPlaneTracker, HonoursIndices)
 
 TEST(GroundPlaneTracker, PointXYZInstantiationFindsThePlane)
 {
-  const SensorMounting mounting{0.4f, 10.0f * deg, 0.0f};
+  const SensorMounting mounting{0.4f, 10.0f * degree, 0.0f};
   Scene scene(mounting, 9);
   scene.addGround(300, 0.3f, 2.0f, -1.0f, 1.0f, 0.005f);
   auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();

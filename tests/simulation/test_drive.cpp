@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <error_message.h>
+#include <sample_worlds.h>
 
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/io/drive.h>
@@ -32,7 +33,7 @@ using namespace pcl_terrain;
 using namespace pcl_terrain::simulation;
 using pcl_terrain_test::errorMessage;
 
-const std::string worlds_dir = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/";
+using pcl_terrain_test::worlds_dir;
 
 fs::path
 freshDirectory(const std::string& name)

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <error_message.h>
+#include <sample_worlds.h>
 
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/io/world_reader.h>
@@ -20,7 +21,7 @@ using namespace pcl_terrain;
 using namespace pcl_terrain::simulation;
 using pcl_terrain_test::errorMessage;
 
-const std::string worlds_dir = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/";
+using pcl_terrain_test::worlds_dir;
 
 /** Writes `text` to a temporary world file and returns its path. */
 std::string
