@@ -29,6 +29,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 include(PclTerrainWarnings)
 include(PclTerrainPrecompiledHeaders)
+include(PclTerrainUnityBuild)
 include(PclTerrainSanitizers)
 
 set(PCL_TERRAIN_PCL_COMPONENTS common io filters search kdtree sample_consensus segmentation)
