@@ -6,12 +6,16 @@
 # test fuzz_corpus.<name> runs over corpus/<name>/ (the seeds and every input that once failed);
 # and, with PCL_TERRAIN_FUZZ (clang), the libFuzzer program fuzz_<name>.
 
+# The replay main, compiled once for all the replay programs.
+add_library(pcl_terrain_fuzz_replay_main OBJECT replay_main.cpp)
+pcl_terrain_set_warnings(pcl_terrain_fuzz_replay_main)
+
 # pcl_terrain_add_fuzz_target(<name> [LIBS <targets…>]): the entry point is fuzz_<name>.cpp.
 function(pcl_terrain_add_fuzz_target name)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   set(entry ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp)
-  add_executable(replay_${name} ${entry} replay_main.cpp)
-  target_link_libraries(replay_${name} PRIVATE pcl_terrain ${ARG_LIBS})
+  add_executable(replay_${name} ${entry})
+  target_link_libraries(replay_${name} PRIVATE pcl_terrain_fuzz_replay_main pcl_terrain ${ARG_LIBS})
   pcl_terrain_set_warnings(replay_${name})
   pcl_terrain_precompile_headers(replay_${name} EXECUTABLE)
   add_test(NAME fuzz_corpus.${name} COMMAND replay_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
