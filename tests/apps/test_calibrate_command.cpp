@@ -59,21 +59,29 @@ readJson(const fs::path& path)
   return json::parse(readText(path));
 }
 
-/** Six drives of the calibration world, one per head tilt, written once for all tests. */
-const std::vector<std::string>&
+/** Drive `i` of the calibration world's six, one per head tilt, written on first use: each test
+ * process (ctest runs every test alone) simulates only the drives its test reads. */
+const std::string&
+tiltedDrive(std::size_t i)
+{
+  static const auto tilts = pcl_terrain::test::calibrationTilts();
+  static std::vector<std::string> written(tilts.size());
+  if (written.at(i).empty()) {
+    const fs::path directory = scratch_root / ("tilted_" + std::to_string(i));
+    fs::remove_all(directory);
+    pcl_terrain::test::writeTiltedDrive(directory.string(), tilts[i], 0, 16);
+    written[i] = directory.string();
+  }
+  return written[i];
+}
+
+/** All six drives of the calibration world. */
+std::vector<std::string>
 tiltedDrives()
 {
-  static const std::vector<std::string> drives = [] {
-    std::vector<std::string> directories;
-    const auto tilts = pcl_terrain::test::calibrationTilts();
-    for (std::size_t i = 0; i < tilts.size(); ++i) {
-      const fs::path directory = scratch_root / ("tilted_" + std::to_string(i));
-      fs::remove_all(directory);
-      pcl_terrain::test::writeTiltedDrive(directory.string(), tilts[i], 0, 16);
-      directories.push_back(directory.string());
-    }
-    return directories;
-  }();
+  std::vector<std::string> drives;
+  for (std::size_t i = 0; i < pcl_terrain::test::calibrationTilts().size(); ++i)
+    drives.push_back(tiltedDrive(i));
   return drives;
 }
 
@@ -140,7 +148,7 @@ TEST_F(CalibrateCommand, IntrinsicsThenExtrinsicRecoverTheSimulatorsCalibrationA
 
   // calibration.yaml replaces the camera: block (the last key) of a drive.yaml.
   const fs::path copy = scratch_ / "drive_copy";
-  fs::copy(tiltedDrives().front(), copy, fs::copy_options::recursive);
+  fs::copy(tiltedDrive(0), copy, fs::copy_options::recursive);
   const std::string drive_yaml = readText(copy / "drive.yaml");
   std::ofstream(copy / "drive.yaml") << drive_yaml.substr(0, drive_yaml.find("\ncamera:") + 1)
                                      << readText(out / "calibration.yaml");
@@ -168,13 +176,13 @@ TEST_F(CalibrateCommand, NoBoardInTheImagesIsAnErrorNamingThem)
 TEST_F(CalibrateCommand, AnImageOfAnotherSizeThanTheCalibrationIsReportedAndSkipped)
 {
   const fs::path drive = scratch_ / "drive";
-  fs::copy(tiltedDrives()[1], drive, fs::copy_options::recursive);
+  fs::copy(tiltedDrive(1), drive, fs::copy_options::recursive);
   const fs::path image = drive / "frames" / "000000.png";
   cv::Mat small;
   cv::resize(cv::imread(image.string()), small, cv::Size(320, 240));
   cv::imwrite(image.string(), small);
   const fs::path out = scratch_ / "out";
-  const auto result = runTool("calibrate " + drive.string() + " " + joined({tiltedDrives()[2], tiltedDrives()[3]}) +
+  const auto result = runTool("calibrate " + drive.string() + " " + joined({tiltedDrive(2), tiltedDrive(3)}) +
                               " -o " + out.string());
   EXPECT_EQ(result.exit_code, 1) << result.output;
   EXPECT_NE(result.output.find(image.string() + ": 320 x 240 pixels; expected 640 x 480"), std::string::npos)
@@ -187,7 +195,7 @@ TEST_F(CalibrateCommand, AnImageOfAnotherSizeThanTheCalibrationIsReportedAndSkip
 
 TEST_F(CalibrateCommand, TooFewPairsAndUnreadableFilesAreErrors)
 {
-  const fs::path frames = fs::path(tiltedDrives().front()) / "frames";
+  const fs::path frames = fs::path(tiltedDrive(0)) / "frames";
   // One pair with a box around one board: one observation.
   const auto scan = pcl_terrain::io::readCloud((frames / "000000.pcd").string());
   const auto boards = pcl_terrain::findLidarBoards(*scan.cloud);
@@ -220,11 +228,12 @@ TEST_F(CalibrateCommand, TooFewPairsAndUnreadableFilesAreErrors)
 
 TEST_F(CalibrateCommand, UsageErrorsExitWith2AndHelpShowsExamples)
 {
+  // The pattern and the box are checked before any input is read: an existing folder will do.
   EXPECT_EQ(runTool("calibrate -o " + scratch_.string()).exit_code, 2);
-  const auto pattern = runTool("calibrate " + tiltedDrives().front() + " --pattern 7by5");
+  const auto pattern = runTool("calibrate " + scratch_.string() + " --pattern 7by5");
   EXPECT_EQ(pattern.exit_code, 2);
   EXPECT_NE(pattern.output.find("expected COLUMNSxROWS"), std::string::npos) << pattern.output;
-  EXPECT_EQ(runTool("calibrate " + tiltedDrives().front() + " --box 1,0,0,1,0,1").exit_code, 2);
+  EXPECT_EQ(runTool("calibrate " + scratch_.string() + " --box 1,0,0,1,0,1").exit_code, 2);
   EXPECT_EQ(runTool("calibrate --pair " + (scratch_ / "missing.png").string() + " x.pcd").exit_code, 2);
   const auto help = runTool("calibrate --help");
   EXPECT_EQ(help.exit_code, 0);
