@@ -24,6 +24,17 @@ if(NOT CMAKE_CXX_COMPILER_LAUNCHER)
   endif()
 endif()
 
+# gold (binutils, so always there with g++) links a test program in 40 % of ld.bfd's CPU time, and
+# a full build links some sixty programs (docs/performance.md, "Build and test time").
+option(PCL_TERRAIN_LINK_WITH_GOLD "Link with gold instead of the default ld.bfd" ON)
+if(PCL_TERRAIN_LINK_WITH_GOLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX -fuse-ld=gold PCL_TERRAIN_HAVE_GOLD)
+  if(PCL_TERRAIN_HAVE_GOLD)
+    add_link_options(-fuse-ld=gold)
+  endif()
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
