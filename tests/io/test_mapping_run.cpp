@@ -61,7 +61,7 @@ protected:
     std::ofstream times(sequence / "times.txt");
     for (std::size_t f = 0; f < scans; ++f) {
       const auto& frame = drive.frames[f];
-      char name[16];
+      char name[21]; // room for any size_t, which gcc -O1 cannot bound by `scans`
       std::snprintf(name, sizeof(name), "%06zu", f);
       std::ofstream bin(sequence / "velodyne" / (std::string(name) + ".bin"), std::ios::binary);
       std::ofstream label_file;
