@@ -3,6 +3,7 @@
 // `pcl_terrain simulate` as a user runs it: repeatable drives, and bad worlds refused before writing.
 #include "file_text.h"
 #include "run_tool.h"
+#include "sample_worlds.h"
 #include "scratch_directory.h"
 
 #include <pcl_terrain/io/drive.h>
@@ -19,7 +20,7 @@ namespace fs = std::filesystem;
 using pcl_terrain::test::runTool;
 using SimulateCommand = pcl_terrain_test::ScratchDirectoryTest;
 
-const std::string worlds_dir = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/";
+using pcl_terrain_test::worlds_dir;
 
 /** Every regular file under `dir` by relative path, with its bytes. */
 std::map<std::string, std::string>

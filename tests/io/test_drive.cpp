@@ -4,6 +4,7 @@
 // and damaged drives are refused naming the file, the line and the value.
 #include <error_message.h>
 #include <file_text.h>
+#include <sample_worlds.h>
 #include <scratch_directory.h>
 #include <two_pattern_lidar.h>
 
@@ -33,7 +34,7 @@ using pcl_terrain_test::errorMessage;
 using pcl_terrain_test::fileText;
 using pcl_terrain_test::twoPatternLidar;
 
-const std::string worlds_dir = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/";
+using pcl_terrain_test::worlds_dir;
 
 /** A short drive simulated in memory and written with DriveWriter into `scratch`. */
 struct WrittenDrive {

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The drive simulator and the elevation raster of a world, computed by hand.
 #include <error_message.h>
+#include <sample_worlds.h>
 #include <two_pattern_lidar.h>
 
 #include <pcl_terrain/common/error.h>
@@ -22,7 +23,7 @@ using namespace pcl_terrain::simulation;
 using pcl_terrain_test::errorMessage;
 using pcl_terrain_test::twoPatternLidar;
 
-const std::string worlds_dir = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/";
+using pcl_terrain_test::worlds_dir;
 
 TEST(RasterizeElevation, ObstacleTopsAboveTheLocalGroundByHand)
 {

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <error_message.h>
+#include <sample_worlds.h>
 #include <scratch_directory.h>
 
 #include <pcl_terrain/common/error.h>
@@ -21,7 +22,7 @@ using namespace pcl_terrain;
 using namespace pcl_terrain::simulation;
 using pcl_terrain_test::errorMessage;
 
-const std::string worlds_dir = std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/";
+using pcl_terrain_test::worlds_dir;
 
 /** Writes `text` to the world file `name`.yaml in `scratch` and returns its path. */
 std::string
