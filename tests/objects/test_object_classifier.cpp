@@ -191,6 +191,7 @@ TEST(WriteObjectCloud, EveryPointCarriesItsClusterOrMinusOne)
   EXPECT_EQ(expected[0], -1);   // ground
   EXPECT_EQ(expected[110], 1);  // the post's first point
   EXPECT_EQ(expected.back(), 0); // the wall's last
+  fs::remove(path); // a refused write must not create the file
   std::vector<pcl::PointIndices> bad(1);
   bad[0].indices = {5, 1000};
   EXPECT_EQ(errorMessage<pcl_terrain::InvalidParameter>(

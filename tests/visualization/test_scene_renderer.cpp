@@ -290,18 +290,21 @@ TEST(SceneRendererWholeMap, TopViewCentresTheMapNorthUp)
 {
   ::unsetenv("DISPLAY");
   const pcl_terrain::TerrainMap map = knownTerrainMap();
+  // A portrait view: the map's width sets the scale, the title and legend band above it stays clear.
   SceneRendererParameters parameters;
   parameters.width = 400;
-  parameters.height = 300;
-  SceneRenderer renderer(pcl_terrain::wholeMapFraming(map, parameters));
+  parameters.height = 600;
+  const SceneRendererParameters framed = pcl_terrain::wholeMapFraming(map, parameters);
+  EXPECT_DOUBLE_EQ(framed.top_down_half_height_m, 0.55 * 4.0 / (400.0 / 600.0));
+  SceneRenderer renderer(framed);
   const Scene scene = pcl_terrain::scene::wholeMap(map, 0.15f, "campus");
   const cv::Mat image = renderer.render(scene, Viewpoint::top_down);
   // Orthographic, north up, centred on the robot at (2, 0): u = W/2 + (x − 2) k, v = H/2 − y k.
-  const double k = 300 / (2.0 * 0.55 * 4.0);
-  for (const auto& [ix, iy] : {std::pair{1, 1}, std::pair{2, 1}, std::pair{1, 2}, std::pair{2, 2}}) {
+  const double k = 600 / (2.0 * framed.top_down_half_height_m);
+  for (const auto& [ix, iy] : {std::pair{0, 0}, std::pair{3, 1}, std::pair{1, 2}, std::pair{2, 2}}) {
     const int c = ix == 1 && iy == 2 ? 5 : (ix + 2 * iy) % 5;
     const double x = ix + 0.5, y = -2.0 + iy + 0.5;
-    const int u = static_cast<int>(200 + (x - 2.0) * k), v = static_cast<int>(150 - y * k);
+    const int u = static_cast<int>(200 + (x - 2.0) * k), v = static_cast<int>(300 - y * k);
     EXPECT_TRUE(near(pixel(image, u, v), pcl_terrain::classColour(scene.class_names[c], c)))
         << "cell (" << ix << ", " << iy << ") at (" << u << ", " << v << ")";
   }
