@@ -36,6 +36,28 @@ lidarFeatureColumn(std::string_view name)
   return -1;
 }
 
+/** \brief Incidence cosines below this count as this in normalizedIntensity(): a return at
+ * grazing incidence (cos θ → 0) would otherwise be multiplied without bound. */
+inline constexpr float min_normalized_incidence_cosine = 0.1f;
+
+/** \brief An intensity with the falloff of the LiDAR equation for an extended Lambertian surface,
+ * I ∝ ρ cos θ / r², divided out: I · r² / max(cos θ, min_normalized_incidence_cosine).
+ * \details Beyond the dissertation, which takes the raw intensity and lets the forest combine it
+ * with d and α (Eq. 4.4): the FX6's and the HDL-64's returns fall with both range and incidence, so
+ * the same asphalt looks darker far away. The result is in intensity units · m² (reference range
+ * 1 m); only ratios between cells matter to the forest.
+ * \param[in] intensity the return's intensity
+ * \param[in] range_m distance from the sensor origin, metres
+ * \param[in] cos_incidence cosine of the angle between the beam and the ground normal, in [0, 1]
+ * \ingroup features
+ */
+constexpr float
+normalizedIntensity(float intensity, float range_m, float cos_incidence)
+{
+  return intensity * range_m * range_m /
+         (cos_incidence > min_normalized_incidence_cosine ? cos_incidence : min_normalized_incidence_cosine);
+}
+
 /** \brief The LiDAR features of the non-empty cells of one grid. */
 struct LidarCellFeatures {
   using Matrix = Eigen::Matrix<float, Eigen::Dynamic, lidar_feature_count, Eigen::RowMajor>;
@@ -81,6 +103,21 @@ public:
     grid_ = &grid;
   }
 
+  /** \brief Whether the intensity features are computed on normalizedIntensity() of each point
+   * (range from the sensor origin, incidence against the grid's ground normal) instead of the raw
+   * intensity; default false, the dissertation's features (feature set `lidar_normalized`). */
+  void
+  setIntensityNormalization(bool normalize)
+  {
+    normalize_intensity_ = normalize;
+  }
+  /** \brief See setIntensityNormalization(). */
+  bool
+  getIntensityNormalization() const
+  {
+    return normalize_intensity_;
+  }
+
   /** \brief Computes the features. \param[out] features fully overwritten
    * \throws InvalidParameter without input cloud or grid
    * \throws InvalidInput if the grid was built from a cloud of another size than the input
@@ -91,6 +128,7 @@ public:
 
 private:
   const TerrainGrid* grid_{nullptr};
+  bool normalize_intensity_{false};
   std::vector<float> intensities_; // scratch for the median
 };
 

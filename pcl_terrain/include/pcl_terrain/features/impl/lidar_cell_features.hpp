@@ -53,6 +53,8 @@ LidarFeatureExtractor<PointT>::compute(LidarCellFeatures& features)
   features.values.resize(static_cast<Eigen::Index>(features.cells.size()), lidar_feature_count);
 
   const Eigen::Vector3f origin = grid.sensorOrigin();
+  // The ground normal in the sensor frame, where the points are and the origin is 0.
+  const Eigen::Vector3f ground_normal = grid.groundFromSensor().linear().row(2).transpose();
   for (std::size_t row = 0; row < features.cells.size(); ++row) {
     const int cell = features.cells[row];
     const auto indices = grid.pointIndices(cell);
@@ -72,7 +74,15 @@ LidarFeatureExtractor<PointT>::compute(LidarCellFeatures& features)
                                             << cell << " refers to point " << index
                                             << " of a cloud with " << cloud.size()
                                             << " points; build the grid from this cloud");
-      intensities_.push_back(cloud[index].intensity);
+      const PointT& point = cloud[index];
+      if (!normalize_intensity_) {
+        intensities_.push_back(point.intensity);
+        continue;
+      }
+      const Eigen::Vector3f p = point.getVector3fMap();
+      const float range = p.norm();
+      intensities_.push_back(
+          normalizedIntensity(point.intensity, range, range > 0.0f ? std::abs(p.dot(ground_normal)) / range : 1.0f));
     }
     const IntensityStatistics intensity = intensityStatistics(intensities_);
 

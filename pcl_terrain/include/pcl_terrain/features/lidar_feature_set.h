@@ -1,0 +1,65 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace pcl_terrain {
+
+/** \brief Which LiDAR cell features a model is trained on: the 11 of Eq. 4.4, optionally with
+ * range- and incidence-normalized intensities and the neighbourhood context.
+ * \details Every set starts with the 11 columns of lidar_feature_names, under those names (so the
+ * CRF's appearance finds I_mean, I_median and h_max by name in any of them); a context set appends
+ * lidar_context_feature_names. The name a model file records is lidarFeatureSetName():
+ * | name | columns |
+ * | --- | --- |
+ * | `lidar` | Eq. 4.4 as in the dissertation (LidarFeatureExtractor) |
+ * | `lidar_normalized` | Eq. 4.4 on normalized intensities (normalizedIntensity()) |
+ * | `lidar_context` | Eq. 4.4 + context (LidarContextExtractor) |
+ * | `lidar_context_normalized` | both |
+ * \ingroup features
+ */
+struct LidarFeatureSet {
+  bool normalized_intensity{false}; ///< intensities divided by the range and incidence falloff before the statistics
+  bool context{false};              ///< the neighbourhood columns appended
+
+  bool
+  operator==(const LidarFeatureSet& other) const
+  {
+    return normalized_intensity == other.normalized_intensity && context == other.context;
+  }
+};
+
+/** \brief The names of the four LiDAR feature sets, the dissertation's first. */
+inline constexpr std::array<const char*, 4> lidar_feature_set_names{"lidar", "lidar_normalized", "lidar_context",
+                                                                    "lidar_context_normalized"};
+
+/** \brief The LiDAR feature set `pcl_terrain train` uses for clouds and drives when no `-f` is
+ * given: the best of the ablation in docs/results-cellwise.md ("LiDAR features and forests beyond
+ * the dissertation"). */
+inline constexpr const char* recommended_lidar_feature_set = "lidar_context";
+
+/** \brief The name of a set (see LidarFeatureSet). */
+std::string
+lidarFeatureSetName(const LidarFeatureSet& set);
+
+/** \brief Whether `name` is one of lidar_feature_set_names. */
+bool
+isLidarFeatureSet(const std::string& name);
+
+/** \brief The set a name says (the inverse of lidarFeatureSetName()).
+ * \param[in] name e.g. a model's feature set
+ * \param[in] source where the name came from (a model file, an option), for the message
+ * \throws InvalidInput naming `source` and the name if it is not a LiDAR feature set
+ */
+LidarFeatureSet
+lidarFeatureSetFromName(const std::string& name, const std::string& source);
+
+/** \brief The column names of a set, in order: lidar_feature_names, then (with context)
+ * lidar_context_feature_names. */
+std::vector<std::string>
+lidarFeatureSetColumns(const LidarFeatureSet& set);
+
+} // namespace pcl_terrain
