@@ -89,6 +89,16 @@ trainOpenCvForest(const FeatureMatrix& samples,
   trees->setCalculateVarImportance(false);
   trees->setActiveVarCount(active);
   trees->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, parameters.tree_count, 0.0));
+  if (parameters.balance_classes) {
+    // OpenCV multiplies each sample's weight by its class's prior: 1 / count gives every class the
+    // same total weight.
+    cv::Mat priors(1, static_cast<int>(schema.class_names.size()), CV_32F, cv::Scalar(0.0f));
+    for (const int label : labels)
+      priors.at<float>(0, label) += 1.0f;
+    for (int k = 0; k < priors.cols; ++k)
+      priors.at<float>(0, k) = 1.0f / priors.at<float>(0, k);
+    trees->setPriors(priors);
+  }
   bool trained = false;
   try {
     trained = trees->train(train_data);

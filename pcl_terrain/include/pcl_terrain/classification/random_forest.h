@@ -22,6 +22,12 @@ struct RandomForestParameters {
   int min_sample_count{2};      ///< a node with fewer training samples becomes a leaf
   /** \brief Candidate features per split; 0 (default) = round(√D), §2.3. */
   int active_feature_count{0};
+  /** \brief Class-balanced training (beyond the dissertation, whose simulated classes had 2 000
+   * samples each): every class weighs the same in the splits' impurity and the leaves' votes,
+   * through `RTrees` priors proportional to 1 / (samples of the class). Default false. The rate of
+   * §4.6 is a mean over classes, so on imbalanced real data a rare class counts as much as the
+   * majority class and balancing trades some accuracy for it. */
+  bool balance_classes{false};
 
   /** \brief Throws InvalidParameter naming the first invalid field (prefix + name). */
   void
