@@ -58,6 +58,31 @@ TEST(LidarGridPipeline, FindsTheTrueGroundAndKeepsIndicesAligned)
   EXPECT_EQ(frame.features.cells.size(), static_cast<std::size_t>(frame.features.values.rows()));
 }
 
+TEST(LidarFeatureMatrix, EachSetExtendsOrRecomputesTheFramesOwnFeatures)
+{
+  const simulation::AngularScanOptions scan;
+  const simulation::SyntheticFrame truth = simulation::scanScene(simulation::SyntheticScene::campusPatch(), scan);
+  LidarGridPipeline pipeline(mountedConfig(scan));
+  const LidarGridFrame frame = pipeline.process(pcl::make_shared<Cloud>(truth.cloud));
+  const auto rows = frame.features.values.rows();
+  ASSERT_GT(rows, 20);
+  const pcl_terrain::FeatureMatrix own(frame.features.values);
+  EXPECT_EQ(pcl_terrain::lidarFeatureMatrix(frame, {}), own);
+  const pcl_terrain::FeatureMatrix context = pcl_terrain::lidarFeatureMatrix(frame, {false, true});
+  ASSERT_EQ(context.rows(), rows);
+  ASSERT_EQ(context.cols(), 27);
+  EXPECT_EQ(pcl_terrain::FeatureMatrix(context.leftCols(11)), own);
+  EXPECT_TRUE(context.allFinite());
+  // Normalized: heights and geometry as before, intensities not.
+  const pcl_terrain::FeatureMatrix normalized = pcl_terrain::lidarFeatureMatrix(frame, {true, false});
+  ASSERT_EQ(normalized.cols(), 11);
+  for (const char* name : {"h_max", "h_sigma", "distance", "incidence_angle", "n_points"})
+    EXPECT_EQ(normalized.col(pcl_terrain::lidarFeatureColumn(name)), own.col(pcl_terrain::lidarFeatureColumn(name))) << name;
+  EXPECT_NE(normalized.col(pcl_terrain::lidarFeatureColumn("i_mean")), own.col(pcl_terrain::lidarFeatureColumn("i_mean")));
+  const pcl_terrain::FeatureMatrix both = pcl_terrain::lidarFeatureMatrix(frame, {true, true});
+  EXPECT_EQ(pcl_terrain::FeatureMatrix(both.leftCols(11)), normalized);
+}
+
 TEST(LidarGridPipeline, EmptyAndAllInvalidCloudsGiveEmptyGrids)
 {
   LidarGridPipeline pipeline;

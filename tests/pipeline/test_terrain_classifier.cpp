@@ -3,8 +3,11 @@
 #include "campus_drive.h"
 #include "error_message.h"
 
+#include <pcl_terrain/io/model_io.h>
+
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 namespace {
@@ -125,6 +128,68 @@ TEST(TerrainClassifier, StepsRefuseWhatTheyCannotUse)
   TerrainClassification empty;
   EXPECT_NE(errorMessage<InvalidInput>([&] { spatial.refineSpatially(frame, empty); })
                 .find("the result has 0 cells; expected the " + std::to_string(frame.grid.size()) + " of this frame's grid"),
+            std::string::npos);
+}
+
+TEST(TerrainClassifier, ContextModelGetsTheContextFeaturesOfEachFrameAndSurvivesItsFile)
+{
+  const CampusDrive& campus = CampusDrive::get();
+  const pcl_terrain::LidarFeatureSet set{true, true};
+  // Any labels do: those of the campus forest, learnt again from the richer features.
+  pcl_terrain::FeatureMatrix samples(0, 27);
+  std::vector<int> labels;
+  for (std::size_t i = 0; i < campus.frames.size(); i += 5) {
+    const auto& frame = campus.frames[i];
+    const pcl_terrain::FeatureMatrix x = pcl_terrain::lidarFeatureMatrix(frame, set);
+    const std::vector<int> y = campus.lidar_forest.predict(pcl_terrain::FeatureMatrix(frame.features.values));
+    for (Eigen::Index r = 0; r < x.rows(); ++r) {
+      samples.conservativeResize(samples.rows() + 1, Eigen::NoChange);
+      samples.row(samples.rows() - 1) = x.row(r);
+      labels.push_back(y[static_cast<std::size_t>(r)]);
+    }
+  }
+  const pcl_terrain::ModelSchema schema{"lidar_context_normalized", pcl_terrain::lidarFeatureSetColumns(set),
+                                        campus.lidar_forest.schema().class_names};
+  pcl_terrain::RandomForestParameters parameters;
+  parameters.tree_count = 10;
+  const auto forest = pcl_terrain::RandomForest::train(samples, labels, schema, parameters);
+  const std::string path = (std::filesystem::temp_directory_path() / "pcl_terrain_context.forest").string();
+  pcl_terrain::io::writeForest(path, forest);
+  const auto loaded = pcl_terrain::io::readForest(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(loaded.schema().feature_set, "lidar_context_normalized");
+  EXPECT_EQ(loaded.schema().feature_names, schema.feature_names);
+
+  const TerrainClassifier classifier(loaded);
+  const auto& frame = campus.frames[3];
+  const TerrainClassification result = classifier.classifyLidar(frame);
+  const pcl_terrain::FeatureMatrix p = forest.probabilities(pcl_terrain::lidarFeatureMatrix(frame, set));
+  int checked = 0;
+  for (std::size_t r = 0; r < frame.features.cells.size(); ++r) {
+    const int cell = frame.features.cells[r];
+    EXPECT_EQ(result.probabilities.seen[static_cast<std::size_t>(cell)], frame.grid.isClassifiable(cell));
+    if (frame.grid.isClassifiable(cell)) {
+      EXPECT_EQ(result.probabilities.values.row(cell), p.row(static_cast<Eigen::Index>(r)));
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 20);
+}
+
+TEST(TerrainClassifier, ModelOfAnotherOrIncompleteFeatureSetIsInvalidInput)
+{
+  pcl_terrain::FeatureMatrix samples = pcl_terrain::FeatureMatrix::Zero(2, 11);
+  samples(1, 0) = 1.0f;
+  const std::vector<std::string> classes{"a", "b"};
+  const auto names = pcl_terrain::lidarFeatureSetColumns({});
+  const auto camera = pcl_terrain::RandomForest::train(samples, {0, 1}, {"ltp k=9", names, classes});
+  EXPECT_NE(errorMessage<InvalidInput>([&] { TerrainClassifier{camera}; })
+                .find("the LiDAR model: feature set 'ltp k=9' is not a LiDAR feature set"),
+            std::string::npos);
+  // A context set whose file lists only the 11 columns of Eq. 4.4.
+  const auto incomplete = pcl_terrain::RandomForest::train(samples, {0, 1}, {"lidar_context", names, classes});
+  EXPECT_NE(errorMessage<InvalidInput>([&] { TerrainClassifier{incomplete}; })
+                .find("the model expects 11 features (lidar_context); the data have 27"),
             std::string::npos);
 }
 

@@ -1,5 +1,6 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
+#include <pcl_terrain/features/lidar_context_features.h>
 #include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
 
 #include <chrono>
@@ -78,6 +79,27 @@ LidarGridPipeline::process(const pcl::PointCloud<pcl::PointXYZI>::ConstPtr& clou
     feature_extractor_.compute(frame.features);
   });
   return frame;
+}
+
+FeatureMatrix
+lidarFeatureMatrix(const LidarGridFrame& frame, const LidarFeatureSet& set)
+{
+  LidarCellFeatures normalized;
+  if (set.normalized_intensity) {
+    LidarFeatureExtractor<pcl::PointXYZI> extractor;
+    extractor.setIntensityNormalization(true);
+    extractor.setInputCloud(frame.valid);
+    extractor.setTerrainGrid(frame.grid);
+    extractor.compute(normalized);
+  }
+  const LidarCellFeatures& cell = set.normalized_intensity ? normalized : frame.features;
+  if (!set.context)
+    return cell.values;
+  FeatureMatrix context;
+  LidarContextExtractor().compute(frame.grid, cell, context);
+  FeatureMatrix out(cell.values.rows(), lidar_feature_count + lidar_context_feature_count);
+  out << cell.values, context;
+  return out;
 }
 
 } // namespace pcl_terrain

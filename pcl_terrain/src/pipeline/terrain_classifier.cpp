@@ -73,9 +73,10 @@ requireGridOf(const LidarGridFrame& frame, const TerrainClassification& result, 
 
 } // namespace
 
-TerrainClassifier::TerrainClassifier(RandomForest lidar) : lidar_(std::move(lidar))
+TerrainClassifier::TerrainClassifier(RandomForest lidar)
+: lidar_(std::move(lidar)), lidar_set_(lidarFeatureSetFromName(lidar_.schema().feature_set, "the LiDAR model"))
 {
-  lidar_.requireFeatures(lidar_feature_set, std::vector<std::string>(lidar_feature_names.begin(), lidar_feature_names.end()));
+  lidar_.requireFeatures(lidar_.schema().feature_set, lidarFeatureSetColumns(lidar_set_));
 }
 
 void
@@ -122,7 +123,10 @@ TerrainClassifier::classifyLidar(const LidarGridFrame& frame) const
   for (std::size_t i = 0; i < frame.features.cells.size(); ++i)
     if (frame.grid.isClassifiable(frame.features.cells[i]))
       lidar_rows.push_back(static_cast<int>(i));
-  result.probabilities = classifyRows(lidar_, frame.features.values, lidar_rows, frame.features.cells, frame.grid.size());
+  // The dissertation's set is the pipeline's own output; the others are computed from the frame.
+  const FeatureMatrix features =
+      lidar_set_ == LidarFeatureSet() ? FeatureMatrix(frame.features.values) : lidarFeatureMatrix(frame, lidar_set_);
+  result.probabilities = classifyRows(lidar_, features, lidar_rows, frame.features.cells, frame.grid.size());
   result.lidar_cells = static_cast<int>(lidar_rows.size());
   result.cellwise = mostProbableLabels(frame.grid, result.probabilities);
   result.lidar_ms = millisecondsSince(start);

@@ -2,7 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <pcl_terrain/common/feature_matrix.h>
 #include <pcl_terrain/features/lidar_cell_features.h>
+#include <pcl_terrain/features/lidar_feature_set.h>
 #include <pcl_terrain/filters/invalid_return_filter.h>
 #include <pcl_terrain/filters/radius_outlier_filter.h>
 #include <pcl_terrain/grid/terrain_grid_builder.h>
@@ -87,5 +89,19 @@ private:
   TerrainGridBuilder<pcl::PointXYZI> grid_builder_;
   LidarFeatureExtractor<pcl::PointXYZI> feature_extractor_;
 };
+
+/** \brief The features of a LiDAR feature set for the non-empty cells of a frame, one row per
+ * entry of frame.features.cells, columns lidarFeatureSetColumns(set).
+ * \details `lidar` is frame.features itself; a normalized set recomputes the 11 features on
+ * normalized intensities from frame.valid and frame.grid; a context set appends
+ * LidarContextExtractor's columns (computed on the set's own intensity features).
+ * \code
+ * const pcl_terrain::FeatureMatrix x = pcl_terrain::lidarFeatureMatrix(frame, {true, true});
+ * \endcode
+ * \note Thread-safe: the extractors are local.
+ * \ingroup pipeline
+ */
+FeatureMatrix
+lidarFeatureMatrix(const LidarGridFrame& frame, const LidarFeatureSet& set);
 
 } // namespace pcl_terrain

@@ -66,7 +66,8 @@ struct TerrainClassification {
  */
 class TerrainClassifier {
 public:
-  /** \brief \throws InvalidInput unless the forest is on the 11 LiDAR features of Eq. 4.4 */
+  /** \brief \throws InvalidInput unless the forest is on one of the LiDAR feature sets
+   * (LidarFeatureSet: the 11 features of Eq. 4.4, normalized or with context) with its columns */
   explicit TerrainClassifier(RandomForest lidar);
 
   /** \brief Adds the camera forest. \throws InvalidInput if its classes differ from the LiDAR
@@ -127,6 +128,7 @@ public:
 
 private:
   RandomForest lidar_;
+  LidarFeatureSet lidar_set_; // of lidar_, whose features classifyLidar() computes
   std::optional<CameraClassifier> camera_;
   std::optional<crf::SpatialModel> spatial_;
 };
