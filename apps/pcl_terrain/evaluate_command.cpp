@@ -329,8 +329,8 @@ runEvaluate(EvaluateOptions& options)
     training::TrainingDataOptions data = options.training.data;
     // The test data are described by the model's feature set: "lidar", "ltp k=9", "tsurf sigma=30".
     const std::string& set = forest.schema().feature_set;
-    data.features = featureSetKind(set);
-    if (data.features != lidar_feature_set)
+    data.features = isLidarFeatureSet(set) ? set : featureSetKind(set);
+    if (!isLidarFeatureSet(set))
       data.image = imageFeatureSetParameters(set, options.model_file);
     data.classes = forest.schema().class_names;
     const SampleSet test = loadSamplesWithProgress(options.test_inputs, data, failed);
@@ -344,14 +344,17 @@ runEvaluate(EvaluateOptions& options)
   else {
     const SampleSet samples = loadSamplesWithProgress(options.inputs, options.training.data, failed);
     class_names = samples.schema.class_names;
-    const TrainPredict train_predict = options.classifier == "forest"
-                                           ? forestTrainPredict(options.training.forest)
-                                           : baselineTrainPredict(baselineClassifier(options.classifier));
+    const TrainPredict train_predict = options.classifier != "forest" ? baselineTrainPredict(baselineClassifier(options.classifier))
+                                       : options.training.tune        ? tunedForestTrainPredict(options.training.forest)
+                                                                      : forestTrainPredict(options.training.forest);
     confusion = std::make_unique<ConfusionMatrix>(
         crossValidate(samples, options.folds, train_predict, static_cast<std::uint32_t>(options.seed)));
     description = std::to_string(options.folds) + "-fold cross-validation over " +
                   std::to_string(samples.group_names.size()) + " groups, " + options.classifier +
-                  (options.classifier == "forest" ? " (" + std::to_string(options.training.forest.tree_count) + " trees)" : "") +
+                  (options.classifier == "forest" ? " (" + std::to_string(options.training.forest.tree_count) + " trees" +
+                                                        (options.training.forest.balance_classes ? ", balanced" : "") +
+                                                        (options.training.tune ? ", tuned per fold" : "") + ")"
+                                                  : "") +
                   ", " + samples.schema.feature_set;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -57,7 +57,8 @@ runTrain(TrainCommandOptions& options)
 {
   resolveClassMap(options.training);
   options.training.forest.validate();
-  if (options.spatial && options.training.data.features != lidar_feature_set)
+  const std::string& features = options.training.data.features;
+  if (options.spatial && !features.empty() && features != lidar_feature_set)
     throw CLI::ValidationError("--spatial", "the CRF refines the LiDAR forest: use -f lidar");
   std::size_t failed = 0;
   training::SpatialSamples spatial_samples;
@@ -71,8 +72,8 @@ runTrain(TrainCommandOptions& options)
                         : loadSamplesWithProgress(options.inputs, options.training.data, failed);
   failed += spatial_samples.failed;
   const auto start = std::chrono::steady_clock::now();
-  io::TerrainModel model{RandomForest::train(samples.values, samples.labels, samples.schema, options.training.forest),
-                         std::nullopt};
+  const RandomForestParameters parameters = chosenForestParameters(options.training, samples);
+  io::TerrainModel model{RandomForest::train(samples.values, samples.labels, samples.schema, parameters), std::nullopt};
   if (options.spatial)
     model.spatial = learnSpatialPart(options, spatial_samples);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -91,6 +92,12 @@ runTrain(TrainCommandOptions& options)
                           {"samples", samples.size()},
                           {"groups", samples.group_names.size()},
                           {"trees", forest.treeCount()},
+                          {"forest",
+                           {{"active_features", parameters.active_feature_count},
+                            {"max_depth", parameters.max_depth},
+                            {"min_samples", parameters.min_sample_count},
+                            {"balanced", parameters.balance_classes},
+                            {"tuned", options.training.tune}}},
                           {"nodes", forest.nodes().size()},
                           {"training_seconds", seconds},
                           {"inputs_skipped", failed}};

@@ -6,6 +6,7 @@
 
 #include "input_files.h"
 
+#include <pcl_terrain/classification/forest_tuning.h>
 #include <pcl_terrain/classification/random_forest.h>
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/training/object_data.h>
@@ -26,15 +27,19 @@ struct TrainingOptions {
   training::TrainingDataOptions data;
   std::vector<std::string> class_map; // raw=class
   RandomForestParameters forest;
+  bool tune{false}; ///< choose active features, depth and min samples by inner cross-validation (tuneForest())
 };
 
 /** \brief Adds the data options (feature set, classes, label map…) to a subcommand. */
 inline void
 addTrainingDataOptions(CLI::App* command, TrainingOptions& options)
 {
-  command->add_option("-f,--features", options.data.features, "Feature set: lidar, lbp, ltp, tsurf or mean_rgb")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"lidar", "lbp", "ltp", "tsurf", "mean_rgb"}));
+  command->add_option("-f,--features", options.data.features,
+                      std::string("Feature set: lidar (Eq. 4.4), lidar_normalized, lidar_context, lidar_context_normalized, "
+                                  "lbp, ltp, tsurf or mean_rgb (default: ") +
+                          recommended_lidar_feature_set + " for clouds and drives, lidar for cell tables)")
+      ->check(CLI::IsMember({"lidar", "lidar_normalized", "lidar_context", "lidar_context_normalized", "lbp", "ltp",
+                             "tsurf", "mean_rgb"}));
   command->add_option("--ltp-threshold", options.data.image.ltp_threshold, "LTP threshold k (Eq. 2.5)")
       ->capture_default_str()
       ->check(CLI::Range(0, 255));
@@ -76,6 +81,31 @@ addForestOptions(CLI::App* command, TrainingOptions& options)
                       "Candidate features per split (0: round(sqrt(D)))")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  command->add_flag("--balance", options.forest.balance_classes,
+                    "Class-balanced forest: every class weighs the same (RTrees priors 1 / class count)");
+  command->add_flag("--tune", options.tune,
+                    "Choose --active-features, --max-depth and --min-samples by 3-fold cross-validation over the "
+                    "training groups (candidates 0|8, 12|25, 2|8; 50 trees each)");
+}
+
+/** \brief The forest parameters to train with: `options.forest`, or with --tune those tuneForest()
+ * chooses on `samples` (printed). */
+inline RandomForestParameters
+chosenForestParameters(const TrainingOptions& options, const SampleSet& samples)
+{
+  if (!options.tune)
+    return options.forest;
+  const ForestTuningOptions tuning_options;
+  std::cout << "Tuning the forest by " << tuning_options.folds << "-fold cross-validation over " << samples.group_names.size()
+            << " groups\n"
+            << std::flush;
+  const ForestTuning tuning = tuneForest(samples, options.forest, tuning_options);
+  for (const auto& candidate : tuning.candidates)
+    std::cout << "  active " << candidate.parameters.active_feature_count << ", depth " << candidate.parameters.max_depth
+              << ", min samples " << candidate.parameters.min_sample_count << ": rate " << 100.0 * candidate.rate << " %\n";
+  std::cout << "  chosen: active " << tuning.best.active_feature_count << ", depth " << tuning.best.max_depth
+            << ", min samples " << tuning.best.min_sample_count << "\n";
+  return tuning.best;
 }
 
 /** \brief Resolves --map into the data options. \throws InvalidParameter for an entry without '=' */

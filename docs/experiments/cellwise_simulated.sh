@@ -78,7 +78,7 @@ inputs() {
 for size in 20 35 50; do
   for s in "${SETTINGS[@]}" general; do
     mapfile -t inp < <(inputs "$s")
-    lidar=(-c "${CONFIG[$size]}" --tile-size "$TILE" -k "$LIDAR_FOLDS")
+    lidar=(-f lidar -c "${CONFIG[$size]}" --tile-size "$TILE" -k "$LIDAR_FOLDS")
     extra=()
     [[ $size == 20 && $s == general ]] && extra=(-o "$OUT/confusion/lidar_general_20" --title "LiDAR, 20 cm, general model")
     evaluate "t41_${size}_$s" "${inp[@]}" "${lidar[@]}" "${extra[@]}"
@@ -89,7 +89,7 @@ done
 # Tab. 4.3: forests of 10 / 200 trees (100: Tab. 4.1) and OpenCV's other classifiers, 20 cm.
 for s in "${SETTINGS[@]}" general; do
   mapfile -t inp < <(inputs "$s")
-  lidar=(-c "${CONFIG[20]}" --tile-size "$TILE" -k "$LIDAR_FOLDS")
+  lidar=(-f lidar -c "${CONFIG[20]}" --tile-size "$TILE" -k "$LIDAR_FOLDS")
   evaluate "t43_rf10_$s" "${inp[@]}" "${lidar[@]}" --trees 10
   evaluate "t43_rf200_$s" "${inp[@]}" "${lidar[@]}" --trees 200
   for c in mlp tree logistic svm; do

@@ -108,7 +108,8 @@ TEST_F(ClassificationTool, CrossValidatesTexturesAndRefusesAModelOfOtherFeatures
   ASSERT_EQ(runTool("train " + sample_frame + " --trees 5 -o " + model).exit_code, 0);
   const auto mismatch = runTool("evaluate --model " + model + " --test " + textures);
   EXPECT_EQ(mismatch.exit_code, 1);
-  EXPECT_NE(mismatch.output.find("no inputs for feature set 'lidar'"), npos) << mismatch.output;
+  // A cloud without -f gives the recommended LiDAR set.
+  EXPECT_NE(mismatch.output.find("no inputs for feature set 'lidar_context'"), npos) << mismatch.output;
 }
 
 TEST_F(ClassificationTool, BadInputsExitWithClearMessages)

@@ -63,6 +63,12 @@ TEST_F(TrainingData, CellTableRowsBecomeSamplesGroupedByFileOrTile)
   EXPECT_EQ(samples.groups, (std::vector<int>{0, 0, 1}));
   EXPECT_FLOAT_EQ(samples.values(1, 0), 0.03f);
   EXPECT_FLOAT_EQ(samples.values(0, 10), 12.0f);
+  pcl_terrain::training::TrainingDataOptions context;
+  context.features = "lidar_context";
+  EXPECT_NE(errorMessage<pcl_terrain::InvalidParameter>([&] { pcl_terrain::training::loadTrainingData({a, b}, context); })
+                .find("feature set 'lidar_context': cell tables (.csv) hold the 11 features of Eq. 4.4 only; expected "
+                      "-f lidar, or the clouds instead of the tables"),
+            std::string::npos);
   pcl_terrain::training::TrainingDataOptions tiles;
   tiles.tile_size_m = 4.0f;
   const auto tiled = pcl_terrain::training::loadTrainingData({a, b}, tiles);
@@ -155,6 +161,16 @@ TEST(TrainingDataDrive, EmbeddedDriveGivesLidarCellsPerFrameAndImageCellsOfCamer
   const auto info = pcl_terrain::io::readDriveInfo(drive);
   const auto lidar = pcl_terrain::training::loadTrainingData({drive}, {});
   EXPECT_GT(lidar.size(), 100);
+  // Without a feature set, a drive gives the recommended LiDAR set; -f lidar the 11 of Eq. 4.4.
+  EXPECT_EQ(lidar.schema.feature_set, pcl_terrain::recommended_lidar_feature_set);
+  EXPECT_EQ(lidar.schema.feature_names,
+            pcl_terrain::lidarFeatureSetColumns(pcl_terrain::lidarFeatureSetFromName(lidar.schema.feature_set, "test")));
+  pcl_terrain::training::TrainingDataOptions eq_4_4;
+  eq_4_4.features = "lidar";
+  const auto dissertation = pcl_terrain::training::loadTrainingData({drive}, eq_4_4);
+  EXPECT_EQ(dissertation.values.cols(), 11);
+  EXPECT_EQ(dissertation.size(), lidar.size());
+  EXPECT_EQ(dissertation.values, pcl_terrain::FeatureMatrix(lidar.values.leftCols(11)));
   EXPECT_EQ(lidar.group_names.size(), info.frames.size()); // one group per frame
   for (const auto& name : lidar.schema.class_names)
     EXPECT_NE(std::find(info.class_names.begin(), info.class_names.end(), name), info.class_names.end());

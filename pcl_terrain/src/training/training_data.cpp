@@ -115,7 +115,8 @@ readCellTable(const std::string& path, const TrainingDataOptions& options, std::
 }
 
 void
-readLabelledCloud(const std::string& path, const TrainingDataOptions& options, std::vector<RawSample>& out)
+readLabelledCloud(const std::string& path, const TrainingDataOptions& options, const LidarFeatureSet& set,
+                  std::vector<RawSample>& out)
 {
   const io::LabeledCloud labelled = io::readCloud(path, options.read);
   if (labelled.labels.empty())
@@ -124,13 +125,14 @@ readLabelledCloud(const std::string& path, const TrainingDataOptions& options, s
   const LidarGridFrame frame = pipeline.process(labelled.cloud);
   const std::vector<int> cell_labels =
       majorityCellLabels(frame.grid, labelled.labels, static_cast<int>(labelled.class_names.size()));
+  const FeatureMatrix values = lidarFeatureMatrix(frame, set);
   for (std::size_t i = 0; i < frame.features.cells.size(); ++i) {
     const int cell = frame.features.cells[i];
     const int label = cell_labels[static_cast<std::size_t>(cell)];
     if (!frame.grid.isClassifiable(cell) || label == no_class)
       continue;
     RawSample sample;
-    const auto row = frame.features.values.row(static_cast<Eigen::Index>(i));
+    const auto row = values.row(static_cast<Eigen::Index>(i));
     sample.values.assign(row.data(), row.data() + row.size());
     sample.class_name = labelled.class_names[static_cast<std::size_t>(label)];
     const Eigen::Vector3f centre = frame.grid.cellCentre(cell);
@@ -162,6 +164,7 @@ void
 readDriveSamples(const std::string& directory,
                  const TrainingDataOptions& options,
                  const ImageCellFeatureExtractor* extractor,
+                 const LidarFeatureSet& lidar_set,
                  std::vector<RawSample>& out)
 {
   io::FrameSourceOptions source_options;
@@ -201,11 +204,12 @@ readDriveSamples(const std::string& directory,
       continue;
     }
     const std::vector<int> cell_labels = majorityCellLabels(grid, frame.labels, classes);
+    const FeatureMatrix values = lidarFeatureMatrix(grid_frame, lidar_set);
     for (std::size_t i = 0; i < grid_frame.features.cells.size(); ++i) {
       const int cell = grid_frame.features.cells[i];
       const int label = cell_labels[static_cast<std::size_t>(cell)];
       if (grid.isClassifiable(cell) && label != no_class)
-        add(grid_frame.features.values.row(static_cast<Eigen::Index>(i)).data(), lidar_feature_count, label, cell);
+        add(values.row(static_cast<Eigen::Index>(i)).data(), static_cast<int>(values.cols()), label, cell);
     }
   }
 }
@@ -224,7 +228,7 @@ isImageFolderRoot(const fs::path& path)
 SampleSet
 loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptions& options, const InputReport& report)
 {
-  const bool lidar = options.features == lidar_feature_set;
+  const bool lidar = options.features.empty() || isLidarFeatureSet(options.features);
   ImageFeatureParameters image_parameters = options.image;
   if (!lidar)
     image_parameters.type = imageFeatureType(options.features);
@@ -261,19 +265,28 @@ loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptio
     files.insert(files.end(), found.begin(), found.end());
   }
 
+  // Cell tables hold only the 11 features of Eq. 4.4, so without -f they stay on them.
+  const bool any_table = std::any_of(files.begin(), files.end(), [](const auto& file) { return lowerExtension(file.first) == ".csv"; });
+  const std::string set_name =
+      !options.features.empty() ? options.features : any_table ? lidar_feature_set : recommended_lidar_feature_set;
+  const LidarFeatureSet lidar_set = lidar ? lidarFeatureSetFromName(set_name, "the training options") : LidarFeatureSet();
+  if (any_table && !(lidar_set == LidarFeatureSet()))
+    PCL_TERRAIN_THROW(InvalidParameter, "feature set '" << set_name << "': cell tables (.csv) hold the 11 features of "
+                                                           "Eq. 4.4 only; expected -f lidar, or the clouds instead of the tables");
+
   std::vector<RawSample> raw;
   for (const auto& [file, class_folder] : files) {
     const std::size_t before = raw.size();
     try {
       if (fs::is_directory(file)) {
-        readDriveSamples(file, options, lidar ? nullptr : &extractor, raw);
+        readDriveSamples(file, options, lidar ? nullptr : &extractor, lidar_set, raw);
       }
       else if (lidar) {
         const std::string extension = lowerExtension(file);
         if (extension == ".csv")
           readCellTable(file, options, raw);
         else if (extension == ".pcd" || extension == ".bin")
-          readLabelledCloud(file, options, raw);
+          readLabelledCloud(file, options, lidar_set, raw);
         else
           PCL_TERRAIN_THROW(InvalidParameter, file << ": LiDAR features come from .csv cell tables or .pcd/.bin clouds");
       }
@@ -309,9 +322,8 @@ loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptio
   }
 
   SampleSet samples;
-  samples.schema.feature_set = lidar ? std::string(lidar_feature_set) : imageFeatureSetName(image_parameters);
-  samples.schema.feature_names = lidar ? std::vector<std::string>(lidar_feature_names.begin(), lidar_feature_names.end())
-                                       : imageFeatureNames(image_parameters.type);
+  samples.schema.feature_set = lidar ? lidarFeatureSetName(lidar_set) : imageFeatureSetName(image_parameters);
+  samples.schema.feature_names = lidar ? lidarFeatureSetColumns(lidar_set) : imageFeatureNames(image_parameters.type);
   samples.schema.class_names = classes;
   std::map<std::string, int> group_index;
   std::vector<const RawSample*> kept;

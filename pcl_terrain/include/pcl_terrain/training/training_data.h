@@ -5,6 +5,7 @@
 #include <pcl_terrain/classification/evaluation.h>
 #include <pcl_terrain/features/image_cell_features.h>
 #include <pcl_terrain/features/lidar_cell_features.h>
+#include <pcl_terrain/features/lidar_feature_set.h>
 #include <pcl_terrain/io/cloud_reader.h>
 #include <pcl_terrain/io/input_limits.h>
 
@@ -20,9 +21,11 @@ namespace pcl_terrain::training {
  * \ingroup training
  */
 struct TrainingDataOptions {
-  /** \brief `lidar` (cells of clouds or feature CSVs) or an image descriptor `lbp`, `ltp`, `tsurf`,
-   * `mean_rgb` (images in class folders). */
-  std::string features{lidar_feature_set};
+  /** \brief A LiDAR feature set (lidar_feature_set_names: `lidar` = Eq. 4.4, for cells of clouds,
+   * drives or feature CSVs; the others for clouds and drives) or an image descriptor `lbp`, `ltp`,
+   * `tsurf`, `mean_rgb` (images in class folders). Empty (default): recommended_lidar_feature_set,
+   * or `lidar` when an input is a feature CSV. */
+  std::string features;
   ImageFeatureParameters image;      ///< LTP threshold, TSURF scale (image features only)
   /** \brief Classes, in model order; empty = every class found (after class_map) but `obstacle`,
    * sorted by name. Samples of other classes are left out. */
