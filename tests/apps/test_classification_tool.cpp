@@ -93,6 +93,32 @@ TEST_F(ClassificationTool, TrainThenEvaluateTheModelOnALabelledFrame)
   EXPECT_EQ(rows, 28); // the frame's classifiable cells
 }
 
+TEST_F(ClassificationTool, TrainsTheRecommendedSetBalancedAndTunedAndTheDissertationsSetOnRequest)
+{
+  const std::string model = (dir_ / "tuned.forest").string(), report = (dir_ / "tuned.json").string();
+  const auto tuned = runTool("train " + sample_frame + " --tile-size 1 --balance --tune --trees 5 -o " + model +
+                             " --report " + report);
+  ASSERT_EQ(tuned.exit_code, 0) << tuned.output;
+  EXPECT_NE(tuned.output.find("Tuning the forest by 3-fold cross-validation over"), npos) << tuned.output;
+  EXPECT_NE(tuned.output.find("  chosen: active "), npos) << tuned.output;
+  std::ifstream in(report);
+  const auto json = nlohmann::json::parse(in);
+  EXPECT_EQ(json.at("feature_set").get<std::string>(), "lidar_context");
+  EXPECT_TRUE(json.at("forest").at("balanced").get<bool>());
+  EXPECT_TRUE(json.at("forest").at("tuned").get<bool>());
+  EXPECT_EQ(json.at("trees").get<int>(), 5);
+  // The scan's own cells through the context model and the classify command.
+  const auto classify = runTool("classify " + sample_frame + " -m " + model + " -o " + (dir_ / "cls").string());
+  EXPECT_EQ(classify.exit_code, 0) << classify.output;
+  const std::string plain = (dir_ / "plain.json").string();
+  ASSERT_EQ(runTool("train " + sample_frame + " -f lidar --trees 5 -o " + (dir_ / "plain.forest").string() +
+                    " --report " + plain)
+                .exit_code,
+            0);
+  std::ifstream plain_in(plain);
+  EXPECT_EQ(nlohmann::json::parse(plain_in).at("feature_set").get<std::string>(), "lidar");
+}
+
 TEST_F(ClassificationTool, CrossValidatesTexturesAndRefusesAModelOfOtherFeatures)
 {
   const std::string textures = textureFolder(6);
