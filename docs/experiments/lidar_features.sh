@@ -154,6 +154,6 @@ for v in variants:
     r = load("kitti_train_" + v)
     if r and r.get("forest", {}).get("tuned"):
         f = r["forest"]
-        print("- KITTI scan-0 model %s: tuned to active %d, depth %d, min samples %d." %
-              (v, f["active_features"], f["max_depth"], f["min_samples"]))
+        print("- KITTI scan-0 model, %s: --tune chose --active-features %d --max-depth %d --min-samples %d." %
+              (labels[v], f["active_features"], f["max_depth"], f["min_samples"]))
 PY

@@ -183,9 +183,9 @@ TEST(LidarFeatureExtractor, NormalizesASyntheticReturnOfKnownRangeAndAngle)
   cloud->push_back(makePoint(2.0f, 0.0f, -1.0f, 0.4f));
   const Context raw(cloud, false, ground_T_sensor);
   const Context normalized(cloud, true, ground_T_sensor);
-  constexpr int i_mean = pcl_terrain::lidarFeatureColumn("i_mean");
-  EXPECT_FLOAT_EQ(raw.features.values(0, i_mean), 0.4f);
-  EXPECT_NEAR(normalized.features.values(0, i_mean), 0.4f * 5.0f * std::sqrt(5.0f), 1e-5f);
+  constexpr int i_mean_column = pcl_terrain::lidarFeatureColumn("i_mean");
+  EXPECT_FLOAT_EQ(raw.features.values(0, i_mean_column), 0.4f);
+  EXPECT_NEAR(normalized.features.values(0, i_mean_column), 0.4f * 5.0f * std::sqrt(5.0f), 1e-5f);
   // Height, distance and angle features do not change.
   for (const char* name : {"h_max", "distance", "incidence_angle", "n_points"})
     EXPECT_EQ(raw.features.values(0, pcl_terrain::lidarFeatureColumn(name)),
