@@ -616,6 +616,20 @@ const BadPcd bad_pcds[] = {
      ":5: COUNT '2147483648' of field 'intensity'; expected a count from 1 to 2147483647"},
     {"NoDataLineAfterAHugeClaim", replaced(xyziHeader(1000000000, 1, "ascii"), "DATA ascii\n", ""),
      ": no DATA line in the header"},
+    // PCL matches a keyword by prefix and reads its numbers with >>: `SIZE\xff…` and `SIZE\v…` are
+    // SIZE lines to it, whose 4.0e13 became INT_MAX bytes a point (fuzz_pcd, corpus
+    // pcd/size_keyword_with_a_suffix: 8.6 GB for 4 points).
+    {"SizeKeywordWithASuffix", replaced(xyziHeader(4, 1, "ascii"), "SIZE 4 4 4 4", "SIZE\xff\xff\xff 4 4 4 40009999999999"),
+     ":3: SIZE '40009999999999' of field 'intensity'; expected 1, 2, 4 or 8 bytes"},
+    {"SizeKeywordJoinedToAValueByAVerticalTab",
+     replaced(xyziHeader(4, 1, "ascii"), "SIZE 4 4 4 4", "SIZE\v40009999999999 4 4 4 4"),
+     ":3: SIZE '40009999999999' of field 'x'; expected 1, 2, 4 or 8 bytes"},
+    // PCL sizes its buffer at each POINTS line, and before it reads the kind (by prefix: binaryish
+    // is binary to it): both claims took 16 GB.
+    {"PointsTwiceFirstABillion", replaced(xyziHeader(1, 1, "ascii"), "POINTS 1\n", "POINTS 1000000000\nPOINTS 1\n") + "1 2 3 4\n",
+     ":10: a second POINTS line (the first is line 9); expected each header keyword once"},
+    {"UnknownDataKindAfterAHugeClaim", xyziHeader(1000000000, 1, "binaryish") + std::string(40, '\0'),
+     ":10: DATA 'binaryish'; expected ascii, binary or binary_compressed"},
 };
 
 /** Test names and failure messages show the case's name, not its bytes. */

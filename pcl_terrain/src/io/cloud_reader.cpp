@@ -296,8 +296,13 @@ parseToken(std::string_view token, std::uint8_t datatype, std::uint8_t* out)
 struct HeaderLine {
   int number{0};
   std::vector<std::string> tokens;
-  std::size_t end{0}; ///< offset just past the line
+  std::size_t end{0};  ///< offset just past the line
+  int earlier_number{0}; ///< the number of an earlier line of the same keyword, 0 if none
 };
+
+/** What std::istream's >> skips: PCL reads a header line's keyword and numbers with it, so that
+ * `SIZE\v99… 4 4 4` is a SIZE line to PCL. */
+constexpr const char* pcd_spaces = " \t\r\v\f";
 
 std::vector<std::string_view>
 splitTokens(std::string_view line)
@@ -305,17 +310,32 @@ splitTokens(std::string_view line)
   std::vector<std::string_view> tokens;
   std::size_t pos = 0;
   while (pos < line.size()) {
-    const std::size_t begin = line.find_first_not_of(" \t\r", pos);
+    const std::size_t begin = line.find_first_not_of(pcd_spaces, pos);
     if (begin == std::string_view::npos)
       break;
-    const std::size_t end = std::min(line.find_first_of(" \t\r", begin), line.size());
+    const std::size_t end = std::min(line.find_first_of(pcd_spaces, begin), line.size());
     tokens.push_back(line.substr(begin, end - begin));
     pos = end;
   }
   return tokens;
 }
 
-/** The keyword lines of a PCD header, up to and including DATA, by keyword (last one wins). */
+/** The keyword of a header line's first token as pcl::PCDReader::readHeader matches it, by
+ * prefix: `SIZE\xff…` is a SIZE line to PCL (found by fuzz_pcd, corpus
+ * pcd/size_keyword_with_a_suffix). A token that no keyword begins is its own keyword. */
+std::string
+pcdKeyword(std::string_view token)
+{
+  for (const std::string_view keyword : {"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"})
+    if (token.substr(0, keyword.size()) == keyword)
+      return std::string(keyword);
+  if (token.substr(0, 7) == "COLUMNS") // PCL's old name of FIELDS
+    return "FIELDS";
+  return std::string(token);
+}
+
+/** The keyword lines of a PCD header, up to and including DATA, by keyword (last one wins; an
+ * earlier one is remembered). */
 std::map<std::string, HeaderLine>
 scanHeader(const std::vector<std::uint8_t>& bytes)
 {
@@ -328,11 +348,13 @@ scanHeader(const std::vector<std::uint8_t>& bytes)
     pos = end + 1;
     if (tokens.empty() || tokens.front().front() == '#')
       continue;
-    HeaderLine& line = lines[std::string(tokens.front())];
+    const std::string keyword = pcdKeyword(tokens.front());
+    HeaderLine& line = lines[keyword];
+    line.earlier_number = line.number;
     line.number = number;
     line.tokens.assign(tokens.begin() + 1, tokens.end());
     line.end = std::min(pos, text.size());
-    if (tokens.front() == "DATA")
+    if (keyword == "DATA")
       break;
   }
   return lines;
@@ -372,11 +394,8 @@ diagnoseHeader(const std::vector<std::uint8_t>& bytes)
            << " = " << width * height << " but POINTS = " << points << "; expected them equal";
     return reason.str();
   }
-  const auto data = lines.find("DATA");
-  if (data == lines.end())
+  if (lines.find("DATA") == lines.end())
     return no_data_line;
-  if (data->second.tokens.empty())
-    return ":" + std::to_string(data->second.number) + ": DATA without a kind; expected ascii, binary or binary_compressed";
   return ": malformed header (rejected by pcl::PCDReader::readHeader)";
 }
 
@@ -458,6 +477,20 @@ checkHeaderClaims(const std::string& path, const std::vector<std::uint8_t>& byte
   const auto data = header.find("DATA");
   if (data == header.end())
     PCL_TERRAIN_THROW(InvalidInput, path << no_data_line);
+  // PCL sizes its buffer at every POINTS line, not only the last: POINTS 10^9 then POINTS 1 took
+  // 16 GB. A valid header has each keyword once.
+  for (const auto& [keyword, line] : header)
+    if (line.earlier_number != 0)
+      PCL_TERRAIN_THROW(InvalidInput, path << ":" << line.number << ": a second " << keyword << " line (the first is line "
+                                           << line.earlier_number << "); expected each header keyword once");
+  // PCL reads any other kind as ascii or binary (by prefix) and sizes its buffer from the claims
+  // before the kind could be refused afterwards (DATA binaryish, POINTS 10^9: 16 GB).
+  const std::string kind = data->second.tokens.empty() ? "" : data->second.tokens[0];
+  if (kind.empty())
+    PCL_TERRAIN_THROW(InvalidInput, path << ":" << data->second.number << ": DATA without a kind; expected ascii, binary or binary_compressed");
+  if (kind != "ascii" && kind != "binary" && kind != "binary_compressed")
+    PCL_TERRAIN_THROW(InvalidInput, path << ":" << data->second.number << ": DATA '" << kind
+                                         << "'; expected ascii, binary or binary_compressed");
   auto count = [&](const char* keyword) -> std::uint64_t {
     const auto line = header.find(keyword);
     if (line == header.end() || line->second.tokens.empty())
@@ -502,7 +535,6 @@ checkHeaderClaims(const std::string& path, const std::vector<std::uint8_t>& byte
   if (points <= small_claim_bytes / std::max<std::uint64_t>(point_bytes, 1))
     return;
   const std::uint64_t available = bytes.size() - std::min(data->second.end, bytes.size());
-  const std::string kind = data->second.tokens.empty() ? "" : data->second.tokens[0];
   // An ASCII value takes at least one character and a separator; LZF expands at most 88-fold
   // (a 3-byte back-reference copies 264 bytes).
   constexpr std::uint64_t lzf_max_expansion = 88;
@@ -511,7 +543,7 @@ checkHeaderClaims(const std::string& path, const std::vector<std::uint8_t>& byte
     requireCountFits(points, 2 * std::max<std::uint64_t>(values, 1), available + 1, claim + " of " + std::to_string(values) + " values");
   else if (kind == "binary")
     requireCountFits(points, std::max<std::uint64_t>(point_bytes, 1), available, claim + " of " + std::to_string(point_bytes) + " bytes");
-  else if (kind == "binary_compressed")
+  else
     requireCountFits(points, std::max<std::uint64_t>(point_bytes, 1), available * lzf_max_expansion,
                      claim + " of " + std::to_string(point_bytes) + " bytes, and the " + std::to_string(available) +
                          " compressed bytes decompress to at most " + std::to_string(available * lzf_max_expansion));
@@ -546,10 +578,7 @@ readPcd(const std::string& path)
   const auto data_line = header.find("DATA");
   if (data_line == header.end() || data_idx == 0)
     PCL_TERRAIN_THROW(InvalidInput, path << no_data_line);
-  const std::string kind = data_line->second.tokens.empty() ? "" : data_line->second.tokens[0];
-  if (kind != "ascii" && kind != "binary" && kind != "binary_compressed")
-    PCL_TERRAIN_THROW(InvalidInput, path << ":" << data_line->second.number << ": DATA '" << kind
-                                         << "'; expected ascii, binary or binary_compressed");
+  const std::string kind = data_line->second.tokens[0]; // one of the three (checkHeaderClaims)
 
   for (const auto& field : cloud.fields)
     if (pcl::getFieldSize(field.datatype) == 0 || field.count == 0)
