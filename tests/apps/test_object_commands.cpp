@@ -4,6 +4,7 @@
 #include <pcl_terrain/io/map_io.h>
 
 #include "run_tool.h"
+#include "scratch_directory.h"
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
@@ -16,29 +17,14 @@
 #include <fstream>
 #include <string>
 
-#include <unistd.h>
-
 namespace {
 
 namespace fs = std::filesystem;
 using pcl_terrain::test::runTool;
-constexpr auto npos = std::string::npos;
 const std::string samples_dir = PCL_TERRAIN_SAMPLES_DIR;
 
-class ObjectCommands : public ::testing::Test {
+class ObjectCommands : public pcl_terrain_test::ScratchDirectoryTest {
 protected:
-  void
-  SetUp() override
-  {
-    dir_ = fs::temp_directory_path() / ("pcl_terrain_object_commands_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void
-  TearDown() override
-  {
-    fs::remove_all(dir_);
-  }
-
   /** A short drive past the object park (its first 20 m: no birch or roses yet) and an object
    * forest trained on three of its classes. */
   std::string
@@ -53,7 +39,6 @@ protected:
     EXPECT_EQ(trained.exit_code, 0) << trained.output;
     return model;
   }
-  fs::path dir_;
 };
 
 TEST_F(ObjectCommands, ClassifyWritesTheObjectsOfEachFrameAsCsvJsonPcdAndPng)
@@ -80,10 +65,10 @@ TEST_F(ObjectCommands, ClassifyWritesTheObjectsOfEachFrameAsCsvJsonPcdAndPng)
       ++rows;
     EXPECT_EQ(rows, objects);
     std::ifstream json_file(frame["outputs"]["json"].get<std::string>());
-    const auto json = nlohmann::json::parse(json_file);
-    ASSERT_EQ(json["objects"].size(), static_cast<std::size_t>(objects));
+    const auto frame_json = nlohmann::json::parse(json_file);
+    ASSERT_EQ(frame_json["objects"].size(), static_cast<std::size_t>(objects));
     std::size_t points = 0;
-    for (const auto& object : json["objects"]) {
+    for (const auto& object : frame_json["objects"]) {
       EXPECT_EQ(object["box"]["footprint"].size(), 4u);
       double sum = 0.0;
       for (const auto& p : object["probabilities"])
@@ -131,16 +116,16 @@ TEST_F(ObjectCommands, BadModelsAndOptionsAreNamed)
   ASSERT_EQ(runTool("train " + drive + " --trees 5 -o " + terrain).exit_code, 0);
   const auto wrong_model = runTool("classify " + drive + " --objects -m " + terrain + " -o " + (dir_ / "o").string());
   EXPECT_EQ(wrong_model.exit_code, 1);
-  EXPECT_NE(wrong_model.output.find(terrain + ": feature set 'lidar'; expected an object model (train --objects)"), npos)
+  EXPECT_NE(wrong_model.output.find(terrain + ": feature set 'lidar'; expected an object model (train --objects)"), std::string::npos)
       << wrong_model.output;
   const auto wrong_map = runTool("map " + drive + " -m " + terrain + " --object-model " + terrain + " -o " +
                                  (dir_ / "m").string());
   EXPECT_EQ(wrong_map.exit_code, 1);
-  EXPECT_NE(wrong_map.output.find("expected an object model"), npos) << wrong_map.output;
+  EXPECT_NE(wrong_map.output.find("expected an object model"), std::string::npos) << wrong_map.output;
   const auto spatial = runTool("classify " + drive + " --objects --spatial -m " + terrain + " -o " + (dir_ / "o").string());
   EXPECT_EQ(spatial.exit_code, 1);
   EXPECT_NE(spatial.output.find("classify --objects: --spatial, --camera-model and --save-cloud are for terrain models"),
-            npos)
+            std::string::npos)
       << spatial.output;
 }
 
