@@ -257,6 +257,17 @@ TEST(Drive, WrongValuesInTheHeaderAreRejectedNamingTheLine)
             std::string::npos);
 }
 
+// yaml-cpp's InvalidNode escaped readDriveInfo for both (fuzz_drive, corpus drive/lidar_block_that_is_a_list).
+TEST(Drive, ALidarBlockThatIsAListOrAKeyThatIsAListIsRejectedNamingTheLine)
+{
+  EXPECT_NE(damagedDriveError("drive.yaml", "\n  rows: 59", "\n- rows: 59")
+                .find("drive.yaml:12: expected a mapping of rows, columns, min_range_m, max_range_m, robot_T_lidar"),
+            std::string::npos);
+  EXPECT_NE(damagedDriveError("drive.yaml", "seed: 1", "[seed]: 1")
+                .find("drive.yaml:8: a key that is a list or a mapping; expected one of format_version, generator"),
+            std::string::npos);
+}
+
 TEST(Drive, NonFiniteOrZeroPosesInTheFrameTableAreRejectedNamingTheLine)
 {
   EXPECT_NE(damagedDriveError("frames.csv", "0,0,11,0,0,1,0,0,0", "0,0,nan,0,0,1,0,0,0")

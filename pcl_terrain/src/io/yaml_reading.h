@@ -65,16 +65,22 @@ required(const YAML::Node& map, const char* key, const std::string& file)
   return node;
 }
 
-/** Rejects keys of `map` not in `known` (a misspelt key would otherwise be silently ignored). */
+/** Rejects keys of `map` not in `known` (a misspelt key would otherwise be silently ignored), and
+ * a `map` that is not a mapping or has a key that is a list or a mapping, whose Scalar() let
+ * yaml-cpp's InvalidNode escape (found by fuzz_drive, corpus drive/lidar_block_that_is_a_list). */
 inline void
 requireKnownKeys(const YAML::Node& map, std::initializer_list<const char*> known, const std::string& file)
 {
+  std::string list;
+  for (const char* k : known)
+    list += (list.empty() ? "" : ", ") + std::string(k);
+  if (!map.IsMap())
+    PCL_TERRAIN_THROW(InvalidInput, where(file, map) << ": expected a mapping of " << list);
   for (const auto& entry : map) {
+    if (entry.first.IsSequence() || entry.first.IsMap())
+      PCL_TERRAIN_THROW(InvalidInput, where(file, entry.first) << ": a key that is a list or a mapping; expected one of " << list);
     const std::string key = entry.first.Scalar();
     if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) {
-      std::string list;
-      for (const char* k : known)
-        list += (list.empty() ? "" : ", ") + std::string(k);
       PCL_TERRAIN_THROW(InvalidInput, where(file, entry.first) << ": unknown key '" << key << "'; expected one of " << list);
     }
   }
