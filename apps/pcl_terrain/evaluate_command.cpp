@@ -295,6 +295,7 @@ void
 runEvaluate(EvaluateOptions& options)
 {
   resolveClassMap(options.training);
+  resolveFeatureSet(options.training, options.inputs);
   options.training.forest.validate();
   if (!options.fusion.empty()) {
     if (options.inputs.empty())

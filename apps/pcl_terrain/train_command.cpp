@@ -56,6 +56,7 @@ void
 runTrain(TrainCommandOptions& options)
 {
   resolveClassMap(options.training);
+  resolveFeatureSet(options.training, options.inputs);
   options.training.forest.validate();
   if (options.spatial && options.training.data.features != lidar_feature_set)
     throw CLI::ValidationError("--spatial", "the CRF refines the LiDAR forest: use -f lidar");

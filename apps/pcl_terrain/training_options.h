@@ -24,6 +24,7 @@ namespace pcl_terrain::apps {
 /** \brief Options that say which samples to load and how to train a forest. */
 struct TrainingOptions {
   training::TrainingDataOptions data;
+  std::string features; // -f as given; empty: resolveFeatureSet() picks by the inputs
   std::vector<std::string> class_map; // raw=class
   RandomForestParameters forest;
 };
@@ -32,9 +33,13 @@ struct TrainingOptions {
 inline void
 addTrainingDataOptions(CLI::App* command, TrainingOptions& options)
 {
-  command->add_option("-f,--features", options.data.features, "Feature set: lidar, lbp, ltp, tsurf or mean_rgb")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"lidar", "lbp", "ltp", "tsurf", "mean_rgb"}));
+  command->add_option("-f,--features", options.features,
+                      std::string("Feature set: lidar, lbp, ltp, tsurf, mean_rgb, colour, opponent_lbp, lbp_riu2 or "
+                                  "colour_texture (default: ") +
+                          recommended_image_feature_set + " for folders of class folders of images, else " +
+                          training::TrainingDataOptions().features + ")")
+      ->check(CLI::IsMember({"lidar", "lbp", "ltp", "tsurf", "mean_rgb", "colour", "opponent_lbp", "lbp_riu2",
+                             "colour_texture"}));
   command->add_option("--ltp-threshold", options.data.image.ltp_threshold, "LTP threshold k (Eq. 2.5)")
       ->capture_default_str()
       ->check(CLI::Range(0, 255));
@@ -76,6 +81,13 @@ addForestOptions(CLI::App* command, TrainingOptions& options)
                       "Candidate features per split (0: round(sqrt(D)))")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+}
+
+/** \brief The feature set into the data options: -f, or training::defaultFeatureSet() of the inputs. */
+inline void
+resolveFeatureSet(TrainingOptions& options, const std::vector<std::string>& inputs)
+{
+  options.data.features = options.features.empty() ? training::defaultFeatureSet(inputs) : options.features;
 }
 
 /** \brief Resolves --map into the data options. \throws InvalidParameter for an entry without '=' */

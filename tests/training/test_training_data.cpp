@@ -128,6 +128,27 @@ TEST_F(TrainingData, ImageFoldersGiveOneSamplePerImageAndClassMapMergesFolders)
             npos);
 }
 
+TEST_F(TrainingData, ImageClassFoldersDefaultToTheRecommendedCameraSet)
+{
+  fs::create_directories(root_ / "images" / "grass");
+  cv::Mat crop(16, 16, CV_8UC3);
+  cv::randu(crop, cv::Scalar::all(0), cv::Scalar::all(255));
+  cv::imwrite((root_ / "images" / "grass" / "a.png").string(), crop);
+  fs::create_directories(root_ / "clouds");
+  const std::string images = (root_ / "images").string(), clouds = (root_ / "clouds").string();
+  EXPECT_TRUE(pcl_terrain::training::isImageClassFolders(images));
+  EXPECT_FALSE(pcl_terrain::training::isImageClassFolders(clouds)); // no subfolder
+  EXPECT_FALSE(pcl_terrain::training::isImageClassFolders((root_ / "images" / "grass" / "a.png").string()));
+  EXPECT_EQ(pcl_terrain::training::defaultFeatureSet({images}), "colour_texture");
+  EXPECT_EQ(pcl_terrain::training::defaultFeatureSet({images, clouds}), pcl_terrain::training::TrainingDataOptions().features);
+  EXPECT_EQ(pcl_terrain::training::defaultFeatureSet({}), pcl_terrain::training::TrainingDataOptions().features);
+  pcl_terrain::training::TrainingDataOptions options;
+  options.features = pcl_terrain::training::defaultFeatureSet({images});
+  const auto samples = pcl_terrain::training::loadTrainingData({images}, options);
+  EXPECT_EQ(samples.schema.feature_set, "colour_texture k=9");
+  EXPECT_EQ(samples.values.cols(), pcl_terrain::imageFeatureLength(pcl_terrain::ImageFeatureType::colour_texture));
+}
+
 TEST_F(TrainingData, ImagesAboveThePixelBudgetAreRefusedBeforeDecoding)
 {
   // A PNG and a JPEG header declaring 20000 x 20000 pixels: 1.2 GB decoded, refused from 33 bytes.

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/common/parameter_check.h>
+#include <pcl_terrain/features/colour_texture.h>
 #include <pcl_terrain/features/image_cell_features.h>
 
 #include <opencv2/imgproc.hpp>
@@ -136,10 +137,14 @@ projectCellPatches(const TerrainGrid& grid, const CameraModel& camera, const Cel
 ImageFeatureType
 imageFeatureType(const std::string& name)
 {
-  for (const auto type : {ImageFeatureType::lbp, ImageFeatureType::ltp, ImageFeatureType::tsurf, ImageFeatureType::mean_rgb})
+  for (const auto type : {ImageFeatureType::lbp, ImageFeatureType::ltp, ImageFeatureType::tsurf, ImageFeatureType::mean_rgb,
+                          ImageFeatureType::colour, ImageFeatureType::opponent_lbp, ImageFeatureType::lbp_riu2,
+                          ImageFeatureType::colour_texture})
     if (name == imageFeatureTypeName(type))
       return type;
-  PCL_TERRAIN_THROW(InvalidParameter, "image feature '" << name << "'; expected lbp, ltp, tsurf or mean_rgb");
+  PCL_TERRAIN_THROW(InvalidParameter, "image feature '" << name
+                                                        << "'; expected lbp, ltp, tsurf, mean_rgb, colour, opponent_lbp, "
+                                                           "lbp_riu2 or colour_texture");
 }
 
 std::string
@@ -154,8 +159,25 @@ imageFeatureTypeName(ImageFeatureType type)
     return "tsurf";
   case ImageFeatureType::mean_rgb:
     return "mean_rgb";
+  case ImageFeatureType::colour:
+    return "colour";
+  case ImageFeatureType::opponent_lbp:
+    return "opponent_lbp";
+  case ImageFeatureType::lbp_riu2:
+    return "lbp_riu2";
+  case ImageFeatureType::colour_texture:
+    return "colour_texture";
   }
   return "unknown";
+}
+
+std::vector<ImageFeatureType>
+imageFeatureParts(ImageFeatureType type)
+{
+  // Chosen by the ablation in docs/results-cellwise.md ("Camera descriptors beyond the dissertation").
+  if (type == ImageFeatureType::colour_texture)
+    return {ImageFeatureType::ltp, ImageFeatureType::lbp_riu2, ImageFeatureType::colour};
+  return {type};
 }
 
 int
@@ -170,6 +192,18 @@ imageFeatureLength(ImageFeatureType type)
     return 64;
   case ImageFeatureType::mean_rgb:
     return 3;
+  case ImageFeatureType::colour:
+    return chromaticity_length;
+  case ImageFeatureType::opponent_lbp:
+    return opponent_lbp_length;
+  case ImageFeatureType::lbp_riu2:
+    return multi_radius_riu2_length;
+  case ImageFeatureType::colour_texture: {
+    int length = 0;
+    for (const auto part : imageFeatureParts(type))
+      length += imageFeatureLength(part);
+    return length;
+  }
   }
   return 0;
 }
@@ -203,6 +237,34 @@ imageFeatureNames(ImageFeatureType type)
   case ImageFeatureType::mean_rgb:
     names = {"mean_r", "mean_g", "mean_b"};
     break;
+  case ImageFeatureType::colour:
+    names = {"colour_a_mean", "colour_a_std", "colour_b_mean", "colour_b_std"};
+    for (int a = 0; a < chromaticity_bins; ++a)
+      for (int b = 0; b < chromaticity_bins; ++b) {
+        std::snprintf(text, sizeof(text), "colour_ab_%d_%d", a, b);
+        names.emplace_back(text);
+      }
+    break;
+  case ImageFeatureType::opponent_lbp:
+    for (const char* channel : {"o1", "o2", "o3"})
+      for (int i = 0; i < 256; ++i) {
+        std::snprintf(text, sizeof(text), "opponent_lbp_%s_%03d", channel, i);
+        names.emplace_back(text);
+      }
+    break;
+  case ImageFeatureType::lbp_riu2:
+    for (const int radius : riu2_radii)
+      for (int i = 0; i < riu2_bins; ++i) {
+        std::snprintf(text, sizeof(text), "lbp_riu2_r%d_%d", radius, i);
+        names.emplace_back(text);
+      }
+    break;
+  case ImageFeatureType::colour_texture:
+    for (const auto part : imageFeatureParts(type)) {
+      const auto part_names = imageFeatureNames(part);
+      names.insert(names.end(), part_names.begin(), part_names.end());
+    }
+    break;
   }
   return names;
 }
@@ -210,18 +272,16 @@ imageFeatureNames(ImageFeatureType type)
 std::string
 imageFeatureSetName(const ImageFeatureParameters& parameters)
 {
-  switch (parameters.type) {
-  case ImageFeatureType::ltp:
-    return "ltp k=" + std::to_string(parameters.ltp_threshold);
-  case ImageFeatureType::tsurf: {
-    std::ostringstream name;
-    name << "tsurf sigma=" << parameters.tsurf_scale << (parameters.tsurf_gaussian ? "" : " flat")
+  std::ostringstream name;
+  name << imageFeatureTypeName(parameters.type);
+  const auto parts = imageFeatureParts(parameters.type);
+  const auto has = [&parts](ImageFeatureType part) { return std::find(parts.begin(), parts.end(), part) != parts.end(); };
+  if (has(ImageFeatureType::ltp))
+    name << " k=" << parameters.ltp_threshold;
+  if (has(ImageFeatureType::tsurf))
+    name << " sigma=" << parameters.tsurf_scale << (parameters.tsurf_gaussian ? "" : " flat")
          << (parameters.tsurf_isolated ? " isolated" : "");
-    return name.str();
-  }
-  default:
-    return imageFeatureTypeName(parameters.type);
-  }
+  return name.str();
 }
 
 std::string
@@ -415,6 +475,13 @@ meanRgb(const cv::Mat& bgr, const cv::Rect& bounds, const cv::Mat& mask, float* 
     rgb[c] = count > 0 ? static_cast<float>(sum[c] / count) : 0.0f;
 }
 
+bool
+ImageCellFeatureExtractor::needsImageIntegral() const
+{
+  const auto parts = imageFeatureParts(parameters_.type);
+  return !parameters_.tsurf_isolated && std::find(parts.begin(), parts.end(), ImageFeatureType::tsurf) != parts.end();
+}
+
 ImageCellFeatureExtractor::ImageCellFeatureExtractor(const ImageFeatureParameters& parameters,
                                                      const CellPatchParameters& patch_parameters)
 : parameters_(parameters), patch_parameters_(patch_parameters)
@@ -455,7 +522,21 @@ ImageCellFeatureExtractor::describe(const cv::Mat& bgr,
                                     const CellPatch& patch,
                                     float* out) const
 {
-  switch (parameters_.type) {
+  for (const auto part : imageFeatureParts(parameters_.type)) {
+    describePart(part, bgr, grey, integral, patch, out);
+    out += imageFeatureLength(part);
+  }
+}
+
+void
+ImageCellFeatureExtractor::describePart(ImageFeatureType part,
+                                        const cv::Mat& bgr,
+                                        const cv::Mat& grey,
+                                        const cv::Mat& integral,
+                                        const CellPatch& patch,
+                                        float* out) const
+{
+  switch (part) {
   case ImageFeatureType::lbp:
     lbpHistogram(grey, patch.bounds, patch.mask, out);
     break;
@@ -475,6 +556,17 @@ ImageCellFeatureExtractor::describe(const cv::Mat& bgr,
   case ImageFeatureType::mean_rgb:
     meanRgb(bgr, patch.bounds, patch.mask, out);
     break;
+  case ImageFeatureType::colour:
+    chromaticityStatistics(bgr, patch.bounds, patch.mask, out);
+    break;
+  case ImageFeatureType::opponent_lbp:
+    opponentLbpHistograms(bgr, patch.bounds, patch.mask, out);
+    break;
+  case ImageFeatureType::lbp_riu2:
+    multiRadiusRiu2Histograms(grey, patch.bounds, patch.mask, out);
+    break;
+  case ImageFeatureType::colour_texture:
+    break; // never a part: imageFeatureParts() expands it
   }
 }
 
@@ -493,7 +585,7 @@ ImageCellFeatureExtractor::computePatches(const cv::Mat& image, const std::vecto
       PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::ImageCellFeatureExtractor::computePatches] mask of cell "
                                           << patch.cell << " does not match its bounds");
   }
-  if (parameters_.type == ImageFeatureType::tsurf && !parameters_.tsurf_isolated)
+  if (needsImageIntegral())
     cv::integral(grey, integral, CV_32S);
   FeatureMatrix values(static_cast<Eigen::Index>(patches.size()), imageFeatureLength(parameters_.type));
   for (std::size_t i = 0; i < patches.size(); ++i)
@@ -533,7 +625,7 @@ ImageCellFeatureExtractor::computeImage(const cv::Mat& image) const
     cv::extractChannel(image, patch.mask, 3);
   patch.centre = Eigen::Vector2f(0.5f * static_cast<float>(image.cols), 0.5f * static_cast<float>(image.rows));
   cv::Mat integral;
-  if (parameters_.type == ImageFeatureType::tsurf && !parameters_.tsurf_isolated)
+  if (needsImageIntegral())
     cv::integral(grey, integral, CV_32S);
   Eigen::VectorXf values(imageFeatureLength(parameters_.type));
   describe(bgr, grey, integral, patch, values.data());

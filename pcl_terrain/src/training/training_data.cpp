@@ -210,16 +210,25 @@ readDriveSamples(const std::string& directory,
   }
 }
 
+} // namespace
+
 bool
-isImageFolderRoot(const fs::path& path)
+isImageClassFolders(const std::string& path)
 {
+  if (!fs::is_directory(path) || io::isDriveDirectory(path))
+    return false;
   for (const auto& entry : fs::directory_iterator(path))
     if (entry.is_directory())
       return true;
   return false;
 }
 
-} // namespace
+std::string
+defaultFeatureSet(const std::vector<std::string>& inputs)
+{
+  const bool images = !inputs.empty() && std::all_of(inputs.begin(), inputs.end(), isImageClassFolders);
+  return images ? std::string(recommended_image_feature_set) : TrainingDataOptions().features;
+}
 
 SampleSet
 loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptions& options, const InputReport& report)
@@ -239,7 +248,7 @@ loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptio
       continue;
     }
     std::vector<std::pair<std::string, std::string>> found;
-    if (!lidar && isImageFolderRoot(path)) {
+    if (!lidar && isImageClassFolders(input)) {
       for (const auto& class_dir : fs::directory_iterator(path))
         if (class_dir.is_directory())
           for (const auto& entry : fs::directory_iterator(class_dir.path()))

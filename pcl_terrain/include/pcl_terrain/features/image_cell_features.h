@@ -63,13 +63,22 @@ projectCellPatches(const TerrainGrid& grid,
                    const CameraModel& camera,
                    const CellPatchParameters& parameters = CellPatchParameters());
 
-/** \brief The image descriptors of §2.2 and §4.4. */
+/** \brief The image descriptors of §2.2 and §4.4, and those added beyond the dissertation
+ * (features/colour_texture.h; docs/results-cellwise.md, "Camera descriptors beyond the dissertation"). */
 enum class ImageFeatureType {
-  lbp,     ///< local binary pattern histogram, 256 bins (Eq. 4.6)
-  ltp,     ///< local ternary pattern histograms, 2 × 256 bins (Eq. 4.7)
-  tsurf,   ///< upright SURF at the patch centre with a fixed scale, 64 values (Eq. 4.8)
-  mean_rgb ///< mean red, green, blue of the patch, 0–255 (for the CRF)
+  lbp,          ///< local binary pattern histogram, 256 bins (Eq. 4.6)
+  ltp,          ///< local ternary pattern histograms, 2 × 256 bins (Eq. 4.7)
+  tsurf,        ///< upright SURF at the patch centre with a fixed scale, 64 values (Eq. 4.8)
+  mean_rgb,     ///< mean red, green, blue of the patch, 0–255 (for the CRF)
+  colour,       ///< Lab chromaticity: mean and deviation of a*, b* and their histogram, 68 values
+  opponent_lbp, ///< LBP histogram per opponent colour channel, 3 × 256 bins
+  lbp_riu2,     ///< rotation-invariant uniform LBP at radii 1, 2, 3, 3 × 10 bins
+  colour_texture ///< the combined descriptor: the parts of imageFeatureParts(), concatenated
 };
+
+/** \brief The feature set `pcl_terrain train` uses for images when no `-f` is given: the best of
+ * the camera ablation (docs/results-cellwise.md). */
+inline constexpr const char* recommended_image_feature_set = "colour_texture";
 
 /** \brief Parameters of the image descriptors. */
 struct ImageFeatureParameters {
@@ -88,21 +97,28 @@ struct ImageFeatureParameters {
   validate(const std::string& prefix = "") const;
 };
 
-/** \brief Parses `lbp`, `ltp`, `tsurf`, `mean_rgb`. \throws InvalidParameter for another name */
+/** \brief Parses `lbp`, `ltp`, `tsurf`, `mean_rgb`, `colour`, `opponent_lbp`, `lbp_riu2`,
+ * `colour_texture`. \throws InvalidParameter for another name */
 ImageFeatureType
 imageFeatureType(const std::string& name);
 /** \brief The name imageFeatureType() parses. */
 std::string
 imageFeatureTypeName(ImageFeatureType type);
-/** \brief Length of the descriptor: 256, 512, 64 or 3. */
+/** \brief The single descriptors a descriptor concatenates: `{type}`, or for colour_texture its parts. */
+std::vector<ImageFeatureType>
+imageFeatureParts(ImageFeatureType type);
+/** \brief Length of the descriptor: 256, 512, 64, 3, 68, 768, 30, or the sum of its parts. */
 int
 imageFeatureLength(ImageFeatureType type);
-/** \brief Column names: `lbp_000`…, `ltp_upper_000`… `ltp_lower_255`, `tsurf_00_sum_dx`…, `mean_r`… */
+/** \brief Column names: `lbp_000`…, `ltp_upper_000`… `ltp_lower_255`, `tsurf_00_sum_dx`…, `mean_r`…,
+ * `colour_a_mean`, `colour_a_std`, `colour_b_mean`, `colour_b_std`, `colour_ab_0_0`…,
+ * `opponent_lbp_o1_000`…, `lbp_riu2_r1_0`…; colour_texture: those of its parts. */
 std::vector<std::string>
 imageFeatureNames(ImageFeatureType type);
 /** \brief The feature-set name a model records, with the parameters that change the features:
  * `lbp`, `ltp k=9`, `tsurf sigma=30`, `tsurf sigma=30 flat` (no Gaussian), `tsurf sigma=30
- * isolated` (tsurf_isolated), `tsurf sigma=30 flat isolated`, `mean_rgb`. */
+ * isolated` (tsurf_isolated), `tsurf sigma=30 flat isolated`, `mean_rgb`, `colour`,
+ * `opponent_lbp`, `lbp_riu2`; colour_texture adds the parameters of its parts. */
 std::string
 imageFeatureSetName(const ImageFeatureParameters& parameters);
 
@@ -117,7 +133,7 @@ imageFeatureSetName(const ImageFeatureParameters& parameters);
 ImageFeatureParameters
 imageFeatureSetParameters(const std::string& feature_set, const std::string& source);
 
-/** \brief The first word of a feature-set name: `lidar`, `lbp`, `ltp`, `tsurf` or `mean_rgb`. */
+/** \brief The first word of a feature-set name: `lidar` or an image descriptor's name. */
 std::string
 featureSetKind(const std::string& feature_set);
 
@@ -180,7 +196,7 @@ struct ImageCellFeatures {
   std::vector<CellPatch> patches;  ///< every projected patch, usable or not
 };
 
-/** \brief Computes LBP, LTP, TSURF or mean RGB for the grid cells seen by the camera (§4.4, §4.5).
+/** \brief Computes one image descriptor (ImageFeatureType) for the grid cells seen by the camera (§4.4, §4.5).
  * \code
  * pcl_terrain::ImageFeatureParameters parameters;     // LTP, k = 9
  * pcl_terrain::ImageCellFeatureExtractor extractor(parameters);
@@ -226,6 +242,16 @@ public:
 private:
   void
   describe(const cv::Mat& bgr, const cv::Mat& grey, const cv::Mat& integral, const CellPatch& patch, float* out) const;
+  void
+  describePart(ImageFeatureType part,
+               const cv::Mat& bgr,
+               const cv::Mat& grey,
+               const cv::Mat& integral,
+               const CellPatch& patch,
+               float* out) const;
+  /** TSURF with context: one integral image of the whole frame. */
+  bool
+  needsImageIntegral() const;
 
   ImageFeatureParameters parameters_;
   CellPatchParameters patch_parameters_;

@@ -20,8 +20,9 @@ namespace pcl_terrain::training {
  * \ingroup training
  */
 struct TrainingDataOptions {
-  /** \brief `lidar` (cells of clouds or feature CSVs) or an image descriptor `lbp`, `ltp`, `tsurf`,
-   * `mean_rgb` (images in class folders). */
+  /** \brief `lidar` (cells of clouds or feature CSVs) or an image descriptor (imageFeatureType():
+   * `lbp`, `ltp`, `tsurf`, `mean_rgb`, `colour`, …) for images in class folders or camera patches
+   * of drives. defaultFeatureSet() picks one by the inputs. */
   std::string features{lidar_feature_set};
   ImageFeatureParameters image;      ///< LTP threshold, TSURF scale (image features only)
   /** \brief Classes, in model order; empty = every class found (after class_map) but `obstacle`,
@@ -64,5 +65,20 @@ SampleSet
 loadTrainingData(const std::vector<std::string>& inputs,
                  const TrainingDataOptions& options,
                  const InputReport& report = InputReport());
+
+/** \brief Whether `path` is a folder of class folders of images to loadTrainingData(): a folder,
+ * not a drive, with at least one subfolder. */
+bool
+isImageClassFolders(const std::string& path);
+
+/** \brief The feature set for inputs when the user names none: recommended_image_feature_set if
+ * every input is a folder of class folders of images, else TrainingDataOptions' default.
+ * \code
+ * options.features = pcl_terrain::training::defaultFeatureSet({"deep-pavements/images"}); // colour_texture
+ * \endcode
+ * \ingroup training
+ */
+std::string
+defaultFeatureSet(const std::vector<std::string>& inputs);
 
 } // namespace pcl_terrain::training
