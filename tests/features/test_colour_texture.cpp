@@ -300,7 +300,6 @@ TEST(ImageCellFeatureExtractor, CombinedDescriptorConcatenatesItsPartsPerPatch)
   cv::ellipse(patch.mask, {15, 12}, {14, 10}, 0, 0, 360, cv::Scalar(255), cv::FILLED);
   pcl_terrain::ImageFeatureParameters parameters;
   parameters.type = ImageFeatureType::colour_texture;
-  parameters.ltp_threshold = 5;
   const auto combined = pcl_terrain::ImageCellFeatureExtractor(parameters).computePatches(image, {patch});
   ASSERT_EQ(combined.cols(), pcl_terrain::imageFeatureLength(ImageFeatureType::colour_texture));
   Eigen::Index column = 0;
@@ -316,7 +315,6 @@ TEST(ImageCellFeatureExtractor, CombinedSetSurvivesAModelRoundTrip)
 {
   pcl_terrain::ImageFeatureParameters parameters;
   parameters.type = ImageFeatureType::colour_texture;
-  parameters.ltp_threshold = 3;
   const pcl_terrain::ImageCellFeatureExtractor extractor(parameters);
   // Two classes of crops: grey noise and green noise.
   pcl_terrain::FeatureMatrix values(20, pcl_terrain::imageFeatureLength(parameters.type));
@@ -333,16 +331,15 @@ TEST(ImageCellFeatureExtractor, CombinedSetSurvivesAModelRoundTrip)
   pcl_terrain::ModelSchema schema{pcl_terrain::imageFeatureSetName(parameters),
                                   pcl_terrain::imageFeatureNames(parameters.type),
                                   {"asphalt", "grass"}};
-  EXPECT_EQ(schema.feature_set, "colour_texture k=3");
+  EXPECT_EQ(schema.feature_set, "colour_texture");
   pcl_terrain::RandomForestParameters forest;
   forest.tree_count = 5;
   const pcl_terrain::io::TerrainModel model{pcl_terrain::RandomForest::train(values, labels, schema, forest), std::nullopt};
   const auto read = pcl_terrain::io::modelFromBytes(pcl_terrain::io::modelToBytes(model), "crops.forest");
-  EXPECT_EQ(read.forest.schema().feature_set, "colour_texture k=3");
+  EXPECT_EQ(read.forest.schema().feature_set, "colour_texture");
   EXPECT_EQ(read.forest.schema().feature_names, schema.feature_names);
   const auto back = pcl_terrain::imageFeatureSetParameters(read.forest.schema().feature_set, "crops.forest");
   EXPECT_EQ(back.type, ImageFeatureType::colour_texture);
-  EXPECT_EQ(back.ltp_threshold, 3);
   EXPECT_EQ(read.forest.predict(values), model.forest.predict(values));
   EXPECT_EQ(read.forest.predict(values), labels); // the green crops are told apart by colour
 }

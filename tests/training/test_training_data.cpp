@@ -145,7 +145,7 @@ TEST_F(TrainingData, ImageClassFoldersDefaultToTheRecommendedCameraSet)
   pcl_terrain::training::TrainingDataOptions options;
   options.features = pcl_terrain::training::defaultFeatureSet({images});
   const auto samples = pcl_terrain::training::loadTrainingData({images}, options);
-  EXPECT_EQ(samples.schema.feature_set, "colour_texture k=9");
+  EXPECT_EQ(samples.schema.feature_set, "colour_texture");
   EXPECT_EQ(samples.values.cols(), pcl_terrain::imageFeatureLength(pcl_terrain::ImageFeatureType::colour_texture));
 }
 

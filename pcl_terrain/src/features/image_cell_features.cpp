@@ -176,7 +176,7 @@ imageFeatureParts(ImageFeatureType type)
 {
   // Chosen by the ablation in docs/results-cellwise.md ("Camera descriptors beyond the dissertation").
   if (type == ImageFeatureType::colour_texture)
-    return {ImageFeatureType::ltp, ImageFeatureType::lbp_riu2, ImageFeatureType::colour};
+    return {ImageFeatureType::lbp_riu2, ImageFeatureType::colour};
   return {type};
 }
 

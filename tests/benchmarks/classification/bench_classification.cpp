@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 // Cell-wise classification of one FX6 frame (Tab. 4.5, 5.3): the flattened forest beside OpenCV's
-// RTrees::predict on the same cells, and LTP for the whole grid on a 640 × 480 image.
+// RTrees::predict on the same cells, and the camera descriptors for the whole grid on a 640 × 480 image.
 
 #include <pcl_terrain/classification/opencv_forest.h>
 #include <pcl_terrain/features/image_cell_features.h>
@@ -160,11 +160,14 @@ imageInput()
   return input;
 }
 
+/** One descriptor (LTP with k = 9, as §4.6 found best) for the usable patches of the frame. */
 void
-BM_LtpWholeGrid(benchmark::State& state)
+BM_ImageFeaturesWholeGrid(benchmark::State& state, pcl_terrain::ImageFeatureType type)
 {
   const auto& in = imageInput();
-  const pcl_terrain::ImageCellFeatureExtractor extractor; // LTP, k = 9
+  pcl_terrain::ImageFeatureParameters parameters;
+  parameters.type = type;
+  const pcl_terrain::ImageCellFeatureExtractor extractor(parameters);
   int pixels = 0;
   for (const auto& patch : in.usable)
     pixels += patch.pixel_count;
@@ -173,10 +176,19 @@ BM_LtpWholeGrid(benchmark::State& state)
     benchmark::DoNotOptimize(values.data());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(in.usable.size()));
+  state.SetLabel(pcl_terrain::imageFeatureSetName(parameters));
   state.counters["cells"] = static_cast<double>(in.usable.size());
   state.counters["pixels"] = pixels;
 }
-BENCHMARK(BM_LtpWholeGrid)->Unit(benchmark::kMicrosecond);
+// The dissertation's LBP and LTP beside the descriptors of issue 16 and the recommended set.
+BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, lbp, pcl_terrain::ImageFeatureType::lbp)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, ltp, pcl_terrain::ImageFeatureType::ltp)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, colour, pcl_terrain::ImageFeatureType::colour)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, opponent_lbp, pcl_terrain::ImageFeatureType::opponent_lbp)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, lbp_riu2, pcl_terrain::ImageFeatureType::lbp_riu2)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, colour_texture, pcl_terrain::ImageFeatureType::colour_texture)
+    ->Unit(benchmark::kMicrosecond);
 
 void
 BM_LtpWithProjection(benchmark::State& state)
