@@ -14,7 +14,9 @@
 #    analogue, 5-fold over 4 m world tiles, per setting and "general";
 # 3. writes OUT/tables.md (also printed) from the JSON reports.
 # Re-running with the same OUT reuses the drives and reports already there. Environment: DATA,
-# DRIVES (a folder with morning/ midday/ dusk/ night/ drives), SETS (descriptors, space-separated).
+# DRIVES (a folder with morning/ midday/ dusk/ night/ drives), SETS (descriptors, space-separated),
+# SIM_SETS (descriptors on the drives, default SETS), SIM_SETTINGS (order of the settings),
+# GENERAL (1: also the model of all four drives together; 0 to save time).
 set -euo pipefail
 
 source "$(dirname "${BASH_SOURCE[0]}")/arguments.sh"
@@ -22,6 +24,9 @@ source "$(dirname "${BASH_SOURCE[0]}")/arguments.sh"
 DATA=${DATA:-$REPO/../shared/data/deep-pavements/images}
 DRIVES=${DRIVES:-$OUT/drives}
 SETS=${SETS:-lbp ltp colour opponent_lbp lbp_riu2 colour_texture}
+SIM_SETS=${SIM_SETS:-$SETS}
+read -r -a SIM_SETTINGS <<< "${SIM_SETTINGS:-morning midday dusk night}"
+GENERAL=${GENERAL:-1}
 WORLD=$REPO/samples/worlds/campus_loop.yaml
 CONFIG=$REPO/samples/config/fx6_dataset2.yaml
 SETTINGS=(morning midday dusk night)
@@ -62,12 +67,16 @@ for s in "${SETTINGS[@]}"; do
   "$TOOL" simulate "$WORLD" --setting "$s" --seed "${SEED[$s]}" --speed 3 --image-every 8 -o "$DRIVES/$s" \
       > "$OUT/logs/simulate_$s.log" 2>&1
 done
-for set in $SETS; do
-  for s in "${SETTINGS[@]}"; do
+for s in "${SIM_SETTINGS[@]}"; do
+  for set in $SIM_SETS; do
     evaluate "sim_${set}_$s" "$DRIVES/$s" -c "$CONFIG" --tile-size 4 -k 5 -f "$set"
   done
-  evaluate "sim_${set}_general" "${SETTINGS[@]/#/$DRIVES/}" -c "$CONFIG" --tile-size 4 -k 5 -f "$set"
 done
+if [[ $GENERAL == 1 ]]; then
+  for set in $SIM_SETS; do
+    evaluate "sim_${set}_general" "${SETTINGS[@]/#/$DRIVES/}" -c "$CONFIG" --tile-size 4 -k 5 -f "$set"
+  done
+fi
 
 # Tables -------------------------------------------------------------------------------------
 python3 - "$OUT" "$SETS" << 'EOF' | tee "$OUT/tables.md"

@@ -215,7 +215,8 @@ TEST(MultiRadiusRiu2Histograms, VerticalEdgeHandComputed)
   for (int i = 0; i < pcl_terrain::multi_radius_riu2_length; ++i)
     EXPECT_FLOAT_EQ(histograms[static_cast<std::size_t>(i)], i == 5 ? 1.0f : 0.0f) << i;
   // A bright cross around 100: the axial neighbours (200) are >= 100, the diagonals are not
-  // ((5625 · 100 + 2 · 13575 · 200 + 32761 · 0) / 65536 = 91.4): 8 changes, non-uniform, bin 9.
+  // (weights 5/16 and 11/16 per axis: (25 · 100 + 2 · 55 · 200 + 121 · 0) / 256 = 95.7): 8 changes,
+  // non-uniform, bin 9.
   const cv::Mat cross = (cv::Mat_<std::uint8_t>(3, 3) << 0, 200, 0, 200, 100, 200, 0, 200, 0);
   EXPECT_FLOAT_EQ(riu2(cross)[9], 1.0f);
 }

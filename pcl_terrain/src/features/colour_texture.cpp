@@ -30,12 +30,15 @@ checkRegion(const char* where, const cv::Mat& image, int type, const char* expec
 }
 
 /** One neighbour of a circular pattern: the top-left pixel (dx, dy) of its 2 × 2 bilinear
- * footprint relative to the centre, and the footprint's weights in 1/65536. */
+ * footprint relative to the centre, and the footprint's weights in 1/256 (1/16 per axis: a
+ * weighted sum of 8-bit values less 128 fits a signed 16-bit integer, so that the loops below
+ * run 8 pixels per SSE2 instruction). */
 struct Tap {
   int dx, dy;
   std::int32_t w00, w01, w10, w11; // (dx, dy), (dx + 1, dy), (dx, dy + 1), (dx + 1, dy + 1)
 };
-constexpr std::int32_t weight_one = 65536;
+constexpr int axis_one = 16;
+constexpr std::int32_t weight_one = axis_one * axis_one;
 using Ring = std::array<Tap, 8>;
 
 /** Footprint of a neighbour at (x, y), |x|, |y| <= radius, kept within [−radius, radius]. */
@@ -44,12 +47,12 @@ axisWeights(double position, int radius, int& first, std::int32_t& w0, std::int3
 {
   const double snapped = std::abs(position - std::round(position)) < 1e-9 ? std::round(position) : position;
   first = static_cast<int>(std::floor(snapped));
-  w1 = static_cast<std::int32_t>(std::lround(256.0 * (snapped - first)));
+  w1 = static_cast<std::int32_t>(std::lround(axis_one * (snapped - first)));
   if (first + 1 > radius) { // an integer position on the border: use it as the footprint's right end
     first = radius - 1;
-    w1 = 256;
+    w1 = axis_one;
   }
-  w0 = 256 - w1;
+  w0 = axis_one - w1;
 }
 
 Tap
@@ -91,8 +94,9 @@ squareRing()
 
 /** Counts the 8-bit patterns (bit i = neighbour i >= centre) of the masked pixels of bounds whose
  * footprint lies inside the image into counts[256]; returns the pixels counted. Row by row, one
- * neighbour at a time, so that the inner loops vectorize. */
-template <typename T>
+ * neighbour at a time, so that the inner loops vectorize. Values are compared less `offset`, which
+ * changes no comparison, and Sample holds weight_one × any value of T less offset. */
+template <typename T, typename Sample, int offset>
 int
 countPatterns(const cv::Mat& channel, const cv::Rect& bounds, const cv::Mat& mask, const Ring& ring, int radius,
               std::uint32_t* counts)
@@ -102,20 +106,23 @@ countPatterns(const cv::Mat& channel, const cv::Rect& bounds, const cv::Mat& mas
   if (x_first >= x_last || y_first >= y_last)
     return 0;
   const int width = x_last - x_first;
-  std::vector<std::int32_t> centre(static_cast<std::size_t>(width));
+  std::vector<Sample> centre(static_cast<std::size_t>(width)), scaled_centre(static_cast<std::size_t>(width));
   std::vector<std::uint8_t> code(static_cast<std::size_t>(width));
   int count = 0;
   for (int y = y_first; y < y_last; ++y) {
     const T* c = channel.ptr<T>(y) + x_first;
-    for (int x = 0; x < width; ++x)
-      centre[static_cast<std::size_t>(x)] = c[x];
+    for (int x = 0; x < width; ++x) {
+      centre[static_cast<std::size_t>(x)] = static_cast<Sample>(c[x]);
+      scaled_centre[static_cast<std::size_t>(x)] = static_cast<Sample>((c[x] - offset) * weight_one);
+    }
     std::fill(code.begin(), code.end(), std::uint8_t{0});
     for (int i = 0; i < 8; ++i) {
       const Tap& tap = ring[static_cast<std::size_t>(i)];
       const T* top = channel.ptr<T>(y + tap.dy) + x_first + tap.dx;
       const T* bottom = channel.ptr<T>(y + tap.dy + 1) + x_first + tap.dx;
       const auto bit = static_cast<std::uint8_t>(1u << i);
-      std::int32_t* centre_row = centre.data();
+      const Sample* centre_row = centre.data();
+      const Sample* scaled_row = scaled_centre.data();
       std::uint8_t* code_row = code.data();
       if (tap.w00 == weight_one || tap.w01 == weight_one || tap.w10 == weight_one || tap.w11 == weight_one) {
         // A pixel position: compare directly.
@@ -124,9 +131,12 @@ countPatterns(const cv::Mat& channel, const cv::Rect& bounds, const cv::Mat& mas
           code_row[x] |= p[x] >= centre_row[x] ? bit : std::uint8_t{0};
       }
       else {
+        const auto w00 = static_cast<Sample>(tap.w00), w01 = static_cast<Sample>(tap.w01);
+        const auto w10 = static_cast<Sample>(tap.w10), w11 = static_cast<Sample>(tap.w11);
         for (int x = 0; x < width; ++x) {
-          const std::int32_t sample = tap.w00 * top[x] + tap.w01 * top[x + 1] + tap.w10 * bottom[x] + tap.w11 * bottom[x + 1];
-          code_row[x] |= sample >= centre_row[x] * weight_one ? bit : std::uint8_t{0};
+          const auto sample = static_cast<Sample>(w00 * (top[x] - offset) + w01 * (top[x + 1] - offset) +
+                                                  w10 * (bottom[x] - offset) + w11 * (bottom[x + 1] - offset));
+          code_row[x] |= sample >= scaled_row[x] ? bit : std::uint8_t{0};
         }
       }
     }
@@ -230,7 +240,7 @@ opponentLbpHistograms(const cv::Mat& bgr, const cv::Rect& bounds, const cv::Mat&
   static const Ring ring = squareRing();
   for (std::size_t c = 0; c < opponent.size(); ++c) {
     std::uint32_t counts[256] = {};
-    const int count = countPatterns<std::int16_t>(opponent[c], inner, mask, ring, 1, counts);
+    const int count = countPatterns<std::int16_t, std::int32_t, 0>(opponent[c], inner, mask, ring, 1, counts);
     writeNormalized(counts, 256, count, out + 256 * c);
   }
 }
@@ -248,7 +258,7 @@ multiRadiusRiu2Histograms(const cv::Mat& grey, const cv::Rect& bounds, const cv:
   }();
   for (std::size_t r = 0; r < riu2_radii.size(); ++r) {
     std::uint32_t patterns[256] = {};
-    const int count = countPatterns<std::uint8_t>(grey, bounds, mask, rings[r], riu2_radii[r], patterns);
+    const int count = countPatterns<std::uint8_t, std::int16_t, 128>(grey, bounds, mask, rings[r], riu2_radii[r], patterns);
     std::uint32_t counts[riu2_bins] = {};
     for (int code = 0; code < 256; ++code)
       counts[bins[static_cast<std::size_t>(code)]] += patterns[code];

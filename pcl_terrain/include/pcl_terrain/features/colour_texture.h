@@ -71,7 +71,7 @@ opponentLbpHistograms(const cv::Mat& bgr, const cv::Rect& bounds, const cv::Mat&
 /** \brief Rotation-invariant uniform LBP (LBP^riu2, P = 8; Ojala, Pietikäinen and Mäenpää 2002) of
  * the masked pixels of a grey image at the radii riu2_radii, concatenated.
  * \details At radius R the 8 neighbours lie on a circle, at angles 2πi/8 from the right going
- * clockwise on screen, and are sampled bilinearly with weights in 1/65536 (exact integer
+ * clockwise on screen, and are sampled bilinearly with weights in 1/16 per axis (exact integer
  * arithmetic, so a uniform patch compares equal and a 90° rotation of the image gives the same
  * patterns); bit i = neighbour ≥ centre. A pattern with at most two 0/1 changes around the circle
  * counts in the bin of its number of ones, any other in bin 9. Each radius counts the pixels whose
