@@ -143,6 +143,7 @@ Examples:
   pcl_terrain train out/kitti/*.cells.csv --classes road,sidewalk,parking,terrain,vegetation -o kitti.forest
   pcl_terrain train ../shared/data/semantickitti-00-mini/velodyne/000000.bin -c samples/config/semantickitti.yaml \
       --classes road,sidewalk,parking,terrain,vegetation -o kitti.forest
+  pcl_terrain train ../shared/data/deep-pavements/images -o pavements.forest   # the recommended camera set, colour_texture
   pcl_terrain train ../shared/data/deep-pavements/images -f ltp --ltp-threshold 9 -o pavements_ltp.forest
   pcl_terrain train out/campus_drive -c samples/config/fx6_dataset2.yaml --spatial -o campus_crf.forest
   pcl_terrain train out/park_1 --objects --bins 14 -o objects.forest)");

@@ -111,6 +111,26 @@ TEST_F(ClassificationTool, CrossValidatesTexturesAndRefusesAModelOfOtherFeatures
   EXPECT_NE(mismatch.output.find("no inputs for feature set 'lidar'"), npos) << mismatch.output;
 }
 
+TEST_F(ClassificationTool, TrainOnImageFoldersWithoutFeaturesUsesTheRecommendedCameraSet)
+{
+  const std::string textures = textureFolder(4);
+  const std::string model = (dir_ / "textures.forest").string();
+  const auto train = runTool("train " + textures + " --trees 5 -o " + model);
+  ASSERT_EQ(train.exit_code, 0) << train.output;
+  EXPECT_NE(train.output.find("8 samples (colour_texture, 98 features)"), npos) << train.output;
+  // The model carries the set: evaluating it describes the test images the same way.
+  const auto test = runTool("evaluate --model " + model + " --test " + textures);
+  ASSERT_EQ(test.exit_code, 0) << test.output;
+  EXPECT_NE(test.output.find("colour_texture) on a separate test set"), npos) << test.output;
+  // The dissertation's sets keep their names; a cloud without -f stays LiDAR.
+  EXPECT_NE(runTool("train " + textures + " -f ltp --trees 5 -o " + model).output.find("(ltp k=9, 512 features)"), npos);
+  EXPECT_NE(runTool("train " + sample_frame + " --trees 5 -o " + model).output.find("(lidar, 11 features)"), npos);
+  const auto unknown = runTool("train " + textures + " -f hsv -o " + model);
+  EXPECT_NE(unknown.exit_code, 0);
+  EXPECT_NE(unknown.output.find("hsv not in {lidar,lbp,ltp,tsurf,mean_rgb,colour,opponent_lbp,lbp_riu2,colour_texture}"), npos)
+      << unknown.output;
+}
+
 TEST_F(ClassificationTool, BadInputsExitWithClearMessages)
 {
   std::ofstream(dir_ / "corrupt.forest") << "PCLTFRST garbage";
