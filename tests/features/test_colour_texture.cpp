@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
 #include <string>
 #include <vector>
@@ -22,6 +23,25 @@ using pcl_terrain::ImageFeatureType;
 using pcl_terrain::InvalidInput;
 using pcl_terrain_test::errorMessage;
 constexpr auto npos = std::string::npos;
+
+/** Seeded uniform noise 0–255 of the given type. */
+cv::Mat
+noise(int rows, int cols, int type, std::uint64_t seed)
+{
+  cv::Mat image(rows, cols, type);
+  cv::theRNG().state = seed;
+  cv::randu(image, cv::Scalar::all(0), cv::Scalar::all(256));
+  return image;
+}
+
+/** The grey image as BGR (B = G = R). */
+cv::Mat
+greyAsBgr(const cv::Mat& grey)
+{
+  cv::Mat bgr;
+  cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
+  return bgr;
+}
 
 /** a*, b* of one BGR colour by OpenCV's 8-bit Lab: the oracle of chromaticityStatistics(). */
 cv::Vec2i
@@ -105,12 +125,7 @@ TEST(ChromaticityStatistics, TwoColourSplitGivesMeanHalfDifferenceAndTwoHalfBins
 
 TEST(ChromaticityStatistics, GreyImageHasZeroChromaticityWhateverItsBrightness)
 {
-  cv::Mat grey(20, 20, CV_8U);
-  cv::theRNG().state = 7;
-  cv::randu(grey, cv::Scalar::all(0), cv::Scalar::all(256));
-  cv::Mat bgr;
-  cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
-  const auto colour = chromaticity(bgr);
+  const auto colour = chromaticity(greyAsBgr(noise(20, 20, CV_8U, 7)));
   for (int i = 0; i < 4; ++i)
     EXPECT_FLOAT_EQ(colour[static_cast<std::size_t>(i)], 0.0f) << i;
   // a* = b* = 0 is the lower edge of the bin in the middle of each axis.
@@ -170,11 +185,7 @@ TEST(OpponentLbpHistograms, BlueTextureHandComputed)
 
 TEST(OpponentLbpHistograms, GreyImageIsFlatInColourAndLbpInIntensity)
 {
-  cv::Mat grey(30, 40, CV_8U);
-  cv::theRNG().state = 3;
-  cv::randu(grey, cv::Scalar::all(0), cv::Scalar::all(256));
-  cv::Mat bgr;
-  cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
+  const cv::Mat grey = noise(30, 40, CV_8U, 3), bgr = greyAsBgr(grey);
   cv::Mat mask = cv::Mat::zeros(20, 20, CV_8U);
   cv::circle(mask, {10, 10}, 8, cv::Scalar(255), cv::FILLED);
   const cv::Rect bounds(0, 5, 20, 20); // touches the image's left border
@@ -223,9 +234,7 @@ TEST(MultiRadiusRiu2Histograms, VerticalEdgeHandComputed)
 
 TEST(MultiRadiusRiu2Histograms, RotatedPatternGivesTheSameHistograms)
 {
-  cv::Mat texture(41, 37, CV_8U);
-  cv::theRNG().state = 11;
-  cv::randu(texture, cv::Scalar::all(0), cv::Scalar::all(256));
+  cv::Mat texture = noise(41, 37, CV_8U, 11);
   cv::GaussianBlur(texture, texture, {5, 5}, 1.0); // a texture with structure, not only noise
   const auto original = riu2(texture);
   for (const auto rotation : {cv::ROTATE_90_CLOCKWISE, cv::ROTATE_180, cv::ROTATE_90_COUNTERCLOCKWISE}) {
@@ -291,9 +300,7 @@ TEST(ImageFeatureSets, NewSetsHaveNamedColumnsOfTheirLength)
 
 TEST(ImageCellFeatureExtractor, CombinedDescriptorConcatenatesItsPartsPerPatch)
 {
-  cv::Mat image(60, 80, CV_8UC3);
-  cv::theRNG().state = 5;
-  cv::randu(image, cv::Scalar::all(0), cv::Scalar::all(256));
+  const cv::Mat image = noise(60, 80, CV_8UC3, 5);
   pcl_terrain::CellPatch patch;
   patch.cell = 3;
   patch.bounds = cv::Rect(10, 8, 30, 25);
