@@ -1,5 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
+#include "three_by_three.h"
+
 #include <error_message.h>
 
 #include <pcl_terrain/features/colour_texture.h>
@@ -22,7 +24,6 @@ namespace {
 using pcl_terrain::ImageFeatureType;
 using pcl_terrain::InvalidInput;
 using pcl_terrain_test::errorMessage;
-constexpr auto npos = std::string::npos;
 
 /** Seeded uniform noise 0–255 of the given type. */
 cv::Mat
@@ -147,13 +148,6 @@ TEST(ChromaticityStatistics, EmptyMaskedRegionGivesZerosAndBadInputIsRefused)
             "[pcl_terrain::chromaticityStatistics] mask of 8 × 4 px; expected CV_8U of the region's 8 × 8");
 }
 
-/** 3 × 3 values, centre 5: right 6, below right 4, below 5, below left 0, left 9, above left 1,
- * above 5, above right 2 (as in test_image_features.cpp). */
-cv::Mat
-threeByThree()
-{
-  return (cv::Mat_<std::uint8_t>(3, 3) << 1, 5, 2, 9, 5, 6, 0, 5, 4);
-}
 
 std::vector<float>
 opponentLbp(const cv::Mat& bgr)
@@ -174,7 +168,7 @@ TEST(OpponentLbpHistograms, BlueTextureHandComputed)
   // Only blue varies: O1 = R − G is flat (all neighbours equal: 255); O2 = −2B inverts the
   // comparisons (B_p <= B_c: below right, below, below left, above left, above, above right
   // = 2 + 4 + 8 + 32 + 64 + 128 = 238); O3 = B gives the grey-level pattern 85.
-  std::vector<cv::Mat> channels{threeByThree(), cv::Mat::zeros(3, 3, CV_8U), cv::Mat::zeros(3, 3, CV_8U)};
+  std::vector<cv::Mat> channels{pcl_terrain_test::threeByThree(), cv::Mat::zeros(3, 3, CV_8U), cv::Mat::zeros(3, 3, CV_8U)};
   cv::Mat bgr;
   cv::merge(channels, bgr);
   const auto histograms = opponentLbp(bgr);
@@ -199,7 +193,7 @@ TEST(OpponentLbpHistograms, GreyImageIsFlatInColourAndLbpInIntensity)
     EXPECT_FLOAT_EQ(histograms[static_cast<std::size_t>(512 + i)], lbp[i]) << i;
   EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::opponentLbpHistograms(grey, bounds, mask, histograms.data()); })
                 .find("[pcl_terrain::opponentLbpHistograms] image type 0; expected 8-bit BGR"),
-            npos);
+            std::string::npos);
 }
 
 std::vector<float>

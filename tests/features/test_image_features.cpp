@@ -1,5 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
+#include "three_by_three.h"
+
 #include <error_message.h>
 
 #include <pcl_terrain/features/image_cell_features.h>
@@ -19,13 +21,7 @@ using pcl_terrain::InvalidInput;
 using pcl_terrain_test::errorMessage;
 constexpr auto npos = std::string::npos;
 
-/** 3 × 3 image, centre 5: neighbours right 6, below right 4, below 5, below left 0, left 9,
- * above left 1, above 5, above right 2. */
-cv::Mat
-threeByThree()
-{
-  return (cv::Mat_<std::uint8_t>(3, 3) << 1, 5, 2, 9, 5, 6, 0, 5, 4);
-}
+using pcl_terrain_test::threeByThree;
 
 TEST(LbpHistogram, HandComputedPattern)
 {
