@@ -119,15 +119,15 @@ TEST_F(TrainingData, ImageFoldersGiveOneSamplePerImageAndClassMapMergesFolders)
 
 TEST_F(TrainingData, ImageClassFoldersDefaultToTheRecommendedCameraSet)
 {
-  fs::create_directories(root_ / "images" / "grass");
+  fs::create_directories(dir_ / "images" / "grass");
   cv::Mat crop(16, 16, CV_8UC3);
   cv::randu(crop, cv::Scalar::all(0), cv::Scalar::all(255));
-  cv::imwrite((root_ / "images" / "grass" / "a.png").string(), crop);
-  fs::create_directories(root_ / "clouds");
-  const std::string images = (root_ / "images").string(), clouds = (root_ / "clouds").string();
+  cv::imwrite((dir_ / "images" / "grass" / "a.png").string(), crop);
+  fs::create_directories(dir_ / "clouds");
+  const std::string images = (dir_ / "images").string(), clouds = (dir_ / "clouds").string();
   EXPECT_TRUE(pcl_terrain::training::isImageClassFolders(images));
   EXPECT_FALSE(pcl_terrain::training::isImageClassFolders(clouds)); // no subfolder
-  EXPECT_FALSE(pcl_terrain::training::isImageClassFolders((root_ / "images" / "grass" / "a.png").string()));
+  EXPECT_FALSE(pcl_terrain::training::isImageClassFolders((dir_ / "images" / "grass" / "a.png").string()));
   EXPECT_EQ(pcl_terrain::training::defaultFeatureSet({images}), "colour_texture");
   EXPECT_EQ(pcl_terrain::training::defaultFeatureSet({images, clouds}), pcl_terrain::training::TrainingDataOptions().features);
   EXPECT_EQ(pcl_terrain::training::defaultFeatureSet({}), pcl_terrain::training::TrainingDataOptions().features);
