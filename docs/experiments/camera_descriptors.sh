@@ -83,16 +83,11 @@ python3 - "$OUT" "$SETS" << 'EOF' | tee "$OUT/tables.md"
 import json, os, sys
 out, sets = sys.argv[1], sys.argv[2].split()
 
-def load(name):
-    path = os.path.join(out, "reports", name + ".json")
-    if not os.path.exists(path):
-        return None
-    with open(path) as f:
-        return json.load(f)
-
 def rate(name, accuracy=False):
-    r = load(name)
-    if r is None:
+    try:
+        with open(os.path.join(out, "reports", name + ".json")) as f:
+            r = json.load(f)
+    except FileNotFoundError:  # not run
         return "–"
     text = "%.1f" % (100.0 * r["classification_rate"])
     return text + (" (%.1f)" % (100.0 * r["accuracy"]) if accuracy else "")
