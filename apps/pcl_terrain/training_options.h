@@ -25,6 +25,7 @@ namespace pcl_terrain::apps {
 /** \brief Options that say which samples to load and how to train a forest. */
 struct TrainingOptions {
   training::TrainingDataOptions data;
+  std::string features; // -f as given; empty: resolveFeatureSet() picks by the inputs
   std::vector<std::string> class_map; // raw=class
   RandomForestParameters forest;
   bool tune{false}; ///< choose active features, depth and min samples by inner cross-validation (tuneForest())
@@ -34,12 +35,13 @@ struct TrainingOptions {
 inline void
 addTrainingDataOptions(CLI::App* command, TrainingOptions& options)
 {
-  command->add_option("-f,--features", options.data.features,
+  command->add_option("-f,--features", options.features,
                       std::string("Feature set: lidar (Eq. 4.4), lidar_normalized, lidar_context, lidar_context_normalized, "
-                                  "lbp, ltp, tsurf or mean_rgb (default: ") +
+                                  "lbp, ltp, tsurf, mean_rgb, colour, opponent_lbp, lbp_riu2 or colour_texture (default: ") +
+                          recommended_image_feature_set + " for folders of class folders of images, " +
                           recommended_lidar_feature_set + " for clouds and drives, lidar for cell tables)")
       ->check(CLI::IsMember({"lidar", "lidar_normalized", "lidar_context", "lidar_context_normalized", "lbp", "ltp",
-                             "tsurf", "mean_rgb"}));
+                             "tsurf", "mean_rgb", "colour", "opponent_lbp", "lbp_riu2", "colour_texture"}));
   command->add_option("--ltp-threshold", options.data.image.ltp_threshold, "LTP threshold k (Eq. 2.5)")
       ->capture_default_str()
       ->check(CLI::Range(0, 255));
@@ -106,6 +108,13 @@ chosenForestParameters(const TrainingOptions& options, const SampleSet& samples)
   std::cout << "  chosen: active " << tuning.best.active_feature_count << ", depth " << tuning.best.max_depth
             << ", min samples " << tuning.best.min_sample_count << "\n";
   return tuning.best;
+}
+
+/** \brief The feature set into the data options: -f, or training::defaultFeatureSet() of the inputs. */
+inline void
+resolveFeatureSet(TrainingOptions& options, const std::vector<std::string>& inputs)
+{
+  options.data.features = options.features.empty() ? training::defaultFeatureSet(inputs) : options.features;
 }
 
 /** \brief Resolves --map into the data options. \throws InvalidParameter for an entry without '=' */

@@ -214,24 +214,34 @@ readDriveSamples(const std::string& directory,
   }
 }
 
+} // namespace
+
 bool
-isImageFolderRoot(const fs::path& path)
+isImageClassFolders(const std::string& path)
 {
+  if (!fs::is_directory(path) || io::isDriveDirectory(path))
+    return false;
   for (const auto& entry : fs::directory_iterator(path))
     if (entry.is_directory())
       return true;
   return false;
 }
 
-} // namespace
+std::string
+defaultFeatureSet(const std::vector<std::string>& inputs)
+{
+  const bool images = !inputs.empty() && std::all_of(inputs.begin(), inputs.end(), isImageClassFolders);
+  return images ? std::string(recommended_image_feature_set) : std::string();
+}
 
 SampleSet
 loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptions& options, const InputReport& report)
 {
-  const bool lidar = options.features.empty() || isLidarFeatureSet(options.features);
+  const std::string features = options.features.empty() ? defaultFeatureSet(inputs) : options.features;
+  const bool lidar = features.empty() || isLidarFeatureSet(features);
   ImageFeatureParameters image_parameters = options.image;
   if (!lidar)
-    image_parameters.type = imageFeatureType(options.features);
+    image_parameters.type = imageFeatureType(features);
   const ImageCellFeatureExtractor extractor(image_parameters);
 
   // Expand folders into the files of their kind.
@@ -243,7 +253,7 @@ loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptio
       continue;
     }
     std::vector<std::pair<std::string, std::string>> found;
-    if (!lidar && isImageFolderRoot(path)) {
+    if (!lidar && isImageClassFolders(input)) {
       for (const auto& class_dir : fs::directory_iterator(path))
         if (class_dir.is_directory())
           for (const auto& entry : fs::directory_iterator(class_dir.path()))
@@ -258,7 +268,7 @@ loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptio
       }
     }
     if (found.empty())
-      PCL_TERRAIN_THROW(InvalidInput, input << ": no inputs for feature set '" << options.features << "' in this folder"
+      PCL_TERRAIN_THROW(InvalidInput, input << ": no inputs for feature set '" << features << "' in this folder"
                                             << (lidar ? " (expected .csv, .pcd or .bin files)"
                                                       : " (expected one folder of images per class)"));
     std::sort(found.begin(), found.end());
@@ -268,7 +278,7 @@ loadTrainingData(const std::vector<std::string>& inputs, const TrainingDataOptio
   // Cell tables hold only the 11 features of Eq. 4.4, so without -f they stay on them.
   const bool any_table = std::any_of(files.begin(), files.end(), [](const auto& file) { return lowerExtension(file.first) == ".csv"; });
   const std::string set_name =
-      !options.features.empty() ? options.features : any_table ? lidar_feature_set : recommended_lidar_feature_set;
+      !features.empty() ? features : any_table ? lidar_feature_set : recommended_lidar_feature_set;
   const LidarFeatureSet lidar_set = lidar ? lidarFeatureSetFromName(set_name, "the training options") : LidarFeatureSet();
   if (any_table && !(lidar_set == LidarFeatureSet()))
     PCL_TERRAIN_THROW(InvalidParameter, "feature set '" << set_name << "': cell tables (.csv) hold the 11 features of "

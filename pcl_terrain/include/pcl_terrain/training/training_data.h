@@ -22,9 +22,10 @@ namespace pcl_terrain::training {
  */
 struct TrainingDataOptions {
   /** \brief A LiDAR feature set (lidar_feature_set_names: `lidar` = Eq. 4.4, for cells of clouds,
-   * drives or feature CSVs; the others for clouds and drives) or an image descriptor `lbp`, `ltp`,
-   * `tsurf`, `mean_rgb` (images in class folders). Empty (default): recommended_lidar_feature_set,
-   * or `lidar` when an input is a feature CSV. */
+   * drives or feature CSVs; the others for clouds and drives) or an image descriptor
+   * (imageFeatureType(): `lbp`, `ltp`, `tsurf`, `mean_rgb`, `colour`, …) for images in class
+   * folders or camera patches of drives. Empty (default): chosen by the inputs,
+   * defaultFeatureSet(). */
   std::string features;
   ImageFeatureParameters image;      ///< LTP threshold, TSURF scale (image features only)
   /** \brief Classes, in model order; empty = every class found (after class_map) but `obstacle`,
@@ -67,5 +68,22 @@ SampleSet
 loadTrainingData(const std::vector<std::string>& inputs,
                  const TrainingDataOptions& options,
                  const InputReport& report = InputReport());
+
+/** \brief Whether `path` is a folder of class folders of images to loadTrainingData(): a folder,
+ * not a drive, with at least one subfolder. */
+bool
+isImageClassFolders(const std::string& path);
+
+/** \brief The feature set for inputs when the user names none: recommended_image_feature_set if
+ * every input is a folder of class folders of images, else empty — a LiDAR set that
+ * loadTrainingData() chooses by the inputs: recommended_lidar_feature_set, or `lidar` when an
+ * input is a cell table (.csv), which holds only the 11 features of Eq. 4.4.
+ * \code
+ * options.features = pcl_terrain::training::defaultFeatureSet({"deep-pavements/images"}); // colour_texture
+ * \endcode
+ * \ingroup training
+ */
+std::string
+defaultFeatureSet(const std::vector<std::string>& inputs);
 
 } // namespace pcl_terrain::training
