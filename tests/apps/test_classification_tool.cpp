@@ -138,12 +138,15 @@ TEST_F(ClassificationTool, TrainOnImageFoldersWithoutFeaturesUsesTheRecommendedC
   const auto test = runTool("evaluate --model " + model + " --test " + textures);
   ASSERT_EQ(test.exit_code, 0) << test.output;
   EXPECT_NE(test.output.find("colour_texture) on a separate test set"), npos) << test.output;
-  // The dissertation's sets keep their names; a cloud without -f stays LiDAR.
+  // The dissertation's sets keep their names; a cloud without -f gets the recommended LiDAR set.
   EXPECT_NE(runTool("train " + textures + " -f ltp --trees 5 -o " + model).output.find("(ltp k=9, 512 features)"), npos);
-  EXPECT_NE(runTool("train " + sample_frame + " --trees 5 -o " + model).output.find("(lidar, 11 features)"), npos);
+  const auto cloud = runTool("train " + sample_frame + " --trees 5 -o " + model);
+  EXPECT_NE(cloud.output.find("(lidar_context, 27 features)"), npos) << cloud.output;
   const auto unknown = runTool("train " + textures + " -f hsv -o " + model);
   EXPECT_NE(unknown.exit_code, 0);
-  EXPECT_NE(unknown.output.find("hsv not in {lidar,lbp,ltp,tsurf,mean_rgb,colour,opponent_lbp,lbp_riu2,colour_texture}"), npos)
+  EXPECT_NE(unknown.output.find("hsv not in {lidar,lidar_normalized,lidar_context,lidar_context_normalized,lbp,ltp,tsurf,"
+                                "mean_rgb,colour,opponent_lbp,lbp_riu2,colour_texture}"),
+            npos)
       << unknown.output;
 }
 
