@@ -8,6 +8,8 @@
 
 # The replay main, compiled once for all the replay programs.
 add_library(pcl_terrain_fuzz_replay_main OBJECT replay_main.cpp)
+# It links nothing that would carry C++17 to it; clang 14 defaults to C++14 (std::filesystem).
+target_compile_features(pcl_terrain_fuzz_replay_main PRIVATE cxx_std_17)
 pcl_terrain_set_warnings(pcl_terrain_fuzz_replay_main)
 
 # pcl_terrain_add_fuzz_target(<name> [LIBS <targets…>]): the entry point is fuzz_<name>.cpp.
