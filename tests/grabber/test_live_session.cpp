@@ -57,12 +57,41 @@ TEST(LiveSession, AccountsForEveryFrameWhenThePipelineFallsBehind)
   LiveSessionParameters parameters;
   parameters.queue_capacity = 1;
   parameters.view_every = 2;
+  // Falling behind is made certain by counting, not by racing the clock (under ASan the pipeline
+  // is slower than any fixed sleep): the worker holds its first frame until the grabber has
+  // annotated three more, and the renderer holds its first view until the worker has finished
+  // view_every more frames, one of which is due for a view while the renderer is busy.
+  std::atomic<std::uint64_t> annotated{0};
+  std::atomic<std::uint64_t> frames_begun{0};
+  parameters.annotate = [&](const pcl::PointCloud<pcl::PointXYZI>::ConstPtr& cloud) {
+    LiveFrame frame = staticSensorAnnotator()(cloud);
+    ++annotated;
+    return frame;
+  };
+  bool first_frame = true; // the worker's thread only
+  parameters.images = [&](const LiveFrame&) {
+    ++frames_begun;
+    if (first_frame) {
+      first_frame = false;
+      // The grabber annotates a frame only after it queued the one before: of the next three,
+      // the first two are queued while this frame is held, and the second drops the first.
+      const std::uint64_t held_at = annotated.load();
+      waitUntil([&] { return annotated.load() >= held_at + 3; });
+    }
+    return cv::Mat();
+  };
   std::atomic<int> views{0};
+  bool first_view = true; // the view thread only
   LiveSession session(*grabber, pipeline, parameters, [&](const LiveView& view) {
-    // A slow renderer: views that come while it is busy are skipped, never waited for.
     EXPECT_TRUE(view.map != nullptr);
     EXPECT_EQ(view.result.classification.cellwise.size(), static_cast<std::size_t>(view.result.lidar.grid.size()));
-    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    if (first_view) {
+      first_view = false;
+      // The worker begins a frame when the one before is done: view_every frames after this
+      // view's are done once view_every + 1 more have begun.
+      const std::uint64_t busy_from = frames_begun.load();
+      waitUntil([&] { return frames_begun.load() >= busy_from + parameters.view_every + 1; });
+    }
     ++views;
   });
   session.start();
@@ -73,11 +102,11 @@ TEST(LiveSession, AccountsForEveryFrameWhenThePipelineFallsBehind)
   ASSERT_GE(s.received, 200u);
   EXPECT_EQ(s.queued, 0u);
   EXPECT_EQ(s.received, s.processed + s.failed + s.dropped);
-  EXPECT_GT(s.dropped, 0u) << "the simulator outruns the pipeline with a queue of one";
+  EXPECT_GT(s.dropped, 0u) << "frames came while the worker held its first one, with a queue of one";
   EXPECT_EQ(s.failed, 0u);
   EXPECT_EQ(static_cast<std::uint64_t>(views.load()), s.views_rendered);
   EXPECT_EQ(s.views_rendered + s.views_skipped, s.processed / 2);
-  EXPECT_GT(s.views_skipped, 0u);
+  EXPECT_GT(s.views_skipped, 0u) << "a view fell due while the renderer held its first one";
   EXPECT_TRUE(report.stream_error.empty()) << report.stream_error;
   ASSERT_TRUE(pipeline.hasMap());
   EXPECT_GT(pipeline.map().observations().maxCoeff(), 0u);
