@@ -17,7 +17,8 @@ function(pcl_terrain_unity_build target)
     set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${PCL_TERRAIN_UNITY_BATCH_SIZE})
     # gcc warns when a class defined in an included file derives from one in an anonymous
     # namespace (a TEST_F on a fixture of its source); in a unity source every source is included,
-    # yet the unity source is still the one translation unit that sees them.
-    target_compile_options(${target} PRIVATE -Wno-subobject-linkage)
+    # yet the unity source is still the one translation unit that sees them. clang has no such
+    # warning and refuses the unknown option under -Werror.
+    target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
   endif()
 endfunction()
