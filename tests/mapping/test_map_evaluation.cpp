@@ -48,6 +48,23 @@ TEST(PointLabelTruth, MajorityPerCellWithTiesToTheLowerClass)
   EXPECT_EQ(truth.cellCount(), 3u); // the NaN point is skipped
 }
 
+TEST(PointLabelTruth, CellsOnEitherSideOfTheAnchorAreDistinct)
+{
+  // Cell indices -1 and 0 on each axis: negative indices pack into keys of their own (found by
+  // UBSan: the packing shifted a negative index).
+  PointLabelTruth truth(4, 1.0, TerrainMap::Position(0.0, 0.0));
+  Eigen::Matrix2Xd points(2, 4);
+  points << -0.5, 0.5, -0.5, 0.5, //
+      -0.5, -0.5, 0.5, 0.5;
+  truth.add(points, {0, 1, 2, 3});
+  EXPECT_EQ(truth.cellCount(), 4u);
+  EXPECT_EQ(truth.classAt({-0.1, -0.9}), 0);
+  EXPECT_EQ(truth.classAt({0.9, -0.1}), 1);
+  EXPECT_EQ(truth.classAt({-0.9, 0.1}), 2);
+  EXPECT_EQ(truth.classAt({0.1, 0.9}), 3);
+  EXPECT_EQ(truth.classAt({-1.5, -0.5}), no_class);
+}
+
 TEST(PointLabelTruth, BadInputsThrowWithTheValue)
 {
   EXPECT_NE(errorMessage<pcl_terrain::InvalidParameter>([] { PointLabelTruth(0, 0.2, {0.0, 0.0}); }).find("classes = 0"), npos);

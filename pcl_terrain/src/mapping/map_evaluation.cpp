@@ -24,7 +24,8 @@ PointLabelTruth::keyOf(const TerrainMap::Position& position) const
   // 2^31 cells per axis: at 20 cm, 430 000 km, far beyond any map's size limit.
   const auto ix = static_cast<std::int64_t>(std::floor((position.x() - anchor_.x()) / resolution_));
   const auto iy = static_cast<std::int64_t>(std::floor((position.y() - anchor_.y()) / resolution_));
-  return (iy << 32) ^ (ix & 0xFFFFFFFFll);
+  // Packed as unsigned: shifting a negative iy (a cell below the anchor) is undefined in C++17.
+  return static_cast<std::int64_t>(static_cast<std::uint64_t>(iy) << 32 ^ (static_cast<std::uint64_t>(ix) & 0xFFFFFFFFull));
 }
 
 void
