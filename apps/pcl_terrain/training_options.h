@@ -37,11 +37,12 @@ addTrainingDataOptions(CLI::App* command, TrainingOptions& options)
 {
   command->add_option("-f,--features", options.features,
                       std::string("Feature set: lidar (Eq. 4.4), lidar_normalized, lidar_context, lidar_context_normalized, "
-                                  "lbp, ltp, tsurf, mean_rgb, colour, opponent_lbp, lbp_riu2 or colour_texture (default: ") +
+                                  "lbp, ltp, tsurf, mean_rgb, colour, opponent_lbp, lbp_riu2, colour_texture or colour_texture_tsurf (default: ") +
                           recommended_image_feature_set + " for folders of class folders of images, " +
                           recommended_lidar_feature_set + " for clouds and drives, lidar for cell tables)")
       ->check(CLI::IsMember({"lidar", "lidar_normalized", "lidar_context", "lidar_context_normalized", "lbp", "ltp",
-                             "tsurf", "mean_rgb", "colour", "opponent_lbp", "lbp_riu2", "colour_texture"}));
+                             "tsurf", "mean_rgb", "colour", "opponent_lbp", "lbp_riu2", "colour_texture",
+                             "colour_texture_tsurf"}));
   command->add_option("--ltp-threshold", options.data.image.ltp_threshold, "LTP threshold k (Eq. 2.5)")
       ->capture_default_str()
       ->check(CLI::Range(0, 255));

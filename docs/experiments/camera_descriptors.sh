@@ -23,7 +23,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/arguments.sh"
 
 DATA=${DATA:-$REPO/../shared/data/deep-pavements/images}
 DRIVES=${DRIVES:-$OUT/drives}
-SETS=${SETS:-lbp ltp colour opponent_lbp lbp_riu2 colour_texture}
+SETS=${SETS:-lbp ltp colour opponent_lbp lbp_riu2 colour_texture colour_texture_tsurf}
 SIM_SETS=${SIM_SETS:-$SETS}
 read -r -a SIM_SETTINGS <<< "${SIM_SETTINGS:-morning midday dusk night}"
 GENERAL=${GENERAL:-1}
@@ -60,8 +60,10 @@ else
   echo "no deep-pavements at $DATA: its rows stay empty" >&2
 fi
 
-# Simulated drives.
-for s in "${SETTINGS[@]}"; do
+# Simulated drives: those SIM_SETTINGS asks for, all four for the general model.
+NEEDED=("${SIM_SETTINGS[@]}")
+[[ $GENERAL == 1 ]] && NEEDED=("${SETTINGS[@]}")
+for s in "${NEEDED[@]}"; do
   [[ -f $DRIVES/$s/drive.yaml ]] && continue
   echo "simulate $s (seed ${SEED[$s]})"
   "$TOOL" simulate "$WORLD" --setting "$s" --seed "${SEED[$s]}" --speed 3 --image-every 8 -o "$DRIVES/$s" \

@@ -145,7 +145,7 @@ TEST_F(ClassificationTool, TrainOnImageFoldersWithoutFeaturesUsesTheRecommendedC
   const auto unknown = runTool("train " + textures + " -f hsv -o " + model);
   EXPECT_NE(unknown.exit_code, 0);
   EXPECT_NE(unknown.output.find("hsv not in {lidar,lidar_normalized,lidar_context,lidar_context_normalized,lbp,ltp,tsurf,"
-                                "mean_rgb,colour,opponent_lbp,lbp_riu2,colour_texture}"),
+                                "mean_rgb,colour,opponent_lbp,lbp_riu2,colour_texture,colour_texture_tsurf}"),
             npos)
       << unknown.output;
 }

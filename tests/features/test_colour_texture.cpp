@@ -266,6 +266,112 @@ TEST(MultiRadiusRiu2Histograms, MaskAndImageBorderDecideThePixelsCounted)
             "[pcl_terrain::multiRadiusRiu2Histograms] image type 16; expected 8-bit grey");
 }
 
+/** Patches of a width × height frame as a grid's would be: boxes that overlap their neighbours,
+ * some cut by the image border, masks of random shape (an ellipse with holes of noise). */
+std::vector<pcl_terrain::CellPatch>
+randomPatches(int width, int height, int count, std::uint64_t seed)
+{
+  cv::RNG rng(seed);
+  std::vector<pcl_terrain::CellPatch> patches;
+  for (int i = 0; i < count; ++i) {
+    pcl_terrain::CellPatch patch;
+    patch.cell = i;
+    const int x = rng.uniform(0, width - 4), y = rng.uniform(0, height - 4);
+    patch.bounds = cv::Rect(x, y, rng.uniform(4, width - x + 1), rng.uniform(4, height - y + 1));
+    if (i % 5 != 0) { // every fifth patch keeps its whole box (empty mask)
+      patch.mask = cv::Mat::zeros(patch.bounds.size(), CV_8U);
+      cv::ellipse(patch.mask, {patch.bounds.width / 2, patch.bounds.height / 2},
+                  {patch.bounds.width / 2 + 1, patch.bounds.height / 2 + 1}, rng.uniform(0.0, 180.0), 0, 360,
+                  cv::Scalar(255), cv::FILLED);
+      cv::Mat holes(patch.bounds.size(), CV_8U);
+      rng.fill(holes, cv::RNG::UNIFORM, 0, 256);
+      patch.mask.setTo(0, holes < 40);
+    }
+    patches.push_back(std::move(patch));
+  }
+  return patches;
+}
+
+TEST(PixelCodeMaps, PatchHistogramsEqualThePerPatchFunctionsBitForBit)
+{
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    cv::Mat bgr = noise(70, 90, CV_8UC3, seed);
+    if (seed == 2)
+      cv::GaussianBlur(bgr, bgr, {5, 5}, 1.5); // smooth texture: many equal comparisons and uniform patterns
+    cv::Mat grey;
+    cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+    const auto patches = randomPatches(bgr.cols, bgr.rows, 40, seed);
+    cv::Rect region = patches.front().bounds;
+    for (const auto& patch : patches)
+      region |= patch.bounds;
+    pcl_terrain::PixelCodeMaps codes;
+    codes.computeRiu2(grey, region);
+    codes.computeChromaticity(bgr, region);
+    for (const auto& patch : patches) {
+      std::vector<float> fast(pcl_terrain::multi_radius_riu2_length), reference(fast.size());
+      codes.riu2Histograms(patch.bounds, patch.mask, fast.data());
+      pcl_terrain::multiRadiusRiu2Histograms(grey, patch.bounds, patch.mask, reference.data());
+      EXPECT_EQ(fast, reference) << "seed " << seed << " patch " << patch.cell << " at " << patch.bounds;
+      fast.assign(pcl_terrain::chromaticity_length, -1.0f);
+      reference.assign(fast.size(), -2.0f);
+      codes.chromaticityStatistics(patch.bounds, patch.mask, fast.data());
+      pcl_terrain::chromaticityStatistics(bgr, patch.bounds, patch.mask, reference.data());
+      EXPECT_EQ(fast, reference) << "seed " << seed << " patch " << patch.cell << " at " << patch.bounds;
+    }
+  }
+}
+
+TEST(PixelCodeMaps, PatchOutsideTheCodedRegionOrBadImageIsRejectedByName)
+{
+  const cv::Mat bgr = noise(20, 30, CV_8UC3, 4);
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  pcl_terrain::PixelCodeMaps codes;
+  codes.computeRiu2(grey, {5, 5, 10, 10});
+  codes.computeChromaticity(bgr, {5, 5, 10, 10});
+  float out[pcl_terrain::chromaticity_length];
+  EXPECT_EQ(errorMessage<InvalidInput>([&] { codes.riu2Histograms({10, 10, 8, 8}, {}, out); }),
+            "[pcl_terrain::PixelCodeMaps::riu2Histograms] region [8 x 8 from (10, 10)] is not inside the coded region "
+            "[10 x 10 from (5, 5)]");
+  EXPECT_EQ(errorMessage<InvalidInput>([&] { codes.chromaticityStatistics({5, 5, 4, 4}, cv::Mat::zeros(3, 4, CV_8U), out); }),
+            "[pcl_terrain::PixelCodeMaps::chromaticityStatistics] mask of 4 × 3 px; expected CV_8U of the region's 4 × 4");
+  EXPECT_EQ(errorMessage<InvalidInput>([&] { codes.computeRiu2(bgr, {0, 0, 5, 5}); }),
+            "[pcl_terrain::PixelCodeMaps::computeRiu2] image type 16; expected 8-bit grey");
+  EXPECT_EQ(errorMessage<InvalidInput>([&] { codes.computeChromaticity(bgr, {25, 0, 10, 5}); }),
+            "[pcl_terrain::PixelCodeMaps::computeChromaticity] region [10 x 5 from (25, 0)] is not inside the 30 × 20 image");
+  // Nothing coded yet: every patch is outside.
+  EXPECT_EQ(errorMessage<InvalidInput>([&] { pcl_terrain::PixelCodeMaps().riu2Histograms({0, 0, 4, 4}, {}, out); }),
+            "[pcl_terrain::PixelCodeMaps::riu2Histograms] region [4 x 4 from (0, 0)] is not inside the coded region "
+            "[0 x 0 from (0, 0)]");
+}
+
+TEST(ImageCellFeatureExtractor, FrameOfTheCombinedSetsEqualsThePerPatchFunctionsBitForBit)
+{
+  const cv::Mat bgr = noise(80, 100, CV_8UC3, 21);
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  const auto patches = randomPatches(bgr.cols, bgr.rows, 30, 21);
+  for (const auto type : {ImageFeatureType::colour_texture, ImageFeatureType::colour_texture_tsurf}) {
+    pcl_terrain::ImageFeatureParameters parameters;
+    parameters.type = type;
+    parameters.tsurf_scale = 3.0f;
+    const auto values = pcl_terrain::ImageCellFeatureExtractor(parameters).computePatches(bgr, patches);
+    cv::Mat integral;
+    cv::integral(grey, integral, CV_32S);
+    for (std::size_t i = 0; i < patches.size(); ++i) {
+      const auto& patch = patches[i];
+      std::vector<float> reference(static_cast<std::size_t>(pcl_terrain::imageFeatureLength(type)));
+      pcl_terrain::multiRadiusRiu2Histograms(grey, patch.bounds, patch.mask, reference.data());
+      pcl_terrain::chromaticityStatistics(bgr, patch.bounds, patch.mask, reference.data() + pcl_terrain::multi_radius_riu2_length);
+      if (type == ImageFeatureType::colour_texture_tsurf)
+        pcl_terrain::tsurfDescriptor(integral, patch.centre, 3.0f, true, reference.data() + 98);
+      const Eigen::RowVectorXf row = values.row(static_cast<Eigen::Index>(i));
+      EXPECT_EQ(std::vector<float>(row.data(), row.data() + row.size()), reference)
+          << pcl_terrain::imageFeatureTypeName(type) << " patch " << i;
+    }
+  }
+}
+
 TEST(ImageFeatureSets, NewSetsHaveNamedColumnsOfTheirLength)
 {
   EXPECT_EQ(pcl_terrain::imageFeatureLength(ImageFeatureType::colour), 68);
@@ -276,7 +382,7 @@ TEST(ImageFeatureSets, NewSetsHaveNamedColumnsOfTheirLength)
     parts += pcl_terrain::imageFeatureLength(part);
   EXPECT_EQ(pcl_terrain::imageFeatureLength(ImageFeatureType::colour_texture), parts);
   for (const auto type : {ImageFeatureType::colour, ImageFeatureType::opponent_lbp, ImageFeatureType::lbp_riu2,
-                          ImageFeatureType::colour_texture}) {
+                          ImageFeatureType::colour_texture, ImageFeatureType::colour_texture_tsurf}) {
     const auto names = pcl_terrain::imageFeatureNames(type);
     EXPECT_EQ(static_cast<int>(names.size()), pcl_terrain::imageFeatureLength(type));
     EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size()) << "duplicate column names";
@@ -288,8 +394,20 @@ TEST(ImageFeatureSets, NewSetsHaveNamedColumnsOfTheirLength)
   EXPECT_EQ(pcl_terrain::imageFeatureNames(ImageFeatureType::opponent_lbp)[256], "opponent_lbp_o2_000");
   EXPECT_EQ(pcl_terrain::imageFeatureNames(ImageFeatureType::lbp_riu2)[19], "lbp_riu2_r2_9");
   EXPECT_EQ(pcl_terrain::imageFeatureType(pcl_terrain::recommended_image_feature_set), ImageFeatureType::colour_texture);
+  // The ablation's candidate: colour_texture's 98 columns, then TSURF's 64, with TSURF's scale in its name.
+  const auto with_tsurf = pcl_terrain::imageFeatureNames(ImageFeatureType::colour_texture_tsurf);
+  ASSERT_EQ(with_tsurf.size(), 98u + 64u);
+  EXPECT_EQ(with_tsurf[97], "colour_ab_7_7");
+  EXPECT_EQ(with_tsurf[98], "tsurf_00_sum_dx");
+  pcl_terrain::ImageFeatureParameters tsurf_set;
+  tsurf_set.type = ImageFeatureType::colour_texture_tsurf;
+  EXPECT_EQ(pcl_terrain::imageFeatureSetName(tsurf_set), "colour_texture_tsurf sigma=30");
+  const auto parsed = pcl_terrain::imageFeatureSetParameters("colour_texture_tsurf sigma=12", "model.forest");
+  EXPECT_EQ(parsed.type, ImageFeatureType::colour_texture_tsurf);
+  EXPECT_FLOAT_EQ(parsed.tsurf_scale, 12.0f);
   EXPECT_EQ(errorMessage<pcl_terrain::InvalidParameter>([] { pcl_terrain::imageFeatureType("hsv"); }),
-            "image feature 'hsv'; expected lbp, ltp, tsurf, mean_rgb, colour, opponent_lbp, lbp_riu2 or colour_texture");
+            "image feature 'hsv'; expected lbp, ltp, tsurf, mean_rgb, colour, opponent_lbp, lbp_riu2, colour_texture or "
+            "colour_texture_tsurf");
 }
 
 TEST(ImageCellFeatureExtractor, CombinedDescriptorConcatenatesItsPartsPerPatch)

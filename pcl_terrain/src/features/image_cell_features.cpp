@@ -139,12 +139,12 @@ imageFeatureType(const std::string& name)
 {
   for (const auto type : {ImageFeatureType::lbp, ImageFeatureType::ltp, ImageFeatureType::tsurf, ImageFeatureType::mean_rgb,
                           ImageFeatureType::colour, ImageFeatureType::opponent_lbp, ImageFeatureType::lbp_riu2,
-                          ImageFeatureType::colour_texture})
+                          ImageFeatureType::colour_texture, ImageFeatureType::colour_texture_tsurf})
     if (name == imageFeatureTypeName(type))
       return type;
   PCL_TERRAIN_THROW(InvalidParameter, "image feature '" << name
                                                         << "'; expected lbp, ltp, tsurf, mean_rgb, colour, opponent_lbp, "
-                                                           "lbp_riu2 or colour_texture");
+                                                           "lbp_riu2, colour_texture or colour_texture_tsurf");
 }
 
 std::string
@@ -167,6 +167,8 @@ imageFeatureTypeName(ImageFeatureType type)
     return "lbp_riu2";
   case ImageFeatureType::colour_texture:
     return "colour_texture";
+  case ImageFeatureType::colour_texture_tsurf:
+    return "colour_texture_tsurf";
   }
   return "unknown";
 }
@@ -177,6 +179,8 @@ imageFeatureParts(ImageFeatureType type)
   // Chosen by the ablation in docs/results-cellwise.md ("Camera descriptors beyond the dissertation").
   if (type == ImageFeatureType::colour_texture)
     return {ImageFeatureType::lbp_riu2, ImageFeatureType::colour};
+  if (type == ImageFeatureType::colour_texture_tsurf)
+    return {ImageFeatureType::lbp_riu2, ImageFeatureType::colour, ImageFeatureType::tsurf};
   return {type};
 }
 
@@ -198,7 +202,8 @@ imageFeatureLength(ImageFeatureType type)
     return opponent_lbp_length;
   case ImageFeatureType::lbp_riu2:
     return multi_radius_riu2_length;
-  case ImageFeatureType::colour_texture: {
+  case ImageFeatureType::colour_texture:
+  case ImageFeatureType::colour_texture_tsurf: {
     int length = 0;
     for (const auto part : imageFeatureParts(type))
       length += imageFeatureLength(part);
@@ -260,6 +265,7 @@ imageFeatureNames(ImageFeatureType type)
       }
     break;
   case ImageFeatureType::colour_texture:
+  case ImageFeatureType::colour_texture_tsurf:
     for (const auto part : imageFeatureParts(type)) {
       const auto part_names = imageFeatureNames(part);
       names.insert(names.end(), part_names.begin(), part_names.end());
@@ -475,11 +481,19 @@ meanRgb(const cv::Mat& bgr, const cv::Rect& bounds, const cv::Mat& mask, float* 
     rgb[c] = count > 0 ? static_cast<float>(sum[c] / count) : 0.0f;
 }
 
+namespace {
+bool
+hasPart(ImageFeatureType type, ImageFeatureType part)
+{
+  const auto parts = imageFeatureParts(type);
+  return std::find(parts.begin(), parts.end(), part) != parts.end();
+}
+} // namespace
+
 bool
 ImageCellFeatureExtractor::needsImageIntegral() const
 {
-  const auto parts = imageFeatureParts(parameters_.type);
-  return !parameters_.tsurf_isolated && std::find(parts.begin(), parts.end(), ImageFeatureType::tsurf) != parts.end();
+  return !parameters_.tsurf_isolated && hasPart(parameters_.type, ImageFeatureType::tsurf);
 }
 
 ImageCellFeatureExtractor::ImageCellFeatureExtractor(const ImageFeatureParameters& parameters,
@@ -566,6 +580,7 @@ ImageCellFeatureExtractor::describePart(ImageFeatureType part,
     multiRadiusRiu2Histograms(grey, patch.bounds, patch.mask, out);
     break;
   case ImageFeatureType::colour_texture:
+  case ImageFeatureType::colour_texture_tsurf:
     break; // never a part: imageFeatureParts() expands it
   }
 }
@@ -575,21 +590,44 @@ ImageCellFeatureExtractor::computePatches(const cv::Mat& image, const std::vecto
 {
   cv::Mat bgr, grey, integral;
   toBgrAndGrey(image, bgr, grey, "computePatches");
-  const cv::Rect frame(0, 0, image.cols, image.rows);
+  const cv::Rect whole(0, 0, image.cols, image.rows);
+  cv::Rect region; // the union of the patches' bounds: what the pixel codes must cover
   for (const auto& patch : patches) {
-    if ((patch.bounds & frame) != patch.bounds || patch.bounds.empty())
+    if ((patch.bounds & whole) != patch.bounds || patch.bounds.empty())
       PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::ImageCellFeatureExtractor::computePatches] patch of cell "
                                           << patch.cell << " at " << patch.bounds << " lies outside the " << image.cols
                                           << " × " << image.rows << " image");
     if (!patch.mask.empty() && (patch.mask.size() != patch.bounds.size() || patch.mask.type() != CV_8U))
       PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::ImageCellFeatureExtractor::computePatches] mask of cell "
                                           << patch.cell << " does not match its bounds");
+    region = region.empty() ? patch.bounds : region | patch.bounds;
   }
   if (needsImageIntegral())
     cv::integral(grey, integral, CV_32S);
+  // The recommended set's histograms are counted from per-pixel codes computed once for the frame:
+  // neighbouring patches' boxes overlap, and coding each box anew cost most of the frame's time.
+  // The codes' buffers are kept per thread (fresh pages cost a fault each, frame after frame), so
+  // const methods stay thread-safe.
+  thread_local PixelCodeMaps codes;
+  if (!region.empty() && hasPart(parameters_.type, ImageFeatureType::lbp_riu2))
+    codes.computeRiu2(grey, region);
+  if (!region.empty() && hasPart(parameters_.type, ImageFeatureType::colour))
+    codes.computeChromaticity(bgr, region);
   FeatureMatrix values(static_cast<Eigen::Index>(patches.size()), imageFeatureLength(parameters_.type));
-  for (std::size_t i = 0; i < patches.size(); ++i)
-    describe(bgr, grey, integral, patches[i], values.row(static_cast<Eigen::Index>(i)).data());
+  const auto parts = imageFeatureParts(parameters_.type);
+  for (std::size_t i = 0; i < patches.size(); ++i) {
+    const CellPatch& patch = patches[i];
+    float* out = values.row(static_cast<Eigen::Index>(i)).data();
+    for (const auto part : parts) {
+      if (part == ImageFeatureType::lbp_riu2)
+        codes.riu2Histograms(patch.bounds, patch.mask, out);
+      else if (part == ImageFeatureType::colour)
+        codes.chromaticityStatistics(patch.bounds, patch.mask, out);
+      else
+        describePart(part, bgr, grey, integral, patch, out);
+      out += imageFeatureLength(part);
+    }
+  }
   return values;
 }
 

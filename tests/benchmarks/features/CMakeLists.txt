@@ -2,3 +2,4 @@
 # SPDX-License-Identifier: BSD-3-Clause
 include(${PROJECT_SOURCE_DIR}/tests/common/stage_benchmark.cmake)
 pcl_terrain_add_stage_benchmark(bench_lidar_features SOURCES bench_lidar_features.cpp)
+pcl_terrain_add_stage_benchmark(bench_image_features SOURCES bench_image_features.cpp LIBS opencv_imgproc opencv_core)

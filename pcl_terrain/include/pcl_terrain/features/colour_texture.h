@@ -9,6 +9,8 @@
 #include <opencv2/core/mat.hpp>
 
 #include <array>
+#include <cstdint>
+#include <vector>
 
 namespace pcl_terrain {
 
@@ -88,5 +90,64 @@ opponentLbpHistograms(const cv::Mat& bgr, const cv::Rect& bounds, const cv::Mat&
  */
 void
 multiRadiusRiu2Histograms(const cv::Mat& grey, const cv::Rect& bounds, const cv::Mat& mask, float* out);
+
+/** \brief The per-pixel codes of one frame's region from which multiRadiusRiu2Histograms() and
+ * chromaticityStatistics() of any patch inside it are counted: the fast path of a frame's grid.
+ * \details Neighbouring cells' bounding boxes overlap, and a descriptor per patch evaluated the
+ * patterns and the Lab conversion of every box pixel, so most pixels several times. Here each
+ * pixel of the region is coded once per frame — its LBP^riu2 bin at each radius (or "outside" when
+ * its circle leaves the image) and its OpenCV 8-bit Lab value —, and each patch only counts the
+ * codes under its mask. A pixel's codes depend on the image alone, not on the patch, so the
+ * histograms are bit for bit those of the per-patch functions. The buffers are reused by the next
+ * compute call: one object per thread.
+ * \code
+ * pcl_terrain::PixelCodeMaps codes;
+ * codes.computeRiu2(grey, region);        // region: the union of the patches' bounds
+ * codes.computeChromaticity(bgr, region);
+ * for (const auto& patch : patches) {
+ *   codes.riu2Histograms(patch.bounds, patch.mask, row);
+ *   codes.chromaticityStatistics(patch.bounds, patch.mask, row + pcl_terrain::multi_radius_riu2_length);
+ * }
+ * \endcode
+ * \ingroup features
+ */
+class PixelCodeMaps {
+public:
+  /** \brief Codes the LBP^riu2 bins at riu2_radii of every pixel of region.
+   * \param[in] grey CV_8U image (the whole frame: circles may reach beyond region)
+   * \param[in] region part of the image the patches will lie in
+   * \throws InvalidInput if grey is not CV_8U or region leaves it */
+  void
+  computeRiu2(const cv::Mat& grey, const cv::Rect& region);
+
+  /** \brief Converts region of a BGR image to OpenCV's 8-bit Lab once.
+   * \param[in] bgr CV_8UC3 image
+   * \param[in] region part of the image the patches will lie in
+   * \throws InvalidInput if bgr is not CV_8UC3 or region leaves it */
+  void
+  computeChromaticity(const cv::Mat& bgr, const cv::Rect& region);
+
+  /** \brief multiRadiusRiu2Histograms() of a patch, counted from the codes.
+   * \param[in] bounds patch in image coordinates; mask has its size (empty mask = the whole box)
+   * \param[out] out multi_radius_riu2_length values
+   * \throws InvalidInput if bounds leaves the region of the last computeRiu2() or the mask does
+   * not match bounds */
+  void
+  riu2Histograms(const cv::Rect& bounds, const cv::Mat& mask, float* out) const;
+
+  /** \brief chromaticityStatistics() of a patch, counted from the Lab codes.
+   * \param[out] out chromaticity_length values
+   * \throws InvalidInput if bounds leaves the region of the last computeChromaticity() or the
+   * mask does not match bounds */
+  void
+  chromaticityStatistics(const cv::Rect& bounds, const cv::Mat& mask, float* out) const;
+
+private:
+  cv::Rect riu2_region_, lab_region_;
+  std::array<cv::Mat, riu2_radii.size()> riu2_; ///< CV_8U riu2 bin per pixel; riu2_bins: circle outside the image
+  cv::Mat lab_;                                 ///< CV_8UC3 Lab of lab_region_
+  std::vector<std::int16_t> centre_, scaled_centre_;
+  std::vector<std::uint8_t> code_;
+};
 
 } // namespace pcl_terrain

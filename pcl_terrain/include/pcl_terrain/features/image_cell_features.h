@@ -73,7 +73,8 @@ enum class ImageFeatureType {
   colour,       ///< Lab chromaticity: mean and deviation of a*, b* and their histogram, 68 values
   opponent_lbp, ///< LBP histogram per opponent colour channel, 3 × 256 bins
   lbp_riu2,     ///< rotation-invariant uniform LBP at radii 1, 2, 3, 3 × 10 bins
-  colour_texture ///< the combined descriptor: the parts of imageFeatureParts(), concatenated
+  colour_texture, ///< the combined descriptor: the parts of imageFeatureParts(), concatenated
+  colour_texture_tsurf ///< colour_texture then TSURF (σ = tsurf_scale): the ablation's candidate with shape
 };
 
 /** \brief The feature set `pcl_terrain train` uses for images when no `-f` is given: the best of
@@ -98,13 +99,13 @@ struct ImageFeatureParameters {
 };
 
 /** \brief Parses `lbp`, `ltp`, `tsurf`, `mean_rgb`, `colour`, `opponent_lbp`, `lbp_riu2`,
- * `colour_texture`. \throws InvalidParameter for another name */
+ * `colour_texture`, `colour_texture_tsurf`. \throws InvalidParameter for another name */
 ImageFeatureType
 imageFeatureType(const std::string& name);
 /** \brief The name imageFeatureType() parses. */
 std::string
 imageFeatureTypeName(ImageFeatureType type);
-/** \brief The single descriptors a descriptor concatenates: `{type}`, or for colour_texture its parts. */
+/** \brief The single descriptors a descriptor concatenates: `{type}`, or for the combined sets their parts. */
 std::vector<ImageFeatureType>
 imageFeatureParts(ImageFeatureType type);
 /** \brief Length of the descriptor: 256, 512, 64, 3, 68, 768, 30, or the sum of its parts. */
@@ -112,13 +113,13 @@ int
 imageFeatureLength(ImageFeatureType type);
 /** \brief Column names: `lbp_000`…, `ltp_upper_000`… `ltp_lower_255`, `tsurf_00_sum_dx`…, `mean_r`…,
  * `colour_a_mean`, `colour_a_std`, `colour_b_mean`, `colour_b_std`, `colour_ab_0_0`…,
- * `opponent_lbp_o1_000`…, `lbp_riu2_r1_0`…; colour_texture: those of its parts. */
+ * `opponent_lbp_o1_000`…, `lbp_riu2_r1_0`…; the combined sets: those of their parts. */
 std::vector<std::string>
 imageFeatureNames(ImageFeatureType type);
 /** \brief The feature-set name a model records, with the parameters that change the features:
  * `lbp`, `ltp k=9`, `tsurf sigma=30`, `tsurf sigma=30 flat` (no Gaussian), `tsurf sigma=30
  * isolated` (tsurf_isolated), `tsurf sigma=30 flat isolated`, `mean_rgb`, `colour`,
- * `opponent_lbp`, `lbp_riu2`; colour_texture adds the parameters of its parts. */
+ * `opponent_lbp`, `lbp_riu2`; a combined set adds the parameters of its parts (`colour_texture_tsurf sigma=30`). */
 std::string
 imageFeatureSetName(const ImageFeatureParameters& parameters);
 

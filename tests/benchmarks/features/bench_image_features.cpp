@@ -1,0 +1,195 @@
+// SPDX-FileCopyrightText: 2026 pcl_terrain contributors
+// SPDX-License-Identifier: BSD-3-Clause
+// The camera half of the cell-wise classification of one FX6 frame (issue 16: the recommended
+// camera set for the whole grid ≤ 2 ms): every camera descriptor for the usable cell patches of a
+// 640 × 480 image, the recommended set also computed patch by patch (what the extractor did before
+// the per-frame pixel codes), and OpenCV's own Lab conversion and calcHist over the same pixels as
+// the stock counterpart of its colour half.
+
+#include <benchmark_inputs.h>
+
+#include <pcl_terrain/features/colour_texture.h>
+#include <pcl_terrain/features/image_cell_features.h>
+#include <pcl_terrain/io/cloud_reader.h>
+#include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
+
+#include <benchmark/benchmark.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cstring>
+#include <vector>
+
+namespace {
+
+using pcl_terrain::ImageFeatureType;
+using pcl_terrain_test::benchmarkFailure;
+
+/** The campus frame's grid seen by a 640 × 480 camera at the LiDAR origin, aligned with the
+ * (pitched-down) FX6; a seeded uniform-noise image (the worst case for the pattern branches). */
+struct ImageInput {
+  pcl_terrain::TerrainGrid grid;
+  pcl_terrain::CameraModel camera;
+  cv::Mat image;
+  std::vector<pcl_terrain::CellPatch> usable;
+  cv::Rect region; // union of the usable patches' bounds
+  int pixels{0};   // masked pixels of the usable patches
+};
+
+/** The recommended set patch by patch with the public per-patch functions. */
+void
+perPatchColourTexture(const ImageInput& in, pcl_terrain::FeatureMatrix& values)
+{
+  cv::Mat grey;
+  cv::cvtColor(in.image, grey, cv::COLOR_BGR2GRAY); // as the extractor converts each frame
+  for (std::size_t i = 0; i < in.usable.size(); ++i) {
+    const auto& patch = in.usable[i];
+    float* row = values.row(static_cast<Eigen::Index>(i)).data();
+    pcl_terrain::multiRadiusRiu2Histograms(grey, patch.bounds, patch.mask, row);
+    pcl_terrain::chromaticityStatistics(in.image, patch.bounds, patch.mask, row + pcl_terrain::multi_radius_riu2_length);
+  }
+}
+
+const ImageInput&
+imageInput()
+{
+  static const ImageInput input = [] {
+    ImageInput in;
+    cv::setNumThreads(1); // one core: no OpenCV worker threads whose time the timer would not see
+    pcl_terrain::LidarGridPipeline pipeline;
+    in.grid = pipeline.process(pcl_terrain::io::readCloud(PCL_TERRAIN_SAMPLES_DIR "/data/fx6_campus_frame.pcd").cloud).grid;
+    Eigen::Matrix3d level;
+    level << 0, -1, 0, 0, 0, -1, 1, 0, 0; // camera x = −y, y = −z, z = x of the LiDAR
+    in.camera.camera_T_lidar.linear() = level;
+    in.image.create(480, 640, CV_8UC3);
+    cv::theRNG().state = 42;
+    cv::randu(in.image, cv::Scalar::all(0), cv::Scalar::all(256));
+    for (auto& patch : pcl_terrain::projectCellPatches(in.grid, in.camera))
+      if (patch.usable) {
+        in.region = in.usable.empty() ? patch.bounds : in.region | patch.bounds;
+        in.pixels += patch.pixel_count;
+        in.usable.push_back(std::move(patch));
+      }
+    if (in.usable.size() < 50)
+      benchmarkFailure("fewer than 50 usable cell patches: the camera does not see the grid");
+    // Checked once, outside timing: the extractor's per-frame codes give the per-patch output bit for bit.
+    pcl_terrain::ImageFeatureParameters parameters;
+    parameters.type = ImageFeatureType::colour_texture;
+    const auto fast = pcl_terrain::ImageCellFeatureExtractor(parameters).computePatches(in.image, in.usable);
+    pcl_terrain::FeatureMatrix reference(fast.rows(), fast.cols());
+    perPatchColourTexture(in, reference);
+    if (std::memcmp(fast.data(), reference.data(), sizeof(float) * static_cast<std::size_t>(fast.size())) != 0)
+      benchmarkFailure("colour_texture from the frame's codes differs from the per-patch functions");
+    return in;
+  }();
+  return input;
+}
+
+void
+setCounters(benchmark::State& state, const ImageInput& in)
+{
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(in.usable.size()));
+  state.counters["cells"] = static_cast<double>(in.usable.size());
+  state.counters["pixels"] = in.pixels;
+  state.counters["region_pixels"] = in.region.area();
+}
+
+/** One descriptor for the usable patches of the frame, as TerrainClassifier's camera step computes it. */
+void
+BM_ImageFeaturesWholeGrid(benchmark::State& state, ImageFeatureType type)
+{
+  const auto& in = imageInput();
+  pcl_terrain::ImageFeatureParameters parameters;
+  parameters.type = type;
+  const pcl_terrain::ImageCellFeatureExtractor extractor(parameters);
+  for (auto _ : state) {
+    const pcl_terrain::FeatureMatrix values = extractor.computePatches(in.image, in.usable);
+    benchmark::DoNotOptimize(values.data());
+  }
+  setCounters(state, in);
+  state.SetLabel(pcl_terrain::imageFeatureSetName(parameters));
+}
+// The dissertation's descriptors beside those of issue 16 and the recommended set.
+BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, lbp, ImageFeatureType::lbp)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, ltp, ImageFeatureType::ltp)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, tsurf, ImageFeatureType::tsurf)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, colour, ImageFeatureType::colour)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, opponent_lbp, ImageFeatureType::opponent_lbp)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, lbp_riu2, ImageFeatureType::lbp_riu2)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, colour_texture, ImageFeatureType::colour_texture)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, colour_texture_tsurf, ImageFeatureType::colour_texture_tsurf)
+    ->Unit(benchmark::kMicrosecond);
+
+/** The recommended set patch by patch: each box's patterns and Lab conversion evaluated anew. */
+void
+BM_ColourTexturePerPatch(benchmark::State& state)
+{
+  const auto& in = imageInput();
+  pcl_terrain::FeatureMatrix values(static_cast<Eigen::Index>(in.usable.size()),
+                                    pcl_terrain::imageFeatureLength(ImageFeatureType::colour_texture));
+  for (auto _ : state) {
+    perPatchColourTexture(in, values);
+    benchmark::DoNotOptimize(values.data());
+  }
+  setCounters(state, in);
+}
+BENCHMARK(BM_ColourTexturePerPatch)->Unit(benchmark::kMicrosecond);
+
+/** Stock OpenCV over the same pixels: one cv::cvtColor(BGR2Lab) of the patches' union, then per
+ * patch cv::calcHist of (a*, b*) in 8 × 8 bins under its mask — the colour half's histogram
+ * without its clamped edge bins and statistics. */
+void
+BM_OpenCvLabCalcHist(benchmark::State& state)
+{
+  const auto& in = imageInput();
+  const int channels[] = {1, 2};
+  const int sizes[] = {pcl_terrain::chromaticity_bins, pcl_terrain::chromaticity_bins};
+  const float range[] = {128.0f - pcl_terrain::chromaticity_range, 128.0f + pcl_terrain::chromaticity_range};
+  const float* ranges[] = {range, range};
+  cv::Mat lab, histogram;
+  for (auto _ : state) {
+    cv::cvtColor(in.image(in.region), lab, cv::COLOR_BGR2Lab);
+    for (const auto& patch : in.usable) {
+      const cv::Mat box = lab(patch.bounds - in.region.tl());
+      cv::calcHist(&box, 1, channels, patch.mask, histogram, 2, sizes, ranges);
+      benchmark::DoNotOptimize(histogram.data);
+    }
+  }
+  setCounters(state, in);
+}
+BENCHMARK(BM_OpenCvLabCalcHist)->Unit(benchmark::kMicrosecond);
+
+/** Stock OpenCV's Lab conversion alone, of the patches' union. */
+void
+BM_OpenCvLabOfRegion(benchmark::State& state)
+{
+  const auto& in = imageInput();
+  cv::Mat lab;
+  for (auto _ : state) {
+    cv::cvtColor(in.image(in.region), lab, cv::COLOR_BGR2Lab);
+    benchmark::DoNotOptimize(lab.data);
+  }
+  setCounters(state, in);
+}
+BENCHMARK(BM_OpenCvLabOfRegion)->Unit(benchmark::kMicrosecond);
+
+/** The recommended set with the projection of the grid's cells (ImageCellFeatureExtractor::compute). */
+void
+BM_ColourTextureWithProjection(benchmark::State& state)
+{
+  const auto& in = imageInput();
+  pcl_terrain::ImageFeatureParameters parameters;
+  parameters.type = ImageFeatureType::colour_texture;
+  const pcl_terrain::ImageCellFeatureExtractor extractor(parameters);
+  for (auto _ : state) {
+    const auto features = extractor.compute(in.image, in.grid, in.camera);
+    benchmark::DoNotOptimize(features.values.data());
+  }
+  state.counters["grid_cells"] = in.grid.size();
+}
+BENCHMARK(BM_ColourTextureWithProjection)->Unit(benchmark::kMicrosecond);
+
+} // namespace
+
+BENCHMARK_MAIN();
