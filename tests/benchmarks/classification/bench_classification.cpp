@@ -1,10 +1,10 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 // Cell-wise classification of one FX6 frame (Tab. 4.5, 5.3): the flattened forest beside OpenCV's
-// RTrees::predict on the same cells, and the camera descriptors for the whole grid on a 640 × 480 image.
+// RTrees::predict on the same cells. The camera descriptors for the whole grid are in
+// tests/benchmarks/features/bench_image_features.cpp.
 
 #include <pcl_terrain/classification/opencv_forest.h>
-#include <pcl_terrain/features/image_cell_features.h>
 #include <pcl_terrain/grid/cell_labels.h>
 #include <pcl_terrain/io/cloud_reader.h>
 #include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
@@ -131,78 +131,6 @@ BM_OpenCvRTreesPredictLabel(benchmark::State& state)
   state.SetItemsProcessed(state.iterations() * in.cells.rows());
 }
 BENCHMARK(BM_OpenCvRTreesPredictLabel)->Unit(benchmark::kMicrosecond);
-
-/** A 640 × 480 camera at the LiDAR origin, aligned with the (pitched-down) FX6; a seeded texture. */
-struct ImageInput {
-  pcl_terrain::CameraModel camera;
-  cv::Mat image;
-  std::vector<pcl_terrain::CellPatch> usable;
-};
-
-const ImageInput&
-imageInput()
-{
-  static const ImageInput input = [] {
-    ImageInput in;
-    Eigen::Matrix3d level;
-    level << 0, -1, 0, 0, 0, -1, 1, 0, 0; // camera x = −y, y = −z, z = x of the LiDAR
-    in.camera.camera_T_lidar.linear() = level;
-    in.image.create(480, 640, CV_8UC3);
-    cv::theRNG().state = 42;
-    cv::randu(in.image, cv::Scalar::all(0), cv::Scalar::all(256));
-    for (auto& patch : pcl_terrain::projectCellPatches(forestInput().frame.grid, in.camera))
-      if (patch.usable)
-        in.usable.push_back(std::move(patch));
-    if (in.usable.size() < 50)
-      setupFailure("fewer than 50 usable cell patches: the camera does not see the grid");
-    return in;
-  }();
-  return input;
-}
-
-/** One descriptor (LTP with k = 9, as §4.6 found best) for the usable patches of the frame. */
-void
-BM_ImageFeaturesWholeGrid(benchmark::State& state, pcl_terrain::ImageFeatureType type)
-{
-  const auto& in = imageInput();
-  pcl_terrain::ImageFeatureParameters parameters;
-  parameters.type = type;
-  const pcl_terrain::ImageCellFeatureExtractor extractor(parameters);
-  int pixels = 0;
-  for (const auto& patch : in.usable)
-    pixels += patch.pixel_count;
-  for (auto _ : state) {
-    const pcl_terrain::FeatureMatrix values = extractor.computePatches(in.image, in.usable);
-    benchmark::DoNotOptimize(values.data());
-  }
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(in.usable.size()));
-  state.SetLabel(pcl_terrain::imageFeatureSetName(parameters));
-  state.counters["cells"] = static_cast<double>(in.usable.size());
-  state.counters["pixels"] = pixels;
-}
-// The dissertation's LBP and LTP beside the descriptors of issue 16 and the recommended set.
-BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, lbp, pcl_terrain::ImageFeatureType::lbp)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, ltp, pcl_terrain::ImageFeatureType::ltp)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, colour, pcl_terrain::ImageFeatureType::colour)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, opponent_lbp, pcl_terrain::ImageFeatureType::opponent_lbp)
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, lbp_riu2, pcl_terrain::ImageFeatureType::lbp_riu2)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, colour_texture, pcl_terrain::ImageFeatureType::colour_texture)
-    ->Unit(benchmark::kMicrosecond);
-
-void
-BM_LtpWithProjection(benchmark::State& state)
-{
-  const auto& in = imageInput();
-  const pcl_terrain::ImageCellFeatureExtractor extractor;
-  const auto& grid = forestInput().frame.grid;
-  for (auto _ : state) {
-    const auto features = extractor.compute(in.image, grid, in.camera);
-    benchmark::DoNotOptimize(features.values.data());
-  }
-  state.counters["grid_cells"] = grid.size();
-}
-BENCHMARK(BM_LtpWithProjection)->Unit(benchmark::kMicrosecond);
 
 } // namespace
 

@@ -174,13 +174,13 @@ BM_OpenCvLabOfRegion(benchmark::State& state)
 }
 BENCHMARK(BM_OpenCvLabOfRegion)->Unit(benchmark::kMicrosecond);
 
-/** The recommended set with the projection of the grid's cells (ImageCellFeatureExtractor::compute). */
+/** A descriptor with the projection of the grid's cells (ImageCellFeatureExtractor::compute). */
 void
-BM_ColourTextureWithProjection(benchmark::State& state)
+BM_ImageFeaturesWithProjection(benchmark::State& state, ImageFeatureType type)
 {
   const auto& in = imageInput();
   pcl_terrain::ImageFeatureParameters parameters;
-  parameters.type = ImageFeatureType::colour_texture;
+  parameters.type = type;
   const pcl_terrain::ImageCellFeatureExtractor extractor(parameters);
   for (auto _ : state) {
     const auto features = extractor.compute(in.image, in.grid, in.camera);
@@ -188,7 +188,9 @@ BM_ColourTextureWithProjection(benchmark::State& state)
   }
   state.counters["grid_cells"] = in.grid.size();
 }
-BENCHMARK(BM_ColourTextureWithProjection)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ImageFeaturesWithProjection, ltp, ImageFeatureType::ltp)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ImageFeaturesWithProjection, colour_texture, ImageFeatureType::colour_texture)
+    ->Unit(benchmark::kMicrosecond);
 
 } // namespace
 
