@@ -36,6 +36,15 @@ struct ImageInput {
   int pixels{0};   // masked pixels of the usable patches
 };
 
+/** The extractor of one descriptor with its default parameters. */
+pcl_terrain::ImageCellFeatureExtractor
+extractorOf(ImageFeatureType type)
+{
+  pcl_terrain::ImageFeatureParameters parameters;
+  parameters.type = type;
+  return pcl_terrain::ImageCellFeatureExtractor(parameters);
+}
+
 /** The recommended set patch by patch with the public per-patch functions. */
 void
 perPatchColourTexture(const ImageInput& in, pcl_terrain::FeatureMatrix& values)
@@ -73,9 +82,7 @@ imageInput()
     if (in.usable.size() < 50)
       benchmarkFailure("fewer than 50 usable cell patches: the camera does not see the grid");
     // Checked once, outside timing: the extractor's per-frame codes give the per-patch output bit for bit.
-    pcl_terrain::ImageFeatureParameters parameters;
-    parameters.type = ImageFeatureType::colour_texture;
-    const auto fast = pcl_terrain::ImageCellFeatureExtractor(parameters).computePatches(in.image, in.usable);
+    const auto fast = extractorOf(ImageFeatureType::colour_texture).computePatches(in.image, in.usable);
     pcl_terrain::FeatureMatrix reference(fast.rows(), fast.cols());
     perPatchColourTexture(in, reference);
     if (std::memcmp(fast.data(), reference.data(), sizeof(float) * static_cast<std::size_t>(fast.size())) != 0)
@@ -99,15 +106,13 @@ void
 BM_ImageFeaturesWholeGrid(benchmark::State& state, ImageFeatureType type)
 {
   const auto& in = imageInput();
-  pcl_terrain::ImageFeatureParameters parameters;
-  parameters.type = type;
-  const pcl_terrain::ImageCellFeatureExtractor extractor(parameters);
+  const auto extractor = extractorOf(type);
   for (auto _ : state) {
     const pcl_terrain::FeatureMatrix values = extractor.computePatches(in.image, in.usable);
     benchmark::DoNotOptimize(values.data());
   }
   setCounters(state, in);
-  state.SetLabel(pcl_terrain::imageFeatureSetName(parameters));
+  state.SetLabel(pcl_terrain::imageFeatureSetName(extractor.parameters()));
 }
 // The dissertation's descriptors beside those of issue 16 and the recommended set.
 BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, lbp, ImageFeatureType::lbp)->Unit(benchmark::kMicrosecond);
@@ -179,9 +184,7 @@ void
 BM_ImageFeaturesWithProjection(benchmark::State& state, ImageFeatureType type)
 {
   const auto& in = imageInput();
-  pcl_terrain::ImageFeatureParameters parameters;
-  parameters.type = type;
-  const pcl_terrain::ImageCellFeatureExtractor extractor(parameters);
+  const auto extractor = extractorOf(type);
   for (auto _ : state) {
     const auto features = extractor.compute(in.image, in.grid, in.camera);
     benchmark::DoNotOptimize(features.values.data());
