@@ -353,7 +353,7 @@ Examples:
   classify->callback([options] { runClassify(*options); });
 }
 
-const bool registered = registerCommand(&setupClassify);
+const bool classify_registered = registerCommand(&setupClassify);
 
 } // namespace
 } // namespace pcl_terrain::apps

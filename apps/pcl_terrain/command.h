@@ -12,7 +12,8 @@ namespace pcl_terrain::apps {
 using CommandSetup = void (*)(CLI::App& app);
 
 /** \brief Registers a subcommand; call it from a namespace-scope initializer of the command's file.
- * \return true, so that `const bool registered = registerCommand(&setupX);` compiles.
+ * \return true, so that `const bool x_registered = registerCommand(&setupX);` compiles (a name of
+ *         its own per command: a unity build compiles several command files as one unit).
  */
 bool
 registerCommand(CommandSetup setup);

@@ -208,7 +208,7 @@ Examples:
   grid->callback([options] { runGrid(*options); });
 }
 
-const bool registered = registerCommand(&setupGrid);
+const bool grid_registered = registerCommand(&setupGrid);
 
 } // namespace
 } // namespace pcl_terrain::apps

@@ -313,7 +313,7 @@ Example:
   cmd->callback([options] { runLocalize(*options); });
 }
 
-const bool registered = registerCommand(&setupLocalize);
+const bool localize_registered = registerCommand(&setupLocalize);
 
 } // namespace
 } // namespace pcl_terrain::apps

@@ -150,7 +150,7 @@ Examples:
   sim->callback([options] { runSimulate(*options); });
 }
 
-const bool registered = registerCommand(&setupSimulate);
+const bool simulate_registered = registerCommand(&setupSimulate);
 
 } // namespace
 } // namespace pcl_terrain::apps

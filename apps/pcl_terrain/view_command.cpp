@@ -461,7 +461,7 @@ Examples:
   view->callback([options] { runView(*options); });
 }
 
-const bool registered = registerCommand(&setupView);
+const bool view_registered = registerCommand(&setupView);
 
 } // namespace
 } // namespace pcl_terrain::apps

@@ -54,9 +54,9 @@ obstacleDefaults()
 }
 
 /** The strict reader of one document: every access names the file and line on failure. */
-class Reader {
+class WorldDocumentReader {
 public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
+  explicit WorldDocumentReader(std::string source) : source_(std::move(source)) {}
 
   [[noreturn]] void
   fail(const YAML::Node& node, const std::string& what) const
@@ -605,7 +605,7 @@ parseWorld(const std::string& yaml_text, const std::string& source_name)
   catch (const YAML::ParserException& e) {
     PCL_TERRAIN_THROW(InvalidInput, where(source_name, e.mark) << ": " << e.msg);
   }
-  return Reader(source_name).world(root);
+  return WorldDocumentReader(source_name).world(root);
 }
 
 simulation::World

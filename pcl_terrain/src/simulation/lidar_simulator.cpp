@@ -12,7 +12,7 @@
 namespace pcl_terrain::simulation {
 
 namespace {
-constexpr float deg = 3.14159265358979f / 180.0f;
+constexpr float radians_per_degree = 3.14159265358979f / 180.0f;
 }
 
 LidarModel
@@ -25,8 +25,8 @@ LidarModel::angularGrid(int rows, int columns, float horizontal_fov_deg, float v
     for (int col = 0; col < columns; ++col) {
       const float u = columns > 1 ? static_cast<float>(col) / static_cast<float>(columns - 1) : 0.5f;
       const float v = rows > 1 ? static_cast<float>(row) / static_cast<float>(rows - 1) : 0.5f;
-      const float azimuth = (0.5f - u) * horizontal_fov_deg * deg;
-      const float elevation = (0.5f - v) * vertical_fov_deg * deg;
+      const float azimuth = (0.5f - u) * horizontal_fov_deg * radians_per_degree;
+      const float elevation = (0.5f - v) * vertical_fov_deg * radians_per_degree;
       model.directions.emplace_back(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
                                     std::sin(elevation));
     }

@@ -18,7 +18,7 @@ namespace pcl_terrain {
 
 namespace {
 
-constexpr const char* where = "pcl_terrain::HeadlessDisplay::acquire";
+constexpr const char* acquire_where = "pcl_terrain::HeadlessDisplay::acquire";
 constexpr int start_timeout_ms = 10000;
 
 std::weak_ptr<HeadlessDisplay>&
@@ -82,12 +82,12 @@ HeadlessDisplay::acquire(const std::string& xvfb_executable)
   const std::string hint = "; install the package xvfb, or run the program under `xvfb-run -a`";
   const std::string executable = findExecutable(xvfb_executable);
   if (executable.empty())
-    PCL_TERRAIN_THROW(DeviceError, "[" << where << "] no X display (DISPLAY is not set) and the X server '"
+    PCL_TERRAIN_THROW(DeviceError, "[" << acquire_where << "] no X display (DISPLAY is not set) and the X server '"
                                        << xvfb_executable << "' was not found to start a private one" << hint);
 
   int pipe_fds[2];
   if (::pipe2(pipe_fds, O_CLOEXEC) != 0)
-    PCL_TERRAIN_THROW(DeviceError, "[" << where << "] cannot create a pipe to start " << executable << hint);
+    PCL_TERRAIN_THROW(DeviceError, "[" << acquire_where << "] cannot create a pipe to start " << executable << hint);
   // Keep the write end clear of stdin/stdout/stderr, which the child redirects.
   int write_fd = ::fcntl(pipe_fds[1], F_DUPFD_CLOEXEC, 3);
   ::close(pipe_fds[1]);
@@ -114,13 +114,13 @@ HeadlessDisplay::acquire(const std::string& xvfb_executable)
   ::close(write_fd);
   if (pid < 0) {
     ::close(pipe_fds[0]);
-    PCL_TERRAIN_THROW(DeviceError, "[" << where << "] cannot start " << executable << hint);
+    PCL_TERRAIN_THROW(DeviceError, "[" << acquire_where << "] cannot start " << executable << hint);
   }
   const std::string number = readDisplayNumber(pipe_fds[0]);
   ::close(pipe_fds[0]);
   if (number.empty()) {
     stopServer(pid);
-    PCL_TERRAIN_THROW(DeviceError, "[" << where << "] no X display (DISPLAY is not set) and " << executable
+    PCL_TERRAIN_THROW(DeviceError, "[" << acquire_where << "] no X display (DISPLAY is not set) and " << executable
                                        << " did not start within " << start_timeout_ms / 1000 << " s" << hint);
   }
   const Ptr display(new HeadlessDisplay(":" + number, pid));
