@@ -19,4 +19,5 @@ target_compile_definitions(pcl_terrain_tool PRIVATE
   PCL_TERRAIN_INSTALLED_SAMPLES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/pcl_terrain/samples")
 pcl_terrain_set_warnings(pcl_terrain_tool)
 pcl_terrain_precompile_headers(pcl_terrain_tool EXECUTABLE)
+pcl_terrain_unity_build(pcl_terrain_tool LIBRARY)
 install(TARGETS pcl_terrain_tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -39,10 +39,12 @@ if ((${#missing[@]})); then
 fi
 
 build="$root/build"
+# One build from scratch: the library and the tool compiled in unity batches (docs/performance.md,
+# "Build and test time"); a developer's tree keeps PCL_TERRAIN_UNITY_LIBRARY's default, OFF.
 if [[ "$mode" == demo ]]; then
   echo "== building (build/)"
   mkdir -p "$build"
-  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release > "$build/configure.log" 2>&1 ||
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPCL_TERRAIN_UNITY_LIBRARY=ON > "$build/configure.log" 2>&1 ||
     { cat "$build/configure.log"; exit 1; }
   cmake --build "$build" -j"$jobs" --target pcl_terrain_tool
   bash "$root/cmake/demo.sh" "$build/apps/pcl_terrain" "$root/out/demo"
@@ -51,7 +53,7 @@ fi
 
 echo "== building with warnings as errors (build/)"
 mkdir -p "$build"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPCL_TERRAIN_WERROR=ON \
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPCL_TERRAIN_WERROR=ON -DPCL_TERRAIN_UNITY_LIBRARY=ON \
       -DCMAKE_INSTALL_PREFIX="$build/install" > "$build/configure.log" 2>&1 ||
   { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" -j"$jobs"

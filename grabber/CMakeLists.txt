@@ -21,6 +21,7 @@ if(PCL_TERRAIN_WITH_LIBUSB)
 endif()
 pcl_terrain_set_warnings(pcl_terrain_grabber)
 pcl_terrain_precompile_headers(pcl_terrain_grabber LIBRARY)
+pcl_terrain_unity_build(pcl_terrain_grabber LIBRARY)
 set_target_properties(pcl_terrain_grabber PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 install(TARGETS pcl_terrain_grabber EXPORT pcl_terrainTargets

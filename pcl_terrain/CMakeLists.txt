@@ -17,6 +17,10 @@ target_link_libraries(pcl_terrain
   PRIVATE pcl_io yaml-cpp GDAL::GDAL opencv_imgproc opencv_imgcodecs opencv_ml opencv_calib3d)
 pcl_terrain_set_warnings(pcl_terrain)
 pcl_terrain_precompile_headers(pcl_terrain LIBRARY)
+pcl_terrain_unity_build(pcl_terrain LIBRARY)
+# Compiled alone in a unity build: it and world_grids.cpp each define their own `infinity`, and
+# both are edited on other branches (a rename can follow once those are merged).
+set_source_files_properties(src/simulation/world_ray.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 set_target_properties(pcl_terrain PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # The default label maps (dataset class → terrain class) are compiled in, so that
@@ -45,6 +49,7 @@ if(PCL_TERRAIN_WITH_VISUALIZATION)
   target_link_libraries(pcl_terrain_visualization PUBLIC pcl_terrain opencv_core PRIVATE opencv_imgproc opencv_imgcodecs)
   pcl_terrain_set_warnings(pcl_terrain_visualization)
   pcl_terrain_precompile_headers(pcl_terrain_visualization LIBRARY)
+  pcl_terrain_unity_build(pcl_terrain_visualization LIBRARY)
   set_target_properties(pcl_terrain_visualization PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
   install(TARGETS pcl_terrain_visualization EXPORT pcl_terrainTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -63,6 +68,7 @@ if(PCL_TERRAIN_WITH_VISUALIZATION)
     PRIVATE opencv_imgproc VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::RenderingCore
             VTK::RenderingOpenGL2 VTK::RenderingFreeType)
   pcl_terrain_set_warnings(pcl_terrain_viewer)
+  pcl_terrain_unity_build(pcl_terrain_viewer LIBRARY)
   set_target_properties(pcl_terrain_viewer PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
   install(TARGETS pcl_terrain_viewer EXPORT pcl_terrainTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -19,7 +19,7 @@ function(pcl_terrain_add_test name)
     PCL_TERRAIN_TOOL="$<$<TARGET_EXISTS:pcl_terrain_tool>:$<TARGET_FILE:pcl_terrain_tool>>")
   pcl_terrain_set_warnings(${name})
   pcl_terrain_precompile_headers(${name} TEST)
-  pcl_terrain_unity_build(${name})
+  pcl_terrain_unity_build(${name} TEST)
   # The tests' own code is parsing-bound GoogleTest and fixtures: -O1 compiles it in 28 % less CPU
   # than -O3 (docs/performance.md, "Build and test time"); the library they test keeps -O3.
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
