@@ -182,7 +182,7 @@ reportJson(const LiveOptions& options,
   nlohmann::json stages;
   for (const auto& [name, summary] : report.stages)
     stages[name] = {{"median", summary.median_ms}, {"p99", summary.p99_ms}, {"mean", summary.mean_ms}};
-  nlohmann::json json{
+  nlohmann::json report_json{
       {"command", "live"},
       {"source", options.source},
       {"rate_hz", options.rate_hz},
@@ -207,18 +207,18 @@ reportJson(const LiveOptions& options,
       {"last_failure", report.last_failure},
       {"last_view_error", report.last_view_error}};
   if (pipeline.hasMap())
-    json["map"] = {{"directory", options.map_out},
+    report_json["map"] = {{"directory", options.map_out},
                    {"size", {pipeline.map().size().x(), pipeline.map().size().y()}}};
   if (!options.object_model.empty()) {
     nlohmann::json by_class = nlohmann::json::object();
     const std::vector<std::string> names = pipeline.mapParameters().object_class_names;
     for (std::size_t c = 0; c < names.size(); ++c)
       by_class[names[c]] = c < report.objects_by_class.size() ? report.objects_by_class[c] : 0;
-    json["objects"] = {{"model", options.object_model}, {"found", s.objects}, {"by_class", by_class}};
+    report_json["objects"] = {{"model", options.object_model}, {"found", s.objects}, {"by_class", by_class}};
   }
   if (localization)
-    json["localization"] = localizationJson(options, report, *localization);
-  return json;
+    report_json["localization"] = localizationJson(options, report, *localization);
+  return report_json;
 }
 
 /** Monte Carlo localization on the prior map in `map_dir`, started around the robot's first true
