@@ -376,7 +376,7 @@ Examples:
   });
 }
 
-const bool calibrate_registered = registerCommand(&setupCalibrate);
+const bool calibrate_registered = registerCommand("calibrate", &setupCalibrate);
 
 } // namespace
 } // namespace pcl_terrain::apps

@@ -353,7 +353,7 @@ Examples:
   classify->callback([options] { runClassify(*options); });
 }
 
-const bool classify_registered = registerCommand(&setupClassify);
+const bool classify_registered = registerCommand("classify", &setupClassify);
 
 } // namespace
 } // namespace pcl_terrain::apps

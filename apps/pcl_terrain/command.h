@@ -4,22 +4,24 @@
 
 #include <CLI/CLI.hpp>
 
-#include <vector>
+#include <map>
+#include <string>
 
 namespace pcl_terrain::apps {
 
 /** \brief Adds one subcommand (options and callback) to the `pcl_terrain` application. */
 using CommandSetup = void (*)(CLI::App& app);
 
-/** \brief Registers a subcommand; call it from a namespace-scope initializer of the command's file.
- * \return true, so that `const bool x_registered = registerCommand(&setupX);` compiles (a name of
- *         its own per command: a unity build compiles several command files as one unit).
+/** \brief Registers subcommand `name`; call it from a namespace-scope initializer of the command's file.
+ * \return true, so that `const bool x_registered = registerCommand("x", &setupX);` compiles (a name
+ *         of its own per command: a unity build compiles several command files as one unit).
  */
 bool
-registerCommand(CommandSetup setup);
+registerCommand(const std::string& name, CommandSetup setup);
 
-/** \brief The registered subcommands, in registration order. */
-const std::vector<CommandSetup>&
+/** \brief The registered subcommands by name: `--help` lists them in this order, whatever order the
+ * linker ran their initializers in. */
+const std::map<std::string, CommandSetup>&
 registeredCommands();
 
 } // namespace pcl_terrain::apps

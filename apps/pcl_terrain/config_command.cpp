@@ -33,7 +33,7 @@ Examples:
   });
 }
 
-const bool config_registered = registerCommand(&setupConfig);
+const bool config_registered = registerCommand("config", &setupConfig);
 
 } // namespace
 } // namespace pcl_terrain::apps

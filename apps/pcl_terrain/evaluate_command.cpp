@@ -438,7 +438,7 @@ into square tiles, the units of the folds.)");
   evaluate->callback([options] { runEvaluate(*options); });
 }
 
-const bool evaluate_registered = registerCommand(&setupEvaluate);
+const bool evaluate_registered = registerCommand("evaluate", &setupEvaluate);
 
 } // namespace
 } // namespace pcl_terrain::apps

@@ -208,7 +208,7 @@ Examples:
   grid->callback([options] { runGrid(*options); });
 }
 
-const bool grid_registered = registerCommand(&setupGrid);
+const bool grid_registered = registerCommand("grid", &setupGrid);
 
 } // namespace
 } // namespace pcl_terrain::apps

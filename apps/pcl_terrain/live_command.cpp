@@ -382,7 +382,7 @@ Examples:
   live->callback([options] { runLive(*options); });
 }
 
-const bool live_registered = registerCommand(&setupLive);
+const bool live_registered = registerCommand("live", &setupLive);
 
 } // namespace
 } // namespace pcl_terrain::apps

@@ -308,12 +308,13 @@ true terrain raster; the report holds success (§6.7), segment_accuracy, the pos
 converged_after_m (--global), recovered_after_m (--kidnap-at) and the same for odometry alone.
 See docs/localization.md.
 
-Example:
-  pcl_terrain localize out/drive2 --map out/map1 -m campus_crf.forest --spatial -o out/loc --report out/loc.json)");
+Examples:
+  pcl_terrain localize out/drive2 --map out/map1 -m campus_crf.forest --spatial -o out/loc --report out/loc.json
+  pcl_terrain localize out/drive2 --map out/map1 -m campus_crf.forest --spatial --global -o out/loc_global)");
   cmd->callback([options] { runLocalize(*options); });
 }
 
-const bool localize_registered = registerCommand(&setupLocalize);
+const bool localize_registered = registerCommand("localize", &setupLocalize);
 
 } // namespace
 } // namespace pcl_terrain::apps

@@ -13,22 +13,22 @@
 namespace pcl_terrain::apps {
 
 namespace {
-std::vector<CommandSetup>&
+std::map<std::string, CommandSetup>&
 commandList()
 {
-  static std::vector<CommandSetup> commands;
+  static std::map<std::string, CommandSetup> commands;
   return commands;
 }
 } // namespace
 
 bool
-registerCommand(CommandSetup setup)
+registerCommand(const std::string& name, CommandSetup setup)
 {
-  commandList().push_back(setup);
+  commandList().emplace(name, setup);
   return true;
 }
 
-const std::vector<CommandSetup>&
+const std::map<std::string, CommandSetup>&
 registeredCommands()
 {
   return commandList();
@@ -51,8 +51,8 @@ main(int argc, char** argv)
   app.parse_complete_callback([&verbose] {
     pcl::console::setVerbosityLevel(verbose ? pcl::console::L_DEBUG : pcl::console::L_ALWAYS);
   });
-  for (const auto setup : pcl_terrain::apps::registeredCommands())
-    setup(app);
+  for (const auto& command : pcl_terrain::apps::registeredCommands())
+    command.second(app);
 
   try {
     app.parse(argc, argv);

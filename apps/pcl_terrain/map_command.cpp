@@ -257,7 +257,7 @@ Examples:
   map->callback([options] { runMap(*options); });
 }
 
-const bool map_registered = registerCommand(&setupMap);
+const bool map_registered = registerCommand("map", &setupMap);
 
 } // namespace
 } // namespace pcl_terrain::apps

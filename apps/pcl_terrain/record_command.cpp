@@ -163,7 +163,7 @@ setupRecord(CLI::App& app)
   sub->callback([options] { runRecord(*options); });
 }
 
-const bool record_registered = registerCommand(&setupRecord);
+const bool record_registered = registerCommand("record", &setupRecord);
 
 } // namespace
 

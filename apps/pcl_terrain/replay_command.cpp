@@ -108,7 +108,7 @@ setupReplay(CLI::App& app)
   sub->callback([options] { runReplay(*options); });
 }
 
-const bool replay_registered = registerCommand(&setupReplay);
+const bool replay_registered = registerCommand("replay", &setupReplay);
 
 } // namespace
 

@@ -150,7 +150,7 @@ Examples:
   sim->callback([options] { runSimulate(*options); });
 }
 
-const bool simulate_registered = registerCommand(&setupSimulate);
+const bool simulate_registered = registerCommand("simulate", &setupSimulate);
 
 } // namespace
 } // namespace pcl_terrain::apps

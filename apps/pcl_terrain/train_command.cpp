@@ -157,7 +157,7 @@ Examples:
   train->callback([options] { runTrain(*options); });
 }
 
-const bool train_registered = registerCommand(&setupTrain);
+const bool train_registered = registerCommand("train", &setupTrain);
 
 } // namespace
 } // namespace pcl_terrain::apps

@@ -461,7 +461,7 @@ Examples:
   view->callback([options] { runView(*options); });
 }
 
-const bool view_registered = registerCommand(&setupView);
+const bool view_registered = registerCommand("view", &setupView);
 
 } // namespace
 } // namespace pcl_terrain::apps

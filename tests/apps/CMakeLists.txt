@@ -5,7 +5,7 @@ if(TARGET pcl_terrain_tool)
   # The commands as a user runs them; live and the bundled-model check render views through the tool's own Xvfb.
   pcl_terrain_add_test(test_apps SOURCES test_grid_command.cpp test_evaluate_spatial.cpp test_map_command.cpp
                        test_live_command.cpp test_bundled_models.cpp test_object_commands.cpp
-                       test_simulate_command.cpp
+                       test_simulate_command.cpp test_tool_help.cpp
                        LIBS nlohmann_json::nlohmann_json pcl_io opencv_imgcodecs LABELS display)
   add_dependencies(test_apps pcl_terrain_tool)
 endif()
