@@ -224,15 +224,17 @@ processObjectFrame(const SourceFrame& source, const ClassifyOptions& options, Ob
 }
 
 /** Runs `process` on every frame of the inputs (the ground plane tracked along a run) and writes
- * the report; `report` holds the command's own fields. */
+ * the report; `report` holds the command's own fields, `features` is the model's LiDAR feature set. */
 void
 classifyFrames(const ClassifyOptions& options, const FrameSource& sources, nlohmann::json report,
+               const LidarFeatureSet& features,
                const std::function<nlohmann::json(const SourceFrame&, LidarGridPipeline&)>& process)
 {
   const PipelineConfig config = options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file);
   const std::vector<std::string> names = sources.names();
   createOutputDirectory(options.output_dir);
   LidarGridPipeline pipeline(config);
+  pipeline.setFeatureSet(features);
   nlohmann::json entries = nlohmann::json::array();
   const std::size_t failed = processEachInput(
       names,
@@ -268,7 +270,7 @@ runObjectClassify(const ClassifyOptions& options)
   const FrameSource sources = io::openFrameSource(options.inputs, {options.read, !options.no_png, options.sequence});
   classifyFrames(options, sources,
                  {{"command", "classify"}, {"objects", true}, {"model", options.model_file}, {"classes", classifier.classNames()}},
-                 [&](const SourceFrame& frame, LidarGridPipeline& pipeline) {
+                 LidarFeatureSet(), [&](const SourceFrame& frame, LidarGridPipeline& pipeline) {
                    return processObjectFrame(frame, options, classifier, pipeline);
                  });
 }
@@ -290,7 +292,7 @@ runClassify(const ClassifyOptions& options)
                         {"spatial", options.spatial}};
   if (!options.camera_model_file.empty())
     report["camera_model"] = {{"file", options.camera_model_file}, {"fusion", options.fusion}, {"k", options.fusion_k}};
-  classifyFrames(options, sources, report, [&](const SourceFrame& frame, LidarGridPipeline& pipeline) {
+  classifyFrames(options, sources, report, classifier.lidarFeatureSet(), [&](const SourceFrame& frame, LidarGridPipeline& pipeline) {
     return processFrame(frame, options, classifier, pipeline);
   });
 }

@@ -36,11 +36,11 @@ inline void
 addTrainingDataOptions(CLI::App* command, TrainingOptions& options)
 {
   command->add_option("-f,--features", options.features,
-                      std::string("Feature set: lidar (Eq. 4.4), lidar_normalized, lidar_context, lidar_context_normalized, "
+                      std::string("Feature set: lidar (Eq. 4.4), lidar_normalized, lidar_context, lidar_context_normalized, lidar_context_wide, "
                                   "lbp, ltp, tsurf, mean_rgb, colour, opponent_lbp, lbp_riu2 or colour_texture (default: ") +
                           recommended_image_feature_set + " for folders of class folders of images, " +
                           recommended_lidar_feature_set + " for clouds and drives, lidar for cell tables)")
-      ->check(CLI::IsMember({"lidar", "lidar_normalized", "lidar_context", "lidar_context_normalized", "lbp", "ltp",
+      ->check(CLI::IsMember({"lidar", "lidar_normalized", "lidar_context", "lidar_context_normalized", "lidar_context_wide", "lbp", "ltp",
                              "tsurf", "mean_rgb", "colour", "opponent_lbp", "lbp_riu2", "colour_texture"}));
   command->add_option("--ltp-threshold", options.data.image.ltp_threshold, "LTP threshold k (Eq. 2.5)")
       ->capture_default_str()

@@ -154,8 +154,10 @@ public:
   : options_(options), config_(config), pipeline_(config), renderer_(rendererParameters(options)),
     viewpoint_(viewpointFromName(options.viewpoint))
   {
-    if (!options.model.model.empty())
+    if (!options.model.model.empty()) {
       classifier_.emplace(io::readTerrainClassifier(options.model));
+      pipeline_.setFeatureSet(classifier_->lidarFeatureSet());
+    }
   }
 
   cv::Mat

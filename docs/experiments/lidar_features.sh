@@ -8,9 +8,11 @@
 #
 # Variants: the dissertation's `lidar` (Eq. 4.4), + context (`lidar_context`), + normalized
 # intensity (`lidar_normalized`, `lidar_context_normalized`), + class balancing (--balance),
-# + tuning (--tune, an inner cross-validation on the training data only), on
-# 1. SemanticKITTI: a model trained on labelled scan 0 tested on scan 1, and 5-fold CV over 5 m
-#    tiles of both scans (../shared/data/semantickitti-00-mini),
+# + tuning (--tune, an inner cross-validation on the training data only), + the wide window
+# (`lidar_context_wide`, alone and with --balance --tune), on
+# 1. SemanticKITTI: a model trained on labelled scan 0 tested on scan 1, the other direction
+#    (scan 1 → scan 0), and 5-fold CV over 5 m tiles of both scans
+#    (../shared/data/semantickitti-00-mini),
 # 2. RELLIS-3D frame 000104: 5-fold CV over 5 m tiles (../shared/data/rellis3d-000104),
 # 3. the simulated drives of docs/experiments/cellwise_simulated.sh (one lap per lighting setting,
 #    same seeds), Tab. 4.1 analogue: 20 cm cells, 5-fold CV over 4 m world tiles,
@@ -27,10 +29,11 @@ WORLD=$REPO/samples/worlds/campus_loop.yaml
 SETTINGS=(morning midday dusk night)
 declare -A SEED=([morning]=11 [midday]=12 [dusk]=13 [night]=14)
 # name → options (feature set and forest options)
-VARIANTS=(lidar lidar_context lidar_normalized lidar_context_normalized balanced tuned)
+VARIANTS=(lidar lidar_context lidar_normalized lidar_context_normalized balanced tuned wide wide_tuned)
 declare -A OPTIONS=([lidar]="-f lidar" [lidar_context]="-f lidar_context" [lidar_normalized]="-f lidar_normalized"
                     [lidar_context_normalized]="-f lidar_context_normalized"
-                    [balanced]="-f lidar_context --balance" [tuned]="-f lidar_context --balance --tune")
+                    [balanced]="-f lidar_context --balance" [tuned]="-f lidar_context --balance --tune"
+                    [wide]="-f lidar_context_wide" [wide_tuned]="-f lidar_context_wide --balance --tune")
 read -r -a SIM_VARIANTS <<< "${SIM_VARIANTS:-${VARIANTS[*]}}"
 
 mkdir -p "$OUT/drives" "$OUT/reports" "$OUT/logs" "$OUT/models"
@@ -59,6 +62,10 @@ if [[ -f $K/000000.bin && -f $K/000001.bin ]]; then
     run "kitti_train_$v" train "$K/000000.bin" "${kitti[@]}" --classes road,sidewalk,parking,vegetation --tile-size 5 \
         ${OPTIONS[$v]} -o "$OUT/models/kitti_$v.forest"
     run "kitti_test_$v" evaluate --model "$OUT/models/kitti_$v.forest" --test "$K/000001.bin" "${kitti[@]}"
+    # The other direction: a scan-1 model tested on scan 0.
+    run "kitti_train10_$v" train "$K/000001.bin" "${kitti[@]}" --classes road,sidewalk,parking,vegetation --tile-size 5 \
+        ${OPTIONS[$v]} -o "$OUT/models/kitti10_$v.forest"
+    run "kitti_test10_$v" evaluate --model "$OUT/models/kitti10_$v.forest" --test "$K/000000.bin" "${kitti[@]}"
     run "kitti_cv_$v" evaluate "$K/000000.bin" "$K/000001.bin" "${kitti[@]}" --classes road,sidewalk,parking,terrain,vegetation \
         --tile-size 5 -k 5 ${OPTIONS[$v]}
   done
@@ -95,7 +102,8 @@ out, variants = sys.argv[1], sys.argv[2:]
 labels = {"lidar": "`lidar` (Eq. 4.4, the dissertation)", "lidar_context": "`lidar_context` (+ context)",
           "lidar_normalized": "`lidar_normalized` (+ normalized intensity)",
           "lidar_context_normalized": "`lidar_context_normalized` (+ both)",
-          "balanced": "`lidar_context` + `--balance`", "tuned": "`lidar_context` + `--balance --tune`"}
+          "balanced": "`lidar_context` + `--balance`", "tuned": "`lidar_context` + `--balance --tune`",
+          "wide": "`lidar_context_wide` (+ wide window)", "wide_tuned": "`lidar_context_wide` + `--balance --tune`"}
 
 def load(name):
     path = os.path.join(out, "reports", name + ".json")
@@ -128,6 +136,7 @@ def real_table(title, prefix):
     print("\nTest cells per class: " + ", ".join("%s %d" % (c, rows[0][1][3][c][1]) for c in classes) + "\n")
 
 real_table("SemanticKITTI: trained on scan 0, tested on scan 1", "kitti_test_")
+real_table("SemanticKITTI: trained on scan 1, tested on scan 0", "kitti_test10_")
 real_table("SemanticKITTI: 5-fold CV over 5 m tiles of scans 0 and 1", "kitti_cv_")
 real_table("RELLIS-3D 000104: 5-fold CV over 5 m tiles", "rellis_cv_")
 
@@ -151,9 +160,10 @@ if general:
         print("| %s | %s |" % (labels[v], " | ".join("%.1f" % r[3][c][0] for c in classes)))
     print()
 for v in variants:
-    r = load("kitti_train_" + v)
-    if r and r.get("forest", {}).get("tuned"):
-        f = r["forest"]
-        print("- KITTI scan-0 model, %s: --tune chose --active-features %d --max-depth %d --min-samples %d." %
-              (labels[v], f["active_features"], f["max_depth"], f["min_samples"]))
+    for scan, prefix in (("0", "kitti_train_"), ("1", "kitti_train10_")):
+        r = load(prefix + v)
+        if r and r.get("forest", {}).get("tuned"):
+            f = r["forest"]
+            print("- KITTI scan-%s model, %s: --tune chose --active-features %d --max-depth %d --min-samples %d." %
+                  (scan, labels[v], f["active_features"], f["max_depth"], f["min_samples"]))
 PY

@@ -144,7 +144,7 @@ TEST_F(ClassificationTool, TrainOnImageFoldersWithoutFeaturesUsesTheRecommendedC
   EXPECT_NE(cloud.output.find("(lidar_context, 27 features)"), npos) << cloud.output;
   const auto unknown = runTool("train " + textures + " -f hsv -o " + model);
   EXPECT_NE(unknown.exit_code, 0);
-  EXPECT_NE(unknown.output.find("hsv not in {lidar,lidar_normalized,lidar_context,lidar_context_normalized,lbp,ltp,tsurf,"
+  EXPECT_NE(unknown.output.find("hsv not in {lidar,lidar_normalized,lidar_context,lidar_context_normalized,lidar_context_wide,lbp,ltp,tsurf,"
                                 "mean_rgb,colour,opponent_lbp,lbp_riu2,colour_texture}"),
             npos)
       << unknown.output;

@@ -163,6 +163,52 @@ TEST(LidarContextExtractor, FeaturesOfAnotherGridAreInvalidInput)
                          "; expected a non-empty cell of the 1600-cell grid"),
             std::string::npos)
       << message;
+  const std::string wide = errorMessage<pcl_terrain::InvalidInput>(
+      [&] { pcl_terrain::LidarContextExtractor().computeWide(other.grid, kerb.features, context); });
+  EXPECT_NE(wide.find("[pcl_terrain::LidarContextExtractor::computeWide] feature row 0 is of cell " +
+                      std::to_string(kerb.features.cells[0]) + "; expected a non-empty cell of the 1600-cell grid"),
+            std::string::npos)
+      << wide;
+}
+
+/** The wide-window columns of a Context, by name, at grid cell (row, col). */
+float
+wideAt(const Context& context, const FeatureMatrix& wide, int row, int col, const std::string& name)
+{
+  const auto it = std::find(context.features.cells.begin(), context.features.cells.end(), row * context.grid.cols() + col);
+  const auto& names = pcl_terrain::lidar_wide_context_feature_names;
+  const auto column = std::find_if(names.begin(), names.end(), [&](const char* n) { return name == n; });
+  EXPECT_NE(column, names.end()) << name;
+  return wide(it - context.features.cells.begin(), column - names.begin());
+}
+
+TEST(LidarContextExtractor, WideWindowComparesTheCellWithItsLocalGround)
+{
+  // kerbCloud plus a car-high cell (1 m, an obstacle) at (13, 21), inside the 11 × 11 window
+  // (1 m / 20 cm = 5 cells) of the road cell (10, 21).
+  auto cloud = kerbCloud();
+  addCell(*cloud, 13, 21, 1.0f, 50.0f);
+  const Context kerb(cloud);
+  FeatureMatrix wide;
+  pcl_terrain::LidarContextExtractor().computeWide(kerb.grid, kerb.features, wide);
+  ASSERT_EQ(wide.rows(), static_cast<Eigen::Index>(kerb.features.cells.size()));
+  ASSERT_EQ(wide.cols(), pcl_terrain::lidar_wide_context_feature_count);
+  // Road (10, 21): window cells (10, 20), (10, 22), (10, 23), (11, 20–22) and the obstacle, of 120.
+  // Ground heights {0, 0, 0, .12, .12, .12}: median (element 2) 0, lower quartile (element 1) 0;
+  // intensities {10, 10, 14, 30, 30, 30}: median 14, own 10.
+  EXPECT_FLOAT_EQ(wideAt(kerb, wide, 10, 21, "wide_fill"), 7.0f / 120.0f);
+  EXPECT_FLOAT_EQ(wideAt(kerb, wide, 10, 21, "wide_obstacle_fraction"), 1.0f / 7.0f);
+  EXPECT_NEAR(wideAt(kerb, wide, 10, 21, "wide_dh_median"), 0.0f, 1e-6f);
+  EXPECT_NEAR(wideAt(kerb, wide, 10, 21, "wide_dh_low"), 0.0f, 1e-6f);
+  EXPECT_NEAR(wideAt(kerb, wide, 10, 21, "wide_di_median"), -4.0f, 1e-5f);
+  // Sidewalk (11, 21): ground heights {0, 0, 0, 0, .12, .12} → median 0: it sits 0.12 m above its
+  // surroundings; intensities {10, 10, 10, 14, 30, 30} → median 10, own 30.
+  EXPECT_NEAR(wideAt(kerb, wide, 11, 21, "wide_dh_median"), 0.12f, 1e-6f);
+  EXPECT_NEAR(wideAt(kerb, wide, 11, 21, "wide_dh_low"), 0.12f, 1e-6f);
+  EXPECT_NEAR(wideAt(kerb, wide, 11, 21, "wide_di_median"), 20.0f, 1e-5f);
+  // The lone cell (30, 5): an empty window gives zeros.
+  for (const char* name : pcl_terrain::lidar_wide_context_feature_names)
+    EXPECT_EQ(wideAt(kerb, wide, 30, 5, name), 0.0f) << name;
 }
 
 TEST(NormalizedIntensity, DividesOutInverseSquareRangeAndIncidence)
@@ -208,6 +254,13 @@ TEST(LidarFeatureSet, NamesRoundTripAndColumnsStartWithEquation44)
     EXPECT_EQ(context[static_cast<std::size_t>(i)], pcl_terrain::lidar_feature_names[static_cast<std::size_t>(i)]);
   EXPECT_EQ(context.back(), "ring2_i_sigma");
   EXPECT_EQ(pcl_terrain::lidarFeatureSetColumns({true, false}).size(), 11u);
+  // The wide set: the context set's 27 columns unchanged, then the 5 of the wide window.
+  EXPECT_EQ(pcl_terrain::lidarFeatureSetName({false, true, true}), "lidar_context_wide");
+  EXPECT_EQ(pcl_terrain::lidarFeatureSetFromName("lidar_context_wide", "test"), (pcl_terrain::LidarFeatureSet{false, true, true}));
+  const auto wide = pcl_terrain::lidarFeatureSetColumns({false, true, true});
+  ASSERT_EQ(wide.size(), 32u);
+  EXPECT_TRUE(std::equal(context.begin(), context.end(), wide.begin()));
+  EXPECT_EQ(wide.back(), "wide_di_median");
 }
 
 TEST(LidarFeatureSet, AnotherSetNameIsInvalidInputNamingTheSource)
@@ -216,7 +269,7 @@ TEST(LidarFeatureSet, AnotherSetNameIsInvalidInputNamingTheSource)
   const std::string message =
       errorMessage<pcl_terrain::InvalidInput>([] { pcl_terrain::lidarFeatureSetFromName("ltp k=9", "road.forest"); });
   EXPECT_NE(message.find("road.forest: feature set 'ltp k=9' is not a LiDAR feature set; expected lidar, "
-                         "lidar_normalized, lidar_context or lidar_context_normalized"),
+                         "lidar_normalized, lidar_context, lidar_context_normalized or lidar_context_wide"),
             std::string::npos)
       << message;
 }

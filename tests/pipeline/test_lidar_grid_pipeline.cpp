@@ -83,6 +83,43 @@ TEST(LidarFeatureMatrix, EachSetExtendsOrRecomputesTheFramesOwnFeatures)
   EXPECT_EQ(pcl_terrain::FeatureMatrix(both.leftCols(11)), normalized);
 }
 
+TEST(LidarGridPipeline, ExtractsANormalizedSetOnceWhenTheSetIsGivenUpFront)
+{
+  const simulation::AngularScanOptions scan;
+  const simulation::SyntheticFrame truth = simulation::scanScene(simulation::SyntheticScene::campusPatch(), scan);
+  const auto cloud = pcl::make_shared<Cloud>(truth.cloud);
+  const pcl_terrain::LidarFeatureSet normalized_set{true, true};
+  const LidarGridFrame raw = LidarGridPipeline(mountedConfig(scan)).process(cloud);
+  LidarGridPipeline pipeline(mountedConfig(scan));
+  pipeline.setFeatureSet(normalized_set);
+  LidarGridFrame normalized = pipeline.process(cloud);
+  ASSERT_FALSE(raw.features.normalized_intensity);
+  ASSERT_TRUE(normalized.features.normalized_intensity);
+  // The pipeline's own features are those a second extraction on a raw frame gives.
+  EXPECT_EQ(pcl_terrain::FeatureMatrix(normalized.features.values), pcl_terrain::lidarFeatureMatrix(raw, {true, false}));
+  const pcl_terrain::FeatureMatrix expected = pcl_terrain::lidarFeatureMatrix(raw, normalized_set);
+  // No second extraction: without the cloud, which an extraction would need and throw for, the
+  // set's matrix is still complete and the same.
+  normalized.valid.reset();
+  EXPECT_EQ(pcl_terrain::lidarFeatureMatrix(normalized, normalized_set), expected);
+  // A frame of other intensities than the set's is extracted again, so the result never depends on
+  // how the pipeline was set up.
+  normalized = pipeline.process(cloud);
+  EXPECT_EQ(pcl_terrain::lidarFeatureMatrix(normalized, {}), pcl_terrain::FeatureMatrix(raw.features.values));
+}
+
+TEST(LidarFeatureMatrix, TheWideSetAppendsFiveColumnsToTheContextSet)
+{
+  const simulation::AngularScanOptions scan;
+  const simulation::SyntheticFrame truth = simulation::scanScene(simulation::SyntheticScene::campusPatch(), scan);
+  const LidarGridFrame frame = LidarGridPipeline(mountedConfig(scan)).process(pcl::make_shared<Cloud>(truth.cloud));
+  const pcl_terrain::FeatureMatrix context = pcl_terrain::lidarFeatureMatrix(frame, {false, true});
+  const pcl_terrain::FeatureMatrix wide = pcl_terrain::lidarFeatureMatrix(frame, {false, true, true});
+  ASSERT_EQ(wide.cols(), 32);
+  EXPECT_EQ(pcl_terrain::FeatureMatrix(wide.leftCols(27)), context);
+  EXPECT_TRUE(wide.allFinite());
+}
+
 TEST(LidarGridPipeline, EmptyAndAllInvalidCloudsGiveEmptyGrids)
 {
   LidarGridPipeline pipeline;

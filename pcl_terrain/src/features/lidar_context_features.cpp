@@ -42,7 +42,7 @@ struct RingStatistics {
 } // namespace
 
 void
-LidarContextExtractor::compute(const TerrainGrid& grid, const LidarCellFeatures& features, FeatureMatrix& context)
+LidarContextExtractor::cellMeans(const TerrainGrid& grid, const LidarCellFeatures& features, const char* method)
 {
   constexpr float missing = std::numeric_limits<float>::quiet_NaN();
   mean_heights_.assign(static_cast<std::size_t>(grid.size()), missing);
@@ -50,7 +50,7 @@ LidarContextExtractor::compute(const TerrainGrid& grid, const LidarCellFeatures&
   for (std::size_t row = 0; row < features.cells.size(); ++row) {
     const int cell = features.cells[row];
     if (cell < 0 || cell >= grid.size() || grid.pointCount(cell) == 0)
-      PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::LidarContextExtractor::compute] feature row "
+      PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::LidarContextExtractor::" << method << "] feature row "
                                           << row << " is of cell " << cell << "; expected a non-empty cell of the "
                                           << grid.size() << "-cell grid the features were computed on");
     double sum = 0.0;
@@ -59,6 +59,13 @@ LidarContextExtractor::compute(const TerrainGrid& grid, const LidarCellFeatures&
     mean_heights_[static_cast<std::size_t>(cell)] = static_cast<float>(sum / grid.pointCount(cell));
     mean_intensities_[static_cast<std::size_t>(cell)] = features.values(static_cast<Eigen::Index>(row), i_mean_column);
   }
+}
+
+void
+LidarContextExtractor::compute(const TerrainGrid& grid, const LidarCellFeatures& features, FeatureMatrix& context)
+{
+  constexpr float missing = std::numeric_limits<float>::quiet_NaN();
+  cellMeans(grid, features, "compute");
 
   const int rows = grid.rows(), cols = grid.cols();
   // NaN outside the grid and for empty cells: the one test for a missing neighbour.
@@ -108,6 +115,51 @@ LidarContextExtractor::compute(const TerrainGrid& grid, const LidarCellFeatures&
       out[first + 3] = empty ? own_intensity : intensities[k].mean();
       out[first + 4] = empty ? 0.0f : intensities[k].sigma();
     }
+  }
+}
+
+void
+LidarContextExtractor::computeWide(const TerrainGrid& grid, const LidarCellFeatures& features, FeatureMatrix& wide)
+{
+  cellMeans(grid, features, "computeWide");
+  const int rows = grid.rows(), cols = grid.cols();
+  const int radius = std::max(1, static_cast<int>(std::lround(lidar_wide_context_radius_m / grid.geometry().cell_size)));
+  const int window = (2 * radius + 1) * (2 * radius + 1) - 1;
+  // Nearest-rank quantile; reorders `values`.
+  const auto quantile = [](std::vector<float>& values, double q) {
+    const auto k = values.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(values.size() - 1));
+    std::nth_element(values.begin(), k, values.end());
+    return *k;
+  };
+  wide.resize(static_cast<Eigen::Index>(features.cells.size()), lidar_wide_context_feature_count);
+  for (std::size_t row = 0; row < features.cells.size(); ++row) {
+    const int cell = features.cells[row];
+    const int r = cell / cols, c = cell % cols;
+    int seen = 0, obstacles = 0;
+    ground_heights_.clear();
+    ground_intensities_.clear();
+    for (int nr = std::max(0, r - radius); nr <= std::min(rows - 1, r + radius); ++nr)
+      for (int nc = std::max(0, c - radius); nc <= std::min(cols - 1, c + radius); ++nc) {
+        const int neighbour = nr * cols + nc;
+        const float h = mean_heights_[static_cast<std::size_t>(neighbour)];
+        if (neighbour == cell || std::isnan(h))
+          continue;
+        ++seen;
+        if (grid.isObstacle(neighbour)) {
+          ++obstacles;
+          continue;
+        }
+        ground_heights_.push_back(h);
+        ground_intensities_.push_back(mean_intensities_[static_cast<std::size_t>(neighbour)]);
+      }
+    const float own_height = mean_heights_[static_cast<std::size_t>(cell)];
+    const bool ground = !ground_heights_.empty();
+    auto out = wide.row(static_cast<Eigen::Index>(row));
+    out[0] = static_cast<float>(seen) / static_cast<float>(window);
+    out[1] = seen > 0 ? static_cast<float>(obstacles) / static_cast<float>(seen) : 0.0f;
+    out[2] = ground ? own_height - quantile(ground_heights_, 0.5) : 0.0f;
+    out[3] = ground ? own_height - quantile(ground_heights_, 0.25) : 0.0f;
+    out[4] = ground ? mean_intensities_[static_cast<std::size_t>(cell)] - quantile(ground_intensities_, 0.5) : 0.0f;
   }
 }
 

@@ -12,7 +12,9 @@ namespace pcl_terrain {
 std::string
 lidarFeatureSetName(const LidarFeatureSet& set)
 {
-  return std::string(set.context ? "lidar_context" : "lidar") + (set.normalized_intensity ? "_normalized" : "");
+  const bool context = set.context || set.wide_context;
+  return std::string(context ? "lidar_context" : "lidar") + (set.wide_context ? "_wide" : "") +
+         (set.normalized_intensity ? "_normalized" : "");
 }
 
 bool
@@ -24,21 +26,25 @@ isLidarFeatureSet(const std::string& name)
 LidarFeatureSet
 lidarFeatureSetFromName(const std::string& name, const std::string& source)
 {
-  for (const bool context : {false, true})
-    for (const bool normalized : {false, true})
-      if (lidarFeatureSetName({normalized, context}) == name)
-        return {normalized, context};
+  if (isLidarFeatureSet(name))
+    for (const bool wide : {false, true})
+      for (const bool context : {false, true})
+        for (const bool normalized : {false, true})
+          if (lidarFeatureSetName({normalized, context, wide}) == name)
+            return {normalized, context || wide, wide};
   PCL_TERRAIN_THROW(InvalidInput, source << ": feature set '" << name
                                          << "' is not a LiDAR feature set; expected lidar, lidar_normalized, "
-                                            "lidar_context or lidar_context_normalized");
+                                            "lidar_context, lidar_context_normalized or lidar_context_wide");
 }
 
 std::vector<std::string>
 lidarFeatureSetColumns(const LidarFeatureSet& set)
 {
   std::vector<std::string> columns(lidar_feature_names.begin(), lidar_feature_names.end());
-  if (set.context)
+  if (set.context || set.wide_context)
     columns.insert(columns.end(), lidar_context_feature_names.begin(), lidar_context_feature_names.end());
+  if (set.wide_context)
+    columns.insert(columns.end(), lidar_wide_context_feature_names.begin(), lidar_wide_context_feature_names.end());
   return columns;
 }
 

@@ -84,21 +84,30 @@ LidarGridPipeline::process(const pcl::PointCloud<pcl::PointXYZI>::ConstPtr& clou
 FeatureMatrix
 lidarFeatureMatrix(const LidarGridFrame& frame, const LidarFeatureSet& set)
 {
-  LidarCellFeatures normalized;
-  if (set.normalized_intensity) {
+  // A second extraction only for a frame of a pipeline set up for other intensities.
+  const bool reuse = frame.features.normalized_intensity == set.normalized_intensity;
+  LidarCellFeatures extracted;
+  if (!reuse) {
     LidarFeatureExtractor<pcl::PointXYZI> extractor;
-    extractor.setIntensityNormalization(true);
+    extractor.setIntensityNormalization(set.normalized_intensity);
     extractor.setInputCloud(frame.valid);
     extractor.setTerrainGrid(frame.grid);
-    extractor.compute(normalized);
+    extractor.compute(extracted);
   }
-  const LidarCellFeatures& cell = set.normalized_intensity ? normalized : frame.features;
-  if (!set.context)
+  const LidarCellFeatures& cell = reuse ? frame.features : extracted;
+  if (!set.context && !set.wide_context)
     return cell.values;
-  FeatureMatrix context;
-  LidarContextExtractor().compute(frame.grid, cell, context);
-  FeatureMatrix out(cell.values.rows(), lidar_feature_count + lidar_context_feature_count);
-  out << cell.values, context;
+  LidarContextExtractor extractor;
+  FeatureMatrix context, wide;
+  extractor.compute(frame.grid, cell, context);
+  FeatureMatrix out(cell.values.rows(), lidar_feature_count + lidar_context_feature_count +
+                                            (set.wide_context ? lidar_wide_context_feature_count : 0));
+  out.leftCols(lidar_feature_count) = cell.values;
+  out.middleCols(lidar_feature_count, lidar_context_feature_count) = context;
+  if (set.wide_context) {
+    extractor.computeWide(frame.grid, cell, wide);
+    out.rightCols(lidar_wide_context_feature_count) = wide;
+  }
   return out;
 }
 

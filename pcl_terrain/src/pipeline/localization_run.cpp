@@ -145,6 +145,7 @@ LocalizationRun::LocalizationRun(const PipelineConfig& config,
 , filter_(map, classifier_.lidarForest().schema().class_names, filterParameters(parameters.filter, config),
           objects_ ? objects_->classNames() : std::vector<std::string>())
 {
+  lidar_.setFeatureSet(classifier_.lidarFeatureSet());
   if (true_terrain) {
     requireSameClasses(true_terrain->parameters().class_names, classifier_.lidarForest().schema().class_names);
     segments_.emplace(*true_terrain);

@@ -59,7 +59,9 @@ SpatioTemporalPipeline::SpatioTemporalPipeline(const PipelineConfig& config,
           static_cast<int>(map_parameters_.object_class_names.size()))
 , elevation_(config.elevation)
 , objects_(std::move(objects))
-{}
+{
+  lidar_.setFeatureSet(classifier_.lidarFeatureSet());
+}
 
 SpatioTemporalFrame
 SpatioTemporalPipeline::process(const pcl::PointCloud<pcl::PointXYZI>::ConstPtr& cloud,

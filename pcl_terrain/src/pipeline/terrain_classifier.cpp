@@ -123,7 +123,7 @@ TerrainClassifier::classifyLidar(const LidarGridFrame& frame) const
   for (std::size_t i = 0; i < frame.features.cells.size(); ++i)
     if (frame.grid.isClassifiable(frame.features.cells[i]))
       lidar_rows.push_back(static_cast<int>(i));
-  const FeatureMatrix features = lidarFeatureMatrix(frame, lidar_set_); // the pipeline's own for `lidar`
+  const FeatureMatrix features = lidarFeatureMatrix(frame, lidar_set_); // the pipeline's own if of lidar_set_'s intensities
   result.probabilities = classifyRows(lidar_, features, lidar_rows, frame.features.cells, frame.grid.size());
   result.lidar_cells = static_cast<int>(lidar_rows.size());
   result.cellwise = mostProbableLabels(frame.grid, result.probabilities);

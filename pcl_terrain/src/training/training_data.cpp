@@ -122,6 +122,7 @@ readLabelledCloud(const std::string& path, const TrainingDataOptions& options, c
   if (labelled.labels.empty())
     PCL_TERRAIN_THROW(InvalidInput, path << ": the cloud has no point labels (a .label file or a PCD `label` field)");
   LidarGridPipeline pipeline(options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file));
+  pipeline.setFeatureSet(set);
   const LidarGridFrame frame = pipeline.process(labelled.cloud);
   const std::vector<int> cell_labels =
       majorityCellLabels(frame.grid, labelled.labels, static_cast<int>(labelled.class_names.size()));
@@ -171,6 +172,7 @@ readDriveSamples(const std::string& directory,
   source_options.load_images = extractor != nullptr;
   const FrameSource source = io::openFrameSource({directory}, source_options);
   LidarGridPipeline pipeline(options.config_file.empty() ? PipelineConfig() : io::loadPipelineConfig(options.config_file));
+  pipeline.setFeatureSet(lidar_set);
   for (std::size_t f = 0; f < source.size(); ++f) {
     // Every frame goes through the pipeline, so that the ground plane is tracked along the drive.
     const SourceFrame frame = source.read(f);

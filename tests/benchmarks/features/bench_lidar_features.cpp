@@ -3,7 +3,9 @@
 // The LiDAR half of the cell-wise classification of one FX6 frame for each LiDAR feature set
 // (issue 16: the recommended set's features + forest ≤ 0.5 ms): the 11 features of Eq. 4.4 as the
 // pipeline computes them, the set's extra columns (lidarFeatureMatrix()) and the 100-tree forest
-// on the classifiable cells (TerrainClassifier::classifyLidar()). The forests are trained on the
+// on the classifiable cells (TerrainClassifier::classifyLidar()); for the normalized sets also
+// `features_raw_pipeline/`, a pipeline not given the set (LidarGridPipeline::setFeatureSet()), whose
+// frames lidarFeatureMatrix() extracts a second time — what every frame cost before. The forests are trained on the
 // labelled campus drive in samples/, so their depth is that of real overlapping classes. There is
 // no stock PCL or OpenCV counterpart of the features; bench_classification has the forest beside
 // OpenCV's RTrees.
@@ -59,13 +61,15 @@ classifierFor(const std::string& set)
   return classifiers.emplace(set, pcl_terrain::TerrainClassifier(forest)).first->second;
 }
 
-/** The set's features alone: Eq. 4.4 (as the pipeline's stage) and the set's own columns. */
+/** The set's features alone: Eq. 4.4 (as the pipeline's stage, on the set's intensities if
+ * `set_up_front`, else raw) and the set's own columns. */
 void
-BM_LidarSetFeatures(benchmark::State& state, const std::string& set_name)
+BM_LidarSetFeatures(benchmark::State& state, const std::string& set_name, bool set_up_front)
 {
   pcl_terrain::LidarGridFrame frame = campusFrame();
   const pcl_terrain::LidarFeatureSet set = pcl_terrain::lidarFeatureSetFromName(set_name, "bench");
   pcl_terrain::LidarFeatureExtractor<pcl::PointXYZI> extractor;
+  extractor.setIntensityNormalization(set_up_front && set.normalized_intensity);
   extractor.setInputCloud(frame.valid);
   extractor.setTerrainGrid(frame.grid);
   for (auto _ : state) {
@@ -83,6 +87,7 @@ BM_LidarSetFeaturesAndForest(benchmark::State& state, const std::string& set_nam
   const pcl_terrain::TerrainClassifier& classifier = classifierFor(set_name);
   pcl_terrain::LidarGridFrame frame = campusFrame();
   pcl_terrain::LidarFeatureExtractor<pcl::PointXYZI> extractor;
+  extractor.setIntensityNormalization(classifier.lidarFeatureSet().normalized_intensity);
   extractor.setInputCloud(frame.valid);
   extractor.setTerrainGrid(frame.grid);
   int cells = 0;
@@ -100,8 +105,12 @@ void
 registerSets()
 {
   for (const char* set : pcl_terrain::lidar_feature_set_names) {
-    benchmark::RegisterBenchmark((std::string("features/") + set).c_str(), BM_LidarSetFeatures, std::string(set))
+    benchmark::RegisterBenchmark((std::string("features/") + set).c_str(), BM_LidarSetFeatures, std::string(set), true)
         ->Unit(benchmark::kMicrosecond);
+    if (pcl_terrain::lidarFeatureSetFromName(set, "bench").normalized_intensity)
+      benchmark::RegisterBenchmark((std::string("features_raw_pipeline/") + set).c_str(), BM_LidarSetFeatures,
+                                   std::string(set), false)
+          ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark((std::string("features_and_forest/") + set).c_str(), BM_LidarSetFeaturesAndForest,
                                  std::string(set))
         ->Unit(benchmark::kMicrosecond);

@@ -65,6 +65,9 @@ struct LidarCellFeatures {
   std::vector<int> cells;
   /** \brief One row per entry of cells, columns as lidar_feature_names. */
   Matrix values;
+  /** \brief Whether the intensity columns are of normalizedIntensity() (feature sets `*_normalized`)
+   * rather than of the raw intensities. */
+  bool normalized_intensity{false};
 };
 
 /** \brief Computes the 11 LiDAR features of Eq. 4.4 for every non-empty cell of a terrain grid

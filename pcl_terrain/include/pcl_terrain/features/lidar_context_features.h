@@ -20,6 +20,17 @@ inline constexpr std::array<const char*, lidar_context_feature_count> lidar_cont
     "ring1_count",   "ring1_dh_mean", "ring1_h_sigma", "ring1_i_mean", "ring1_i_sigma", "ring2_count",
     "ring2_dh_mean", "ring2_h_sigma", "ring2_i_mean", "ring2_i_sigma"};
 
+/** \brief Number of wide-window columns of LidarContextExtractor::computeWide(). */
+inline constexpr int lidar_wide_context_feature_count = 5;
+
+/** \brief Column names of the wide-window features, in the order LidarContextExtractor::computeWide() writes them. */
+inline constexpr std::array<const char*, lidar_wide_context_feature_count> lidar_wide_context_feature_names{
+    "wide_fill", "wide_obstacle_fraction", "wide_dh_median", "wide_dh_low", "wide_di_median"};
+
+/** \brief Half side of the wide window of LidarContextExtractor::computeWide(), metres: a square of
+ * 2 m × 2 m about the cell reaches a kerb, a parked car or a lot's edge a metre away. */
+inline constexpr float lidar_wide_context_radius_m = 1.0f;
+
 /** \brief The neighbourhood of each non-empty cell of a terrain grid: height steps to its
  * neighbours and height and intensity statistics of the two rings around it.
  * \details Beyond the dissertation (§4.3.3 describes each cell alone): a kerb between road and
@@ -58,9 +69,34 @@ public:
   void
   compute(const TerrainGrid& grid, const LidarCellFeatures& features, FeatureMatrix& context);
 
+  /** \brief Computes the wide-window columns (feature set `lidar_context_wide`), beyond the
+   * dissertation: the cell against a robust local ground level and surface over the square of
+   * half side lidar_wide_context_radius_m (r = max(1, round(radius / cell size)) cells, so
+   * (2r + 1)² − 1 neighbours) about it. With m(c) and I_μ(c) as in compute(), over the window's
+   * non-empty cells W and its non-empty non-obstacle cells G (the ground):
+   * - `wide_fill`: |W| / ((2r + 1)² − 1), how much of the window the scanner sees;
+   * - `wide_obstacle_fraction`: obstacle cells of W / |W| (parked cars beside a parking bay);
+   * - `wide_dh_median`: m(c) − median of m over G (a sidewalk sits above the road around it);
+   * - `wide_dh_low`: m(c) − lower quartile of m over G (the lowest surface near, e.g. the road);
+   * - `wide_di_median`: I_μ(c) − median of I_μ over G.
+   * Quantiles are the nearest-rank ones (element ⌊q·(n − 1)⌋ of the sorted values). An empty
+   * window or ground gives 0 for the columns it defines, as compute() does.
+   * \param[in] grid the grid the features were computed on
+   * \param[in] features its cell features
+   * \param[out] wide features.cells.size() rows × lidar_wide_context_feature_count, fully overwritten
+   * \throws InvalidInput as compute()
+   */
+  void
+  computeWide(const TerrainGrid& grid, const LidarCellFeatures& features, FeatureMatrix& wide);
+
 private:
+  /** Fills mean_heights_ and mean_intensities_ of the features' cells. */
+  void
+  cellMeans(const TerrainGrid& grid, const LidarCellFeatures& features, const char* method);
+
   std::vector<float> mean_heights_;    // per grid cell, NaN when empty
   std::vector<float> mean_intensities_; // per grid cell, NaN when empty
+  std::vector<float> ground_heights_, ground_intensities_; // scratch of computeWide()
 };
 
 } // namespace pcl_terrain

@@ -70,6 +70,17 @@ public:
   LidarGridFrame
   process(const pcl::PointCloud<pcl::PointXYZI>::ConstPtr& cloud);
 
+  /** \brief Makes the pipeline extract the cell features on the intensities of a LiDAR feature set
+   * (normalized or raw), so that lidarFeatureMatrix() of that set reuses them instead of extracting
+   * the frame a second time; default the raw intensities of Eq. 4.4 (`lidar`).
+   * \param[in] set the set of the model the frames are for (TerrainClassifier::lidarFeatureSet())
+   */
+  void
+  setFeatureSet(const LidarFeatureSet& set)
+  {
+    feature_extractor_.setIntensityNormalization(set.normalized_intensity);
+  }
+
   /** \brief Forgets the tracked ground plane (back to the configured mounting). */
   void
   reset();
@@ -92,8 +103,9 @@ private:
 
 /** \brief The features of a LiDAR feature set for the non-empty cells of a frame, one row per
  * entry of frame.features.cells, columns lidarFeatureSetColumns(set).
- * \details `lidar` is frame.features itself; a normalized set recomputes the 11 features on
- * normalized intensities from frame.valid and frame.grid; a context set appends
+ * \details The 11 columns are frame.features when they were extracted on the set's intensities
+ * (LidarGridPipeline::setFeatureSet()), else they are extracted again from frame.valid and
+ * frame.grid on the set's intensities; a context set appends
  * LidarContextExtractor's columns (computed on the set's own intensity features).
  * \code
  * const pcl_terrain::FeatureMatrix x = pcl_terrain::lidarFeatureMatrix(frame, {true, true});

@@ -126,6 +126,14 @@ public:
     return lidar_;
   }
 
+  /** \brief The LiDAR feature set of the forest; give it to LidarGridPipeline::setFeatureSet() so
+   * that classifyLidar() uses the frame's features as they are. */
+  const LidarFeatureSet&
+  lidarFeatureSet() const
+  {
+    return lidar_set_;
+  }
+
 private:
   RandomForest lidar_;
   LidarFeatureSet lidar_set_; // of lidar_, whose features classifyLidar() computes

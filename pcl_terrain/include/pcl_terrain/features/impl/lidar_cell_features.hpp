@@ -47,6 +47,7 @@ LidarFeatureExtractor<PointT>::compute(LidarCellFeatures& features)
                                         << cloud.size() << "; build the grid from this cloud");
 
   features.cells.clear();
+  features.normalized_intensity = normalize_intensity_;
   for (int c = 0; c < grid.size(); ++c)
     if (grid.pointCount(c) > 0)
       features.cells.push_back(c);
