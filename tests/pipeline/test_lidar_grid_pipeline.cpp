@@ -103,8 +103,10 @@ TEST(LidarGridPipeline, ExtractsANormalizedSetOnceWhenTheSetIsGivenUpFront)
   normalized.valid.reset();
   EXPECT_EQ(pcl_terrain::lidarFeatureMatrix(normalized, normalized_set), expected);
   // A frame of other intensities than the set's is extracted again, so the result never depends on
-  // how the pipeline was set up.
-  normalized = pipeline.process(cloud);
+  // how the pipeline was set up (a fresh pipeline: the tracked ground plane would move the heights).
+  LidarGridPipeline fresh(mountedConfig(scan));
+  fresh.setFeatureSet(normalized_set);
+  normalized = fresh.process(cloud);
   EXPECT_EQ(pcl_terrain::lidarFeatureMatrix(normalized, {}), pcl_terrain::FeatureMatrix(raw.features.values));
 }
 
