@@ -27,6 +27,7 @@ struct SimulateOptions {
   std::string world_file;
   std::string trajectory_file;
   std::string output_dir;
+  io::WorldReadOptions world_options;
   std::string setting{"midday"};
   std::uint32_t seed{1};
   std::size_t frames{0};
@@ -42,7 +43,7 @@ struct SimulateOptions {
 void
 runSimulate(const SimulateOptions& options)
 {
-  simulation::World world = io::readWorld(options.world_file);
+  simulation::World world = io::readWorld(options.world_file, options.world_options);
   simulation::placeRandomObjects(world, options.seed);
   const simulation::Lighting lighting = simulation::parseLighting(options.setting);
 
@@ -91,6 +92,11 @@ runSimulate(const SimulateOptions& options)
   io::SimulatedDriveOptions drive;
   drive.map_resolution_m = options.map_resolution_m;
   drive.generator = std::string("pcl_terrain simulate ") + PCL_TERRAIN_VERSION;
+  // The overrides change the world beyond its text (world.yaml): the drive records them here.
+  if (!options.world_options.ground_photos_root.empty())
+    drive.generator += " --ground-photos " + options.world_options.ground_photos_root;
+  if (!options.world_options.ground_photos_subset.empty())
+    drive.generator += " --ground-photos-subset " + options.world_options.ground_photos_subset;
   drive.world_name = options.world_file;
   io::writeSimulatedDrive(options.output_dir, world, io::readTextFile(options.world_file, "the world file"), simulator, drive, progress);
   std::cout << "Wrote " << count << " frames (" << valid_points << " labelled points) to " << options.output_dir
@@ -133,6 +139,12 @@ setupSimulate(CLI::App& app)
                   "Threads rendering each camera image (the images do not depend on it); writing runs on one more")
       ->capture_default_str()
       ->check(CLI::Range(1u, 64u));
+  sim->add_option("--ground-photos", options->world_options.ground_photos_root,
+                  "Folder of class folders of photographs: replaces the world's ground_photos.root")
+      ->check(CLI::ExistingDirectory);
+  sim->add_option("--ground-photos-subset", options->world_options.ground_photos_subset,
+                  "Photos of each folder by sorted index: all, even or odd (replaces ground_photos.subset)")
+      ->check(CLI::IsMember({"all", "even", "odd"}));
   sim->add_flag("--no-camera", options->no_camera, "LiDAR only: no images (over 100x faster, see docs/simulation.md)");
   sim->footer(R"(Writes DRIVE/drive.yaml (classes, calibration, setting, seed), frames.csv (true pose,
 odometry and scan pattern per frame), frames/NNNNNN.pcd (29 x 59 organized cloud with the true
@@ -146,6 +158,8 @@ Examples:
   pcl_terrain simulate samples/worlds/campus_loop.yaml -o out/campus_midday
   pcl_terrain simulate samples/worlds/campus_loop.yaml --setting night --seed 3 --duration 30 -o out/night
   pcl_terrain simulate samples/worlds/calibration_boards.yaml --frames 5 -o out/calibration
+  pcl_terrain simulate samples/worlds/campus_loop_photos.yaml --ground-photos ~/data/deep-pavements/images \
+      --ground-photos-subset odd --setting night -o out/photos_night
   pcl_terrain grid out/campus_midday/frames --labels out/campus_midday/label_map.yaml --sequence -o out/grid)");
   sim->callback([options] { runSimulate(*options); });
 }

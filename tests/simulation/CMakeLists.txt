@@ -9,4 +9,6 @@ if(TARGET pcl_terrain_grabber)
   pcl_terrain_add_test(test_simulated_fx6_world SOURCES test_simulated_fx6_world.cpp LIBS pcl_terrain_grabber)
 endif()
 # The camera renderer: geometry of the labels, lighting, shadows, a checkerboard OpenCV can find.
-pcl_terrain_add_test(test_camera_renderer SOURCES test_camera_renderer.cpp LIBS opencv_imgproc opencv_calib3d)
+# Real photographs on the ground (issue 16): tiny photo folders written by the tests.
+pcl_terrain_add_test(test_camera_renderer SOURCES test_camera_renderer.cpp test_ground_photos.cpp
+  LIBS opencv_imgproc opencv_imgcodecs opencv_calib3d)

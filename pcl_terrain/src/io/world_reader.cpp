@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/common/polygon.h>
+#include <pcl_terrain/io/image_io.h>
 #include <pcl_terrain/io/input_limits.h>
 #include <pcl_terrain/io/world_reader.h>
 #include <pcl_terrain/simulation/random_objects.h>
@@ -12,8 +13,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -28,6 +31,11 @@ using simulation::Shape;
 using simulation::World;
 
 constexpr float deg = 3.14159265358979f / 180.0f;
+
+/// Ground photos are kept decoded (linear float RGB, 12 bytes a pixel): at most 512 MiB of them.
+constexpr std::uint64_t ground_photo_budget_bytes = std::uint64_t{512} << 20;
+/// A crop of street cobblestones shows a stone of ~10 cm in ~25 px (deep-pavements: 200 px crops of 6–8 stones).
+constexpr float default_metres_per_pixel = 0.004f;
 
 struct ObstacleDefaults {
   Shape shape;
@@ -56,7 +64,7 @@ obstacleDefaults()
 /** The strict reader of one document: every access names the file and line on failure. */
 class Reader {
 public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
+  Reader(std::string source, WorldReadOptions options) : source_(std::move(source)), options_(std::move(options)) {}
 
   [[noreturn]] void
   fail(const YAML::Node& node, const std::string& what) const
@@ -448,6 +456,101 @@ public:
     world.random_objects.push_back(request);
   }
 
+  /** The image files of a class folder, sorted by name, the subset's share of them. */
+  std::vector<std::string>
+  photoFiles(const YAML::Node& node, const std::string& folder, const std::string& subset, const std::string& what) const
+  {
+    std::error_code error;
+    if (!std::filesystem::is_directory(folder, error))
+      fail(node, what + ": folder '" + folder + "' does not exist; expected a folder of photographs");
+    std::vector<std::string> all;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, error))
+      if (entry.is_regular_file(error))
+        all.push_back(entry.path().string());
+    std::sort(all.begin(), all.end());
+    std::vector<std::string> chosen;
+    for (std::size_t k = 0; k < all.size(); ++k)
+      if (subset == "all" || (subset == "even") == (k % 2 == 0))
+        chosen.push_back(all[k]);
+    if (chosen.empty())
+      fail(node, what + ": folder '" + folder + "' has " + std::to_string(all.size()) + " files, none in subset '" +
+                     subset + "'; expected at least one photograph");
+    return chosen;
+  }
+
+  /** `ground_photos`: per class the folders of real photographs the camera shows on its ground. */
+  void
+  groundPhotos(const YAML::Node& node, World& w) const
+  {
+    const std::string what = "ground_photos";
+    keys(node, what, {"root", "metres_per_pixel", "tile_m", "scale_jitter", "subset", "classes"});
+    std::string root = options_.ground_photos_root;
+    if (root.empty()) {
+      root = text(required(node, "root", what), what + ".root");
+      const std::filesystem::path relative(root);
+      if (relative.is_relative())
+        root = (std::filesystem::path(source_).parent_path() / relative).lexically_normal().string();
+    }
+    const YAML::Node root_node = node["root"] ? node["root"] : node;
+    std::error_code error;
+    if (!std::filesystem::is_directory(root, error))
+      fail(root_node, what + ".root '" + root + "' is not a folder; expected a folder of class folders (e.g. "
+                      "deep-pavements' images/), or give `simulate --ground-photos DIR`");
+    std::string subset = options_.ground_photos_subset;
+    if (subset.empty())
+      subset = node["subset"] ? text(node["subset"], what + ".subset") : "all";
+    if (subset != "all" && subset != "even" && subset != "odd")
+      fail(node["subset"] ? node["subset"] : node, what + ".subset = '" + subset + "'; expected all, even or odd");
+    auto scale = [&](const YAML::Node& map, const char* key, float fallback, float low, float high, const std::string& in) {
+      const float value = number(map, key, fallback, in);
+      if (!(value >= low && value <= high))
+        fail(map[key], in + "." + key + " = " + std::to_string(value) + "; expected in [" + std::to_string(low) + ", " +
+                           std::to_string(high) + "]");
+      return value;
+    };
+    const float metres_per_pixel = scale(node, "metres_per_pixel", default_metres_per_pixel, 1e-4f, 0.1f, what);
+    simulation::GroundPhotoLibrary::Parameters parameters;
+    parameters.tile_m = scale(node, "tile_m", parameters.tile_m, 0.1f, 100.0f, what);
+    parameters.scale_jitter = scale(node, "scale_jitter", parameters.scale_jitter, 0.0f, 0.5f, what);
+    auto library = std::make_shared<simulation::GroundPhotoLibrary>(w.texture_seed, parameters);
+    const YAML::Node classes = required(node, "classes", what);
+    if (!classes.IsMap() || classes.size() == 0)
+      fail(classes, what + ".classes is not a mapping of class: [folder, …]");
+    std::uint64_t pixels = 0;
+    for (const auto& entry : classes) {
+      const int cls = classIndex(entry.first, w, what + ".classes");
+      const std::string in = what + ".classes." + entry.first.Scalar();
+      // Either the list of folders or {folders, metres_per_pixel}. (A YAML::Node is a reference:
+      // assigning one to another would overwrite the document, so each is initialized once.)
+      const bool with_scale = entry.second.IsMap();
+      if (with_scale)
+        keys(entry.second, in, {"folders", "metres_per_pixel"});
+      const YAML::Node folders = with_scale ? required(entry.second, "folders", in) : entry.second;
+      const float class_scale =
+          with_scale ? scale(entry.second, "metres_per_pixel", metres_per_pixel, 1e-4f, 0.1f, in) : metres_per_pixel;
+      if (!folders.IsSequence() || folders.size() == 0)
+        fail(folders, in + " is not a list of folders; expected [folder, …] or {folders: […], metres_per_pixel: m}");
+      std::vector<simulation::GroundPhoto> photos;
+      for (std::size_t f = 0; f < folders.size(); ++f) {
+        const std::string folder = (std::filesystem::path(root) / text(folders[f], in)).string();
+        for (const std::string& file : photoFiles(folders[f], folder, subset, in)) {
+          try {
+            const cv::Mat image = readImage(file);
+            pixels += image.total();
+            requireRasterBudget(static_cast<double>(pixels), 1.0, sizeof(float) * 3, ground_photo_budget_bytes,
+                                "the photos up to " + file);
+            photos.push_back(simulation::GroundPhoto::fromImage(image, file));
+          }
+          catch (const Error& e) {
+            fail(folders[f], in + ": " + e.message());
+          }
+        }
+      }
+      library->addClass(cls, std::move(photos), class_scale);
+    }
+    w.ground_photos = std::move(library);
+  }
+
   /** Grows the world's extent by `item` (read from `node` under `key`) and checks the budget of
    * the rasters sized from it, so that the error names the item that breaks it: the region grid
    * of World (1 m cells of a candidate list each), the larger of the world's rasters per square
@@ -486,7 +589,7 @@ public:
     if (!root.IsMap())
       fail(root, "a world file is a mapping; expected keys classes, default_class, regions, obstacles, trajectory");
     keys(root, "the world", {"name", "classes", "default_class", "regions", "elevations", "obstacles", "trajectory",
-                             "map", "texture_seed", "random_objects"});
+                             "map", "texture_seed", "random_objects", "ground_photos"});
     World w;
     const std::vector<Material> defaults = World::defaultMaterials();
     if (root["classes"]) {
@@ -562,6 +665,11 @@ public:
         fail(root["texture_seed"], "texture_seed; expected an unsigned integer");
       w.texture_seed = static_cast<std::uint32_t>(seed);
     }
+    if (root["ground_photos"])
+      groundPhotos(root["ground_photos"], w);
+    else if (!options_.ground_photos_root.empty())
+      fail(root, "--ground-photos " + options_.ground_photos_root +
+                     " given, but the world has no ground_photos block; expected one naming the class folders per class");
     try {
       w.finalize();
       // Obstacle heights in the file are above the ground under the obstacle's centre.
@@ -582,6 +690,7 @@ public:
 
 private:
   std::string source_;
+  WorldReadOptions options_;
 };
 
 } // namespace
@@ -596,7 +705,7 @@ worldObstacleTypes()
 }
 
 simulation::World
-parseWorld(const std::string& yaml_text, const std::string& source_name)
+parseWorld(const std::string& yaml_text, const std::string& source_name, const WorldReadOptions& options)
 {
   YAML::Node root;
   try {
@@ -605,13 +714,13 @@ parseWorld(const std::string& yaml_text, const std::string& source_name)
   catch (const YAML::ParserException& e) {
     PCL_TERRAIN_THROW(InvalidInput, where(source_name, e.mark) << ": " << e.msg);
   }
-  return Reader(source_name).world(root);
+  return Reader(source_name, options).world(root);
 }
 
 simulation::World
-readWorld(const std::string& path)
+readWorld(const std::string& path, const WorldReadOptions& options)
 {
-  return parseWorld(readTextFile(path, "the world file"), path);
+  return parseWorld(readTextFile(path, "the world file"), path, options);
 }
 
 simulation::Trajectory

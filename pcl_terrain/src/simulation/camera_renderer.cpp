@@ -175,6 +175,8 @@ CameraRenderer::CameraRenderer(const World& world, const CameraModel& camera, Li
 Eigen::Vector3f
 CameraRenderer::groundColour(int class_index, int region, float x, float y) const
 {
+  if (world_.ground_photos && world_.ground_photos->hasPhotos(class_index))
+    return world_.ground_photos->colour(class_index, region, x, y);
   const Material& m = world_.materials[static_cast<std::size_t>(class_index)];
   const float var = m.colour_variation;
   Eigen::Vector3f base = patch_colours_[static_cast<std::size_t>(region + 1)];

@@ -46,7 +46,8 @@ struct CameraImage {
 /** \brief Renders the world through a CameraModel (pinhole + distortion) by ray casting each pixel.
  * \details Ground pixels show a procedural texture per class (Relief decides the pattern: joints
  * of cobblestones and tiles, gravel speckle, grass streaks, asphalt grain), varied per region in
- * brightness and hue; obstacles are flat-coloured, boards show a checkerboard. Lighting: ambient
+ * brightness and hue, or, for a class with photographs in World::ground_photos, a real photo
+ * per ground tile (GroundPhotoLibrary, decoded to linear light); obstacles are flat-coloured, boards show a checkerboard. Lighting: ambient
  * plus, for midday and dusk, a sun with shadow rays against the obstacles; the covered passage's
  * roof therefore darkens the ground beneath it. Pixel rays are undistorted once at construction.
  * \note Deterministic for (pose, stamp, seed). Thread safety: render() is const.
@@ -85,7 +86,7 @@ public:
   }
 
   /** \brief The texture colour (linear RGB in [0, 1]) of class `class_index` of region `region`
-   * at world (x, y), before lighting. */
+   * at world (x, y), before lighting: the class's photo where World::ground_photos has one. */
   Eigen::Vector3f
   groundColour(int class_index, int region, float x, float y) const;
 

@@ -3,12 +3,14 @@
 #pragma once
 
 #include <pcl_terrain/common/terrain_classes.h>
+#include <pcl_terrain/simulation/ground_photos.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -161,6 +163,9 @@ struct World {
   std::uint32_t texture_seed{1};            ///< seed of the per-patch variation
   Eigen::Vector2f map_min{0.0f, 0.0f};      ///< terrain map extent (lower corner), metres
   Eigen::Vector2f map_max{0.0f, 0.0f};      ///< terrain map extent (upper corner), metres
+  /// Real photographs of some classes for the camera (`ground_photos` of a world file); null or a
+  /// class without photos: the procedural texture. Shared and immutable, so World copies stay cheap.
+  std::shared_ptr<const GroundPhotoLibrary> ground_photos;
 
   /** \brief The terrain class names followed by `obstacle` (the label map of the points). */
   std::vector<std::string>
