@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 
@@ -402,6 +403,31 @@ TEST(CameraRendererPhotos, ClassesWithoutPhotosRenderBitIdenticallyToTheProcedur
     else
       EXPECT_GT(differing, 1000);
   }
+}
+
+TEST(CampusLoopPhotos, IsTheCampusLoopWithDeepPavementsMappedPerClass)
+{
+  const std::string photos = std::string(PCL_TERRAIN_SHARED_DATA_DIR) + "/deep-pavements/images";
+  if (!std::filesystem::is_directory(photos))
+    GTEST_SKIP() << "real data not found at " << photos
+                 << " (set PCL_TERRAIN_SHARED_DATA_DIR to the shared data folder to run this test)";
+  io::WorldReadOptions options;
+  options.ground_photos_root = photos;
+  options.ground_photos_subset = "odd";
+  const World world = io::readWorld(std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/campus_loop_photos.yaml", options);
+  const World procedural = io::readWorld(std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/campus_loop.yaml");
+  ASSERT_EQ(world.regions.size(), procedural.regions.size());
+  for (std::size_t r = 0; r < world.regions.size(); ++r) {
+    EXPECT_EQ(world.regions[r].class_index, procedural.regions[r].class_index);
+    EXPECT_EQ(world.regions[r].polygon, procedural.regions[r].polygon);
+  }
+  EXPECT_EQ(world.obstacles.size(), procedural.obstacles.size());
+  EXPECT_EQ(world.texture_seed, procedural.texture_seed);
+  // 100 files a folder, half of them odd: asphalt 50, cobblestones (cobblestone + sett) 100,
+  // grass 50, gravel (gravel + compacted) 100, tiles (paving_stones + concrete_plates) 100.
+  const std::vector<std::size_t> expected{50, 100, 50, 100, 100};
+  for (int k = 0; k < 5; ++k)
+    EXPECT_EQ(world.ground_photos->photos(k).size(), expected[static_cast<std::size_t>(k)]) << world.materials[static_cast<std::size_t>(k)].name;
 }
 
 } // namespace
