@@ -53,6 +53,28 @@ TEST_F(SimulateCommand, TwoRunsWithTheSameSeedAreByteIdentical)
   EXPECT_EQ(drive.info.calibration.lidar_columns, 29);
 }
 
+TEST_F(SimulateCommand, GroundPhotosOverridesReplaceTheBlockAndAreRecordedInTheDrive)
+{
+  // A grey 2 x 2 PNG (sRGB 120); the world's root does not exist, --ground-photos replaces it.
+  write("photos/flat/0.png", std::string("\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52\x00\x00\x00\x02\x00\x00\x00\x02\x08\x02\x00\x00\x00\xfd\xd4\x9a\x73\x00\x00\x00\x0e\x49\x44\x41\x54\x78\x9c\x63\xa8\x00\x03\x06\x08\x05\x00\x27\x6e\x05\xa1\xf3\x71\x8d\x71\x00\x00\x00\x00\x49\x45\x4e\x44\xae\x42\x60\x82", 71));
+  const std::string world = write("w.yaml", "default_class: asphalt\nregions: []\n"
+                                            "ground_photos: {root: nowhere, classes: {asphalt: [flat]}}\n"
+                                            "trajectory: {waypoints: [[0, 0], [5, 0]]}\n");
+  const auto run = runTool("simulate " + world + " --frames 1 --ground-photos " + path("photos") +
+                           " --ground-photos-subset even -o " + path("out"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(pcl_terrain_test::fileText(path("out/drive.yaml")).find("--ground-photos " + path("photos") + " --ground-photos-subset even"),
+            std::string::npos);
+  const auto without = runTool("simulate " + world + " --frames 1 -o " + path("out2"));
+  EXPECT_EQ(without.exit_code, 1);
+  EXPECT_NE(without.output.find(world + ":3: ground_photos.root '" + path("nowhere") + "' is not a folder"), std::string::npos)
+      << without.output;
+  const auto no_block = runTool("simulate " + std::string(worlds_dir) + "two_patches.yaml --frames 1 --ground-photos " +
+                                path("photos") + " -o " + path("out3"));
+  EXPECT_EQ(no_block.exit_code, 1);
+  EXPECT_NE(no_block.output.find("given, but the world has no ground_photos block"), std::string::npos) << no_block.output;
+}
+
 TEST_F(SimulateCommand, BadWorldFileExitsWithOneAndNamesTheLine)
 {
   const std::string world =
