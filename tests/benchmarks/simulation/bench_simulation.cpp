@@ -10,6 +10,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+#include <memory>
+
 namespace {
 
 using namespace pcl_terrain;
@@ -31,14 +34,30 @@ loop()
   return Trajectory(waypoints, true);
 }
 
+/** The campus loop with deep-pavements' photographs on the ground (null without the data). */
+const World*
+campusPhotos()
+{
+  static const std::unique_ptr<World> world = []() -> std::unique_ptr<World> {
+    const std::string photos = std::string(PCL_TERRAIN_SHARED_DATA_DIR) + "/deep-pavements/images";
+    if (!std::filesystem::is_directory(photos))
+      return nullptr;
+    io::WorldReadOptions options;
+    options.ground_photos_root = photos;
+    return std::make_unique<World>(
+        io::readWorld(std::string(PCL_TERRAIN_SAMPLES_DIR) + "/worlds/campus_loop_photos.yaml", options));
+  }();
+  return world.get();
+}
+
 /** Frames of a lap, simulated one after another (the simulator restarts after a lap). */
 void
-simulateDrive(benchmark::State& state, DriveSimulationParameters p)
+simulateDrive(benchmark::State& state, DriveSimulationParameters p, const World& world = campus())
 {
-  auto simulator = std::make_unique<DriveSimulator>(campus(), loop(), p);
+  auto simulator = std::make_unique<DriveSimulator>(world, loop(), p);
   for (auto _ : state) {
     if (simulator->done())
-      simulator = std::make_unique<DriveSimulator>(campus(), loop(), p);
+      simulator = std::make_unique<DriveSimulator>(world, loop(), p);
     SimulatedFrame frame = simulator->next();
     benchmark::DoNotOptimize(frame.scan.cloud.points.data());
     benchmark::DoNotOptimize(frame.camera.image.data);
@@ -72,6 +91,18 @@ BM_LidarAndCamera(benchmark::State& state)
   simulateDrive(state, parameters(true, static_cast<Lighting>(state.range(0))));
 }
 BENCHMARK(BM_LidarAndCamera)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->ArgName("lighting")->Unit(benchmark::kMillisecond);
+
+/** As BM_LidarAndCamera with real photographs on the ground (campus_loop_photos.yaml). */
+void
+BM_LidarAndCameraPhotos(benchmark::State& state)
+{
+  if (campusPhotos() == nullptr) {
+    state.SkipWithError("deep-pavements not found under PCL_TERRAIN_SHARED_DATA_DIR");
+    return;
+  }
+  simulateDrive(state, parameters(true, static_cast<Lighting>(state.range(0))), *campusPhotos());
+}
+BENCHMARK(BM_LidarAndCameraPhotos)->Arg(1)->Arg(3)->ArgName("lighting")->Unit(benchmark::kMillisecond);
 
 /** The FX6 at 16 Hz with the camera at 8 Hz (every 2nd frame), midday, on `threads` render threads. */
 void
