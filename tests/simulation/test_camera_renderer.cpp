@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <error_message.h>
+#include <pinhole_camera.h>
 
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/io/world_reader.h>
@@ -28,13 +29,7 @@ constexpr double pi = 3.14159265358979323846;
 CameraModel
 pinhole()
 {
-  CameraModel camera;
-  camera.width = 320;
-  camera.height = 240;
-  camera.fx = camera.fy = 250.0;
-  camera.cx = 159.5;
-  camera.cy = 119.5;
-  return camera;
+  return pcl_terrain_test::pinholeCamera(320, 240, 250.0);
 }
 
 /** The camera of the default rig on a robot at the origin looking east. */

@@ -3,6 +3,7 @@
 // Real photographs on the simulated ground (issue 16): preparation, placement, the world file's
 // ground_photos block and the camera renderer's use of them, on tiny photo folders the tests write.
 #include <error_message.h>
+#include <pinhole_camera.h>
 #include <scratch_directory.h>
 
 #include <pcl_terrain/common/error.h>
@@ -321,13 +322,7 @@ downward(double x, double y)
 CameraModel
 smallPinhole()
 {
-  CameraModel camera;
-  camera.width = 64;
-  camera.height = 48;
-  camera.fx = camera.fy = 60.0;
-  camera.cx = 31.5;
-  camera.cy = 23.5;
-  return camera;
+  return pcl_terrain_test::pinholeCamera(64, 48, 60.0);
 }
 
 TEST(CameraRendererPhotos, GroundBelowShowsThePhotoColourInLinearLight)
