@@ -13,8 +13,6 @@ namespace pcl_terrain::simulation {
 
 namespace {
 
-constexpr float pi = 3.14159265358979f;
-
 float
 uniform(std::mt19937& rng, float low, float high)
 {
@@ -172,7 +170,7 @@ placeRandomObjects(World& world, std::uint32_t seed)
         for (int attempt = 0; attempt < 2000 && !placed; ++attempt) {
           const Eigen::Vector2f centre(uniform(rng, request.area_min.x(), request.area_max.x()),
                                        uniform(rng, request.area_min.y(), request.area_max.y()));
-          std::vector<Obstacle> parts = drawObject(object_class, centre, uniform(rng, 0.0f, pi), rng);
+          std::vector<Obstacle> parts = drawObject(object_class, centre, uniform(rng, 0.0f, static_cast<float>(EIGEN_PI)), rng);
           // The object's extent: its widest ground part (a birch's crown is not in the way).
           float radius = 0.0f;
           for (const Obstacle& p : parts)

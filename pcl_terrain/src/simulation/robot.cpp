@@ -11,8 +11,6 @@ namespace pcl_terrain::simulation {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
-
 double
 wrapAngle(double angle)
 {
@@ -99,7 +97,7 @@ SensorRig::lidarMounting(double forward_m, double height_m, double pitch_deg)
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(forward_m, 0.0, height_m);
   // Pitching down is a positive rotation about +y (x turns toward −z).
-  t.linear() = Eigen::AngleAxisd(pitch_deg * pi / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  t.linear() = Eigen::AngleAxisd(pitch_deg * EIGEN_PI / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
   return t;
 }
 
