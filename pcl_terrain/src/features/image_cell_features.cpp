@@ -275,16 +275,23 @@ imageFeatureNames(ImageFeatureType type)
   return names;
 }
 
+namespace {
+bool
+hasPart(ImageFeatureType type, ImageFeatureType part)
+{
+  const auto parts = imageFeatureParts(type);
+  return std::find(parts.begin(), parts.end(), part) != parts.end();
+}
+} // namespace
+
 std::string
 imageFeatureSetName(const ImageFeatureParameters& parameters)
 {
   std::ostringstream name;
   name << imageFeatureTypeName(parameters.type);
-  const auto parts = imageFeatureParts(parameters.type);
-  const auto has = [&parts](ImageFeatureType part) { return std::find(parts.begin(), parts.end(), part) != parts.end(); };
-  if (has(ImageFeatureType::ltp))
+  if (hasPart(parameters.type, ImageFeatureType::ltp))
     name << " k=" << parameters.ltp_threshold;
-  if (has(ImageFeatureType::tsurf))
+  if (hasPart(parameters.type, ImageFeatureType::tsurf))
     name << " sigma=" << parameters.tsurf_scale << (parameters.tsurf_gaussian ? "" : " flat")
          << (parameters.tsurf_isolated ? " isolated" : "");
   return name.str();
@@ -480,15 +487,6 @@ meanRgb(const cv::Mat& bgr, const cv::Rect& bounds, const cv::Mat& mask, float* 
   for (int c = 0; c < 3; ++c)
     rgb[c] = count > 0 ? static_cast<float>(sum[c] / count) : 0.0f;
 }
-
-namespace {
-bool
-hasPart(ImageFeatureType type, ImageFeatureType part)
-{
-  const auto parts = imageFeatureParts(type);
-  return std::find(parts.begin(), parts.end(), part) != parts.end();
-}
-} // namespace
 
 bool
 ImageCellFeatureExtractor::needsImageIntegral() const
