@@ -31,19 +31,32 @@ struct TrainingOptions {
   bool tune{false}; ///< choose active features, depth and min samples by inner cross-validation (tuneForest())
 };
 
+/** \brief The feature sets `-f` accepts: the LiDAR sets (the dissertation's first), then the image
+ * descriptors (imageFeatureType()). */
+inline std::vector<std::string>
+featureSetChoices()
+{
+  std::vector<std::string> sets(lidar_feature_set_names.begin(), lidar_feature_set_names.end());
+  for (const char* image : {"lbp", "ltp", "tsurf", "mean_rgb", "colour", "opponent_lbp", "lbp_riu2", "colour_texture",
+                            "colour_texture_tsurf"})
+    sets.emplace_back(image);
+  return sets;
+}
+
 /** \brief Adds the data options (feature set, classes, label map…) to a subcommand. */
 inline void
 addTrainingDataOptions(CLI::App* command, TrainingOptions& options)
 {
+  // The help lists exactly what the check accepts.
+  const std::vector<std::string> sets = featureSetChoices();
+  std::string listed = sets.front() + " (Eq. 4.4)";
+  for (std::size_t i = 1; i < sets.size(); ++i)
+    listed += (i + 1 < sets.size() ? ", " : " or ") + sets[i];
   command->add_option("-f,--features", options.features,
-                      std::string("Feature set: lidar (Eq. 4.4), lidar_normalized, lidar_context, lidar_context_normalized, "
-                                  "lidar_context_wide, lbp, ltp, tsurf, mean_rgb, colour, opponent_lbp, lbp_riu2, colour_texture "
-                                  "or colour_texture_tsurf (default: ") +
-                          recommended_image_feature_set + " for folders of class folders of images, " +
-                          recommended_lidar_feature_set + " for clouds and drives, lidar for cell tables)")
-      ->check(CLI::IsMember({"lidar", "lidar_normalized", "lidar_context", "lidar_context_normalized", "lidar_context_wide",
-                             "lbp", "ltp", "tsurf", "mean_rgb", "colour", "opponent_lbp", "lbp_riu2", "colour_texture",
-                             "colour_texture_tsurf"}));
+                      "Feature set: " + listed + " (default: " + recommended_image_feature_set +
+                          " for folders of class folders of images, " + recommended_lidar_feature_set +
+                          " for clouds and drives, lidar for cell tables)")
+      ->check(CLI::IsMember(sets));
   command->add_option("--ltp-threshold", options.data.image.ltp_threshold, "LTP threshold k (Eq. 2.5)")
       ->capture_default_str()
       ->check(CLI::Range(0, 255));
