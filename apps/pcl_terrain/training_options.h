@@ -32,14 +32,12 @@ struct TrainingOptions {
 };
 
 /** \brief The feature sets `-f` accepts: the LiDAR sets (the dissertation's first), then the image
- * descriptors (imageFeatureType()). */
+ * descriptors (image_feature_set_names). */
 inline std::vector<std::string>
 featureSetChoices()
 {
   std::vector<std::string> sets(lidar_feature_set_names.begin(), lidar_feature_set_names.end());
-  for (const char* image : {"lbp", "ltp", "tsurf", "mean_rgb", "colour", "opponent_lbp", "lbp_riu2", "colour_texture",
-                            "colour_texture_tsurf"})
-    sets.emplace_back(image);
+  sets.insert(sets.end(), image_feature_set_names.begin(), image_feature_set_names.end());
   return sets;
 }
 

@@ -137,40 +137,19 @@ projectCellPatches(const TerrainGrid& grid, const CameraModel& camera, const Cel
 ImageFeatureType
 imageFeatureType(const std::string& name)
 {
-  for (const auto type : {ImageFeatureType::lbp, ImageFeatureType::ltp, ImageFeatureType::tsurf, ImageFeatureType::mean_rgb,
-                          ImageFeatureType::colour, ImageFeatureType::opponent_lbp, ImageFeatureType::lbp_riu2,
-                          ImageFeatureType::colour_texture, ImageFeatureType::colour_texture_tsurf})
-    if (name == imageFeatureTypeName(type))
-      return type;
-  PCL_TERRAIN_THROW(InvalidParameter, "image feature '" << name
-                                                        << "'; expected lbp, ltp, tsurf, mean_rgb, colour, opponent_lbp, "
-                                                           "lbp_riu2, colour_texture or colour_texture_tsurf");
+  std::ostringstream expected;
+  for (std::size_t i = 0; i < image_feature_set_names.size(); ++i) {
+    if (name == image_feature_set_names[i])
+      return static_cast<ImageFeatureType>(i);
+    expected << (i == 0 ? "" : i + 1 < image_feature_set_names.size() ? ", " : " or ") << image_feature_set_names[i];
+  }
+  PCL_TERRAIN_THROW(InvalidParameter, "image feature '" << name << "'; expected " << expected.str());
 }
 
 std::string
 imageFeatureTypeName(ImageFeatureType type)
 {
-  switch (type) {
-  case ImageFeatureType::lbp:
-    return "lbp";
-  case ImageFeatureType::ltp:
-    return "ltp";
-  case ImageFeatureType::tsurf:
-    return "tsurf";
-  case ImageFeatureType::mean_rgb:
-    return "mean_rgb";
-  case ImageFeatureType::colour:
-    return "colour";
-  case ImageFeatureType::opponent_lbp:
-    return "opponent_lbp";
-  case ImageFeatureType::lbp_riu2:
-    return "lbp_riu2";
-  case ImageFeatureType::colour_texture:
-    return "colour_texture";
-  case ImageFeatureType::colour_texture_tsurf:
-    return "colour_texture_tsurf";
-  }
-  return "unknown";
+  return image_feature_set_names.at(static_cast<std::size_t>(type));
 }
 
 std::vector<ImageFeatureType>

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,13 @@ enum class ImageFeatureType {
   colour_texture_tsurf ///< colour_texture then TSURF (σ = tsurf_scale): the ablation's candidate with shape
 };
 
+/** \brief The names of the image descriptors in ImageFeatureType's order, the dissertation's
+ * first: what imageFeatureType() parses and imageFeatureTypeName() gives. */
+inline constexpr std::array<const char*, 9> image_feature_set_names{
+    "lbp", "ltp", "tsurf", "mean_rgb", "colour", "opponent_lbp", "lbp_riu2", "colour_texture", "colour_texture_tsurf"};
+static_assert(static_cast<std::size_t>(ImageFeatureType::colour_texture_tsurf) + 1 == image_feature_set_names.size(),
+              "one name per ImageFeatureType");
+
 /** \brief The feature set `pcl_terrain train` uses for images when no `-f` is given: the best of
  * the camera ablation (docs/results-cellwise.md). */
 inline constexpr const char* recommended_image_feature_set = "colour_texture";
@@ -98,8 +106,7 @@ struct ImageFeatureParameters {
   validate(const std::string& prefix = "") const;
 };
 
-/** \brief Parses `lbp`, `ltp`, `tsurf`, `mean_rgb`, `colour`, `opponent_lbp`, `lbp_riu2`,
- * `colour_texture`, `colour_texture_tsurf`. \throws InvalidParameter for another name */
+/** \brief Parses one of image_feature_set_names. \throws InvalidParameter for another name, listing them */
 ImageFeatureType
 imageFeatureType(const std::string& name);
 /** \brief The name imageFeatureType() parses. */
