@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -294,10 +295,12 @@ randomPatches(int width, int height, int count, std::uint64_t seed)
 
 TEST(PixelCodeMaps, PatchHistogramsEqualThePerPatchFunctionsBitForBit)
 {
-  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+  for (const std::uint64_t seed : {1u, 2u, 3u, 4u}) {
     cv::Mat bgr = noise(70, 90, CV_8UC3, seed);
     if (seed == 2)
       cv::GaussianBlur(bgr, bgr, {5, 5}, 1.5); // smooth texture: many equal comparisons and uniform patterns
+    if (seed == 4)
+      bgr.setTo(cv::Scalar(grass_bgr[0], grass_bgr[1], grass_bgr[2])); // one code everywhere
     cv::Mat grey;
     cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
     const auto patches = randomPatches(bgr.cols, bgr.rows, 40, seed);
@@ -319,6 +322,69 @@ TEST(PixelCodeMaps, PatchHistogramsEqualThePerPatchFunctionsBitForBit)
       EXPECT_EQ(fast, reference) << "seed " << seed << " patch " << patch.cell << " at " << patch.bounds;
     }
   }
+}
+
+TEST(BgrToLabChroma, EqualsOpenCvLabForEveryColour)
+{
+  // All 2^24 colours: a 4096 × 4096 image whose pixel (x, y) is colour y · 4096 + x.
+  cv::Mat bgr(4096, 4096, CV_8UC3);
+  for (int y = 0; y < bgr.rows; ++y)
+    for (int x = 0; x < bgr.cols; ++x) {
+      const int colour = y * bgr.cols + x;
+      bgr.at<cv::Vec3b>(y, x) = cv::Vec3b(colour & 0xff, (colour >> 8) & 0xff, colour >> 16);
+    }
+  cv::Mat lab;
+  cv::cvtColor(bgr, lab, cv::COLOR_BGR2Lab);
+  std::vector<std::int8_t> a(static_cast<std::size_t>(bgr.cols)), b(a.size());
+  int mismatches = 0;
+  for (int y = 0; y < bgr.rows; ++y) {
+    // Rows of 4096 pixels: several of bgrToLabChroma()'s blocks per call.
+    pcl_terrain::bgrToLabChroma(bgr.ptr<std::uint8_t>(y), bgr.cols, a.data(), b.data());
+    const cv::Vec3b* expected = lab.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < bgr.cols; ++x)
+      if (a[static_cast<std::size_t>(x)] != expected[x][1] - 128 || b[static_cast<std::size_t>(x)] != expected[x][2] - 128) {
+        if (++mismatches <= 5)
+          ADD_FAILURE() << "BGR " << bgr.at<cv::Vec3b>(y, x) << ": a*, b* " << int{a[static_cast<std::size_t>(x)]} << ", "
+                        << int{b[static_cast<std::size_t>(x)]} << "; cv::cvtColor " << expected[x][1] - 128 << ", "
+                        << expected[x][2] - 128;
+      }
+  }
+  EXPECT_EQ(mismatches, 0);
+  // A count that is not a multiple of the block, and none.
+  std::vector<cv::Vec3b> pixels(300, grass_bgr);
+  pcl_terrain::bgrToLabChroma(pixels[0].val, 300, a.data(), b.data());
+  EXPECT_EQ(std::vector<std::int8_t>(a.begin(), a.begin() + 300), std::vector<std::int8_t>(300, a[0]));
+  EXPECT_EQ(cv::Vec2i(a[299], b[299]), labChroma(grass_bgr));
+  a[0] = 99;
+  pcl_terrain::bgrToLabChroma(pixels[0].val, 0, a.data(), b.data());
+  EXPECT_EQ(a[0], 99);
+}
+
+TEST(ImageCellFeatureExtractor, ThreadsSharingOneExtractorGetTheSerialResults)
+{
+  // The frame's pixel codes are kept per thread: concurrent frames must not see each other's.
+  pcl_terrain::ImageFeatureParameters parameters;
+  parameters.type = ImageFeatureType::colour_texture;
+  const pcl_terrain::ImageCellFeatureExtractor extractor(parameters);
+  std::vector<cv::Mat> images;
+  std::vector<std::vector<pcl_terrain::CellPatch>> patches;
+  std::vector<pcl_terrain::FeatureMatrix> serial;
+  for (const std::uint64_t seed : {31u, 32u, 33u, 34u}) {
+    images.push_back(noise(60 + 5 * static_cast<int>(seed % 4), 90, CV_8UC3, seed));
+    patches.push_back(randomPatches(images.back().cols, images.back().rows, 12, seed));
+    serial.push_back(extractor.computePatches(images.back(), patches.back()));
+  }
+  std::vector<pcl_terrain::FeatureMatrix> parallel(images.size());
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < images.size(); ++t)
+    threads.emplace_back([&, t] {
+      for (int repeat = 0; repeat < 20; ++repeat)
+        parallel[t] = extractor.computePatches(images[t], patches[t]);
+    });
+  for (auto& thread : threads)
+    thread.join();
+  for (std::size_t t = 0; t < images.size(); ++t)
+    EXPECT_EQ(parallel[t], serial[t]) << "image " << t;
 }
 
 TEST(PixelCodeMaps, PatchOutsideTheCodedRegionOrBadImageIsRejectedByName)

@@ -3,10 +3,10 @@
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/features/colour_texture.h>
 
+#include <opencv2/core/softfloat.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <bitset>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -14,6 +14,15 @@
 namespace pcl_terrain {
 
 namespace {
+
+// The per-frame loops below are also compiled for AVX2 (16 lanes of 16 bits instead of SSE2's 8)
+// and the one the CPU supports is chosen at load time (GCC's function multiversioning): the build
+// targets plain x86-64, and both paths do the same integer arithmetic, so give the same codes.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define PCL_TERRAIN_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define PCL_TERRAIN_AVX2_CLONES
+#endif
 
 void
 checkRegion(const char* where, const cv::Mat& image, int type, const char* expected, const cv::Rect& bounds, const cv::Mat& mask)
@@ -177,24 +186,22 @@ writeNormalized(const std::uint32_t* counts, int bins, int count, float* out)
     out[i] = static_cast<float>(counts[i]) * scale;
 }
 
-/** riu2 bin of each 8-bit pattern. */
-std::array<std::uint8_t, 256>
-makeRiu2Bins()
+/** Number of ones of an 8-bit value, branch-free so that a loop over a row vectorizes. */
+inline std::uint8_t
+onesOf(std::uint8_t v)
 {
-  std::array<std::uint8_t, 256> bins{};
-  for (unsigned code = 0; code < 256; ++code) {
-    const unsigned rotated = ((code >> 1) | (code << 7)) & 0xffu;
-    const auto changes = std::bitset<8>(code ^ rotated).count();
-    bins[code] = static_cast<std::uint8_t>(changes <= 2 ? std::bitset<8>(code).count() : riu2_bins - 1);
-  }
-  return bins;
+  v = static_cast<std::uint8_t>(v - ((v >> 1) & 0x55u));
+  v = static_cast<std::uint8_t>((v & 0x33u) + ((v >> 2) & 0x33u));
+  return static_cast<std::uint8_t>((v + (v >> 4)) & 0x0fu);
 }
 
-const std::array<std::uint8_t, 256>&
-riu2Bins()
+/** riu2 bin of an 8-bit pattern: its number of ones if it has at most two 0/1 changes around the
+ * circle, else riu2_bins − 1. */
+inline std::uint8_t
+riu2BinOf(std::uint8_t code)
 {
-  static const std::array<std::uint8_t, 256> bins = makeRiu2Bins();
-  return bins;
+  const auto rotated = static_cast<std::uint8_t>((code >> 1) | (code << 7));
+  return onesOf(static_cast<std::uint8_t>(code ^ rotated)) <= 2 ? onesOf(code) : std::uint8_t{riu2_bins - 1};
 }
 
 const std::array<Ring, riu2_radii.size()>&
@@ -209,16 +216,36 @@ riu2Rings()
   return rings;
 }
 
+/** The a*b* histogram bin of one axis (chromaticityStatistics()). */
+inline int
+chromaticityBin(int value)
+{
+  constexpr int bin_width = 2 * chromaticity_range / chromaticity_bins;
+  return (std::clamp(value, -chromaticity_range, chromaticity_range - 1) + chromaticity_range) / bin_width;
+}
+
+/** Writes chromaticityStatistics() from the integer sums of count pixels and their histogram. */
+void
+writeChromaticity(std::int64_t sum_a, std::int64_t sum_b, std::int64_t sum_aa, std::int64_t sum_bb,
+                  const std::uint32_t* counts, int count, float* out)
+{
+  std::fill(out, out + chromaticity_length, 0.0f);
+  if (count == 0)
+    return;
+  const double n = count;
+  const double mean_a = sum_a / n, mean_b = sum_b / n;
+  out[0] = static_cast<float>(mean_a);
+  out[1] = static_cast<float>(std::sqrt(std::max(0.0, sum_aa / n - mean_a * mean_a)));
+  out[2] = static_cast<float>(mean_b);
+  out[3] = static_cast<float>(std::sqrt(std::max(0.0, sum_bb / n - mean_b * mean_b)));
+  writeNormalized(counts, chromaticity_bins * chromaticity_bins, count, out + 4);
+}
+
 /** Chromaticity statistics (chromaticityStatistics()) of the masked pixels of a Lab image of the
  * mask's size. */
 void
 chromaticityOfLab(const cv::Mat& lab, const cv::Mat& mask, float* out)
 {
-  std::fill(out, out + chromaticity_length, 0.0f);
-  constexpr int bin_width = 2 * chromaticity_range / chromaticity_bins;
-  const auto bin = [](int value) {
-    return (std::clamp(value, -chromaticity_range, chromaticity_range - 1) + chromaticity_range) / bin_width;
-  };
   std::int64_t sum_a = 0, sum_b = 0, sum_aa = 0, sum_bb = 0;
   std::uint32_t counts[chromaticity_bins * chromaticity_bins] = {};
   int count = 0;
@@ -233,19 +260,11 @@ chromaticityOfLab(const cv::Mat& lab, const cv::Mat& mask, float* out)
       sum_b += b;
       sum_aa += a * a;
       sum_bb += b * b;
-      ++counts[bin(a) * chromaticity_bins + bin(b)];
+      ++counts[chromaticityBin(a) * chromaticity_bins + chromaticityBin(b)];
       ++count;
     }
   }
-  if (count == 0)
-    return;
-  const double n = count;
-  const double mean_a = sum_a / n, mean_b = sum_b / n;
-  out[0] = static_cast<float>(mean_a);
-  out[1] = static_cast<float>(std::sqrt(std::max(0.0, sum_aa / n - mean_a * mean_a)));
-  out[2] = static_cast<float>(mean_b);
-  out[3] = static_cast<float>(std::sqrt(std::max(0.0, sum_bb / n - mean_b * mean_b)));
-  writeNormalized(counts, chromaticity_bins * chromaticity_bins, count, out + 4);
+  writeChromaticity(sum_a, sum_b, sum_aa, sum_bb, counts, count, out);
 }
 
 /** Throws unless bounds lies in the coded region and mask matches it. */
@@ -259,6 +278,225 @@ checkCoded(const char* where, const cv::Rect& region, const cv::Rect& bounds, co
     PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::PixelCodeMaps::" << where << "] mask of " << mask.cols << " × "
                                                                      << mask.rows << " px; expected CV_8U of the region's "
                                                                      << bounds.width << " × " << bounds.height);
+}
+
+/** OpenCV 4's fixed-point 8-bit sRGB → Lab (imgproc, RGB2Lab_b), each table computed with
+ * cv::softfloat as OpenCV computes it, so that bgrToLabChroma() gives cv::cvtColor's a*, b*. */
+struct LabTables {
+  static constexpr int xyz_shift = 12, gamma_shift = 3, f_shift = 15;
+  static constexpr int f_size = 256 * 3 / 2 * (1 << gamma_shift);
+  std::array<std::int32_t, 256> linear{};  ///< sRGB value → linear, in 1/(255 · 2^gamma_shift)
+  std::array<std::int32_t, f_size> f{};    ///< f(i / (255 · 2^gamma_shift)) of Lab, in 2^-f_shift
+  std::array<std::int32_t, 9> bgr_to_xyz{}; ///< rows X/Xn, Y, Z/Zn; columns B, G, R; in 2^-xyz_shift
+};
+
+LabTables
+makeLabTables()
+{
+  using cv::softdouble;
+  using cv::softfloat;
+  LabTables tables;
+  const softdouble threshold = softdouble(809) / softdouble(20000), low_slope = softdouble(323) / softdouble(25);
+  const softdouble power = softdouble(12) / softdouble(5), offset = softdouble(11) / softdouble(200);
+  const softfloat f255(255), linear_scale(255 * (1 << LabTables::gamma_shift));
+  for (int i = 0; i < 256; ++i) {
+    const softdouble x = softfloat(i) / f255;
+    const softfloat linear = x <= threshold ? x / low_slope : cv::pow((x + offset) / (softdouble::one() + offset), power);
+    tables.linear[static_cast<std::size_t>(i)] = cvRound(linear_scale * linear);
+  }
+  const softfloat f_step = softfloat::one() / (f255 * softfloat(1 << LabTables::gamma_shift));
+  const softfloat f_scale(1 << LabTables::f_shift), t0 = softfloat(216) / softfloat(24389);
+  const softfloat slope = softfloat(841) / softfloat(108), bias = softfloat(16) / softfloat(116);
+  for (int i = 0; i < LabTables::f_size; ++i) {
+    const softfloat t = f_step * softfloat(i);
+    tables.f[static_cast<std::size_t>(i)] = cvRound(f_scale * (t < t0 ? cv::mulAdd(t, slope, bias) : cv::cbrt(t)));
+  }
+  // sRGB → XYZ (D65) by rows, columns R, G, B, as OpenCV's sRGB2XYZ_D65, and the D65 white.
+  constexpr double rgb_to_xyz[9] = {0.412453, 0.357580, 0.180423, 0.212671, 0.715160,
+                                    0.072169, 0.019334, 0.119193, 0.950227};
+  constexpr double white[3] = {0.950456, 1.0, 1.088754};
+  const softdouble xyz_scale(1 << LabTables::xyz_shift);
+  for (int row = 0; row < 3; ++row)
+    for (int rgb = 0; rgb < 3; ++rgb)
+      tables.bgr_to_xyz[static_cast<std::size_t>(row * 3 + 2 - rgb)] =
+          cvRound(xyz_scale * softdouble(rgb_to_xyz[row * 3 + rgb]) / softdouble(white[row]));
+  return tables;
+}
+
+const LabTables&
+labTables()
+{
+  static const LabTables tables = makeLabTables();
+  return tables;
+}
+
+/** One block of at most 256 pixels of labChromaRow(): the table look-ups one pixel at a time, then
+ * the arithmetic over the block, which vectorizes. */
+PCL_TERRAIN_AVX2_CLONES void
+labChromaBlock(const LabTables& tables, const std::uint8_t* bgr, int count, std::int8_t* a_star, std::int8_t* b_star,
+               std::uint8_t* bins)
+{
+  constexpr int xyz_half = 1 << (LabTables::xyz_shift - 1);
+  constexpr int ab_offset = (128 << LabTables::f_shift) + (1 << (LabTables::f_shift - 1));
+  constexpr int block = 256;
+  std::int32_t fx[block], fy[block], fz[block];
+  const std::int32_t* m = tables.bgr_to_xyz.data();
+  for (int i = 0; i < count; ++i) {
+    const std::int32_t b = tables.linear[bgr[3 * i]], g = tables.linear[bgr[3 * i + 1]], r = tables.linear[bgr[3 * i + 2]];
+    fx[i] = tables.f[static_cast<std::size_t>((b * m[0] + g * m[1] + r * m[2] + xyz_half) >> LabTables::xyz_shift)];
+    fy[i] = tables.f[static_cast<std::size_t>((b * m[3] + g * m[4] + r * m[5] + xyz_half) >> LabTables::xyz_shift)];
+    fz[i] = tables.f[static_cast<std::size_t>((b * m[6] + g * m[7] + r * m[8] + xyz_half) >> LabTables::xyz_shift)];
+  }
+  for (int i = 0; i < count; ++i) {
+    const int a = (500 * (fx[i] - fy[i]) + ab_offset) >> LabTables::f_shift;
+    const int b = (200 * (fy[i] - fz[i]) + ab_offset) >> LabTables::f_shift;
+    a_star[i] = static_cast<std::int8_t>(std::clamp(a, 0, 255) - 128);
+    b_star[i] = static_cast<std::int8_t>(std::clamp(b, 0, 255) - 128);
+  }
+  if (bins)
+    for (int i = 0; i < count; ++i)
+      bins[i] = static_cast<std::uint8_t>(chromaticityBin(a_star[i]) * chromaticity_bins + chromaticityBin(b_star[i]));
+}
+
+/** bgrToLabChroma(), and each pixel's a*b* histogram bin into bins unless it is null. */
+void
+labChromaRow(const std::uint8_t* bgr, int count, std::int8_t* a_star, std::int8_t* b_star, std::uint8_t* bins)
+{
+  constexpr int block = 256; // labChromaBlock()'s scratch
+  const LabTables& tables = labTables();
+  for (int first = 0; first < count; first += block)
+    labChromaBlock(tables, bgr + 3 * first, std::min(block, count - first), a_star + first, b_star + first,
+                   bins ? bins + first : nullptr);
+}
+
+/** A diagonal neighbour of circularBinRow(): its footprint's rows and weights. */
+struct Diagonal {
+  const std::uint8_t* top;
+  const std::uint8_t* bottom;
+  std::int16_t w00, w01, w10, w11;
+
+  Diagonal(const cv::Mat& grey, int y, int x_first, const Tap& tap)
+  : top(grey.ptr<std::uint8_t>(y + tap.dy) + x_first + tap.dx)
+  , bottom(grey.ptr<std::uint8_t>(y + tap.dy + 1) + x_first + tap.dx)
+  , w00(static_cast<std::int16_t>(tap.w00))
+  , w01(static_cast<std::int16_t>(tap.w01))
+  , w10(static_cast<std::int16_t>(tap.w10))
+  , w11(static_cast<std::int16_t>(tap.w11))
+  {}
+
+  /** Bit `bit` if the neighbour of pixel x is at least the centre (scaled as patternRow() scales it). */
+  std::uint8_t
+  atLeast(int x, std::int16_t scaled_centre, int bit) const
+  {
+    const auto sample = static_cast<std::int16_t>(w00 * (top[x] - 128) + w01 * (top[x + 1] - 128) +
+                                                  w10 * (bottom[x] - 128) + w11 * (bottom[x + 1] - 128));
+    return sample >= scaled_centre ? static_cast<std::uint8_t>(1u << bit) : std::uint8_t{0};
+  }
+};
+
+/** The riu2 bins of the `width` pixels of row y from x_first at one radius, whose circles must
+ * lie inside the image: the comparisons of patternRow() with the ring's taps, but all eight in
+ * registers in one pass over the row. On a circle of 8 neighbours the four on the axes (the
+ * ring's even taps) lie on pixels and are compared directly; the four diagonal ones are bilinear. */
+[[gnu::always_inline]] inline void
+circularBinRow(const cv::Mat& grey, int y, int x_first, int width, int radius, const Ring& ring,
+               std::uint8_t* __restrict bins)
+{
+  const std::uint8_t* centre = grey.ptr<std::uint8_t>(y) + x_first;
+  const std::uint8_t* above = grey.ptr<std::uint8_t>(y - radius) + x_first;
+  const std::uint8_t* below = grey.ptr<std::uint8_t>(y + radius) + x_first;
+  const Diagonal d1(grey, y, x_first, ring[1]), d3(grey, y, x_first, ring[3]);
+  const Diagonal d5(grey, y, x_first, ring[5]), d7(grey, y, x_first, ring[7]);
+  for (int x = 0; x < width; ++x) {
+    const std::uint8_t c = centre[x];
+    const auto scaled = static_cast<std::int16_t>((c - 128) * weight_one);
+    const auto code = static_cast<std::uint8_t>(
+        (centre[x + radius] >= c ? 1u : 0u) | d1.atLeast(x, scaled, 1) | (below[x] >= c ? 4u : 0u) |
+        d3.atLeast(x, scaled, 3) | (centre[x - radius] >= c ? 16u : 0u) | d5.atLeast(x, scaled, 5) |
+        (above[x] >= c ? 64u : 0u) | d7.atLeast(x, scaled, 7));
+    bins[x] = riu2BinOf(code);
+  }
+}
+
+/** The riu2 codes of PixelCodeMaps (its riu2_) of row y of region: each radius's bins where the
+ * circle fits, then the three bins as one number. */
+PCL_TERRAIN_AVX2_CLONES void
+riu2CodeRow(const cv::Mat& grey, int y, const cv::Rect& region, std::uint8_t* radius_bins, std::uint16_t* code)
+{
+  const auto& rings = riu2Rings();
+  const int width = region.width;
+  for (std::size_t r = 0; r < riu2_radii.size(); ++r) {
+    const int radius = riu2_radii[r];
+    std::uint8_t* bins = radius_bins + r * static_cast<std::size_t>(width);
+    int x_first, x_last, y_first, y_last;
+    fittingColumns(region.x, region.x + width, grey.cols, radius, x_first, x_last);
+    fittingColumns(region.y, region.y + region.height, grey.rows, radius, y_first, y_last);
+    if (x_first >= x_last || y < y_first || y >= y_last) {
+      std::fill(bins, bins + width, std::uint8_t{riu2_bins}); // no circle fits
+      continue;
+    }
+    std::fill(bins, bins + (x_first - region.x), std::uint8_t{riu2_bins});
+    std::fill(bins + (x_last - region.x), bins + width, std::uint8_t{riu2_bins});
+    circularBinRow(grey, y, x_first, x_last - x_first, radius, rings[r], bins + (x_first - region.x));
+  }
+  static_assert(riu2_radii.size() == 3, "three bins per code below");
+  const std::uint8_t *b1 = radius_bins, *b2 = b1 + width, *b3 = b2 + width;
+  for (int x = 0; x < width; ++x)
+    code[x] = static_cast<std::uint16_t>((b1[x] * (riu2_bins + 1) + b2[x]) * (riu2_bins + 1) + b3[x]);
+}
+
+/** Σa*, Σb*, Σa*², Σb*² of the masked pixels of one row (mask_row null: all). */
+PCL_TERRAIN_AVX2_CLONES void
+maskedChromaSums(const std::int8_t* a_star, const std::int8_t* b_star, const std::uint8_t* mask_row, int width,
+                 std::int64_t* sums)
+{
+  std::int32_t a_sum = 0, b_sum = 0, aa_sum = 0, bb_sum = 0; // |Σ| <= 128² × the row's width
+  for (int x = 0; x < width; ++x) {
+    const std::int32_t keep = !mask_row || mask_row[x] != 0 ? -1 : 0;
+    const std::int32_t a = a_star[x] & keep, b = b_star[x] & keep;
+    a_sum += a;
+    b_sum += b;
+    aa_sum += a * a;
+    bb_sum += b * b;
+  }
+  sums[0] += a_sum;
+  sums[1] += b_sum;
+  sums[2] += aa_sum;
+  sums[3] += bb_sum;
+}
+
+/** The span [first, last) of a mask row of `width` pixels from its first to its last masked pixel
+ * (mask_row null: all): a cell's box holds much that is not the cell, and counting it into a dump
+ * entry costs as much as counting a pixel. */
+inline void
+maskedSpan(const std::uint8_t* mask_row, int width, int& first, int& last)
+{
+  first = 0;
+  last = width;
+  if (!mask_row)
+    return;
+  while (first < last && mask_row[first] == 0)
+    ++first;
+  while (last > first && mask_row[last - 1] == 0)
+    --last;
+}
+
+/** Counts codes[x] of the masked pixels of a row into counts (mask_row null: all); unmasked pixels
+ * go to counts[dump]. Even and odd pixels count into two tables (the second at counts + stride), so
+ * that runs of one code — a smooth surface — do not wait on their own increments. */
+template <typename Code>
+void
+countMaskedCodes(const Code* codes, const std::uint8_t* mask_row, int width, std::uint32_t* counts,
+                 std::size_t stride, std::uint32_t dump)
+{
+  std::uint32_t* odd = counts + stride;
+  int x = 0;
+  for (; x + 1 < width; x += 2) {
+    ++counts[!mask_row || mask_row[x] != 0 ? codes[x] : dump];
+    ++odd[!mask_row || mask_row[x + 1] != 0 ? codes[x + 1] : dump];
+  }
+  if (x < width)
+    ++counts[!mask_row || mask_row[x] != 0 ? codes[x] : dump];
 }
 
 } // namespace
@@ -308,16 +546,21 @@ void
 multiRadiusRiu2Histograms(const cv::Mat& grey, const cv::Rect& bounds, const cv::Mat& mask, float* out)
 {
   checkRegion("multiRadiusRiu2Histograms", grey, CV_8U, "8-bit grey", bounds, mask);
-  const auto& bins = riu2Bins();
   const auto& rings = riu2Rings();
   for (std::size_t r = 0; r < riu2_radii.size(); ++r) {
     std::uint32_t patterns[256] = {};
     const int count = countPatterns<std::uint8_t, std::int16_t, 128>(grey, bounds, mask, rings[r], riu2_radii[r], patterns);
     std::uint32_t counts[riu2_bins] = {};
     for (int code = 0; code < 256; ++code)
-      counts[bins[static_cast<std::size_t>(code)]] += patterns[code];
+      counts[riu2BinOf(static_cast<std::uint8_t>(code))] += patterns[code];
     writeNormalized(counts, riu2_bins, count, out + riu2_bins * r);
   }
+}
+
+void
+bgrToLabChroma(const std::uint8_t* bgr, int count, std::int8_t* a_star, std::int8_t* b_star)
+{
+  labChromaRow(bgr, count, a_star, b_star, nullptr);
 }
 
 void
@@ -325,35 +568,10 @@ PixelCodeMaps::computeRiu2(const cv::Mat& grey, const cv::Rect& region)
 {
   checkRegion("PixelCodeMaps::computeRiu2", grey, CV_8U, "8-bit grey", region, cv::Mat());
   riu2_region_ = region;
-  const auto width = static_cast<std::size_t>(region.width);
-  centre_.resize(width);
-  scaled_centre_.resize(width);
-  code_.resize(width);
-  const auto& bins = riu2Bins();
-  const auto& rings = riu2Rings();
-  for (std::size_t r = 0; r < riu2_radii.size(); ++r) {
-    const int radius = riu2_radii[r];
-    cv::Mat& map = riu2_[r];
-    map.create(region.size(), CV_8U);
-    int x_first, x_last, y_first, y_last;
-    fittingColumns(region.x, region.x + region.width, grey.cols, radius, x_first, x_last);
-    fittingColumns(region.y, region.y + region.height, grey.rows, radius, y_first, y_last);
-    const int fitting = std::max(0, x_last - x_first);
-    for (int y = region.y; y < region.y + region.height; ++y) {
-      std::uint8_t* row = map.ptr<std::uint8_t>(y - region.y);
-      if (fitting == 0 || y < y_first || y >= y_last) {
-        std::fill(row, row + region.width, std::uint8_t{riu2_bins}); // no circle fits
-        continue;
-      }
-      std::fill(row, row + (x_first - region.x), std::uint8_t{riu2_bins});
-      std::fill(row + (x_last - region.x), row + region.width, std::uint8_t{riu2_bins});
-      patternRow<std::uint8_t, std::int16_t, 128>(grey, y, x_first, fitting, rings[r], centre_.data(), scaled_centre_.data(),
-                                                  code_.data());
-      row += x_first - region.x;
-      for (int x = 0; x < fitting; ++x)
-        row[x] = bins[code_[static_cast<std::size_t>(x)]];
-    }
-  }
+  radius_bins_.resize(riu2_radii.size() * static_cast<std::size_t>(region.width));
+  riu2_.create(region.size(), CV_16U);
+  for (int y = region.y; y < region.y + region.height; ++y)
+    riu2CodeRow(grey, y, region, radius_bins_.data(), riu2_.ptr<std::uint16_t>(y - region.y));
 }
 
 void
@@ -361,40 +579,74 @@ PixelCodeMaps::computeChromaticity(const cv::Mat& bgr, const cv::Rect& region)
 {
   checkRegion("PixelCodeMaps::computeChromaticity", bgr, CV_8UC3, "8-bit BGR", region, cv::Mat());
   lab_region_ = region;
-  cv::cvtColor(bgr(region), lab_, cv::COLOR_BGR2Lab);
+  a_star_.create(region.size(), CV_8S);
+  b_star_.create(region.size(), CV_8S);
+  chroma_bin_.create(region.size(), CV_8U);
+  for (int y = 0; y < region.height; ++y)
+    labChromaRow(bgr.ptr<std::uint8_t>(region.y + y) + 3 * region.x, region.width, a_star_.ptr<std::int8_t>(y),
+                 b_star_.ptr<std::int8_t>(y), chroma_bin_.ptr<std::uint8_t>(y));
 }
 
 void
 PixelCodeMaps::riu2Histograms(const cv::Rect& bounds, const cv::Mat& mask, float* out) const
 {
   checkCoded("riu2Histograms", riu2_region_, bounds, mask);
-  static_assert(riu2_radii.size() == 3, "one code row per radius below");
-  constexpr int outside = riu2_bins;
-  std::uint32_t counts[riu2_radii.size()][riu2_bins + 1] = {};
-  int pixels = 0;
+  constexpr int per_radius = riu2_bins + 1; // the bins and "outside"
+  constexpr std::uint32_t codes = per_radius * per_radius * per_radius;
+  std::array<std::uint32_t, 2 * (codes + 1)> counts{}; // two tables (countMaskedCodes()), each with its dump
   const int x0 = bounds.x - riu2_region_.x, y0 = bounds.y - riu2_region_.y;
   for (int y = 0; y < bounds.height; ++y) {
-    const std::uint8_t* r1 = riu2_[0].ptr<std::uint8_t>(y0 + y) + x0;
-    const std::uint8_t* r2 = riu2_[1].ptr<std::uint8_t>(y0 + y) + x0;
-    const std::uint8_t* r3 = riu2_[2].ptr<std::uint8_t>(y0 + y) + x0;
     const std::uint8_t* mask_row = mask.empty() ? nullptr : mask.ptr<std::uint8_t>(y);
-    for (int x = 0; x < bounds.width; ++x)
-      if (!mask_row || mask_row[x] != 0) {
-        ++counts[0][r1[x]];
-        ++counts[1][r2[x]];
-        ++counts[2][r3[x]];
-        ++pixels;
-      }
+    int first, last;
+    maskedSpan(mask_row, bounds.width, first, last);
+    countMaskedCodes(riu2_.ptr<std::uint16_t>(y0 + y) + x0 + first, mask_row ? mask_row + first : nullptr, last - first,
+                     counts.data(), codes + 1, codes);
   }
+  std::uint32_t marginals[riu2_radii.size()][per_radius] = {};
+  std::size_t code = 0;
+  for (int b1 = 0; b1 < per_radius; ++b1)
+    for (int b2 = 0; b2 < per_radius; ++b2) {
+      std::uint32_t pair = 0;
+      for (int b3 = 0; b3 < per_radius; ++b3, ++code) {
+        const std::uint32_t count = counts[code] + counts[codes + 1 + code];
+        marginals[2][b3] += count;
+        pair += count;
+      }
+      marginals[0][b1] += pair;
+      marginals[1][b2] += pair;
+    }
+  std::uint32_t pixels = 0;
+  for (const std::uint32_t count : marginals[0])
+    pixels += count;
   for (std::size_t r = 0; r < riu2_radii.size(); ++r)
-    writeNormalized(counts[r], riu2_bins, pixels - static_cast<int>(counts[r][outside]), out + riu2_bins * r);
+    writeNormalized(marginals[r], riu2_bins, static_cast<int>(pixels - marginals[r][riu2_bins]), out + riu2_bins * r);
 }
 
 void
 PixelCodeMaps::chromaticityStatistics(const cv::Rect& bounds, const cv::Mat& mask, float* out) const
 {
   checkCoded("chromaticityStatistics", lab_region_, bounds, mask);
-  chromaticityOfLab(lab_(bounds - lab_region_.tl()), mask, out);
+  constexpr std::uint32_t bins = chromaticity_bins * chromaticity_bins;
+  std::array<std::uint32_t, 2 * (bins + 1)> counts{};
+  std::int64_t sums[4] = {}; // Σa*, Σb*, Σa*², Σb*²
+  const int x0 = bounds.x - lab_region_.x, y0 = bounds.y - lab_region_.y;
+  for (int y = 0; y < bounds.height; ++y) {
+    const std::uint8_t* mask_row = mask.empty() ? nullptr : mask.ptr<std::uint8_t>(y);
+    int first, last;
+    maskedSpan(mask_row, bounds.width, first, last);
+    if (mask_row)
+      mask_row += first;
+    const int x = x0 + first;
+    maskedChromaSums(a_star_.ptr<std::int8_t>(y0 + y) + x, b_star_.ptr<std::int8_t>(y0 + y) + x, mask_row, last - first, sums);
+    countMaskedCodes(chroma_bin_.ptr<std::uint8_t>(y0 + y) + x, mask_row, last - first, counts.data(), bins + 1, bins);
+  }
+  std::uint32_t histogram[bins];
+  int count = 0;
+  for (std::uint32_t bin = 0; bin < bins; ++bin) {
+    histogram[bin] = counts[bin] + counts[bins + 1 + bin];
+    count += static_cast<int>(histogram[bin]);
+  }
+  writeChromaticity(sums[0], sums[1], sums[2], sums[3], histogram, count, out);
 }
 
 } // namespace pcl_terrain

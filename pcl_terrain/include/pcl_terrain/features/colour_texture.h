@@ -91,15 +91,37 @@ opponentLbpHistograms(const cv::Mat& bgr, const cv::Rect& bounds, const cv::Mat&
 void
 multiRadiusRiu2Histograms(const cv::Mat& grey, const cv::Rect& bounds, const cv::Mat& mask, float* out);
 
+/** \brief a*, b* of OpenCV's 8-bit CIE Lab (cv::COLOR_BGR2Lab less 128) of `count` BGR pixels, bit
+ * for bit, without L*.
+ * \details The fixed-point arithmetic of OpenCV 4's 8-bit conversion (imgproc's RGB2Lab_b): sRGB
+ * to linear by a 256-entry table (scaled by 255 · 2^3), the XYZ matrix over the D65 white in
+ * 2^-12 steps, f(t) (the cube root above (6/29)^3) by a 3072-entry table in 2^-15 steps, a* =
+ * 500 (f(X) − f(Y)), b* = 200 (f(Y) − f(Z)) rounded and saturated to the 8-bit range. The tables
+ * are computed with cv::softfloat as OpenCV computes them, so the values equal cv::cvtColor's for
+ * every one of the 2^24 colours (a test compares all of them); L* and the interleaved 3-channel
+ * image are what it leaves out, and with them half of cv::cvtColor's time.
+ * \param[in] bgr `count` pixels, 3 bytes each (B, G, R)
+ * \param[out] a_star `count` values a* = A − 128, −128…127
+ * \param[out] b_star `count` values b* = B − 128
+ * \code
+ * std::vector<std::int8_t> a(image.cols), b(image.cols);
+ * pcl_terrain::bgrToLabChroma(image.ptr<std::uint8_t>(row), image.cols, a.data(), b.data());
+ * \endcode
+ * \ingroup features
+ */
+void
+bgrToLabChroma(const std::uint8_t* bgr, int count, std::int8_t* a_star, std::int8_t* b_star);
+
 /** \brief The per-pixel codes of one frame's region from which multiRadiusRiu2Histograms() and
  * chromaticityStatistics() of any patch inside it are counted: the fast path of a frame's grid.
  * \details Neighbouring cells' bounding boxes overlap, and a descriptor per patch evaluated the
  * patterns and the Lab conversion of every box pixel, so most pixels several times. Here each
- * pixel of the region is coded once per frame — its LBP^riu2 bin at each radius (or "outside" when
- * its circle leaves the image) and its OpenCV 8-bit Lab value —, and each patch only counts the
- * codes under its mask. A pixel's codes depend on the image alone, not on the patch, so the
- * histograms are bit for bit those of the per-patch functions. The buffers are reused by the next
- * compute call: one object per thread.
+ * pixel of the region is coded once per frame — one number for its LBP^riu2 bins at the three
+ * radii (each bin or "outside" when the circle leaves the image), its a*, b* (bgrToLabChroma())
+ * and its a*b* histogram bin —, and each patch only counts the codes under its mask. A pixel's
+ * codes depend on the image alone, not on the patch, so the histograms are bit for bit those of
+ * the per-patch functions. The buffers are reused by the next compute call: not thread-safe, one
+ * object per thread (ImageCellFeatureExtractor keeps one per thread).
  * \code
  * pcl_terrain::PixelCodeMaps codes;
  * codes.computeRiu2(grey, region);        // region: the union of the patches' bounds
@@ -120,7 +142,7 @@ public:
   void
   computeRiu2(const cv::Mat& grey, const cv::Rect& region);
 
-  /** \brief Converts region of a BGR image to OpenCV's 8-bit Lab once.
+  /** \brief Codes a*, b* (bgrToLabChroma()) and the a*b* histogram bin of every pixel of region.
    * \param[in] bgr CV_8UC3 image
    * \param[in] region part of the image the patches will lie in
    * \throws InvalidInput if bgr is not CV_8UC3 or region leaves it */
@@ -144,10 +166,10 @@ public:
 
 private:
   cv::Rect riu2_region_, lab_region_;
-  std::array<cv::Mat, riu2_radii.size()> riu2_; ///< CV_8U riu2 bin per pixel; riu2_bins: circle outside the image
-  cv::Mat lab_;                                 ///< CV_8UC3 Lab of lab_region_
-  std::vector<std::int16_t> centre_, scaled_centre_;
-  std::vector<std::uint8_t> code_;
+  cv::Mat riu2_;           ///< CV_16U: (bin at radius 1 · 11 + bin at radius 2) · 11 + bin at radius 3; riu2_bins = outside
+  cv::Mat a_star_, b_star_; ///< CV_8S a*, b* of lab_region_
+  cv::Mat chroma_bin_;     ///< CV_8U a*b* histogram bin of lab_region_
+  std::vector<std::uint8_t> radius_bins_; ///< scratch: one row of bins per radius
 };
 
 } // namespace pcl_terrain
