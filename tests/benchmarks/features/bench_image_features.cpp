@@ -4,7 +4,7 @@
 // camera set for the whole grid ≤ 2 ms): every camera descriptor for the usable cell patches of a
 // 640 × 480 image, the recommended set also computed patch by patch (what the extractor did before
 // the per-frame pixel codes), and OpenCV's own Lab conversion and calcHist over the same pixels as
-// the stock counterpart of its colour half.
+// the stock counterpart of its colour half, beside the library's a*, b* conversion of them.
 
 #include <benchmark_inputs.h>
 
@@ -17,6 +17,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <cstdint>
 #include <cstring>
 #include <vector>
 
@@ -178,6 +179,23 @@ BM_OpenCvLabOfRegion(benchmark::State& state)
   setCounters(state, in);
 }
 BENCHMARK(BM_OpenCvLabOfRegion)->Unit(benchmark::kMicrosecond);
+
+/** The same pixels by bgrToLabChroma() (what PixelCodeMaps converts them with): OpenCV's 8-bit
+ * a*, b* bit for bit, without L* and the interleaved Lab image. */
+void
+BM_LabChromaOfRegion(benchmark::State& state)
+{
+  const auto& in = imageInput();
+  std::vector<std::int8_t> a(static_cast<std::size_t>(in.region.width)), b(a.size());
+  for (auto _ : state)
+    for (int y = in.region.y; y < in.region.y + in.region.height; ++y) {
+      pcl_terrain::bgrToLabChroma(in.image.ptr<std::uint8_t>(y) + 3 * in.region.x, in.region.width, a.data(), b.data());
+      benchmark::DoNotOptimize(a.data());
+      benchmark::DoNotOptimize(b.data());
+    }
+  setCounters(state, in);
+}
+BENCHMARK(BM_LabChromaOfRegion)->Unit(benchmark::kMicrosecond);
 
 /** A descriptor with the projection of the grid's cells (ImageCellFeatureExtractor::compute). */
 void
