@@ -151,6 +151,51 @@ TEST(RandomObjects, PointsOfOnePartOrAnotherCarryTheirObjectsInstance)
   EXPECT_EQ(instances, std::set<int>{0});
 }
 
+// One seed places the same objects whatever the compiler: each draw comes from the stream at its
+// documented place (random_objects.cpp), not in the unspecified order of a call's arguments. The
+// oracle replays the stream by hand.
+TEST(RandomObjects, EachDrawTakesItsPlaceInTheSeedsStreamWhateverTheCompiler)
+{
+  std::mt19937 oracle{11};
+  const auto next = [&](float low, float high) { return std::uniform_real_distribution<float>(low, high)(oracle); };
+
+  std::mt19937 rng{11};
+  const std::vector<Obstacle> birch = drawObject("birch", {0.0f, 0.0f}, 0.0f, rng);
+  ASSERT_EQ(birch.size(), 2u);
+  const float height = next(6.0f, 12.0f), trunk_rho = next(0.55f, 0.70f), trunk_radius = next(0.08f, 0.20f);
+  const float crown_rho = next(0.45f, 0.55f), crown_base = next(2.5f, 4.0f), crown_radius = next(1.5f, 2.5f);
+  EXPECT_EQ(birch[0].z_max_m, height);
+  EXPECT_EQ(birch[0].reflectance, trunk_rho);
+  EXPECT_EQ(birch[0].size.x(), trunk_radius);
+  EXPECT_EQ(birch[1].reflectance, crown_rho);
+  EXPECT_EQ(birch[1].z_min_m, crown_base);
+  EXPECT_EQ(birch[1].size.x(), crown_radius);
+
+  const std::vector<Obstacle> roses = drawObject("roses", {0.0f, 0.0f}, 0.0f, rng);
+  ASSERT_EQ(roses.size(), 1u);
+  const float rho = next(0.30f, 0.42f), roses_height = next(0.5f, 1.3f), radius = next(0.25f, 0.7f);
+  EXPECT_EQ(roses[0].reflectance, rho);
+  EXPECT_EQ(roses[0].z_max_m, roses_height);
+  EXPECT_EQ(roses[0].size.x(), radius);
+
+  // A centre draws y before x, then the yaw.
+  World world = World::flat();
+  world.waypoints = {{0.0f, 0.0f}, {1.0f, 0.0f}};
+  RandomObjects request;
+  request.classes = {"roses"};
+  request.count_per_class = 1;
+  request.area_min = {10.0f, 10.0f};
+  request.area_max = {20.0f, 30.0f};
+  world.random_objects = {request};
+  placeRandomObjects(world, 3);
+  std::seed_seq sequence{3u, 0x0B7EC75u};
+  oracle.seed(sequence);
+  const float y = next(10.0f, 30.0f), x = next(10.0f, 20.0f);
+  ASSERT_EQ(world.obstacles.size(), 1u);
+  EXPECT_EQ(world.obstacles[0].centre, Eigen::Vector2f(x, y));
+  EXPECT_EQ(world.obstacles[0].yaw_rad, next(0.0f, static_cast<float>(EIGEN_PI)));
+}
+
 TEST(RandomObjects, BadRequestsAreNamed)
 {
   const std::string head = "default_class: grass\nregions: []\ntrajectory: {waypoints: [[0, 0], [10, 0]]}\n";

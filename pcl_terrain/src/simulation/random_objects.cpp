@@ -13,6 +13,10 @@ namespace pcl_terrain::simulation {
 
 namespace {
 
+// Every draw is a statement of its own, never two in one call: a call's arguments are evaluated in
+// an unspecified order (gcc right to left, clang left to right), and one seed must place the same
+// objects whatever the compiler. The order is the one gcc gave the former nested calls, so that
+// existing drives keep their objects.
 float
 uniform(std::mt19937& rng, float low, float high)
 {
@@ -93,19 +97,27 @@ drawObject(const std::string& object_class, const Eigen::Vector2f& centre, float
   }
   else if (object_class == "birch") {
     const float height = uniform(rng, 6.0f, 12.0f);
-    parts.push_back(part("birch", Shape::cylinder, {uniform(rng, 0.08f, 0.20f), 0.0f}, 0.0f, height,
-                         uniform(rng, 0.55f, 0.70f), 0.06f, {{225, 225, 215}}));
-    parts.push_back(part("birch", Shape::cylinder, {uniform(rng, 1.5f, 2.5f), 0.0f}, uniform(rng, 2.5f, 4.0f), height,
-                         uniform(rng, 0.45f, 0.55f), 0.10f, {{80, 130, 50}}));
+    const float trunk_rho = uniform(rng, 0.55f, 0.70f), trunk_radius = uniform(rng, 0.08f, 0.20f);
+    parts.push_back(part("birch", Shape::cylinder, {trunk_radius, 0.0f}, 0.0f, height, trunk_rho, 0.06f,
+                         {{225, 225, 215}}));
+    const float crown_rho = uniform(rng, 0.45f, 0.55f), crown_base = uniform(rng, 2.5f, 4.0f);
+    const float crown_radius = uniform(rng, 1.5f, 2.5f);
+    parts.push_back(part("birch", Shape::cylinder, {crown_radius, 0.0f}, crown_base, height, crown_rho, 0.10f,
+                         {{80, 130, 50}}));
     offsets.assign(2, Eigen::Vector2f::Zero());
   }
   else if (object_class == "boxwood") {
     const float height = uniform(rng, 0.4f, 1.0f), rho = uniform(rng, 0.45f, 0.55f);
     const bool hedge = uniform(rng, 0.0f, 1.0f) < 0.5f;
-    parts.push_back(part("boxwood", hedge ? Shape::box : Shape::cylinder,
-                         hedge ? Eigen::Vector2f(uniform(rng, 0.5f, 1.8f), uniform(rng, 0.4f, 0.8f))
-                               : Eigen::Vector2f(uniform(rng, 0.3f, 0.6f), 0.0f),
-                         0.0f, height, rho, 0.07f, {{40, 90, 35}}));
+    Eigen::Vector2f size;
+    if (hedge) {
+      size.y() = uniform(rng, 0.4f, 0.8f);
+      size.x() = uniform(rng, 0.5f, 1.8f);
+    }
+    else
+      size = {uniform(rng, 0.3f, 0.6f), 0.0f};
+    parts.push_back(part("boxwood", hedge ? Shape::box : Shape::cylinder, size, 0.0f, height, rho, 0.07f,
+                         {{40, 90, 35}}));
     offsets.emplace_back(0.0f, 0.0f);
   }
   else if (object_class == "car") {
@@ -119,17 +131,19 @@ drawObject(const std::string& object_class, const Eigen::Vector2f& centre, float
     offsets.emplace_back(-0.08f * length, 0.0f);
   }
   else if (object_class == "roses") {
-    parts.push_back(part("roses", Shape::cylinder, {uniform(rng, 0.25f, 0.7f), 0.0f}, 0.0f, uniform(rng, 0.5f, 1.3f),
-                         uniform(rng, 0.30f, 0.42f), 0.12f, {{170, 40, 60}}));
+    const float rho = uniform(rng, 0.30f, 0.42f), height = uniform(rng, 0.5f, 1.3f);
+    const float radius = uniform(rng, 0.25f, 0.7f);
+    parts.push_back(part("roses", Shape::cylinder, {radius, 0.0f}, 0.0f, height, rho, 0.12f, {{170, 40, 60}}));
     offsets.emplace_back(0.0f, 0.0f);
   }
   else if (object_class == "stone") {
     const float across = uniform(rng, 0.2f, 0.6f), rho = uniform(rng, 0.20f, 0.35f);
     const bool block = uniform(rng, 0.0f, 1.0f) < 0.5f;
-    parts.push_back(part("stone", block ? Shape::box : Shape::cylinder,
-                         block ? Eigen::Vector2f(across, across * uniform(rng, 0.6f, 1.0f))
-                               : Eigen::Vector2f(0.5f * across, 0.0f),
-                         0.0f, uniform(rng, 0.15f, 0.7f), rho, 0.03f, {{130, 130, 125}}));
+    const float height = uniform(rng, 0.15f, 0.7f);
+    const Eigen::Vector2f size =
+        block ? Eigen::Vector2f(across, across * uniform(rng, 0.6f, 1.0f)) : Eigen::Vector2f(0.5f * across, 0.0f);
+    parts.push_back(part("stone", block ? Shape::box : Shape::cylinder, size, 0.0f, height, rho, 0.03f,
+                         {{130, 130, 125}}));
     offsets.emplace_back(0.0f, 0.0f);
   }
   else {
@@ -168,8 +182,8 @@ placeRandomObjects(World& world, std::uint32_t seed)
       for (const std::string& object_class : classes) {
         bool placed = false;
         for (int attempt = 0; attempt < 2000 && !placed; ++attempt) {
-          const Eigen::Vector2f centre(uniform(rng, request.area_min.x(), request.area_max.x()),
-                                       uniform(rng, request.area_min.y(), request.area_max.y()));
+          const float y = uniform(rng, request.area_min.y(), request.area_max.y());
+          const Eigen::Vector2f centre(uniform(rng, request.area_min.x(), request.area_max.x()), y);
           std::vector<Obstacle> parts = drawObject(object_class, centre, uniform(rng, 0.0f, static_cast<float>(EIGEN_PI)), rng);
           // The object's extent: its widest ground part (a birch's crown is not in the way).
           float radius = 0.0f;
