@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <utility>
@@ -27,6 +28,25 @@ makePoint(float x, float y, float z, float intensity = 0.5f)
   point.z = z;
   point.intensity = intensity;
   return point;
+}
+
+/** \brief Whether two clouds hold the same points bit for bit, field by field (x, y, z, intensity).
+ *
+ * Not one memcmp over the points: pcl::PointXYZI has padding that its constructors leave
+ * uninitialized, so two equal clouds may differ there (AddressSanitizer's allocator shows it).
+ * Bits, not values, so that NaN returns compare equal and -0 differs from +0.
+ */
+inline bool
+samePointBits(const pcl::PointCloud<pcl::PointXYZI>& a, const pcl::PointCloud<pcl::PointXYZI>& b)
+{
+  if (a.size() != b.size())
+    return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const float fa[4]{a[i].x, a[i].y, a[i].z, a[i].intensity}, fb[4]{b[i].x, b[i].y, b[i].z, b[i].intensity};
+    if (std::memcmp(fa, fb, sizeof(fa)) != 0)
+      return false;
+  }
+  return true;
 }
 
 /** \brief A cluster of the given point indices. */

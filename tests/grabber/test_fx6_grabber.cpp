@@ -6,11 +6,11 @@
 #include <pcl_terrain/grabber/simulated_transport.h>
 
 #include <scratch_directory.h>
+#include <test_clouds.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <mutex>
 #include <thread>
@@ -19,6 +19,7 @@ using namespace pcl_terrain;
 using namespace pcl_terrain::fx6;
 namespace fs = std::filesystem;
 using Cloud = pcl::PointCloud<pcl::PointXYZI>;
+using pcl_terrain_test::samePointBits;
 using std::chrono::milliseconds;
 
 namespace {
@@ -85,7 +86,7 @@ sameBits(const Cloud& a, const Cloud& b)
 {
   return a.width == b.width && a.height == b.height && a.header.stamp == b.header.stamp &&
          a.is_dense == b.is_dense &&
-         std::memcmp(a.points.data(), b.points.data(), a.size() * sizeof(pcl::PointXYZI)) == 0;
+         samePointBits(a, b);
 }
 
 // Records `frames` frames of a fast simulator into `dir`; returns the live clouds.

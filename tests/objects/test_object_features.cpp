@@ -112,7 +112,7 @@ TEST(ObjectFeatureExtractor, IntensitiesOutsideTheRangeGoToTheEndBins)
   cloud->push_back(makePoint(0.1f, 0.0f, 0.5f, 1.0f));
   cloud->push_back(makePoint(0.2f, 0.0f, 0.5f, 7.0f));
   cloud->push_back(makePoint(0.3f, 0.0f, 0.5f, 0.5f));
-  const auto f = featuresOf(cloud, {clusterOf({0, 1, 2, 3})}, 2).values.row(0);
+  const Eigen::RowVectorXf f = featuresOf(cloud, {clusterOf({0, 1, 2, 3})}, 2).values.row(0);
   EXPECT_FLOAT_EQ(f[10], 0.25f);
   EXPECT_FLOAT_EQ(f[11], 0.75f);
 }

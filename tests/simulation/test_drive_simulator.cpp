@@ -3,6 +3,7 @@
 // The drive simulator and the elevation raster of a world, computed by hand.
 #include <error_message.h>
 #include <sample_worlds.h>
+#include <test_clouds.h>
 #include <two_pattern_lidar.h>
 
 #include <pcl_terrain/common/error.h>
@@ -13,7 +14,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <string>
 
 namespace {
@@ -21,6 +21,7 @@ namespace {
 using namespace pcl_terrain;
 using namespace pcl_terrain::simulation;
 using pcl_terrain_test::errorMessage;
+using pcl_terrain_test::samePointBits;
 using pcl_terrain_test::twoPatternLidar;
 
 using pcl_terrain_test::worlds_dir;
@@ -88,9 +89,7 @@ TEST(DriveSimulator, AlternatesScanPatternsFrameByFrame)
     EXPECT_EQ(frame.scan_pattern, k % 2);
     // The same scan as the LiDAR alone with that pattern, pose and seed.
     const LidarScan alone = lidar.scan(frame.world_T_lidar.cast<float>(), deriveSeed(parameters.seed, k, 2), k % 2);
-    EXPECT_EQ(std::memcmp(frame.scan.cloud.points.data(), alone.cloud.points.data(),
-                          alone.cloud.size() * sizeof(pcl::PointXYZI)),
-              0);
+    EXPECT_TRUE(samePointBits(frame.scan.cloud, alone.cloud));
   }
   EXPECT_NE(errorMessage<InvalidParameter>([&] { lidar.scan(Eigen::Isometry3f::Identity(), 1, 2); })
                 .find("pattern = 2; expected < 2"),

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 pcl_terrain contributors
 // SPDX-License-Identifier: BSD-3-Clause
 #include <error_message.h>
+#include <test_clouds.h>
 
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/io/world_reader.h>
@@ -13,13 +14,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace {
 
 using namespace pcl_terrain;
 using namespace pcl_terrain::simulation;
 using pcl_terrain_test::errorMessage;
+using pcl_terrain_test::samePointBits;
 
 constexpr float deg = 3.14159265358979f / 180.0f;
 
@@ -179,9 +180,9 @@ TEST(LidarSimulator, DeterministicForASeed)
   const Eigen::Isometry3f pose = poseAt(14.0f, 0.0f, 0.0f, SensorRig().robot_T_lidar);
   const LidarScan a = lidar.scan(pose, 5), b = lidar.scan(pose, 5), c = lidar.scan(pose, 6);
   ASSERT_EQ(a.cloud.size(), b.cloud.size());
-  EXPECT_EQ(std::memcmp(a.cloud.points.data(), b.cloud.points.data(), a.cloud.size() * sizeof(pcl::PointXYZI)), 0);
+  EXPECT_TRUE(samePointBits(a.cloud, b.cloud));
   EXPECT_EQ(a.labels, b.labels);
-  EXPECT_NE(std::memcmp(a.cloud.points.data(), c.cloud.points.data(), a.cloud.size() * sizeof(pcl::PointXYZI)), 0);
+  EXPECT_FALSE(samePointBits(a.cloud, c.cloud));
 }
 
 TEST(LidarSimulator, InvalidReturnsAreNanWithIntensityZero)
