@@ -358,6 +358,8 @@ TEST(BgrToLabChroma, EqualsOpenCvLabForEveryColour)
   a[0] = 99;
   pcl_terrain::bgrToLabChroma(pixels[0].val, 0, a.data(), b.data());
   EXPECT_EQ(a[0], 99);
+  EXPECT_EQ(errorMessage<pcl_terrain::InvalidParameter>([&] { pcl_terrain::bgrToLabChroma(pixels[0].val, -1, a.data(), b.data()); }),
+            "[pcl_terrain::bgrToLabChroma] count = -1; expected >= 0");
 }
 
 TEST(ImageCellFeatureExtractor, ThreadsSharingOneExtractorGetTheSerialResults)

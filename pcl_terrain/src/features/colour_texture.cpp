@@ -560,6 +560,8 @@ multiRadiusRiu2Histograms(const cv::Mat& grey, const cv::Rect& bounds, const cv:
 void
 bgrToLabChroma(const std::uint8_t* bgr, int count, std::int8_t* a_star, std::int8_t* b_star)
 {
+  if (count < 0)
+    PCL_TERRAIN_THROW(InvalidParameter, "[pcl_terrain::bgrToLabChroma] count = " << count << "; expected >= 0");
   labChromaRow(bgr, count, a_star, b_star, nullptr);
 }
 
@@ -650,3 +652,5 @@ PixelCodeMaps::chromaticityStatistics(const cv::Rect& bounds, const cv::Mat& mas
 }
 
 } // namespace pcl_terrain
+
+#undef PCL_TERRAIN_AVX2_CLONES // a unity build compiles the next source in the same unit

@@ -103,6 +103,7 @@ multiRadiusRiu2Histograms(const cv::Mat& grey, const cv::Rect& bounds, const cv:
  * \param[in] bgr `count` pixels, 3 bytes each (B, G, R)
  * \param[out] a_star `count` values a* = A − 128, −128…127
  * \param[out] b_star `count` values b* = B − 128
+ * \throws InvalidParameter if count is negative
  * \code
  * std::vector<std::int8_t> a(image.cols), b(image.cols);
  * pcl_terrain::bgrToLabChroma(image.ptr<std::uint8_t>(row), image.cols, a.data(), b.data());
