@@ -10,5 +10,5 @@ if(TARGET pcl_terrain_grabber)
 endif()
 # The camera renderer: geometry of the labels, lighting, shadows, a checkerboard OpenCV can find.
 # Real photographs on the ground (issue 16): tiny photo folders written by the tests.
-pcl_terrain_add_test(test_camera_renderer SOURCES test_camera_renderer.cpp test_ground_photos.cpp
+pcl_terrain_add_test(test_camera_renderer SOURCES test_camera_renderer.cpp test_ground_photos.cpp test_camera_response.cpp
   LIBS opencv_imgproc opencv_imgcodecs opencv_calib3d)

@@ -173,6 +173,24 @@ TEST(GroundPhotoLibrary, ColourIsThePhotoAtThePlacedPixel)
   EXPECT_TRUE(library.photos(1).empty());
 }
 
+TEST(GroundPhotoSampler, ColoursAreTheLibrarysAcrossTilesRegionsAndClasses)
+{
+  GroundPhotoLibrary library(5, GroundPhotoLibrary::Parameters{0.25f, 0.2f});
+  library.addClass(0, {GroundPhoto::fromImage(twoColourPhoto(), "a"), GroundPhoto::fromImage(maskedPhoto(), "b")}, 0.01f);
+  library.addClass(2, {GroundPhoto::fromImage(maskedPhoto(), "c")}, 0.02f);
+  GroundPhotoSampler sampler(library);
+  int compared = 0;
+  // A raster crossing many tiles, switching region and class as the renderer's rows do.
+  for (float y = -1.0f; y < 1.0f; y += 0.037f)
+    for (float x = -1.0f; x < 1.0f; x += 0.013f) {
+      const int cls = x < 0.3f ? 0 : 2, region = y < 0.0f ? -1 : 4;
+      const Eigen::Vector3f expected = library.colour(cls, region, x, y);
+      ASSERT_EQ(sampler.colour(cls, region, x, y), expected) << x << " " << y;
+      ++compared;
+    }
+  EXPECT_GT(compared, 8000);
+}
+
 TEST(GroundPhotoLibrary, BadParametersAreRefused)
 {
   GroundPhotoLibrary::Parameters bad;

@@ -67,14 +67,14 @@ TEST(WorldReader, ReadsTheCampusLoop)
 
 TEST(WorldReader, ReadsEverySampleWorld)
 {
-  // campus_loop_photos.yaml draws on the shared data beside the repository, which a fresh clone
+  // The *_photos.yaml worlds draw on the shared data beside the repository, which a fresh clone
   // elsewhere lacks: then it must say where it looked and how to point it elsewhere.
   const bool photos_at_hand =
       std::filesystem::is_directory(std::string(PCL_TERRAIN_SHARED_DATA_DIR) + "/deep-pavements/images");
   for (const auto& entry : std::filesystem::directory_iterator(worlds_dir)) {
     if (entry.path().extension() != ".yaml")
       continue;
-    if (entry.path().stem() == "campus_loop_photos" && !photos_at_hand) {
+    if (entry.path().stem().string().find("_photos") != std::string::npos && !photos_at_hand) {
       const std::string message = errorMessage<InvalidInput>([&] { io::readWorld(entry.path().string()); });
       EXPECT_NE(message.find("ground_photos.root"), std::string::npos) << message;
       EXPECT_NE(message.find("--ground-photos DIR"), std::string::npos) << message;

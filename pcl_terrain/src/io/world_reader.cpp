@@ -480,6 +480,41 @@ public:
     return chosen;
   }
 
+  /** The number `key` of `map` (or `fallback`), refused outside [low, high]. */
+  float
+  bounded(const YAML::Node& map, const char* key, float fallback, float low, float high, const std::string& in) const
+  {
+    const float value = number(map, key, fallback, in);
+    if (!(value >= low && value <= high))
+      fail(map[key], in + "." + key + " = " + std::to_string(value) + "; expected in [" + std::to_string(low) + ", " +
+                         std::to_string(high) + "]");
+    return value;
+  }
+
+  /** `camera`: the simulated camera's exposure, sensor noise and encoding (simulation::CameraResponse). */
+  void
+  camera(const YAML::Node& node, World& w) const
+  {
+    const std::string what = "camera";
+    keys(node, what, {"response", "auto_exposure", "target_mean", "exposure", "max_gain", "full_well", "read_noise"});
+    simulation::CameraResponse::Parameters p;
+    if (node["response"]) {
+      const std::string response = text(node["response"], what + ".response");
+      if (response != "linear" && response != "srgb")
+        fail(node["response"], what + ".response = '" + response + "'; expected linear or srgb");
+      p.encoding = response == "linear" ? simulation::CameraResponse::Encoding::linear
+                                        : simulation::CameraResponse::Encoding::srgb;
+    }
+    if (node["auto_exposure"])
+      p.auto_exposure = flag(node["auto_exposure"], what + ".auto_exposure");
+    p.target_mean = bounded(node, "target_mean", p.target_mean, 0.01f, 0.99f, what);
+    p.exposure = bounded(node, "exposure", p.exposure, 1e-4f, 1e4f, what);
+    p.max_gain = bounded(node, "max_gain", p.max_gain, 1.0f, 1000.0f, what);
+    p.full_well_electrons = bounded(node, "full_well", p.full_well_electrons, 1.0f, 1e7f, what);
+    p.read_noise_electrons = bounded(node, "read_noise", p.read_noise_electrons, 0.0f, 1e4f, what);
+    w.camera.emplace(p);
+  }
+
   /** `ground_photos`: per class the folders of real photographs the camera shows on its ground. */
   void
   groundPhotos(const YAML::Node& node, World& w) const
@@ -503,17 +538,10 @@ public:
       subset = node["subset"] ? text(node["subset"], what + ".subset") : "all";
     if (subset != "all" && subset != "even" && subset != "odd")
       fail(node["subset"] ? node["subset"] : node, what + ".subset = '" + subset + "'; expected all, even or odd");
-    auto scale = [&](const YAML::Node& map, const char* key, float fallback, float low, float high, const std::string& in) {
-      const float value = number(map, key, fallback, in);
-      if (!(value >= low && value <= high))
-        fail(map[key], in + "." + key + " = " + std::to_string(value) + "; expected in [" + std::to_string(low) + ", " +
-                           std::to_string(high) + "]");
-      return value;
-    };
-    const float metres_per_pixel = scale(node, "metres_per_pixel", default_metres_per_pixel, 1e-4f, 0.1f, what);
+    const float metres_per_pixel = bounded(node, "metres_per_pixel", default_metres_per_pixel, 1e-4f, 0.1f, what);
     simulation::GroundPhotoLibrary::Parameters parameters;
-    parameters.tile_m = scale(node, "tile_m", parameters.tile_m, 0.1f, 100.0f, what);
-    parameters.scale_jitter = scale(node, "scale_jitter", parameters.scale_jitter, 0.0f, 0.5f, what);
+    parameters.tile_m = bounded(node, "tile_m", parameters.tile_m, 0.1f, 100.0f, what);
+    parameters.scale_jitter = bounded(node, "scale_jitter", parameters.scale_jitter, 0.0f, 0.5f, what);
     auto library = std::make_shared<simulation::GroundPhotoLibrary>(w.texture_seed, parameters);
     const YAML::Node classes = required(node, "classes", what);
     if (!classes.IsMap() || classes.size() == 0)
@@ -529,7 +557,7 @@ public:
         keys(entry.second, in, {"folders", "metres_per_pixel"});
       const YAML::Node folders = with_scale ? required(entry.second, "folders", in) : entry.second;
       const float class_scale =
-          with_scale ? scale(entry.second, "metres_per_pixel", metres_per_pixel, 1e-4f, 0.1f, in) : metres_per_pixel;
+          with_scale ? bounded(entry.second, "metres_per_pixel", metres_per_pixel, 1e-4f, 0.1f, in) : metres_per_pixel;
       if (!folders.IsSequence() || folders.size() == 0)
         fail(folders, in + " is not a list of folders; expected [folder, …] or {folders: […], metres_per_pixel: m}");
       std::vector<simulation::GroundPhoto> photos;
@@ -591,7 +619,7 @@ public:
     if (!root.IsMap())
       fail(root, "a world file is a mapping; expected keys classes, default_class, regions, obstacles, trajectory");
     keys(root, "the world", {"name", "classes", "default_class", "regions", "elevations", "obstacles", "trajectory",
-                             "map", "texture_seed", "random_objects", "ground_photos"});
+                             "map", "texture_seed", "random_objects", "ground_photos", "camera"});
     World w;
     const std::vector<Material> defaults = World::defaultMaterials();
     if (root["classes"]) {
@@ -672,6 +700,8 @@ public:
     else if (!options_.ground_photos_root.empty())
       fail(root, "--ground-photos " + options_.ground_photos_root +
                      " given, but the world has no ground_photos block; expected one naming the class folders per class");
+    if (root["camera"])
+      camera(root["camera"], w);
     try {
       w.finalize();
       // Obstacle heights in the file are above the ground under the obstacle's centre.

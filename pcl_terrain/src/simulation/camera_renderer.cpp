@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace pcl_terrain::simulation {
@@ -78,6 +80,45 @@ toLinear(const Rgb& c)
 }
 
 constexpr float mask_cell_m = 0.5f;
+// Luminance of linear RGB (ITU-R BT.709), what the auto exposure meters.
+const Eigen::Vector3d bt709_luma(0.2126, 0.7152, 0.0722);
+
+/** Runs rows(v0, v1) over [0, rows) in `threads` bands of rows; the first exception is rethrown. */
+void
+inBands(unsigned threads, int rows, const std::function<void(int, int)>& band)
+{
+  if (threads <= 1) {
+    band(0, rows);
+    return;
+  }
+  std::vector<std::thread> workers;
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  for (unsigned k = 0; k < threads; ++k) {
+    const int v0 = rows * static_cast<int>(k) / static_cast<int>(threads);
+    const int v1 = rows * static_cast<int>(k + 1) / static_cast<int>(threads);
+    workers.emplace_back([&, v0, v1] {
+      try {
+        band(v0, v1);
+      }
+      catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        failure = std::current_exception();
+      }
+    });
+  }
+  for (std::thread& worker : workers)
+    worker.join();
+  if (failure)
+    std::rethrow_exception(failure);
+}
+
+/** Approximately normal noise of variance 1 per (seed, pixel, salt): Irwin–Hall of three hashes. */
+float
+pixelNoise(std::uint32_t seed, std::uint32_t pixel, std::uint32_t salt)
+{
+  return 2.0f * (hashUnit(seed, pixel, salt) + hashUnit(seed, pixel, salt + 1u) + hashUnit(seed, pixel, salt + 2u) - 1.5f);
+}
 
 } // namespace
 
@@ -173,10 +214,10 @@ CameraRenderer::CameraRenderer(const World& world, const CameraModel& camera, Li
 }
 
 Eigen::Vector3f
-CameraRenderer::groundColour(int class_index, int region, float x, float y) const
+CameraRenderer::groundColour(int class_index, int region, float x, float y, GroundPhotoSampler* photos) const
 {
-  if (world_.ground_photos && world_.ground_photos->hasPhotos(class_index))
-    return world_.ground_photos->colour(class_index, region, x, y);
+  if (photos && world_.ground_photos->hasPhotos(class_index))
+    return photos->colour(class_index, region, x, y);
   const Material& m = world_.materials[static_cast<std::size_t>(class_index)];
   const float var = m.colour_variation;
   Eigen::Vector3f base = patch_colours_[static_cast<std::size_t>(region + 1)];
@@ -228,32 +269,22 @@ CameraRenderer::render(const Eigen::Isometry3d& world_T_camera, double stamp_s, 
   CameraImage out;
   out.image.create(camera_.height, camera_.width, CV_8UC3);
   out.labels.create(camera_.height, camera_.width, CV_8UC1);
+  cv::Mat scene(camera_.height, camera_.width, CV_32FC3);
+  std::vector<double> row_luminance(static_cast<std::size_t>(camera_.height));
   const unsigned threads = std::min(threads_, static_cast<unsigned>(camera_.height));
-  if (threads <= 1) {
-    renderRows(world_T_camera, stamp_s, seed, 0, camera_.height, out);
+  inBands(threads, camera_.height,
+          [&](int v0, int v1) { renderRows(world_T_camera, stamp_s, v0, v1, scene, out.labels, row_luminance); });
+  if (!world_.camera) {
+    const float noise = lightFor(lighting_, stamp_s).noise;
+    inBands(threads, camera_.height, [&](int v0, int v1) { encodeLinearCamera(noise, seed, v0, v1, scene, out.image); });
     return out;
   }
-  // Bands of rows: each pixel's noise depends only on (seed, pixel), so the bands are independent.
-  std::vector<std::thread> workers;
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  for (unsigned k = 0; k < threads; ++k) {
-    const int v0 = camera_.height * static_cast<int>(k) / static_cast<int>(threads);
-    const int v1 = camera_.height * static_cast<int>(k + 1) / static_cast<int>(threads);
-    workers.emplace_back([&, v0, v1] {
-      try {
-        renderRows(world_T_camera, stamp_s, seed, v0, v1, out);
-      }
-      catch (...) {
-        const std::lock_guard<std::mutex> lock(failure_mutex);
-        failure = std::current_exception();
-      }
-    });
-  }
-  for (std::thread& worker : workers)
-    worker.join();
-  if (failure)
-    std::rethrow_exception(failure);
+  // Metering: the rows' sums are added in row order, so the mean is the same for any thread count.
+  double luminance = 0.0;
+  for (const double row : row_luminance)
+    luminance += row;
+  out.exposure = world_.camera->autoExposure(luminance / static_cast<double>(scene.total()));
+  inBands(threads, camera_.height, [&](int v0, int v1) { exposeRows(out.exposure, seed, v0, v1, scene, out.image); });
   return out;
 }
 
@@ -266,17 +297,21 @@ CameraRenderer::setThreads(unsigned threads)
 }
 
 void
-CameraRenderer::renderRows(const Eigen::Isometry3d& world_T_camera, double stamp_s, std::uint32_t seed, int v0,
-                           int v1, CameraImage& out) const
+CameraRenderer::renderRows(const Eigen::Isometry3d& world_T_camera, double stamp_s, int v0, int v1, cv::Mat& scene,
+                           cv::Mat& labels, std::vector<double>& row_luminance) const
 {
   const Light light = lightFor(lighting_, stamp_s);
   const Eigen::Matrix3f world_R_camera = world_T_camera.linear().cast<float>();
   const Eigen::Vector3f origin = world_T_camera.translation().cast<float>();
   const bool sun = light.sun_colour.squaredNorm() > 0.0f;
+  std::optional<GroundPhotoSampler> photos;
+  if (world_.ground_photos)
+    photos.emplace(*world_.ground_photos);
 
   for (int v = v0; v < v1; ++v) {
-    auto* bgr = out.image.ptr<cv::Vec3b>(v);
-    auto* label = out.labels.ptr<std::uint8_t>(v);
+    auto* linear = scene.ptr<cv::Vec3f>(v);
+    auto* label = labels.ptr<std::uint8_t>(v);
+    double luminance = 0.0;
     std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(camera_.width);
     for (int u = 0; u < camera_.width; ++u, ++i) {
       const Eigen::Vector3f ray = world_R_camera * rays_camera_[i];
@@ -307,7 +342,7 @@ CameraRenderer::renderRows(const Eigen::Isometry3d& world_T_camera, double stamp
           }
         }
         else {
-          albedo = groundColour(hit.label, hit.region, hit.point.x(), hit.point.y());
+          albedo = groundColour(hit.label, hit.region, hit.point.x(), hit.point.y(), photos ? &*photos : nullptr);
         }
         const Eigen::Vector3f lift = hit.point + 0.01f * hit.normal;
         // Sky visibility: under a roof only light from the sides arrives.
@@ -339,13 +374,48 @@ CameraRenderer::renderRows(const Eigen::Isometry3d& world_T_camera, double stamp
         colour = albedo.cwiseProduct(irradiance);
         label[u] = static_cast<std::uint8_t>(hit.label);
       }
-      // Sensor noise, approximately normal (Irwin–Hall of three hashes, variance 1), per pixel.
-      const auto pixel = static_cast<std::uint32_t>(i);
-      const float n = light.noise * 2.0f *
-                      (hashUnit(seed, pixel, 51u) + hashUnit(seed, pixel, 52u) + hashUnit(seed, pixel, 53u) - 1.5f);
+      linear[u] = cv::Vec3f(colour[0], colour[1], colour[2]);
+      luminance += bt709_luma.dot(colour.cast<double>());
+    }
+    row_luminance[static_cast<std::size_t>(v)] = luminance;
+  }
+}
+
+void
+CameraRenderer::encodeLinearCamera(float noise, std::uint32_t seed, int v0, int v1, const cv::Mat& scene,
+                                   cv::Mat& image) const
+{
+  for (int v = v0; v < v1; ++v) {
+    const auto* linear = scene.ptr<cv::Vec3f>(v);
+    auto* bgr = image.ptr<cv::Vec3b>(v);
+    std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(camera_.width);
+    for (int u = 0; u < camera_.width; ++u, ++i) {
+      // One output noise for the three channels, as this camera always had.
+      const float n = noise * pixelNoise(seed, static_cast<std::uint32_t>(i), 51u);
       for (int c = 0; c < 3; ++c) {
-        const float value = std::clamp(colour[c] + n, 0.0f, 1.0f);
+        const float value = std::clamp(linear[u][c] + n, 0.0f, 1.0f);
         bgr[u][2 - c] = static_cast<std::uint8_t>(255.0f * value + 0.5f);
+      }
+    }
+  }
+}
+
+void
+CameraRenderer::exposeRows(const Exposure& exposure, std::uint32_t seed, int v0, int v1, const cv::Mat& scene,
+                           cv::Mat& image) const
+{
+  const CameraResponse& response = *world_.camera;
+  const float total = exposure.total();
+  for (int v = v0; v < v1; ++v) {
+    const auto* linear = scene.ptr<cv::Vec3f>(v);
+    auto* bgr = image.ptr<cv::Vec3b>(v);
+    std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(camera_.width);
+    for (int u = 0; u < camera_.width; ++u, ++i) {
+      // Shot and read noise per channel (a Bayer sensor's photosites are independent).
+      for (int c = 0; c < 3; ++c) {
+        const float e = linear[u][c];
+        const float n = response.noiseSigma(exposure, e) * pixelNoise(seed, static_cast<std::uint32_t>(i), 54u + 3u * c);
+        bgr[u][2 - c] = response.encode(total * e + n);
       }
     }
   }

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/common/parameter_check.h>
+#include <pcl_terrain/simulation/camera_response.h>
 #include <pcl_terrain/simulation/ground_photos.h>
 #include <pcl_terrain/simulation/noise.h>
 
@@ -36,10 +37,8 @@ srgbToLinear(std::uint8_t value)
 {
   static const std::array<float, 256> table = [] {
     std::array<float, 256> t{};
-    for (int i = 0; i < 256; ++i) {
-      const double c = i / 255.0;
-      t[static_cast<std::size_t>(i)] = static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
-    }
+    for (int i = 0; i < 256; ++i)
+      t[static_cast<std::size_t>(i)] = static_cast<float>(decodeSrgb(i / 255.0));
     return t;
   }();
   return table[value];
@@ -188,6 +187,23 @@ GroundPhotoLibrary::colour(int class_index, int region, float x, float y) const
   const PhotoPlacement p = placement(class_index, region, x, y);
   const Eigen::Vector2f uv = photoPixel(p, x, y);
   return classPhotos(class_index).photos[static_cast<std::size_t>(p.photo)].sample(uv.x(), uv.y());
+}
+
+Eigen::Vector3f
+GroundPhotoSampler::colour(int class_index, int region, float x, float y)
+{
+  // The tile as GroundPhotoLibrary::placement() finds it.
+  const float tile = library_.parameters().tile_m;
+  const float tx = std::floor(x / tile), ty = std::floor(y / tile);
+  if (class_index != class_index_ || region != region_ || tx != tile_x_ || ty != tile_y_) {
+    placement_ = library_.placement(class_index, region, x, y);
+    class_index_ = class_index;
+    region_ = region;
+    tile_x_ = tx;
+    tile_y_ = ty;
+  }
+  const Eigen::Vector2f uv = GroundPhotoLibrary::photoPixel(placement_, x, y);
+  return library_.photos(class_index)[static_cast<std::size_t>(placement_.photo)].sample(uv.x(), uv.y());
 }
 
 } // namespace pcl_terrain::simulation

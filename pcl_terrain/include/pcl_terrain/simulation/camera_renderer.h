@@ -41,6 +41,7 @@ parseLighting(const std::string& name);
 struct CameraImage {
   cv::Mat image;  ///< CV_8UC3, BGR (OpenCV's order)
   cv::Mat labels; ///< CV_8UC1, World label per pixel, 255 for the sky
+  Exposure exposure; ///< what World::camera chose for this frame (shutter 1, gain 1 for the linear camera)
 };
 
 /** \brief Renders the world through a CameraModel (pinhole + distortion) by ray casting each pixel.
@@ -85,12 +86,12 @@ public:
     return threads_;
   }
 
-  /** \brief The texture colour (linear RGB in [0, 1]) of class `class_index` of region `region`
-   * at world (x, y), before lighting: the class's photo where World::ground_photos has one. */
-  Eigen::Vector3f
-  groundColour(int class_index, int region, float x, float y) const;
-
 private:
+  /** The texture colour (linear RGB in [0, 1]) of class `class_index` of region `region` at world
+   * (x, y), before lighting: the class's photo (through `photos`) where World::ground_photos has one. */
+  Eigen::Vector3f
+  groundColour(int class_index, int region, float x, float y, GroundPhotoSampler* photos) const;
+
   /** Cells of the map (0.5 m) where a ground point's ray toward a light may meet an obstacle. */
   struct OcclusionMask {
     Eigen::Vector2f origin{0.0f, 0.0f};
@@ -105,9 +106,18 @@ private:
   OcclusionMask
   occlusionMask(const Eigen::Vector3f& toward_light) const;
 
+  /** The scene's linear light and labels of rows [v0, v1), and each row's sum of luminance. */
   void
-  renderRows(const Eigen::Isometry3d& world_T_camera, double stamp_s, std::uint32_t seed, int v0, int v1,
-             CameraImage& out) const;
+  renderRows(const Eigen::Isometry3d& world_T_camera, double stamp_s, int v0, int v1, cv::Mat& scene, cv::Mat& labels,
+             std::vector<double>& row_luminance) const;
+
+  /** Without World::camera: the linear value plus the lighting's output noise, as 8 bits. */
+  void
+  encodeLinearCamera(float noise, std::uint32_t seed, int v0, int v1, const cv::Mat& scene, cv::Mat& image) const;
+
+  /** With World::camera: exposure, sensor noise and encoding of CameraResponse. */
+  void
+  exposeRows(const Exposure& exposure, std::uint32_t seed, int v0, int v1, const cv::Mat& scene, cv::Mat& image) const;
 
   const World& world_;
   CameraModel camera_;

@@ -132,4 +132,36 @@ private:
   std::vector<ClassPhotos> classes_; // by class index; empty photos = procedural
 };
 
+/** \brief GroundPhotoLibrary::colour() for a run of nearby points: keeps the placement of the last
+ * tile, since a camera row's ground pixels fall on one tile dozens of pixels at a time.
+ * \details The colours are those of GroundPhotoLibrary::colour() (a placement depends on its tile
+ * alone); only the placement's hashes and sine are not recomputed per point.
+ * \note Not thread-safe: one per thread (CameraRenderer keeps one per band of rows). The library
+ * must outlive the sampler.
+ * \code
+ * simulation::GroundPhotoSampler sampler(photos);
+ * for (int u = 0; u < 640; ++u)
+ *   row[u] = sampler.colour(0, 3, 1.0f + 0.001f * u, 2.0f);
+ * \endcode
+ * \ingroup simulation
+ */
+class GroundPhotoSampler {
+public:
+  /** \brief Samples `library`. */
+  explicit GroundPhotoSampler(const GroundPhotoLibrary& library) : library_(library) {}
+
+  /** \brief GroundPhotoLibrary::colour(class_index, region, x, y).
+   * \throws InvalidParameter if the class has no photos */
+  Eigen::Vector3f
+  colour(int class_index, int region, float x, float y);
+
+private:
+  const GroundPhotoLibrary& library_;
+  int class_index_{-1}; // the tile whose placement_ is kept; class -1: none yet
+  int region_{-1};
+  float tile_x_{0.0f};
+  float tile_y_{0.0f};
+  PhotoPlacement placement_;
+};
+
 } // namespace pcl_terrain::simulation

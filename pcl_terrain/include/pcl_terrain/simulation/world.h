@@ -3,6 +3,7 @@
 #pragma once
 
 #include <pcl_terrain/common/terrain_classes.h>
+#include <pcl_terrain/simulation/camera_response.h>
 #include <pcl_terrain/simulation/ground_photos.h>
 
 #include <Eigen/Core>
@@ -11,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -166,6 +168,9 @@ struct World {
   /// Real photographs of some classes for the camera (`ground_photos` of a world file); null or a
   /// class without photos: the procedural texture. Shared and immutable, so World copies stay cheap.
   std::shared_ptr<const GroundPhotoLibrary> ground_photos;
+  /// The camera's exposure, sensor noise and encoding (`camera` of a world file); none: the linear
+  /// camera with the lighting's output noise, as worlds without the block have always rendered.
+  std::optional<CameraResponse> camera;
 
   /** \brief The terrain class names followed by `obstacle` (the label map of the points). */
   std::vector<std::string>
