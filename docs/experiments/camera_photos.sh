@@ -9,16 +9,19 @@
 #
 # Per lighting setting (the seeds of cellwise_simulated.sh):
 # 1. simulates one lap of campus_loop.yaml (procedural ground) and two of campus_loop_photos.yaml
-#    (deep-pavements photographs on the ground): one drawing only the photos of even index in each
-#    class folder, one (another seed) only those of odd index, so that no photo is in both;
+#    (deep-pavements photographs on the ground, the camera response of its `camera` block): one
+#    drawing only the photos of even index in each class folder, one (another seed) only those of
+#    odd index, so that no photo is in both; and one lap of campus_yard_photos.yaml (another
+#    place, odd photos, seed + 200);
 # 2. per descriptor: 5-fold cross-validation over 4 m world tiles on the procedural drive and on the
 #    even-photo drive (a photo recurs across folds there), and a model trained on the even-photo
-#    drive tested on the odd-photo drive (no photo seen in training); the procedural pair of drives
-#    (seed, seed + 100) likewise for comparison;
+#    drive tested on the odd-photo drive (no photo seen in training) and on the yard drive (neither
+#    photo nor place seen in training); the procedural pair of drives (seed, seed + 100) likewise;
 # 3. writes OUT/tables.md (also printed) from the JSON reports.
 # Environment: PHOTOS (deep-pavements images/, default ../shared/data/deep-pavements/images beside
 # the repository), SETS (default "ltp colour_texture lbp tsurf"), SIM_SETTINGS (default
-# "morning midday dusk night"), SPEED (3), IMAGE_EVERY (8). Re-running with the same OUT reuses
+# "morning midday dusk night"), SPEED (3), IMAGE_EVERY (8), PROCEDURAL (1; 0 skips the procedural
+# drives, which the photographic worlds' camera block does not change). Re-running with the same OUT reuses
 # the drives and reports already there. Needs bash and python3 (standard library only).
 set -euo pipefail
 
@@ -29,6 +32,7 @@ SETS=${SETS:-ltp colour_texture lbp tsurf}
 read -r -a SIM_SETTINGS <<< "${SIM_SETTINGS:-morning midday dusk night}"
 SPEED=${SPEED:-3}
 IMAGE_EVERY=${IMAGE_EVERY:-8}
+PROCEDURAL=${PROCEDURAL:-1}
 CONFIG=$REPO/samples/config/fx6_dataset2.yaml
 declare -A SEED=([morning]=11 [midday]=12 [dusk]=13 [night]=14)
 [[ -d $PHOTOS ]] || { echo "$0: no photographs at $PHOTOS; set PHOTOS to deep-pavements' images/ folder" >&2; exit 2; }
@@ -57,17 +61,26 @@ simulate() { # NAME SETTING SEED WORLD [OPTIONS...]
 
 for s in "${SIM_SETTINGS[@]}"; do
   seed=${SEED[$s]}
-  simulate "procedural_$s" "$s" "$seed" "$REPO/samples/worlds/campus_loop.yaml"
-  simulate "procedural_test_$s" "$s" $((seed + 100)) "$REPO/samples/worlds/campus_loop.yaml"
+  if [[ $PROCEDURAL == 1 ]]; then
+    simulate "procedural_$s" "$s" "$seed" "$REPO/samples/worlds/campus_loop.yaml"
+    simulate "procedural_test_$s" "$s" $((seed + 100)) "$REPO/samples/worlds/campus_loop.yaml"
+  fi
   photos=(--ground-photos "$PHOTOS")
   simulate "photos_even_$s" "$s" "$seed" "$REPO/samples/worlds/campus_loop_photos.yaml" "${photos[@]}" --ground-photos-subset even
   simulate "photos_odd_$s" "$s" $((seed + 100)) "$REPO/samples/worlds/campus_loop_photos.yaml" "${photos[@]}" --ground-photos-subset odd
+  simulate "yard_odd_$s" "$s" $((seed + 200)) "$REPO/samples/worlds/campus_yard_photos.yaml" "${photos[@]}" --ground-photos-subset odd
   for set in $SETS; do
-    for kind in procedural photos_even; do
+    kinds=(photos_even)
+    pairs=("photos_even photos_odd" "photos_even yard_odd")
+    if [[ $PROCEDURAL == 1 ]]; then
+      kinds+=(procedural)
+      pairs+=("procedural procedural_test")
+    fi
+    for kind in "${kinds[@]}"; do
       run "cv_${kind}_${set}_$s" "$OUT/reports/cv_${kind}_${set}_$s.json" evaluate "$OUT/drives/${kind}_$s" -f "$set" \
         -c "$CONFIG" --tile-size 4 -k 5 --report "$OUT/reports/cv_${kind}_${set}_$s.json"
     done
-    for pair in "procedural procedural_test" "photos_even photos_odd"; do
+    for pair in "${pairs[@]}"; do
       read -r train test <<< "$pair"
       run "train_${train}_${set}_$s" "$OUT/models/${train}_${set}_$s.forest" train "$OUT/drives/${train}_$s" -f "$set" \
         -c "$CONFIG" -o "$OUT/models/${train}_${set}_$s.forest"
@@ -92,7 +105,8 @@ def rate(name):
 rows = [("procedural, 5-fold over 4 m tiles", "cv_procedural"),
         ("procedural, train seed s → test seed s + 100", "test_procedural_test"),
         ("photographs (even), 5-fold over 4 m tiles", "cv_photos_even"),
-        ("photographs, train even → test odd photos", "test_photos_odd")]
+        ("photographs, train even → test odd photos", "test_photos_odd"),
+        ("photographs, train even → test odd photos on another world", "test_yard_odd")]
 print("| descriptor | drive, protocol | %s |" % " | ".join(settings))
 print("| --- | --- |" + " ---: |" * len(settings))
 for set in sets:

@@ -19,6 +19,9 @@ ground_photos:
     tiles: [paving_stones, concrete_plates]
     gravel: [gravel, compacted]
     grass: [grass]
+# The camera as a real one responds (docs/simulation.md, "Camera response"): auto exposure to 18 %
+# grey, sensor noise amplified by the gain, sRGB output.
+camera: {response: srgb, auto_exposure: true, target_mean: 0.18}
 # The five classes of §4.6 with the default materials (docs/simulation.md, "Materials").
 classes: [asphalt, cobblestones, grass, gravel, tiles]
 default_class: grass            # the lawn inside and around the loop
