@@ -20,6 +20,8 @@
 # DATA (default ../shared/data beside the repository) is where the real data live; a missing data
 # set is skipped. Re-running with the same OUT reuses the drives and reports already there.
 # SIM_VARIANTS (default: all) limits the simulated runs, e.g. SIM_VARIANTS="lidar lidar_context".
+# Run time of a simulated row (2 shared cores): an untuned setting 20-45 s, untuned general 10 min;
+# a tuned one (nested: 8 candidates x 3 inner folds in each outer fold) several times that.
 set -euo pipefail
 
 source "$(dirname "${BASH_SOURCE[0]}")/arguments.sh"
