@@ -92,7 +92,7 @@ TEST_F(ClassificationTool, TrainsTheRecommendedSetBalancedAndTunedAndTheDisserta
   EXPECT_NE(tuned.output.find("  chosen: active "), npos) << tuned.output;
   std::ifstream in(report);
   const auto json = nlohmann::json::parse(in);
-  EXPECT_EQ(json.at("feature_set").get<std::string>(), "lidar_context");
+  EXPECT_EQ(json.at("feature_set").get<std::string>(), "lidar_context_wide");
   EXPECT_TRUE(json.at("forest").at("balanced").get<bool>());
   EXPECT_TRUE(json.at("forest").at("tuned").get<bool>());
   EXPECT_EQ(json.at("trees").get<int>(), 5);
@@ -124,7 +124,7 @@ TEST_F(ClassificationTool, CrossValidatesTexturesAndRefusesAModelOfOtherFeatures
   const auto mismatch = runTool("evaluate --model " + model + " --test " + textures);
   EXPECT_EQ(mismatch.exit_code, 1);
   // A cloud without -f gives the recommended LiDAR set.
-  EXPECT_NE(mismatch.output.find("no inputs for feature set 'lidar_context'"), npos) << mismatch.output;
+  EXPECT_NE(mismatch.output.find("no inputs for feature set 'lidar_context_wide'"), npos) << mismatch.output;
 }
 
 TEST_F(ClassificationTool, TrainOnImageFoldersWithoutFeaturesUsesTheRecommendedCameraSet)
@@ -141,7 +141,7 @@ TEST_F(ClassificationTool, TrainOnImageFoldersWithoutFeaturesUsesTheRecommendedC
   // The dissertation's sets keep their names; a cloud without -f gets the recommended LiDAR set.
   EXPECT_NE(runTool("train " + textures + " -f ltp --trees 5 -o " + model).output.find("(ltp k=9, 512 features)"), npos);
   const auto cloud = runTool("train " + sample_frame + " --trees 5 -o " + model);
-  EXPECT_NE(cloud.output.find("(lidar_context, 27 features)"), npos) << cloud.output;
+  EXPECT_NE(cloud.output.find("(lidar_context_wide, 32 features)"), npos) << cloud.output;
   const auto unknown = runTool("train " + textures + " -f hsv -o " + model);
   EXPECT_NE(unknown.exit_code, 0);
   EXPECT_NE(unknown.output.find("hsv not in {lidar,lidar_normalized,lidar_context,lidar_context_normalized,"

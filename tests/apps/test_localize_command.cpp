@@ -269,7 +269,7 @@ TEST_F(LocalizeCommand, AnObjectModelOfOtherClassesOrWithoutAnObjectLayerIsRefus
   const auto terrain_model = localizeSmall(object_map, "--object-model " + small_model_);
   EXPECT_EQ(terrain_model.exit_code, 1);
   // A terrain model trained on a drive without -f: the recommended LiDAR set.
-  EXPECT_NE(terrain_model.output.find(small_model_ + ": feature set 'lidar_context'; expected an object model (train --objects)"),
+  EXPECT_NE(terrain_model.output.find(small_model_ + ": feature set 'lidar_context_wide'; expected an object model (train --objects)"),
             npos)
       << terrain_model.output;
   EXPECT_EQ(localizeSmall(object_map, "--object-model " + objects + " --object-share 1.5").exit_code, 2);

@@ -117,7 +117,7 @@ TEST_F(ObjectCommands, BadModelsAndOptionsAreNamed)
   const auto wrong_model = runTool("classify " + drive + " --objects -m " + terrain + " -o " + (dir_ / "o").string());
   EXPECT_EQ(wrong_model.exit_code, 1);
   // Trained on a drive without -f: the recommended LiDAR set.
-  EXPECT_NE(wrong_model.output.find(terrain + ": feature set 'lidar_context'; expected an object model (train --objects)"),
+  EXPECT_NE(wrong_model.output.find(terrain + ": feature set 'lidar_context_wide'; expected an object model (train --objects)"),
             std::string::npos)
       << wrong_model.output;
   const auto wrong_map = runTool("map " + drive + " -m " + terrain + " --object-model " + terrain + " -o " +

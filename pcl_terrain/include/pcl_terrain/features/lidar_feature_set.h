@@ -43,7 +43,7 @@ inline constexpr std::array<const char*, 5> lidar_feature_set_names{"lidar", "li
 /** \brief The LiDAR feature set `pcl_terrain train` uses for clouds and drives when no `-f` is
  * given: the best of the ablation in docs/results-cellwise.md ("LiDAR features and forests beyond
  * the dissertation"). */
-inline constexpr const char* recommended_lidar_feature_set = "lidar_context";
+inline constexpr const char* recommended_lidar_feature_set = "lidar_context_wide";
 
 /** \brief The name of a set (see LidarFeatureSet); a wide set without context, which has none,
  * is named as if it had context. */
