@@ -113,6 +113,22 @@ inBands(unsigned threads, int rows, const std::function<void(int, int)>& band)
     std::rethrow_exception(failure);
 }
 
+/** The mean BT.709 luminance of a linear scene: row sums added in row order, so that it does not
+ * depend on how the rows were rendered. */
+double
+meanLuminance(const cv::Mat& scene)
+{
+  double sum = 0.0;
+  for (int v = 0; v < scene.rows; ++v) {
+    const auto* linear = scene.ptr<cv::Vec3f>(v);
+    double row = 0.0;
+    for (int u = 0; u < scene.cols; ++u)
+      row += bt709_luma.dot(Eigen::Vector3d(linear[u][0], linear[u][1], linear[u][2]));
+    sum += row;
+  }
+  return sum / static_cast<double>(scene.total());
+}
+
 /** Approximately normal noise of variance 1 per (seed, pixel, salt): Irwin–Hall of three hashes. */
 float
 pixelNoise(std::uint32_t seed, std::uint32_t pixel, std::uint32_t salt)
@@ -270,20 +286,15 @@ CameraRenderer::render(const Eigen::Isometry3d& world_T_camera, double stamp_s, 
   out.image.create(camera_.height, camera_.width, CV_8UC3);
   out.labels.create(camera_.height, camera_.width, CV_8UC1);
   cv::Mat scene(camera_.height, camera_.width, CV_32FC3);
-  std::vector<double> row_luminance(static_cast<std::size_t>(camera_.height));
   const unsigned threads = std::min(threads_, static_cast<unsigned>(camera_.height));
   inBands(threads, camera_.height,
-          [&](int v0, int v1) { renderRows(world_T_camera, stamp_s, v0, v1, scene, out.labels, row_luminance); });
+          [&](int v0, int v1) { renderRows(world_T_camera, stamp_s, v0, v1, scene, out.labels); });
   if (!world_.camera) {
     const float noise = lightFor(lighting_, stamp_s).noise;
     inBands(threads, camera_.height, [&](int v0, int v1) { encodeLinearCamera(noise, seed, v0, v1, scene, out.image); });
     return out;
   }
-  // Metering: the rows' sums are added in row order, so the mean is the same for any thread count.
-  double luminance = 0.0;
-  for (const double row : row_luminance)
-    luminance += row;
-  out.exposure = world_.camera->autoExposure(luminance / static_cast<double>(scene.total()));
+  out.exposure = world_.camera->autoExposure(meanLuminance(scene));
   inBands(threads, camera_.height, [&](int v0, int v1) { exposeRows(out.exposure, seed, v0, v1, scene, out.image); });
   return out;
 }
@@ -298,7 +309,7 @@ CameraRenderer::setThreads(unsigned threads)
 
 void
 CameraRenderer::renderRows(const Eigen::Isometry3d& world_T_camera, double stamp_s, int v0, int v1, cv::Mat& scene,
-                           cv::Mat& labels, std::vector<double>& row_luminance) const
+                           cv::Mat& labels) const
 {
   const Light light = lightFor(lighting_, stamp_s);
   const Eigen::Matrix3f world_R_camera = world_T_camera.linear().cast<float>();
@@ -311,7 +322,6 @@ CameraRenderer::renderRows(const Eigen::Isometry3d& world_T_camera, double stamp
   for (int v = v0; v < v1; ++v) {
     auto* linear = scene.ptr<cv::Vec3f>(v);
     auto* label = labels.ptr<std::uint8_t>(v);
-    double luminance = 0.0;
     std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(camera_.width);
     for (int u = 0; u < camera_.width; ++u, ++i) {
       const Eigen::Vector3f ray = world_R_camera * rays_camera_[i];
@@ -375,9 +385,7 @@ CameraRenderer::renderRows(const Eigen::Isometry3d& world_T_camera, double stamp
         label[u] = static_cast<std::uint8_t>(hit.label);
       }
       linear[u] = cv::Vec3f(colour[0], colour[1], colour[2]);
-      luminance += bt709_luma.dot(colour.cast<double>());
     }
-    row_luminance[static_cast<std::size_t>(v)] = luminance;
   }
 }
 

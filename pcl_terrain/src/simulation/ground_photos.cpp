@@ -184,9 +184,14 @@ GroundPhotoLibrary::photoPixel(const PhotoPlacement& placement, float x, float y
 Eigen::Vector3f
 GroundPhotoLibrary::colour(int class_index, int region, float x, float y) const
 {
-  const PhotoPlacement p = placement(class_index, region, x, y);
-  const Eigen::Vector2f uv = photoPixel(p, x, y);
-  return classPhotos(class_index).photos[static_cast<std::size_t>(p.photo)].sample(uv.x(), uv.y());
+  return colourUnder(placement(class_index, region, x, y), class_index, x, y);
+}
+
+Eigen::Vector3f
+GroundPhotoLibrary::colourUnder(const PhotoPlacement& placement, int class_index, float x, float y) const
+{
+  const Eigen::Vector2f uv = photoPixel(placement, x, y);
+  return classPhotos(class_index).photos[static_cast<std::size_t>(placement.photo)].sample(uv.x(), uv.y());
 }
 
 Eigen::Vector3f
@@ -202,8 +207,7 @@ GroundPhotoSampler::colour(int class_index, int region, float x, float y)
     tile_x_ = tx;
     tile_y_ = ty;
   }
-  const Eigen::Vector2f uv = GroundPhotoLibrary::photoPixel(placement_, x, y);
-  return library_.photos(class_index)[static_cast<std::size_t>(placement_.photo)].sample(uv.x(), uv.y());
+  return library_.colourUnder(placement_, class_index, x, y);
 }
 
 } // namespace pcl_terrain::simulation

@@ -106,10 +106,10 @@ private:
   OcclusionMask
   occlusionMask(const Eigen::Vector3f& toward_light) const;
 
-  /** The scene's linear light and labels of rows [v0, v1), and each row's sum of luminance. */
+  /** The scene's linear light and labels of rows [v0, v1). */
   void
-  renderRows(const Eigen::Isometry3d& world_T_camera, double stamp_s, int v0, int v1, cv::Mat& scene, cv::Mat& labels,
-             std::vector<double>& row_luminance) const;
+  renderRows(const Eigen::Isometry3d& world_T_camera, double stamp_s, int v0, int v1, cv::Mat& scene,
+             cv::Mat& labels) const;
 
   /** Without World::camera: the linear value plus the lighting's output noise, as 8 bits. */
   void

@@ -106,6 +106,10 @@ public:
   static Eigen::Vector2f
   photoPixel(const PhotoPlacement& placement, float x, float y);
 
+  /** \brief The linear colour that world (x, y) shows under `placement`, a placement of class `class_index`. */
+  Eigen::Vector3f
+  colourUnder(const PhotoPlacement& placement, int class_index, float x, float y) const;
+
   /** \brief The linear colour of class `class_index` of region `region` at world (x, y).
    * \throws InvalidParameter if the class has no photos */
   Eigen::Vector3f
