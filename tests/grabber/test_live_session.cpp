@@ -82,6 +82,7 @@ TEST(LiveSession, AccountsForEveryFrameWhenThePipelineFallsBehind)
   };
   std::atomic<int> views{0};
   bool first_view = true; // the view thread only
+  std::atomic<bool> first_view_released{false};
   LiveSession session(*grabber, pipeline, parameters, [&](const LiveView& view) {
     EXPECT_TRUE(view.map != nullptr);
     EXPECT_EQ(view.result.classification.cellwise.size(), static_cast<std::size_t>(view.result.lidar.grid.size()));
@@ -91,11 +92,14 @@ TEST(LiveSession, AccountsForEveryFrameWhenThePipelineFallsBehind)
       // view's are done once view_every + 1 more have begun.
       const std::uint64_t busy_from = frames_begun.load();
       waitUntil([&] { return frames_begun.load() >= busy_from + parameters.view_every + 1; });
+      first_view_released = true;
     }
     ++views;
   });
   session.start();
-  waitUntil([&] { return session.status().received >= 200; });
+  // The grabber outruns a loaded worker: 200 frames can arrive before the renderer lets go of its
+  // first view, and stopping then would end the frames it waits for. So stop only after both.
+  waitUntil([&] { return session.status().received >= 200 && first_view_released.load(); });
   session.stop();
   const LiveReport report = session.report();
   const LiveStatus& s = report.status;
