@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <memory>
 
@@ -98,6 +99,27 @@ TEST(CameraResponse, NoiseIsShotPlusReadNoiseAmplifiedByTheGain)
   EXPECT_NEAR(camera.noiseSigma(Exposure{1.0f, 1.0f}, 0.0f), 0.0006f, 1e-7f);
 }
 
+TEST(CameraResponse, WhiteBalanceEqualsTheChannelsToGreenWithinItsLimit)
+{
+  CameraResponse::Parameters p;
+  p.white_balance = CameraResponse::WhiteBalance::grey_world; // limit 4
+  const CameraResponse camera(p);
+  // Means (0.2, 0.1, 0.05): gains 0.1 / 0.2 and 0.1 / 0.05.
+  const std::array<float, 3> warm = camera.whiteBalance({0.2, 0.1, 0.05});
+  EXPECT_FLOAT_EQ(warm[0], 0.5f);
+  EXPECT_FLOAT_EQ(warm[1], 1.0f);
+  EXPECT_FLOAT_EQ(warm[2], 2.0f);
+  // (0.5, 0.1, 0.01) would want 0.2 and 10: held to 1/4 and 4.
+  const std::array<float, 3> held = camera.whiteBalance({0.5, 0.1, 0.01});
+  EXPECT_FLOAT_EQ(held[0], 0.25f);
+  EXPECT_FLOAT_EQ(held[2], 4.0f);
+  // A channel without light gets the limit; a frame without green is left alone.
+  EXPECT_FLOAT_EQ(camera.whiteBalance({0.1, 0.1, 0.0})[2], 4.0f);
+  EXPECT_EQ(camera.whiteBalance({0.1, 0.0, 0.1}), (std::array<float, 3>{1.0f, 1.0f, 1.0f}));
+  // Without white balance (the default) the gains are 1 whatever the frame.
+  EXPECT_EQ(CameraResponse().whiteBalance({0.2, 0.1, 0.05}), (std::array<float, 3>{1.0f, 1.0f, 1.0f}));
+}
+
 TEST(CameraResponse, BadParametersAreRefused)
 {
   auto refused = [](void (*edit)(CameraResponse::Parameters&)) {
@@ -115,6 +137,8 @@ TEST(CameraResponse, BadParametersAreRefused)
             "[pcl_terrain::simulation::CameraResponse] full_well_electrons = -1; expected > 0");
   EXPECT_EQ(refused([](auto& p) { p.read_noise_electrons = -2.0f; }),
             "[pcl_terrain::simulation::CameraResponse] read_noise_electrons = -2; expected >= 0");
+  EXPECT_EQ(refused([](auto& p) { p.max_white_balance_gain = 0.5f; }),
+            "[pcl_terrain::simulation::CameraResponse] max_white_balance_gain = 0.5; expected >= 1");
 }
 
 /** A camera 1.5 m over the origin looking straight down (all pixels on the ground), 64 × 48 px. */
@@ -196,6 +220,79 @@ TEST(CameraRendererResponse, AutoExposureGainComesFromTheSceneMean)
   expectEveryPixel(night.image, Eigen::Vector3d(srgbLevel(d[0]), srgbLevel(d[1]), srgbLevel(d[2])));
 }
 
+TEST(CameraRendererResponse, GreyWorldMakesTheFrameMeanGreyThenExposesIt)
+{
+  // The ground of FlatPhotoUnderAKnownLightGivesTheEncodedValue, E = (0.531374, 0.119792,
+  // 0.031896) everywhere, so the means are E: gains (0.119792 / 0.531374, 1, 0.119792 / 0.031896)
+  // = (0.225437, 1, 3.755684), and every channel shows 0.119792 at the fixed exposure 1.
+  const Eigen::Vector3d e = Eigen::Vector3d(0.577580, 0.127438, 0.031896).cwiseProduct(morning_ambient);
+  CameraResponse::Parameters p = noiseless(false);
+  p.white_balance = CameraResponse::WhiteBalance::grey_world;
+  p.max_white_balance_gain = 8.0f;
+  const CameraImage grey = CameraRenderer(photoGround(200, 100, 50, p), tinyPinhole(), Lighting::morning).render(lookingDown(), 0.0, 3);
+  EXPECT_NEAR(grey.exposure.white_balance[0], 0.225437f, 1e-5f);
+  EXPECT_FLOAT_EQ(grey.exposure.white_balance[1], 1.0f);
+  EXPECT_NEAR(grey.exposure.white_balance[2], 3.755684f, 1e-5f);
+  expectEveryPixel(grey.image, Eigen::Vector3d::Constant(srgbLevel(e[1])));
+
+  // At the default limit 4 the red gain stops at 0.25: the balanced frame is (0.132844, 0.119792,
+  // 0.119792), luminance 0.2126 · 0.132844 + (0.7152 + 0.0722) · 0.119792 = 0.122566, which the
+  // auto exposure meters: T = 0.18 / 0.122566 = 1.468593, shutter 1 and gain 1.468593.
+  p.max_white_balance_gain = 4.0f;
+  p.auto_exposure = true;
+  const CameraImage held = CameraRenderer(photoGround(200, 100, 50, p), tinyPinhole(), Lighting::morning).render(lookingDown(), 0.0, 3);
+  EXPECT_FLOAT_EQ(held.exposure.white_balance[0], 0.25f);
+  EXPECT_FLOAT_EQ(held.exposure.shutter, 1.0f);
+  EXPECT_NEAR(held.exposure.gain, 1.468593f, 1e-5f);
+  const double t = 1.468593;
+  expectEveryPixel(held.image, Eigen::Vector3d(srgbLevel(t * 0.25 * e[0]), srgbLevel(t * e[1]), srgbLevel(t * 3.755684 * e[2])));
+}
+
+TEST(CameraRendererResponse, WhitePatchMakesTheChannelMaximaWhite)
+{
+  // Half the photo sRGB (200, 100, 50), half (100, 200, 150): under the morning ambient the channel
+  // maxima are R 0.577580 · 0.92 = 0.531374, G 0.577580 · 0.94 = 0.542925 and B 0.304987 · 1.0
+  // (sRGB 150), so the gains are (1.021739, 1, 1.780158) and each channel's brightest pixel shows
+  // 0.542925.
+  CameraResponse::Parameters p = noiseless(false);
+  p.white_balance = CameraResponse::WhiteBalance::white_patch;
+  World world = World::flat(0);
+  cv::Mat photo(8, 8, CV_8UC3, cv::Scalar(50, 100, 200));
+  photo.colRange(4, 8).setTo(cv::Scalar(150, 200, 100));
+  auto library = std::make_shared<GroundPhotoLibrary>(world.texture_seed);
+  library->addClass(0, {GroundPhoto::fromImage(photo, "halves.png")}, 0.004f);
+  world.ground_photos = library;
+  world.camera.emplace(p);
+  const CameraImage frame = CameraRenderer(world, tinyPinhole(), Lighting::morning).render(lookingDown(), 0.0, 3);
+  EXPECT_NEAR(frame.exposure.white_balance[0], 1.021739f, 1e-5f);
+  EXPECT_NEAR(frame.exposure.white_balance[2], 1.780158f, 1e-5f);
+  const long white = std::lround(srgbLevel(0.542925));
+  for (int c = 0; c < 3; ++c) {
+    cv::Mat channel;
+    cv::extractChannel(frame.image, channel, c);
+    double lo = 0.0, hi = 0.0;
+    cv::minMaxLoc(channel, &lo, &hi);
+    EXPECT_EQ(hi, white) << "channel (BGR) " << c;
+  }
+}
+
+TEST(CameraRendererResponse, GreyWorldTakesTheLampsCastOutOfTheNight)
+{
+  // A grey ground under the orange street lamps (1, 0.72, 0.38): without white balance red is
+  // brighter than blue; with grey world the frame's channel means agree to a few codes (the noise
+  // and the sRGB curve's non-linearity in between).
+  CameraResponse::Parameters p;
+  const World cast = photoGround(128, 128, 128, p);
+  p.white_balance = CameraResponse::WhiteBalance::grey_world;
+  const World balanced = photoGround(128, 128, 128, p);
+  const Eigen::Isometry3d pose = SensorRig::cameraMounting(0.0, 1.5, 90.0); // under the lamp at the origin
+  const cv::Scalar before = cv::mean(CameraRenderer(cast, tinyPinhole(), Lighting::night).render(pose, 0.0, 5).image);
+  const cv::Scalar after = cv::mean(CameraRenderer(balanced, tinyPinhole(), Lighting::night).render(pose, 0.0, 5).image);
+  EXPECT_GT(before[2] - before[0], 20.0); // BGR: red − blue
+  EXPECT_NEAR(after[2], after[1], 3.0);
+  EXPECT_NEAR(after[0], after[1], 3.0);
+}
+
 TEST(CameraRendererResponse, SensorNoiseGrowsWithTheGain)
 {
   // Linear output so that the spread is σ · 255 directly; E_G = 0.127438 · 0.94 = 0.119792.
@@ -239,6 +336,7 @@ TEST(CameraRendererResponse, WorldWithoutTheBlockKeepsTheLinearCamera)
   const CameraImage frame = CameraRenderer(world, tinyPinhole(), Lighting::night).render(lookingDown(), 0.0, 3);
   EXPECT_FLOAT_EQ(frame.exposure.shutter, 1.0f);
   EXPECT_FLOAT_EQ(frame.exposure.gain, 1.0f);
+  EXPECT_EQ(frame.exposure.white_balance, (std::array<float, 3>{1.0f, 1.0f, 1.0f}));
 }
 
 /** A minimal world file with `camera` lines appended. */
@@ -258,9 +356,11 @@ TEST(WorldReaderCamera, ReadsTheBlockWithItsDefaults)
   EXPECT_TRUE(d.auto_exposure);
   EXPECT_FLOAT_EQ(d.target_mean, 0.18f);
   EXPECT_FLOAT_EQ(d.max_gain, 16.0f);
+  EXPECT_EQ(d.white_balance, CameraResponse::WhiteBalance::none);
+  EXPECT_FLOAT_EQ(d.max_white_balance_gain, 4.0f);
   const World w = io::parseWorld(
       worldWithCamera("camera: {response: linear, auto_exposure: false, target_mean: 0.3, exposure: 2, max_gain: 8, "
-                      "full_well: 9000, read_noise: 5}\n"),
+                      "full_well: 9000, read_noise: 5, white_balance: grey_world, max_white_balance_gain: 2.5}\n"),
       "w.yaml");
   const CameraResponse::Parameters& p = w.camera->parameters();
   EXPECT_EQ(p.encoding, CameraResponse::Encoding::linear);
@@ -270,6 +370,12 @@ TEST(WorldReaderCamera, ReadsTheBlockWithItsDefaults)
   EXPECT_FLOAT_EQ(p.max_gain, 8.0f);
   EXPECT_FLOAT_EQ(p.full_well_electrons, 9000.0f);
   EXPECT_FLOAT_EQ(p.read_noise_electrons, 5.0f);
+  EXPECT_EQ(p.white_balance, CameraResponse::WhiteBalance::grey_world);
+  EXPECT_FLOAT_EQ(p.max_white_balance_gain, 2.5f);
+  EXPECT_EQ(io::parseWorld(worldWithCamera("camera: {white_balance: white_patch}\n"), "w.yaml").camera->parameters().white_balance,
+            CameraResponse::WhiteBalance::white_patch);
+  EXPECT_EQ(io::parseWorld(worldWithCamera("camera: {white_balance: none}\n"), "w.yaml").camera->parameters().white_balance,
+            CameraResponse::WhiteBalance::none);
 }
 
 TEST(WorldReaderCamera, BadBlocksAreRefusedNamingFileLineAndKey)
@@ -285,9 +391,13 @@ TEST(WorldReaderCamera, BadBlocksAreRefusedNamingFileLineAndKey)
   EXPECT_EQ(error("camera: {exposure: dim}\n"), "w.yaml:4: camera.exposure = 'dim' is not a number");
   EXPECT_EQ(error("camera: {full_well: 0}\n"), "w.yaml:4: camera.full_well = 0.000000; expected in [1.000000, 10000000.000000]");
   EXPECT_EQ(error("camera: {read_noise: -1}\n"), "w.yaml:4: camera.read_noise = -1.000000; expected in [0.000000, 10000.000000]");
+  EXPECT_EQ(error("camera: {white_balance: auto}\n"),
+            "w.yaml:4: camera.white_balance = 'auto'; expected none, grey_world or white_patch");
+  EXPECT_EQ(error("camera: {max_white_balance_gain: 0.5}\n"),
+            "w.yaml:4: camera.max_white_balance_gain = 0.500000; expected in [1.000000, 100.000000]");
   EXPECT_EQ(error("camera: {gamma: 2.2}\n"),
             "w.yaml:4: unknown key 'gamma' in camera; expected one of response, auto_exposure, target_mean, exposure, "
-            "max_gain, full_well, read_noise");
+            "max_gain, full_well, read_noise, white_balance, max_white_balance_gain");
   EXPECT_EQ(error("camera: srgb\n"), "w.yaml:4: camera is not a mapping; expected key: value pairs");
 }
 

@@ -496,7 +496,9 @@ public:
   camera(const YAML::Node& node, World& w) const
   {
     const std::string what = "camera";
-    keys(node, what, {"response", "auto_exposure", "target_mean", "exposure", "max_gain", "full_well", "read_noise"});
+    keys(node, what,
+         {"response", "auto_exposure", "target_mean", "exposure", "max_gain", "full_well", "read_noise", "white_balance",
+          "max_white_balance_gain"});
     simulation::CameraResponse::Parameters p;
     if (node["response"]) {
       const std::string response = text(node["response"], what + ".response");
@@ -512,6 +514,14 @@ public:
     p.max_gain = bounded(node, "max_gain", p.max_gain, 1.0f, 1000.0f, what);
     p.full_well_electrons = bounded(node, "full_well", p.full_well_electrons, 1.0f, 1e7f, what);
     p.read_noise_electrons = bounded(node, "read_noise", p.read_noise_electrons, 0.0f, 1e4f, what);
+    if (node["white_balance"]) {
+      using Balance = simulation::CameraResponse::WhiteBalance;
+      const std::string balance = text(node["white_balance"], what + ".white_balance");
+      if (balance != "none" && balance != "grey_world" && balance != "white_patch")
+        fail(node["white_balance"], what + ".white_balance = '" + balance + "'; expected none, grey_world or white_patch");
+      p.white_balance = balance == "grey_world" ? Balance::grey_world : balance == "white_patch" ? Balance::white_patch : Balance::none;
+    }
+    p.max_white_balance_gain = bounded(node, "max_white_balance_gain", p.max_white_balance_gain, 1.0f, 100.0f, what);
     w.camera.emplace(p);
   }
 

@@ -5,6 +5,7 @@
 #include <pcl_terrain/simulation/noise.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <exception>
 #include <functional>
@@ -127,6 +128,39 @@ meanLuminance(const cv::Mat& scene)
     sum += row;
   }
   return sum / static_cast<double>(scene.total());
+}
+
+/** The channel means (R, G, B) of a linear scene, row sums added in row order. */
+std::array<double, 3>
+channelMeans(const cv::Mat& scene)
+{
+  std::array<double, 3> sum{0.0, 0.0, 0.0};
+  for (int v = 0; v < scene.rows; ++v) {
+    const auto* linear = scene.ptr<cv::Vec3f>(v);
+    std::array<double, 3> row{0.0, 0.0, 0.0};
+    for (int u = 0; u < scene.cols; ++u)
+      for (int c = 0; c < 3; ++c)
+        row[static_cast<std::size_t>(c)] += linear[u][c];
+    for (std::size_t c = 0; c < 3; ++c)
+      sum[c] += row[c];
+  }
+  for (double& s : sum)
+    s /= static_cast<double>(scene.total());
+  return sum;
+}
+
+/** The channel maxima (R, G, B) of a linear scene. */
+std::array<double, 3>
+channelMaxima(const cv::Mat& scene)
+{
+  std::array<double, 3> maxima{0.0, 0.0, 0.0};
+  for (int v = 0; v < scene.rows; ++v) {
+    const auto* linear = scene.ptr<cv::Vec3f>(v);
+    for (int u = 0; u < scene.cols; ++u)
+      for (int c = 0; c < 3; ++c)
+        maxima[static_cast<std::size_t>(c)] = std::max(maxima[static_cast<std::size_t>(c)], static_cast<double>(linear[u][c]));
+  }
+  return maxima;
 }
 
 /** Approximately normal noise of variance 1 per (seed, pixel, salt): Irwin–Hall of three hashes. */
@@ -294,9 +328,28 @@ CameraRenderer::render(const Eigen::Isometry3d& world_T_camera, double stamp_s, 
     inBands(threads, camera_.height, [&](int v0, int v1) { encodeLinearCamera(noise, seed, v0, v1, scene, out.image); });
     return out;
   }
-  out.exposure = world_.camera->autoExposure(meanLuminance(scene));
+  out.exposure = meter(scene);
   inBands(threads, camera_.height, [&](int v0, int v1) { exposeRows(out.exposure, seed, v0, v1, scene, out.image); });
   return out;
+}
+
+Exposure
+CameraRenderer::meter(const cv::Mat& scene) const
+{
+  const CameraResponse& response = *world_.camera;
+  const CameraResponse::WhiteBalance balance = response.parameters().white_balance;
+  if (balance == CameraResponse::WhiteBalance::none)
+    return response.autoExposure(meanLuminance(scene));
+  const std::array<double, 3> means = channelMeans(scene);
+  const std::array<float, 3> gains =
+      response.whiteBalance(balance == CameraResponse::WhiteBalance::grey_world ? means : channelMaxima(scene));
+  // The mean luminance of the balanced frame: the gains are linear, so they scale the means.
+  double luminance = 0.0;
+  for (std::size_t c = 0; c < 3; ++c)
+    luminance += bt709_luma[static_cast<Eigen::Index>(c)] * gains[c] * means[c];
+  Exposure exposure = response.autoExposure(luminance);
+  exposure.white_balance = gains;
+  return exposure;
 }
 
 void
@@ -419,11 +472,12 @@ CameraRenderer::exposeRows(const Exposure& exposure, std::uint32_t seed, int v0,
     auto* bgr = image.ptr<cv::Vec3b>(v);
     std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(camera_.width);
     for (int u = 0; u < camera_.width; ++u, ++i) {
-      // Shot and read noise per channel (a Bayer sensor's photosites are independent).
+      // Shot and read noise per channel (a Bayer sensor's photosites are independent); the white
+      // balance scales signal and noise after the sensor.
       for (int c = 0; c < 3; ++c) {
         const float e = linear[u][c];
         const float n = response.noiseSigma(exposure, e) * pixelNoise(seed, static_cast<std::uint32_t>(i), 54u + 3u * c);
-        bgr[u][2 - c] = response.encode(total * e + n);
+        bgr[u][2 - c] = response.encode(exposure.white_balance[static_cast<std::size_t>(c)] * (total * e + n));
       }
     }
   }

@@ -26,6 +26,7 @@ CameraResponse::CameraResponse(const Parameters& parameters) : parameters_(param
   check::atLeast(where, "max_gain", parameters_.max_gain, 1.0f);
   check::greater(where, "full_well_electrons", parameters_.full_well_electrons, 0.0f);
   check::atLeast(where, "read_noise_electrons", parameters_.read_noise_electrons, 0.0f);
+  check::atLeast(where, "max_white_balance_gain", parameters_.max_white_balance_gain, 1.0f);
   // Code k + 1 begins where the curve reaches (k + 0.5) / 255, so that encode() rounds to nearest.
   for (std::size_t k = 0; k < thresholds_.size(); ++k) {
     const double code = (static_cast<double>(k) + 0.5) / 255.0;
@@ -43,6 +44,19 @@ CameraResponse::autoExposure(double mean_luminance) const
   e.shutter = static_cast<float>(std::min(wanted, 1.0));
   e.gain = static_cast<float>(std::clamp(wanted / e.shutter, 1.0, static_cast<double>(parameters_.max_gain)));
   return e;
+}
+
+std::array<float, 3>
+CameraResponse::whiteBalance(const std::array<double, 3>& channel_statistic) const
+{
+  const double green = channel_statistic[1];
+  if (parameters_.white_balance == WhiteBalance::none || !(green > 0.0))
+    return {1.0f, 1.0f, 1.0f};
+  const double limit = parameters_.max_white_balance_gain;
+  auto gain = [&](double channel) {
+    return static_cast<float>(channel > 0.0 ? std::clamp(green / channel, 1.0 / limit, limit) : limit);
+  };
+  return {gain(channel_statistic[0]), 1.0f, gain(channel_statistic[2])};
 }
 
 float

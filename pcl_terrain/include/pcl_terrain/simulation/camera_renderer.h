@@ -41,7 +41,7 @@ parseLighting(const std::string& name);
 struct CameraImage {
   cv::Mat image;  ///< CV_8UC3, BGR (OpenCV's order)
   cv::Mat labels; ///< CV_8UC1, World label per pixel, 255 for the sky
-  Exposure exposure; ///< what World::camera chose for this frame (shutter 1, gain 1 for the linear camera)
+  Exposure exposure; ///< what World::camera chose for this frame (shutter 1, gain 1, white balance 1 for the linear camera)
 };
 
 /** \brief Renders the world through a CameraModel (pinhole + distortion) by ray casting each pixel.
@@ -115,7 +115,11 @@ private:
   void
   encodeLinearCamera(float noise, std::uint32_t seed, int v0, int v1, const cv::Mat& scene, cv::Mat& image) const;
 
-  /** With World::camera: exposure, sensor noise and encoding of CameraResponse. */
+  /** With World::camera: the frame's white balance (if any) and auto exposure from its scene. */
+  Exposure
+  meter(const cv::Mat& scene) const;
+
+  /** With World::camera: exposure, sensor noise, white balance and encoding of CameraResponse. */
   void
   exposeRows(const Exposure& exposure, std::uint32_t seed, int v0, int v1, const cv::Mat& scene, cv::Mat& image) const;
 

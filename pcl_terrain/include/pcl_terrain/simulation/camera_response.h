@@ -7,11 +7,13 @@
 
 namespace pcl_terrain::simulation {
 
-/** \brief A frame's exposure: shutter (relative to the longest, ≤ 1) and gain (≥ 1).
+/** \brief A frame's exposure: shutter (relative to the longest, ≤ 1), gain (≥ 1) and white-balance gains.
  * \ingroup simulation */
 struct Exposure {
   float shutter{1.0f}; ///< fraction of the longest shutter, (0, 1]
   float gain{1.0f};    ///< analogue gain, [1, max_gain]
+  /// per-channel gains R, G, B applied after the sensor (green 1; all 1 without white balance)
+  std::array<float, 3> white_balance{1.0f, 1.0f, 1.0f};
 
   /** \brief T = shutter · gain. */
   float
@@ -25,8 +27,8 @@ struct Exposure {
  * exposure (shutter, then gain), sensor noise (shot + read, amplified by the gain) and the output
  * encoding (`camera` of a world file).
  * \details The dissertation's AVT Marlin F-046C runs with auto shutter, auto gain and auto white
- * balance enabled (§3.2.1), because the light changes by orders of magnitude between the settings
- * of §4.6. The scene value E of a pixel (linear RGB from CameraRenderer's lighting) is the
+ * balance enabled (§3.2.1: "We enable all three auto functions"), because the light changes by
+ * orders of magnitude between the settings of §4.6. The scene value E of a pixel (linear RGB from CameraRenderer's lighting) is the
  * fraction of the sensor's full well that the pixel collects at the longest shutter and unit gain.
  * An exposure T (auto: T = target_mean / mean luminance of the frame at T = 1, BT.709 weights;
  * else the fixed `exposure`) is split as a camera does it: the shutter first, up to its longest
@@ -36,7 +38,12 @@ struct Exposure {
  *   y = g · (e + N(0, e + r²)) / full_well        (per channel, clamped to [0, 1])
  * \endcode
  * encoded as 8 bits, linearly (round(255 y)) or with the sRGB curve (IEC 61966-2-1) as a colour
- * camera's output is. Without a `camera` block CameraRenderer keeps its linear camera with the
+ * camera's output is. Auto white balance (optional, off by default) scales the channels after the
+ * sensor, noise included, by gains w = (S_G / S_R, 1, S_G / S_B) of a per-frame statistic S of the
+ * scene: the channel means (grey world: the frame's average is taken for grey) or the channel
+ * maxima (white patch: its brightest value per channel is taken for white), each gain held to
+ * [1 / max_white_balance_gain, max_white_balance_gain]; the auto exposure then meters the
+ * balanced frame. Without a `camera` block CameraRenderer keeps its linear camera with the
  * lighting's own output noise (docs/simulation.md), so older worlds render unchanged.
  * \code
  * simulation::CameraResponse response;              // sRGB, auto exposure to a mean of 0.18
@@ -53,6 +60,13 @@ public:
     srgb    ///< the sRGB transfer curve (IEC 61966-2-1), as colour cameras deliver
   };
 
+  /** \brief How the white balance is found per frame. */
+  enum class WhiteBalance : std::uint8_t {
+    none,       ///< no white balance (gains 1): the light's colour cast stays in the image
+    grey_world, ///< the frame's channel means are made equal (the average scene is grey)
+    white_patch ///< the frame's channel maxima are made equal (the brightest value is white)
+  };
+
   /** \brief The camera's settings. */
   struct Parameters {
     Encoding encoding{Encoding::srgb};   ///< `response`: linear or srgb
@@ -62,6 +76,8 @@ public:
     float max_gain{16.0f};               ///< gain limit (16 = 24 dB), ≥ 1
     float full_well_electrons{20000.0f}; ///< electrons at E = 1 (longest shutter, unit gain), > 0
     float read_noise_electrons{12.0f};   ///< read noise, electrons, ≥ 0
+    WhiteBalance white_balance{WhiteBalance::none}; ///< auto white balance, off by default
+    float max_white_balance_gain{4.0f};  ///< limit of a channel's white-balance gain and of its inverse, ≥ 1
   };
 
   /** \brief The default Parameters. */
@@ -69,13 +85,22 @@ public:
 
   /** \brief A camera of `parameters`.
    * \throws InvalidParameter for target_mean outside (0, 1), exposure ≤ 0, max_gain < 1,
-   * full_well_electrons ≤ 0 or read_noise_electrons < 0 */
+   * full_well_electrons ≤ 0, read_noise_electrons < 0 or max_white_balance_gain < 1 */
   explicit CameraResponse(const Parameters& parameters);
 
   /** \brief The exposure of a frame whose mean linear luminance at T = 1 is `mean_luminance`:
    * the fixed one without auto exposure; a black frame gets the longest shutter and max_gain. */
   Exposure
   autoExposure(double mean_luminance) const;
+
+  /** \brief The white-balance gains (R, G, B) of a frame whose statistic at T = 1 is
+   * `channel_statistic` (R, G, B): the channel means for grey_world, the channel maxima for
+   * white_patch.
+   * \return (S_G / S_R, 1, S_G / S_B), each held to [1 / max_white_balance_gain,
+   * max_white_balance_gain] (a channel of 0 gets the upper limit); (1, 1, 1) without white
+   * balance or when S_G is 0 (a black frame has no colour to balance). */
+  std::array<float, 3>
+  whiteBalance(const std::array<double, 3>& channel_statistic) const;
 
   /** \brief The noise's standard deviation in output units (y) of a pixel of scene value `scene`. */
   float
