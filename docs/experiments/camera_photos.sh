@@ -21,8 +21,20 @@
 # Environment: PHOTOS (deep-pavements images/, default ../shared/data/deep-pavements/images beside
 # the repository), SETS (default "ltp colour_texture lbp tsurf"), SIM_SETTINGS (default
 # "morning midday dusk night"), SPEED (3), IMAGE_EVERY (8), PROCEDURAL (1; 0 skips the procedural
-# drives, which the photographic worlds' camera block does not change). Re-running with the same OUT reuses
-# the drives and reports already there. Needs bash and python3 (standard library only).
+# drives, which the photographic worlds' camera block does not change), TRAIN_OPTIONS (more options of
+# `pcl_terrain train`, e.g. "--balance" or "--tune --tile-size 4"; they are chosen on the training
+# drive only) with TAG (a suffix naming those models and reports, e.g. _balance; required with
+# TRAIN_OPTIONS), GENERAL (1: also a model of the even-photo drives of every setting of
+# GENERAL_SETTINGS, default all four, together — Tab. 4.1's "general" —, tested on the odd-photo and
+# yard drives of each setting of SIM_SETTINGS; it simulates the even-photo drives it lacks).
+# TRAIN_TILE_M (a world choice, not a method's: the even-photo training drive over a copy of
+# campus_loop_photos.yaml whose ground_photos.tile_m is this, so that one lap shows more photos;
+# its drive is photos_even_tileX, its models and reports are tagged _tileX; the test drives are unchanged).
+# CAMERA (a `camera` block, as a YAML flow mapping, for copies of both photographic worlds, e.g.
+# "{response: srgb, auto_exposure: true, target_mean: 0.18, white_balance: grey_world}") with VARIANT
+# (a suffix naming those drives, e.g. _grey_world; required with CAMERA).
+# Re-running with the same OUT reuses the drives and reports already there. Needs bash and python3
+# (standard library only).
 set -euo pipefail
 
 source "$(dirname "${BASH_SOURCE[0]}")/arguments.sh"
@@ -33,11 +45,42 @@ read -r -a SIM_SETTINGS <<< "${SIM_SETTINGS:-morning midday dusk night}"
 SPEED=${SPEED:-3}
 IMAGE_EVERY=${IMAGE_EVERY:-8}
 PROCEDURAL=${PROCEDURAL:-1}
+read -r -a TRAIN_OPTIONS <<< "${TRAIN_OPTIONS:-}"
+TAG=${TAG:-}
+GENERAL=${GENERAL:-0}
+read -r -a GENERAL_SETTINGS <<< "${GENERAL_SETTINGS:-morning midday dusk night}"
+TRAIN_TILE_M=${TRAIN_TILE_M:-}
+CAMERA=${CAMERA:-}
+VARIANT=${VARIANT:-}
+[[ -z $CAMERA || -n $VARIANT ]] || { echo "$0: CAMERA needs a VARIANT naming its drives" >&2; exit 2; }
+[[ ${#TRAIN_OPTIONS[@]} -eq 0 || -n $TAG ]] || { echo "$0: TRAIN_OPTIONS needs a TAG naming its models" >&2; exit 2; }
 CONFIG=$REPO/samples/config/fx6_dataset2.yaml
 declare -A SEED=([morning]=11 [midday]=12 [dusk]=13 [night]=14)
 [[ -d $PHOTOS ]] || { echo "$0: no photographs at $PHOTOS; set PHOTOS to deep-pavements' images/ folder" >&2; exit 2; }
 
 mkdir -p "$OUT/drives" "$OUT/reports" "$OUT/models" "$OUT/logs"
+# A copy of a sample world with one line replaced: NAME SOURCE PATTERN LINE; prints its path.
+world_copy() {
+  local copy=$OUT/worlds/$1.yaml
+  mkdir -p "$OUT/worlds"
+  grep -q "$3" "$REPO/samples/worlds/$2.yaml" || { echo "$0: no line '$3' to change in $2.yaml" >&2; exit 2; }
+  awk -v pattern="$3" -v line="$4" '$0 ~ pattern { print line; next } { print }' "$REPO/samples/worlds/$2.yaml" > "$copy"
+  echo "$copy"
+}
+LOOP_WORLD=$REPO/samples/worlds/campus_loop_photos.yaml
+YARD_WORLD=$REPO/samples/worlds/campus_yard_photos.yaml
+if [[ -n $CAMERA ]]; then
+  LOOP_WORLD=$(world_copy "campus_loop_photos$VARIANT" campus_loop_photos "^camera:" "camera: $CAMERA")
+  YARD_WORLD=$(world_copy "campus_yard_photos$VARIANT" campus_yard_photos "^camera:" "camera: $CAMERA")
+fi
+TRAIN=photos_even$VARIANT
+TRAIN_WORLD=$LOOP_WORLD
+if [[ -n $TRAIN_TILE_M ]]; then
+  [[ -z $CAMERA ]] || { echo "$0: TRAIN_TILE_M and CAMERA are measured one at a time" >&2; exit 2; }
+  TRAIN=photos_even_tile$TRAIN_TILE_M
+  TAG=${TAG}_tile$TRAIN_TILE_M
+  TRAIN_WORLD=$(world_copy "campus_loop_photos_tile$TRAIN_TILE_M" campus_loop_photos "^  tile_m: " "  tile_m: $TRAIN_TILE_M")
+fi
 
 # One run of the tool: NAME OUTPUT COMMAND...; skipped if OUTPUT exists.
 run() {
@@ -66,34 +109,54 @@ for s in "${SIM_SETTINGS[@]}"; do
     simulate "procedural_test_$s" "$s" $((seed + 100)) "$REPO/samples/worlds/campus_loop.yaml"
   fi
   photos=(--ground-photos "$PHOTOS")
-  simulate "photos_even_$s" "$s" "$seed" "$REPO/samples/worlds/campus_loop_photos.yaml" "${photos[@]}" --ground-photos-subset even
-  simulate "photos_odd_$s" "$s" $((seed + 100)) "$REPO/samples/worlds/campus_loop_photos.yaml" "${photos[@]}" --ground-photos-subset odd
-  simulate "yard_odd_$s" "$s" $((seed + 200)) "$REPO/samples/worlds/campus_yard_photos.yaml" "${photos[@]}" --ground-photos-subset odd
+  simulate "${TRAIN}_$s" "$s" "$seed" "$TRAIN_WORLD" "${photos[@]}" --ground-photos-subset even
+  simulate "photos_odd${VARIANT}_$s" "$s" $((seed + 100)) "$LOOP_WORLD" "${photos[@]}" --ground-photos-subset odd
+  simulate "yard_odd${VARIANT}_$s" "$s" $((seed + 200)) "$YARD_WORLD" "${photos[@]}" --ground-photos-subset odd
   for set in $SETS; do
-    kinds=(photos_even)
-    pairs=("photos_even photos_odd" "photos_even yard_odd")
+    kinds=("$TRAIN")
+    pairs=("$TRAIN photos_odd$VARIANT" "$TRAIN yard_odd$VARIANT")
     if [[ $PROCEDURAL == 1 ]]; then
       kinds+=(procedural)
       pairs+=("procedural procedural_test")
     fi
     for kind in "${kinds[@]}"; do
+      [[ -z $TAG ]] || break # the cross-validation rows are of the default forest
       run "cv_${kind}_${set}_$s" "$OUT/reports/cv_${kind}_${set}_$s.json" evaluate "$OUT/drives/${kind}_$s" -f "$set" \
         -c "$CONFIG" --tile-size 4 -k 5 --report "$OUT/reports/cv_${kind}_${set}_$s.json"
     done
     for pair in "${pairs[@]}"; do
       read -r train test <<< "$pair"
-      run "train_${train}_${set}_$s" "$OUT/models/${train}_${set}_$s.forest" train "$OUT/drives/${train}_$s" -f "$set" \
-        -c "$CONFIG" -o "$OUT/models/${train}_${set}_$s.forest"
-      run "test_${test}_${set}_$s" "$OUT/reports/test_${test}_${set}_$s.json" evaluate --model \
-        "$OUT/models/${train}_${set}_$s.forest" --test "$OUT/drives/${test}_$s" -c "$CONFIG" \
-        --report "$OUT/reports/test_${test}_${set}_$s.json"
+      model=$OUT/models/${train}_${set}${TAG}_$s.forest
+      run "train_${train}_${set}${TAG}_$s" "$model" train "$OUT/drives/${train}_$s" -f "$set" -c "$CONFIG" \
+        "${TRAIN_OPTIONS[@]}" -o "$model"
+      run "test_${test}_${set}${TAG}_$s" "$OUT/reports/test_${test}_${set}${TAG}_$s.json" evaluate --model "$model" \
+        --test "$OUT/drives/${test}_$s" -c "$CONFIG" --report "$OUT/reports/test_${test}_${set}${TAG}_$s.json"
     done
   done
 done
 
-python3 - "$OUT" "$SETS" "${SIM_SETTINGS[@]}" << 'EOF' | tee "$OUT/tables.md"
+if [[ $GENERAL == 1 ]]; then
+  general_drives=()
+  for s in "${GENERAL_SETTINGS[@]}"; do
+    simulate "photos_even${VARIANT}_$s" "$s" "${SEED[$s]}" "$LOOP_WORLD" --ground-photos "$PHOTOS" --ground-photos-subset even
+    general_drives+=("$OUT/drives/photos_even${VARIANT}_$s")
+  done
+  for set in $SETS; do
+    model=$OUT/models/general${VARIANT}_${set}${TAG}.forest
+    run "train_general${VARIANT}_${set}${TAG}" "$model" train "${general_drives[@]}" -f "$set" -c "$CONFIG" "${TRAIN_OPTIONS[@]}" -o "$model"
+    for s in "${SIM_SETTINGS[@]}"; do
+      for test in photos_odd$VARIANT yard_odd$VARIANT; do
+        run "test_general_${test}_${set}${TAG}_$s" "$OUT/reports/test_general_${test}_${set}${TAG}_$s.json" evaluate \
+          --model "$model" --test "$OUT/drives/${test}_$s" -c "$CONFIG" \
+          --report "$OUT/reports/test_general_${test}_${set}${TAG}_$s.json"
+      done
+    done
+  done
+fi
+
+python3 - "$OUT" "$SETS" "$TAG" "$GENERAL" "$VARIANT" "${SIM_SETTINGS[@]}" << 'EOF' | tee "$OUT/tables${VARIANT}${TAG}.md"
 import json, os, sys
-out, sets, settings = sys.argv[1], sys.argv[2].split(), sys.argv[3:]
+out, sets, tag, general, v, settings = sys.argv[1], sys.argv[2].split(), sys.argv[3], sys.argv[4] == "1", sys.argv[5], sys.argv[6:]
 
 def rate(name):
     path = os.path.join(out, "reports", name + ".json")
@@ -104,12 +167,15 @@ def rate(name):
 
 rows = [("procedural, 5-fold over 4 m tiles", "cv_procedural"),
         ("procedural, train seed s → test seed s + 100", "test_procedural_test"),
-        ("photographs (even), 5-fold over 4 m tiles", "cv_photos_even"),
-        ("photographs, train even → test odd photos", "test_photos_odd"),
-        ("photographs, train even → test odd photos on another world", "test_yard_odd")]
+        ("photographs (even), 5-fold over 4 m tiles", "cv_photos_even" + v),
+        ("photographs, train even → test odd photos", "test_photos_odd" + v),
+        ("photographs, train even → test odd photos on another world", "test_yard_odd" + v)]
+if general:
+    rows += [("photographs, general model (even, all settings) → test odd photos", "test_general_photos_odd" + v),
+             ("photographs, general model (even, all settings) → test odd photos on another world", "test_general_yard_odd" + v)]
 print("| descriptor | drive, protocol | %s |" % " | ".join(settings))
 print("| --- | --- |" + " ---: |" * len(settings))
 for set in sets:
     for label, prefix in rows:
-        print("| %s | %s | %s |" % (set, label, " | ".join(rate("%s_%s_%s" % (prefix, set, s)) for s in settings)))
+        print("| %s%s | %s | %s |" % (set, tag, label, " | ".join(rate("%s_%s%s_%s" % (prefix, set, tag, s)) for s in settings)))
 EOF
