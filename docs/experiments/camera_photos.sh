@@ -26,7 +26,7 @@
 # drive only) with TAG (a suffix naming those models and reports, e.g. _balance; required with
 # TRAIN_OPTIONS), GENERAL (1: also a model of the even-photo drives of every setting of
 # GENERAL_SETTINGS, default all four, together — Tab. 4.1's "general" —, tested on the odd-photo and
-# yard drives of each setting of SIM_SETTINGS; it simulates the even-photo drives it lacks).
+# yard drives of each setting of SIM_SETTINGS; it simulates the training drives it lacks).
 # TRAIN_TILE_M (a world choice, not a method's: the even-photo training drive over a copy of
 # campus_loop_photos.yaml whose ground_photos.tile_m is this, so that one lap shows more photos;
 # its drive is photos_even_tileX, its models and reports are tagged _tileX; the test drives are unchanged).
@@ -138,8 +138,8 @@ done
 if [[ $GENERAL == 1 ]]; then
   general_drives=()
   for s in "${GENERAL_SETTINGS[@]}"; do
-    simulate "photos_even${VARIANT}_$s" "$s" "${SEED[$s]}" "$LOOP_WORLD" --ground-photos "$PHOTOS" --ground-photos-subset even
-    general_drives+=("$OUT/drives/photos_even${VARIANT}_$s")
+    simulate "${TRAIN}_$s" "$s" "${SEED[$s]}" "$TRAIN_WORLD" --ground-photos "$PHOTOS" --ground-photos-subset even
+    general_drives+=("$OUT/drives/${TRAIN}_$s")
   done
   for set in $SETS; do
     model=$OUT/models/general${VARIANT}_${set}${TAG}.forest
