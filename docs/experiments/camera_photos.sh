@@ -30,6 +30,10 @@
 # TRAIN_TILE_M (a world choice, not a method's: the even-photo training drive over a copy of
 # campus_loop_photos.yaml whose ground_photos.tile_m is this, so that one lap shows more photos;
 # its drive is photos_even_tileX, its models and reports are tagged _tileX; the test drives are unchanged).
+# TRAIN_TEXTURE_SEEDS (a world choice too: one training lap per texture seed given, e.g. "7 8 9", each
+# over a copy of campus_loop_photos.yaml — with TRAIN_TILE_M's tiles if set — whose texture_seed is
+# that seed, so that each lap draws other photos; the laps are trained together; drives
+# photos_even[_tileX]_tsN, models and reports tagged _ts7-8-9),
 # CAMERA (a `camera` block, as a YAML flow mapping, for copies of both photographic worlds, e.g.
 # "{response: srgb, auto_exposure: true, target_mean: 0.18, white_balance: grey_world}") with VARIANT
 # (a suffix naming those drives, e.g. _grey_world; required with CAMERA).
@@ -50,6 +54,7 @@ TAG=${TAG:-}
 GENERAL=${GENERAL:-0}
 read -r -a GENERAL_SETTINGS <<< "${GENERAL_SETTINGS:-morning midday dusk night}"
 TRAIN_TILE_M=${TRAIN_TILE_M:-}
+TRAIN_TEXTURE_SEEDS=${TRAIN_TEXTURE_SEEDS:-}
 CAMERA=${CAMERA:-}
 VARIANT=${VARIANT:-}
 [[ -z $CAMERA || -n $VARIANT ]] || { echo "$0: CAMERA needs a VARIANT naming its drives" >&2; exit 2; }
@@ -59,12 +64,18 @@ declare -A SEED=([morning]=11 [midday]=12 [dusk]=13 [night]=14)
 [[ -d $PHOTOS ]] || { echo "$0: no photographs at $PHOTOS; set PHOTOS to deep-pavements' images/ folder" >&2; exit 2; }
 
 mkdir -p "$OUT/drives" "$OUT/reports" "$OUT/models" "$OUT/logs"
-# A copy of a sample world with one line replaced: NAME SOURCE PATTERN LINE; prints its path.
+# A copy of a sample world with lines replaced: NAME SOURCE [PATTERN LINE]...; prints its path.
 world_copy() {
   local copy=$OUT/worlds/$1.yaml
   mkdir -p "$OUT/worlds"
-  grep -q "$3" "$REPO/samples/worlds/$2.yaml" || { echo "$0: no line '$3' to change in $2.yaml" >&2; exit 2; }
-  awk -v pattern="$3" -v line="$4" '$0 ~ pattern { print line; next } { print }' "$REPO/samples/worlds/$2.yaml" > "$copy"
+  cp "$REPO/samples/worlds/$2.yaml" "$copy"
+  shift 2
+  while (($#)); do
+    grep -q "$1" "$copy" || { echo "$0: no line '$1' to change in $copy" >&2; exit 2; }
+    awk -v pattern="$1" -v line="$2" '$0 ~ pattern { print line; next } { print }' "$copy" > "$copy.tmp"
+    mv "$copy.tmp" "$copy"
+    shift 2
+  done
   echo "$copy"
 }
 LOOP_WORLD=$REPO/samples/worlds/campus_loop_photos.yaml
@@ -75,11 +86,23 @@ if [[ -n $CAMERA ]]; then
 fi
 TRAIN=photos_even$VARIANT
 TRAIN_WORLD=$LOOP_WORLD
+TRAIN_LINES=()
+if [[ -n $TRAIN_TILE_M$TRAIN_TEXTURE_SEEDS ]]; then
+  [[ -z $CAMERA ]] || { echo "$0: the training world and CAMERA are measured one at a time" >&2; exit 2; }
+fi
+[[ -z $TRAIN_TEXTURE_SEEDS || $GENERAL != 1 ]] || { echo "$0: GENERAL takes one lap per setting, not TRAIN_TEXTURE_SEEDS" >&2; exit 2; }
 if [[ -n $TRAIN_TILE_M ]]; then
-  [[ -z $CAMERA ]] || { echo "$0: TRAIN_TILE_M and CAMERA are measured one at a time" >&2; exit 2; }
   TRAIN=photos_even_tile$TRAIN_TILE_M
   TAG=${TAG}_tile$TRAIN_TILE_M
-  TRAIN_WORLD=$(world_copy "campus_loop_photos_tile$TRAIN_TILE_M" campus_loop_photos "^  tile_m: " "  tile_m: $TRAIN_TILE_M")
+  TRAIN_LINES=("^  tile_m: " "  tile_m: $TRAIN_TILE_M")
+  TRAIN_WORLD=$(world_copy "campus_loop_photos_tile$TRAIN_TILE_M" campus_loop_photos "${TRAIN_LINES[@]}")
+fi
+declare -A TRAIN_WORLDS=() # by texture seed
+if [[ -n $TRAIN_TEXTURE_SEEDS ]]; then
+  TAG=${TAG}_ts${TRAIN_TEXTURE_SEEDS// /-}
+  for ts in $TRAIN_TEXTURE_SEEDS; do
+    TRAIN_WORLDS[$ts]=$(world_copy "campus_loop_photos${TRAIN#photos_even}_ts$ts" campus_loop_photos "${TRAIN_LINES[@]}" "^texture_seed: " "texture_seed: $ts")
+  done
 fi
 
 # One run of the tool: NAME OUTPUT COMMAND...; skipped if OUTPUT exists.
@@ -109,7 +132,16 @@ for s in "${SIM_SETTINGS[@]}"; do
     simulate "procedural_test_$s" "$s" $((seed + 100)) "$REPO/samples/worlds/campus_loop.yaml"
   fi
   photos=(--ground-photos "$PHOTOS")
-  simulate "${TRAIN}_$s" "$s" "$seed" "$TRAIN_WORLD" "${photos[@]}" --ground-photos-subset even
+  train_drives=()
+  if [[ -z $TRAIN_TEXTURE_SEEDS ]]; then
+    simulate "${TRAIN}_$s" "$s" "$seed" "$TRAIN_WORLD" "${photos[@]}" --ground-photos-subset even
+    train_drives=("$OUT/drives/${TRAIN}_$s")
+  else
+    for ts in $TRAIN_TEXTURE_SEEDS; do
+      simulate "${TRAIN}_ts${ts}_$s" "$s" "$seed" "${TRAIN_WORLDS[$ts]}" "${photos[@]}" --ground-photos-subset even
+      train_drives+=("$OUT/drives/${TRAIN}_ts${ts}_$s")
+    done
+  fi
   simulate "photos_odd${VARIANT}_$s" "$s" $((seed + 100)) "$LOOP_WORLD" "${photos[@]}" --ground-photos-subset odd
   simulate "yard_odd${VARIANT}_$s" "$s" $((seed + 200)) "$YARD_WORLD" "${photos[@]}" --ground-photos-subset odd
   for set in $SETS; do
@@ -126,9 +158,10 @@ for s in "${SIM_SETTINGS[@]}"; do
     done
     for pair in "${pairs[@]}"; do
       read -r train test <<< "$pair"
+      drives=("${train_drives[@]}")
+      [[ $train != procedural ]] || drives=("$OUT/drives/procedural_$s")
       model=$OUT/models/${train}_${set}${TAG}_$s.forest
-      run "train_${train}_${set}${TAG}_$s" "$model" train "$OUT/drives/${train}_$s" -f "$set" -c "$CONFIG" \
-        "${TRAIN_OPTIONS[@]}" -o "$model"
+      run "train_${train}_${set}${TAG}_$s" "$model" train "${drives[@]}" -f "$set" -c "$CONFIG" "${TRAIN_OPTIONS[@]}" -o "$model"
       run "test_${test}_${set}${TAG}_$s" "$OUT/reports/test_${test}_${set}${TAG}_$s.json" evaluate --model "$model" \
         --test "$OUT/drives/${test}_$s" -c "$CONFIG" --report "$OUT/reports/test_${test}_${set}${TAG}_$s.json"
     done
