@@ -229,7 +229,8 @@ TEST(CameraRendererResponse, GreyWorldMakesTheFrameMeanGreyThenExposesIt)
   CameraResponse::Parameters p = noiseless(false);
   p.white_balance = CameraResponse::WhiteBalance::grey_world;
   p.max_white_balance_gain = 8.0f;
-  const CameraImage grey = CameraRenderer(photoGround(200, 100, 50, p), tinyPinhole(), Lighting::morning).render(lookingDown(), 0.0, 3);
+  const CameraImage grey =
+      CameraRenderer(photoGround(200, 100, 50, p), tinyPinhole(), Lighting::morning).render(lookingDown(), 0.0, 3);
   EXPECT_NEAR(grey.exposure.white_balance[0], 0.225437f, 1e-5f);
   EXPECT_FLOAT_EQ(grey.exposure.white_balance[1], 1.0f);
   EXPECT_NEAR(grey.exposure.white_balance[2], 3.755684f, 1e-5f);
@@ -240,12 +241,14 @@ TEST(CameraRendererResponse, GreyWorldMakesTheFrameMeanGreyThenExposesIt)
   // auto exposure meters: T = 0.18 / 0.122566 = 1.468593, shutter 1 and gain 1.468593.
   p.max_white_balance_gain = 4.0f;
   p.auto_exposure = true;
-  const CameraImage held = CameraRenderer(photoGround(200, 100, 50, p), tinyPinhole(), Lighting::morning).render(lookingDown(), 0.0, 3);
+  const CameraImage held =
+      CameraRenderer(photoGround(200, 100, 50, p), tinyPinhole(), Lighting::morning).render(lookingDown(), 0.0, 3);
   EXPECT_FLOAT_EQ(held.exposure.white_balance[0], 0.25f);
   EXPECT_FLOAT_EQ(held.exposure.shutter, 1.0f);
   EXPECT_NEAR(held.exposure.gain, 1.468593f, 1e-5f);
   const double t = 1.468593;
-  expectEveryPixel(held.image, Eigen::Vector3d(srgbLevel(t * 0.25 * e[0]), srgbLevel(t * e[1]), srgbLevel(t * 3.755684 * e[2])));
+  expectEveryPixel(held.image,
+                   Eigen::Vector3d(srgbLevel(t * 0.25 * e[0]), srgbLevel(t * e[1]), srgbLevel(t * 3.755684 * e[2])));
 }
 
 TEST(CameraRendererResponse, WhitePatchMakesTheChannelMaximaWhite)
@@ -372,10 +375,11 @@ TEST(WorldReaderCamera, ReadsTheBlockWithItsDefaults)
   EXPECT_FLOAT_EQ(p.read_noise_electrons, 5.0f);
   EXPECT_EQ(p.white_balance, CameraResponse::WhiteBalance::grey_world);
   EXPECT_FLOAT_EQ(p.max_white_balance_gain, 2.5f);
-  EXPECT_EQ(io::parseWorld(worldWithCamera("camera: {white_balance: white_patch}\n"), "w.yaml").camera->parameters().white_balance,
-            CameraResponse::WhiteBalance::white_patch);
-  EXPECT_EQ(io::parseWorld(worldWithCamera("camera: {white_balance: none}\n"), "w.yaml").camera->parameters().white_balance,
-            CameraResponse::WhiteBalance::none);
+  auto balance = [](const std::string& camera) {
+    return io::parseWorld(worldWithCamera(camera), "w.yaml").camera->parameters().white_balance;
+  };
+  EXPECT_EQ(balance("camera: {white_balance: white_patch}\n"), CameraResponse::WhiteBalance::white_patch);
+  EXPECT_EQ(balance("camera: {white_balance: none}\n"), CameraResponse::WhiteBalance::none);
 }
 
 TEST(WorldReaderCamera, BadBlocksAreRefusedNamingFileLineAndKey)

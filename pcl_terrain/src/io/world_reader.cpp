@@ -519,7 +519,9 @@ public:
       const std::string balance = text(node["white_balance"], what + ".white_balance");
       if (balance != "none" && balance != "grey_world" && balance != "white_patch")
         fail(node["white_balance"], what + ".white_balance = '" + balance + "'; expected none, grey_world or white_patch");
-      p.white_balance = balance == "grey_world" ? Balance::grey_world : balance == "white_patch" ? Balance::white_patch : Balance::none;
+      p.white_balance = balance == "grey_world"    ? Balance::grey_world
+                        : balance == "white_patch" ? Balance::white_patch
+                                                   : Balance::none;
     }
     p.max_white_balance_gain = bounded(node, "max_white_balance_gain", p.max_white_balance_gain, 1.0f, 100.0f, what);
     w.camera.emplace(p);

@@ -157,8 +157,10 @@ channelMaxima(const cv::Mat& scene)
   for (int v = 0; v < scene.rows; ++v) {
     const auto* linear = scene.ptr<cv::Vec3f>(v);
     for (int u = 0; u < scene.cols; ++u)
-      for (int c = 0; c < 3; ++c)
-        maxima[static_cast<std::size_t>(c)] = std::max(maxima[static_cast<std::size_t>(c)], static_cast<double>(linear[u][c]));
+      for (int c = 0; c < 3; ++c) {
+        double& maximum = maxima[static_cast<std::size_t>(c)];
+        maximum = std::max(maximum, static_cast<double>(linear[u][c]));
+      }
   }
   return maxima;
 }

@@ -41,7 +41,8 @@ parseLighting(const std::string& name);
 struct CameraImage {
   cv::Mat image;  ///< CV_8UC3, BGR (OpenCV's order)
   cv::Mat labels; ///< CV_8UC1, World label per pixel, 255 for the sky
-  Exposure exposure; ///< what World::camera chose for this frame (shutter 1, gain 1, white balance 1 for the linear camera)
+  /// what World::camera chose for this frame (shutter 1, gain 1, white balance 1 for the linear camera)
+  Exposure exposure;
 };
 
 /** \brief Renders the world through a CameraModel (pinhole + distortion) by ray casting each pixel.

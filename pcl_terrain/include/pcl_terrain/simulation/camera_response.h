@@ -28,8 +28,9 @@ struct Exposure {
  * encoding (`camera` of a world file).
  * \details The dissertation's AVT Marlin F-046C runs with auto shutter, auto gain and auto white
  * balance enabled (§3.2.1: "We enable all three auto functions"), because the light changes by
- * orders of magnitude between the settings of §4.6. The scene value E of a pixel (linear RGB from CameraRenderer's lighting) is the
- * fraction of the sensor's full well that the pixel collects at the longest shutter and unit gain.
+ * orders of magnitude between the settings of §4.6. The scene value E of a pixel (linear RGB from
+ * CameraRenderer's lighting) is the fraction of the sensor's full well that the pixel collects at
+ * the longest shutter and unit gain.
  * An exposure T (auto: T = target_mean / mean luminance of the frame at T = 1, BT.709 weights;
  * else the fixed `exposure`) is split as a camera does it: the shutter first, up to its longest
  * (s = min(T, 1)), then the gain (g = clamp(T / s, 1, max_gain)). A pixel then holds
