@@ -17,7 +17,7 @@
 #    even-photo drive (a photo recurs across folds there), and a model trained on the even-photo
 #    drive tested on the odd-photo drive (no photo seen in training) and on the yard drive (neither
 #    photo nor place seen in training); the procedural pair of drives (seed, seed + 100) likewise;
-# 3. writes OUT/tables.md (also printed) from the JSON reports.
+# 3. writes OUT/tables.md (also printed; tables_VARIANT_TAG.md for the variants below) from the JSON reports.
 # Environment: PHOTOS (deep-pavements images/, default ../shared/data/deep-pavements/images beside
 # the repository), SETS (default "ltp colour_texture lbp tsurf"), SIM_SETTINGS (default
 # "morning midday dusk night"), SPEED (3), IMAGE_EVERY (8), PROCEDURAL (1; 0 skips the procedural
@@ -26,10 +26,11 @@
 # drive only) with TAG (a suffix naming those models and reports, e.g. _balance; required with
 # TRAIN_OPTIONS), GENERAL (1: also a model of the even-photo drives of every setting of
 # GENERAL_SETTINGS, default all four, together — Tab. 4.1's "general" —, tested on the odd-photo and
-# yard drives of each setting of SIM_SETTINGS; it simulates the training drives it lacks).
+# yard drives of each setting of SIM_SETTINGS; it simulates the training drives it lacks),
 # TRAIN_TILE_M (a world choice, not a method's: the even-photo training drive over a copy of
 # campus_loop_photos.yaml whose ground_photos.tile_m is this, so that one lap shows more photos;
-# its drive is photos_even_tileX, its models and reports are tagged _tileX; the test drives are unchanged).
+# its drive is photos_even_tileX, its models and reports are tagged _tileX; the test drives are
+# unchanged),
 # TRAIN_TEXTURE_SEEDS (a world choice too: one training lap per texture seed given, e.g. "7 8 9", each
 # over a copy of campus_loop_photos.yaml — with TRAIN_TILE_M's tiles if set — whose texture_seed is
 # that seed, so that each lap draws other photos; the laps are trained together; drives
