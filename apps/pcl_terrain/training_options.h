@@ -63,6 +63,10 @@ addTrainingDataOptions(CLI::App* command, TrainingOptions& options)
       ->check(CLI::Range(0.5f, 1000.0f));
   command->add_flag("--tsurf-isolated", options.data.image.tsurf_isolated,
                     "TSURF of the cell patch alone: pixels outside the cell count as its mean grey (Tab. 4.4)");
+  command->add_option("--ground-resolution", options.data.image.ground_resolution_mm,
+                      "colour_texture_rectified: millimetres of ground per pixel of the rectified view")
+      ->capture_default_str()
+      ->check(CLI::Range(0.5f, 100.0f));
   command->add_option("--classes", options.data.classes,
                       "Classes in model order, comma-separated (default: all found but obstacle, sorted)")
       ->delimiter(',');

@@ -3,6 +3,7 @@
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/common/parameter_check.h>
 #include <pcl_terrain/features/colour_texture.h>
+#include <pcl_terrain/features/ground_view.h>
 #include <pcl_terrain/features/image_cell_features.h>
 
 #include <opencv2/imgproc.hpp>
@@ -30,6 +31,7 @@ ImageFeatureParameters::validate(const std::string& prefix) const
   constexpr const char* where = "pcl_terrain::ImageFeatureParameters";
   check::inRange(where, prefix + "ltp_threshold", ltp_threshold, 0, 255);
   check::inRange(where, prefix + "tsurf_scale", tsurf_scale, 0.5f, 1000.0f);
+  check::inRange(where, prefix + "ground_resolution_mm", ground_resolution_mm, 0.5f, 100.0f);
 }
 
 CellPatch
@@ -156,7 +158,7 @@ std::vector<ImageFeatureType>
 imageFeatureParts(ImageFeatureType type)
 {
   // Chosen by the ablation in docs/results-cellwise.md ("Camera descriptors beyond the dissertation").
-  if (type == ImageFeatureType::colour_texture)
+  if (type == ImageFeatureType::colour_texture || type == ImageFeatureType::colour_texture_rectified)
     return {ImageFeatureType::lbp_riu2, ImageFeatureType::colour};
   if (type == ImageFeatureType::colour_texture_tsurf)
     return {ImageFeatureType::lbp_riu2, ImageFeatureType::colour, ImageFeatureType::tsurf};
@@ -182,7 +184,8 @@ imageFeatureLength(ImageFeatureType type)
   case ImageFeatureType::lbp_riu2:
     return multi_radius_riu2_length;
   case ImageFeatureType::colour_texture:
-  case ImageFeatureType::colour_texture_tsurf: {
+  case ImageFeatureType::colour_texture_tsurf:
+  case ImageFeatureType::colour_texture_rectified: {
     int length = 0;
     for (const auto part : imageFeatureParts(type))
       length += imageFeatureLength(part);
@@ -245,6 +248,7 @@ imageFeatureNames(ImageFeatureType type)
     break;
   case ImageFeatureType::colour_texture:
   case ImageFeatureType::colour_texture_tsurf:
+  case ImageFeatureType::colour_texture_rectified:
     for (const auto part : imageFeatureParts(type)) {
       const auto part_names = imageFeatureNames(part);
       names.insert(names.end(), part_names.begin(), part_names.end());
@@ -273,6 +277,8 @@ imageFeatureSetName(const ImageFeatureParameters& parameters)
   if (hasPart(parameters.type, ImageFeatureType::tsurf))
     name << " sigma=" << parameters.tsurf_scale << (parameters.tsurf_gaussian ? "" : " flat")
          << (parameters.tsurf_isolated ? " isolated" : "");
+  if (parameters.type == ImageFeatureType::colour_texture_rectified)
+    name << " mm=" << parameters.ground_resolution_mm;
   return name.str();
 }
 
@@ -307,6 +313,8 @@ imageFeatureSetParameters(const std::string& feature_set, const std::string& sou
       parameters.tsurf_gaussian = false;
     else if (word == "isolated")
       parameters.tsurf_isolated = true;
+    else if (word.rfind("mm=", 0) == 0)
+      parameters.ground_resolution_mm = std::stof(word.substr(3));
     else
       PCL_TERRAIN_THROW(InvalidInput, source << ": unknown word '" << word << "' in the feature set '" << feature_set << "'");
   }
@@ -558,6 +566,7 @@ ImageCellFeatureExtractor::describePart(ImageFeatureType part,
     break;
   case ImageFeatureType::colour_texture:
   case ImageFeatureType::colour_texture_tsurf:
+  case ImageFeatureType::colour_texture_rectified:
     break; // never a part: imageFeatureParts() expands it
   }
 }
@@ -565,6 +574,10 @@ ImageCellFeatureExtractor::describePart(ImageFeatureType part,
 FeatureMatrix
 ImageCellFeatureExtractor::computePatches(const cv::Mat& image, const std::vector<CellPatch>& patches) const
 {
+  if (parameters_.type == ImageFeatureType::colour_texture_rectified)
+    PCL_TERRAIN_THROW(InvalidInput, "[pcl_terrain::ImageCellFeatureExtractor::computePatches] "
+                                        << imageFeatureTypeName(parameters_.type)
+                                        << " is measured on the ground, not on image patches: use compute() with the grid and camera");
   cv::Mat bgr, grey, integral;
   toBgrAndGrey(image, bgr, grey, "computePatches");
   const cv::Rect whole(0, 0, image.cols, image.rows);
@@ -625,8 +638,33 @@ ImageCellFeatureExtractor::compute(const cv::Mat& image, const TerrainGrid& grid
       usable.push_back(patch);
       features.cells.push_back(patch.cell);
     }
-  features.values = computePatches(image, usable);
+  features.values = parameters_.type == ImageFeatureType::colour_texture_rectified
+                        ? computeGroundView(image, grid, camera, features.cells)
+                        : computePatches(image, usable);
   return features;
+}
+
+FeatureMatrix
+ImageCellFeatureExtractor::computeGroundView(const cv::Mat& image,
+                                             const TerrainGrid& grid,
+                                             const CameraModel& camera,
+                                             const std::vector<int>& cells) const
+{
+  cv::Mat bgr, grey;
+  toBgrAndGrey(image, bgr, grey, "compute");
+  // The margin lets the patterns' largest circle at a cell's edge read the ground beyond it, as
+  // they read the image around a patch.
+  const GroundView view =
+      rectifyGroundCells(bgr, grid, camera, cells, 0.001f * parameters_.ground_resolution_mm, riu2_radii.back());
+  std::vector<CellPatch> squares(cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    squares[i].cell = cells[i];
+    squares[i].bounds = view.cells[i];
+    squares[i].mask = view.masks[i];
+  }
+  ImageFeatureParameters on_the_view = parameters_;
+  on_the_view.type = ImageFeatureType::colour_texture;
+  return ImageCellFeatureExtractor(on_the_view, patch_parameters_).computePatches(view.image, squares);
 }
 
 Eigen::VectorXf

@@ -75,14 +75,18 @@ enum class ImageFeatureType {
   opponent_lbp, ///< LBP histogram per opponent colour channel, 3 × 256 bins
   lbp_riu2,     ///< rotation-invariant uniform LBP at radii 1, 2, 3, 3 × 10 bins
   colour_texture, ///< the combined descriptor: the parts of imageFeatureParts(), concatenated
-  colour_texture_tsurf ///< colour_texture then TSURF (σ = tsurf_scale): the ablation's candidate with shape
+  colour_texture_tsurf, ///< colour_texture then TSURF (σ = tsurf_scale): the ablation's candidate with shape
+  /** colour_texture measured on the ground-rectified view (features/ground_view.h) at
+   * ground_resolution_mm, so that texture has the same metric scale in every cell */
+  colour_texture_rectified
 };
 
 /** \brief The names of the image descriptors in ImageFeatureType's order, the dissertation's
  * first: what imageFeatureType() parses and imageFeatureTypeName() gives. */
-inline constexpr std::array<const char*, 9> image_feature_set_names{
-    "lbp", "ltp", "tsurf", "mean_rgb", "colour", "opponent_lbp", "lbp_riu2", "colour_texture", "colour_texture_tsurf"};
-static_assert(static_cast<std::size_t>(ImageFeatureType::colour_texture_tsurf) + 1 == image_feature_set_names.size(),
+inline constexpr std::array<const char*, 10> image_feature_set_names{
+    "lbp",      "ltp",          "tsurf",    "mean_rgb",       "colour",
+    "opponent_lbp", "lbp_riu2", "colour_texture", "colour_texture_tsurf", "colour_texture_rectified"};
+static_assert(static_cast<std::size_t>(ImageFeatureType::colour_texture_rectified) + 1 == image_feature_set_names.size(),
               "one name per ImageFeatureType");
 
 /** \brief The feature set `pcl_terrain train` uses for images when no `-f` is given: the best of
@@ -100,6 +104,10 @@ struct ImageFeatureParameters {
    * patch's mean grey (isolatedPatchImage()), so the cut edge adds no response and wavelets that
    * see only the fill give 0. Costs one full-image integral per patch instead of one per image. */
   bool tsurf_isolated{false};
+  /** Ground sampling of colour_texture_rectified's view, millimetres per view pixel: radii 1–3 px
+   * of its patterns are then 8–24 mm on the ground in every cell. 8 mm is about the image's own
+   * sampling across a cell 2.5 m ahead of the simulated FX6 camera (f = 500 px, 0.7 m high). */
+  float ground_resolution_mm{8.0f};
 
   /** \brief Throws InvalidParameter naming the first invalid field (prefix + name). */
   void
@@ -126,7 +134,8 @@ imageFeatureNames(ImageFeatureType type);
 /** \brief The feature-set name a model records, with the parameters that change the features:
  * `lbp`, `ltp k=9`, `tsurf sigma=30`, `tsurf sigma=30 flat` (no Gaussian), `tsurf sigma=30
  * isolated` (tsurf_isolated), `tsurf sigma=30 flat isolated`, `mean_rgb`, `colour`,
- * `opponent_lbp`, `lbp_riu2`; a combined set adds the parameters of its parts (`colour_texture_tsurf sigma=30`). */
+ * `opponent_lbp`, `lbp_riu2`; a combined set adds the parameters of its parts (`colour_texture_tsurf sigma=30`),
+ * the rectified set its ground resolution (`colour_texture_rectified mm=8`). */
 std::string
 imageFeatureSetName(const ImageFeatureParameters& parameters);
 
@@ -257,6 +266,9 @@ private:
                const cv::Mat& integral,
                const CellPatch& patch,
                float* out) const;
+  /** colour_texture of the given cells on their ground-rectified view. */
+  FeatureMatrix
+  computeGroundView(const cv::Mat& image, const TerrainGrid& grid, const CameraModel& camera, const std::vector<int>& cells) const;
   /** TSURF with context: one integral image of the whole frame. */
   bool
   needsImageIntegral() const;
