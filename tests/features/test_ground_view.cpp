@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <error_message.h>
 
+#include <pcl_terrain/features/colour_texture.h>
 #include <pcl_terrain/features/ground_view.h>
 #include <pcl_terrain/features/image_cell_features.h>
 #include <pcl_terrain/grid/terrain_grid_builder.h>
@@ -178,7 +179,7 @@ slantedCamera()
 /** Renders the level ground seen by `camera` from camera_height: pixel = the ground texture at
  * its ray's hit point, shifted by `shift_x` metres along x. The texture: sinusoids of 7–10 cm
  * periods in grey with a colour cast, sampled by ≥ 5 image pixels a period where the cells below
- * lie, so that neither the image nor the 8 mm view aliases it. */
+ * lie, so that neither the image nor the 4 mm view aliases it. */
 cv::Mat
 renderGround(const pcl_terrain::CameraModel& camera, double shift_x)
 {
@@ -214,7 +215,7 @@ TEST(ColourTextureRectified, OneTextureAtTwoRangesGivesOneDescriptor)
   // The same ground texture under the cell x ∈ [1.0, 1.2), y ∈ [0, 0.2) and, in a second image,
   // under the cell x ∈ [2.0, 2.2): from 1.3 m the cell spans ≈ 75 × 40 image px, from 2.2 m
   // ≈ 45 × 14. On the image the patterns see the texture at scales differing by 1.7 across and 3
-  // along the view; on the 8 mm view both cells are 25 × 25 squares of the same ground.
+  // along the view; on the 4 mm view both cells are 50 × 50 squares of the same ground.
   const pcl_terrain::CameraModel camera = slantedCamera();
   const pcl_terrain::TerrainGrid grid = levelGrid(static_cast<float>(camera_height));
   const int near = grid.cellAt(1.1f, 0.1f), far = grid.cellAt(2.1f, 0.1f);
@@ -291,7 +292,7 @@ TEST(ColourTextureRectified, ModelRecordsItsGroundResolution)
 {
   pcl_terrain::ImageFeatureParameters parameters;
   parameters.type = ImageFeatureType::colour_texture_rectified;
-  EXPECT_EQ(pcl_terrain::imageFeatureSetName(parameters), "colour_texture_rectified mm=8");
+  EXPECT_EQ(pcl_terrain::imageFeatureSetName(parameters), "colour_texture_rectified mm=4");
   parameters.ground_resolution_mm = 4.5f;
   EXPECT_EQ(pcl_terrain::imageFeatureSetName(parameters), "colour_texture_rectified mm=4.5");
   const auto parsed = pcl_terrain::imageFeatureSetParameters("colour_texture_rectified mm=4.5", "model.forest");

@@ -54,8 +54,8 @@ struct GroundView {
  * \throws InvalidInput if the image is empty, not 8-bit grey or BGR, of another size than the
  * camera, or a cell index is outside the grid
  * \code
- * const auto view = pcl_terrain::rectifyGroundCells(image, grid, camera, cells, 0.008f, 3);
- * // view.image(view.cells[i]) is cell cells[i] seen from above, 8 mm a pixel
+ * const auto view = pcl_terrain::rectifyGroundCells(image, grid, camera, cells, 0.004f, 3);
+ * // view.image(view.cells[i]) is cell cells[i] seen from above, 4 mm a pixel
  * \endcode
  * \ingroup features
  */

@@ -105,9 +105,12 @@ struct ImageFeatureParameters {
    * see only the fill give 0. Costs one full-image integral per patch instead of one per image. */
   bool tsurf_isolated{false};
   /** Ground sampling of colour_texture_rectified's view, millimetres per view pixel: radii 1–3 px
-   * of its patterns are then 8–24 mm on the ground in every cell. 8 mm is about the image's own
-   * sampling across a cell 2.5 m ahead of the simulated FX6 camera (f = 500 px, 0.7 m high). */
-  float ground_resolution_mm{8.0f};
+   * of its patterns are then 4–12 mm on the ground in every cell. 4 mm: the coarsest of the
+   * resolutions whose 5-fold rate on the training drive was within noise of the best (2–4 mm,
+   * docs/results-cellwise.md, "Texture at a fixed metric scale"); it is also about the ground
+   * sampling along the view of the nearest usable cells of the FX6 camera, so that near cells are
+   * hardly subsampled. */
+  float ground_resolution_mm{4.0f};
 
   /** \brief Throws InvalidParameter naming the first invalid field (prefix + name). */
   void
@@ -135,7 +138,7 @@ imageFeatureNames(ImageFeatureType type);
  * `lbp`, `ltp k=9`, `tsurf sigma=30`, `tsurf sigma=30 flat` (no Gaussian), `tsurf sigma=30
  * isolated` (tsurf_isolated), `tsurf sigma=30 flat isolated`, `mean_rgb`, `colour`,
  * `opponent_lbp`, `lbp_riu2`; a combined set adds the parameters of its parts (`colour_texture_tsurf sigma=30`),
- * the rectified set its ground resolution (`colour_texture_rectified mm=8`). */
+ * the rectified set its ground resolution (`colour_texture_rectified mm=4`). */
 std::string
 imageFeatureSetName(const ImageFeatureParameters& parameters);
 
