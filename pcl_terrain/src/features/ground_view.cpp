@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <optional>
 
 namespace pcl_terrain {
 
@@ -57,50 +56,29 @@ rectifyGroundCells(const cv::Mat& image,
                 static_cast<float>(margin_px) * resolution_m;
   const int width = edge(col_high - col_low + 1) + margin_px, height = edge(row_high - row_low + 1) + margin_px;
 
-  // Where each view pixel's ground point falls in the camera image: projected exactly on a lattice
-  // of nodes lattice_px apart and interpolated bilinearly between them (the projection, lens
-  // distortion included, is smooth at that scale and cost most of the view's time); a block with
-  // a node behind the camera is projected pixel by pixel.
+  // Where each view pixel's ground point falls in the camera image. Along a view row the ground
+  // point, and so its camera-frame point, moves by a fixed step: one transform per row.
   const Eigen::Isometry3d camera_T_ground = camera.camera_T_lidar * grid.groundFromSensor().inverse().cast<double>();
-  const auto project = [&](double u, double v) {
-    return camera.projectCamera(camera_T_ground * Eigen::Vector3d(view.x_top - (v + 0.5) * resolution_m,
-                                                                  view.y_left - (u + 0.5) * resolution_m, 0.0));
-  };
-  constexpr int lattice_px = 8;
-  const int nodes_u = (width - 1) / lattice_px + 2, nodes_v = (height - 1) / lattice_px + 2;
-  std::vector<std::optional<Eigen::Vector2d>> nodes(static_cast<std::size_t>(nodes_u * nodes_v));
-  for (int j = 0; j < nodes_v; ++j)
-    for (int i = 0; i < nodes_u; ++i)
-      nodes[static_cast<std::size_t>(j * nodes_u + i)] = project(i * lattice_px, j * lattice_px);
+  const Eigen::Vector3d step = -static_cast<double>(resolution_m) * camera_T_ground.linear().col(1);
   cv::Mat map_u(height, width, CV_32F), map_v(height, width, CV_32F);
-  view.seen = cv::Mat::zeros(height, width, CV_8U);
-  const auto set = [&](int u, int v, const std::optional<Eigen::Vector2d>& pixel) {
-    // Behind the camera: any coordinate outside the image, so that the border pixel fills it.
-    map_u.at<float>(v, u) = pixel ? static_cast<float>(pixel->x()) : -1.0f;
-    map_v.at<float>(v, u) = pixel ? static_cast<float>(pixel->y()) : -1.0f;
-    view.seen.at<std::uint8_t>(v, u) = pixel && pixel->x() >= -0.5 && pixel->y() >= -0.5 &&
-                                               pixel->x() < camera.width - 0.5 && pixel->y() < camera.height - 0.5
-                                           ? 255
-                                           : 0;
-  };
-  for (int j = 0; j + 1 < nodes_v; ++j)
-    for (int i = 0; i + 1 < nodes_u; ++i) {
-      const auto& n00 = nodes[static_cast<std::size_t>(j * nodes_u + i)];
-      const auto& n10 = nodes[static_cast<std::size_t>(j * nodes_u + i + 1)];
-      const auto& n01 = nodes[static_cast<std::size_t>((j + 1) * nodes_u + i)];
-      const auto& n11 = nodes[static_cast<std::size_t>((j + 1) * nodes_u + i + 1)];
-      const bool in_front = n00 && n10 && n01 && n11;
-      for (int v = j * lattice_px; v < std::min(height, (j + 1) * lattice_px); ++v)
-        for (int u = i * lattice_px; u < std::min(width, (i + 1) * lattice_px); ++u) {
-          if (!in_front) {
-            set(u, v, project(u, v));
-            continue;
-          }
-          const double a = static_cast<double>(u - i * lattice_px) / lattice_px;
-          const double b = static_cast<double>(v - j * lattice_px) / lattice_px;
-          set(u, v, Eigen::Vector2d((1 - b) * ((1 - a) * *n00 + a * *n10) + b * ((1 - a) * *n01 + a * *n11)));
-        }
+  view.seen.create(height, width, CV_8U);
+  for (int v = 0; v < height; ++v) {
+    const Eigen::Vector3d row_start =
+        camera_T_ground * Eigen::Vector3d(view.x_top - (v + 0.5) * resolution_m, view.y_left - 0.5 * resolution_m, 0.0);
+    float* u_row = map_u.ptr<float>(v);
+    float* v_row = map_v.ptr<float>(v);
+    std::uint8_t* seen_row = view.seen.ptr<std::uint8_t>(v);
+    for (int u = 0; u < width; ++u) {
+      const auto pixel = camera.projectCamera(row_start + u * step);
+      // Behind the camera: any coordinate outside the image, so that the border pixel fills it.
+      u_row[u] = pixel ? static_cast<float>(pixel->x()) : -1.0f;
+      v_row[u] = pixel ? static_cast<float>(pixel->y()) : -1.0f;
+      seen_row[u] = pixel && pixel->x() >= -0.5 && pixel->y() >= -0.5 && pixel->x() < camera.width - 0.5 &&
+                            pixel->y() < camera.height - 0.5
+                        ? 255
+                        : 0;
     }
+  }
   cv::remap(image, view.image, map_u, map_v, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
 
   view.cells.reserve(cells.size());

@@ -74,9 +74,8 @@ groundInput()
       for (int j = 0; j < 3; ++j)
         in.image_from_view(i, j) = h(i, j);
     // Checked once, outside timing: OpenCV's warp of the homography gives the same view where the
-    // camera sees the ground. Both interpolate bilinearly in 1/32 px steps, and the view's
-    // coordinates come from a lattice (ground_view.cpp), so a pixel may take the neighbouring step:
-    // at most 255 / 32 ≈ 8 grey levels on this noise, and rarely.
+    // camera sees the ground. Both interpolate bilinearly in 1/32 px steps from coordinates
+    // computed in double, so they differ only where rounding to the step differs.
     cv::Mat stock;
     cv::warpPerspective(in.image, stock, in.image_from_view, in.view_size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
                         cv::BORDER_REPLICATE);
@@ -88,13 +87,14 @@ groundInput()
     double worst = 0.0;
     cv::minMaxLoc(difference, nullptr, &worst, nullptr, nullptr, seen);
     const double off = cv::countNonZero((difference > 1) & seen) / static_cast<double>(cv::countNonZero(seen));
-    if (worst > 8.0 || off > 0.01)
+    if (worst > 8.0 || off > 0.01) // measured: 7 grey levels (one 1/32 px step on noise), 0.04 % of the values
       benchmarkFailure("the view differs from cv::warpPerspective of the ground homography");
     return in;
   }();
   return input;
 }
 
+/** Cells and view pixels of the default resolution's view. */
 void
 setCounters(benchmark::State& state, const GroundInput& in)
 {
@@ -139,17 +139,26 @@ BM_CameraFeaturesOfTheGrid(benchmark::State& state, ImageFeatureType type)
   const auto& in = groundInput();
   pcl_terrain::ImageFeatureParameters parameters;
   parameters.type = type;
+  if (state.range(0) > 0)
+    parameters.ground_resolution_mm = static_cast<float>(state.range(0));
   const pcl_terrain::ImageCellFeatureExtractor extractor(parameters);
   for (auto _ : state) {
     const auto features = extractor.compute(in.image, in.grid, in.camera);
     benchmark::DoNotOptimize(features.values.data());
   }
-  setCounters(state, in);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(in.usable_cells.size()));
+  state.counters["cells"] = static_cast<double>(in.usable_cells.size());
   state.SetLabel(pcl_terrain::imageFeatureSetName(parameters));
 }
 BENCHMARK_CAPTURE(BM_CameraFeaturesOfTheGrid, colour_texture, ImageFeatureType::colour_texture)
+    ->Arg(0)
     ->Unit(benchmark::kMicrosecond);
+// The default 4 mm, and 8 mm: a quarter of the view's pixels.
 BENCHMARK_CAPTURE(BM_CameraFeaturesOfTheGrid, colour_texture_rectified, ImageFeatureType::colour_texture_rectified)
+    ->Arg(4)
+    ->Arg(8)
     ->Unit(benchmark::kMicrosecond);
 
 } // namespace
+
+BENCHMARK_MAIN();
