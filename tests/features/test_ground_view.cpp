@@ -288,6 +288,16 @@ TEST_F(DownwardCamera, RectifiedSetNeedsTheGridNotPatches)
             npos);
 }
 
+TEST(ColourTextureRectified, CropWithoutGeometryIsDescribedAsItIs)
+{
+  const cv::Mat crop = randomImage(64, 48, CV_8UC3);
+  pcl_terrain::ImageFeatureParameters plain, rectified;
+  plain.type = ImageFeatureType::colour_texture;
+  rectified.type = ImageFeatureType::colour_texture_rectified;
+  EXPECT_EQ(pcl_terrain::ImageCellFeatureExtractor(rectified).computeImage(crop),
+            pcl_terrain::ImageCellFeatureExtractor(plain).computeImage(crop));
+}
+
 TEST(ColourTextureRectified, ModelRecordsItsGroundResolution)
 {
   pcl_terrain::ImageFeatureParameters parameters;

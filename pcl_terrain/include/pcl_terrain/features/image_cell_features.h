@@ -242,12 +242,13 @@ public:
 
   /** \brief Features of given patches (e.g. from projectCellPatches()).
    * \throws InvalidInput if a patch lies (partly) outside the image or its mask does not match
-   * its bounds */
+   * its bounds, or for colour_texture_rectified, which needs the grid and camera of compute() */
   FeatureMatrix
   computePatches(const cv::Mat& image, const std::vector<CellPatch>& patches) const;
 
   /** \brief The descriptor of a whole image (a texture crop): every pixel, or those whose alpha is
-   * non-zero for a 4-channel image; TSURF at the image centre.
+   * non-zero for a 4-channel image; TSURF at the image centre. A crop has no ground geometry:
+   * colour_texture_rectified describes it as it is, as colour_texture does.
    * \throws InvalidInput for an empty image or an unsupported type */
   Eigen::VectorXf
   computeImage(const cv::Mat& image) const;
