@@ -474,8 +474,8 @@ TEST(ImageFeatureSets, NewSetsHaveNamedColumnsOfTheirLength)
   EXPECT_EQ(parsed.type, ImageFeatureType::colour_texture_tsurf);
   EXPECT_FLOAT_EQ(parsed.tsurf_scale, 12.0f);
   EXPECT_EQ(errorMessage<pcl_terrain::InvalidParameter>([] { pcl_terrain::imageFeatureType("hsv"); }),
-            "image feature 'hsv'; expected lbp, ltp, tsurf, mean_rgb, colour, opponent_lbp, lbp_riu2, colour_texture or "
-            "colour_texture_tsurf");
+            "image feature 'hsv'; expected lbp, ltp, tsurf, mean_rgb, colour, opponent_lbp, lbp_riu2, colour_texture, "
+            "colour_texture_tsurf or colour_texture_rectified");
 }
 
 TEST(ImageCellFeatureExtractor, CombinedDescriptorConcatenatesItsPartsPerPatch)
