@@ -261,6 +261,11 @@ TEST_F(DownwardCamera, BadInputIsRejectedWithItsReason)
   EXPECT_NE(errorMessage<InvalidParameter>([&] { pcl_terrain::rectifyGroundCells(image, grid_, camera_, cells, 0.01f, -1); })
                 .find("margin_px = -1"),
             npos);
+  // The whole grid's 8 m at 0.5 mm a pixel: 16 000 px a side.
+  EXPECT_NE(errorMessage<InvalidParameter>([&] {
+              pcl_terrain::rectifyGroundCells(image, grid_, camera_, {0, grid_.size() - 1}, 0.0005f, 3);
+            }).find("a view of 16006 × 16006 px"),
+            npos);
   EXPECT_NE(errorMessage<InvalidInput>([&] { pcl_terrain::rectifyGroundCells(cv::Mat(), grid_, camera_, cells, 0.01f, 3); })
                 .find("image is empty"),
             npos);

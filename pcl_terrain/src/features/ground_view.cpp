@@ -55,6 +55,10 @@ rectifyGroundCells(const cv::Mat& image,
   view.y_left = geometry.y_min + static_cast<float>(col_high + 1) * geometry.cell_size +
                 static_cast<float>(margin_px) * resolution_m;
   const int width = edge(col_high - col_low + 1) + margin_px, height = edge(row_high - row_low + 1) + margin_px;
+  if (width > max_ground_view_side || height > max_ground_view_side)
+    PCL_TERRAIN_THROW(InvalidParameter, "[" << where << "] a view of " << width << " × " << height << " px at "
+                                            << resolution_m << " m a pixel; expected at most " << max_ground_view_side
+                                            << " px a side: a coarser resolution or fewer cells");
 
   // Where each view pixel's ground point falls in the camera image. Along a view row the ground
   // point, and so its camera-frame point, moves by a fixed step: one transform per row.

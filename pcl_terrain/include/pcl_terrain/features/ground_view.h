@@ -34,6 +34,10 @@ struct GroundView {
   float y_left{0.0f};           ///< ground y of the view's left edge, metres
 };
 
+/** \brief The largest side of a GroundView, pixels: 8 m of ground at 1 mm a pixel (a whole default
+ * grid at 4 mm is 2 000 px). */
+inline constexpr int max_ground_view_side = 8192;
+
 /** \brief Resamples the camera image onto the ground squares of the given cells.
  * \details The view spans the bounding box of the cells' rows and columns, widened by
  * `margin_px` view pixels on every side so that neighbourhood operators (lbp_riu2's circles) at a
@@ -50,7 +54,8 @@ struct GroundView {
  * \param[in] cells linear indices of grid cells
  * \param[in] resolution_m metres per view pixel
  * \param[in] margin_px view pixels added around the cells' bounding box
- * \throws InvalidParameter if resolution_m ≤ 0 or margin_px < 0
+ * \throws InvalidParameter if resolution_m ≤ 0, margin_px < 0, or the view would exceed
+ * max_ground_view_side pixels a side
  * \throws InvalidInput if the image is empty, not 8-bit grey or BGR, of another size than the
  * camera, or a cell index is outside the grid
  * \code
