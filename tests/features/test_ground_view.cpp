@@ -47,7 +47,7 @@ randomImage(int width, int height, int type)
   return image;
 }
 
-class DownwardCamera : public ::testing::Test {
+class DownwardGroundView : public ::testing::Test {
 protected:
   void
   SetUp() override
@@ -68,7 +68,7 @@ protected:
   pcl_terrain::TerrainGrid grid_;
 };
 
-TEST_F(DownwardCamera, ViewAtTheImagesOwnScaleIsTheImageShifted)
+TEST_F(DownwardGroundView, ViewAtTheImagesOwnScaleIsTheImageShifted)
 {
   // Cells (row 0, col 19): x ∈ [0, 0.2), y ∈ [−0.2, 0) and (row 1, col 20): x ∈ [0.2, 0.4),
   // y ∈ [0, 0.2). Their box with a 3 px margin at 1 cm a pixel: x_top = 0.43, y_left = 0.23,
@@ -90,7 +90,7 @@ TEST_F(DownwardCamera, ViewAtTheImagesOwnScaleIsTheImageShifted)
   EXPECT_TRUE(view.masks[1].empty());
 }
 
-TEST_F(DownwardCamera, HalfResolutionSamplesEveryOtherPixelPair)
+TEST_F(DownwardGroundView, HalfResolutionSamplesEveryOtherPixelPair)
 {
   // At 2 cm a pixel view pixel (u, v) is the ground point (0.26 − (v + ½)/50, 0.06 − (u + ½)/50)
   // of cell (row 0, col 19) with a 3 px margin: image (99.5 − 6 + 2u + 1, 99.5 − 26 + 2v + 1) =
@@ -109,7 +109,7 @@ TEST_F(DownwardCamera, HalfResolutionSamplesEveryOtherPixelPair)
     }
 }
 
-TEST_F(DownwardCamera, CellBeyondTheImageEdgeIsMaskedWhereUnseen)
+TEST_F(DownwardGroundView, CellBeyondTheImageEdgeIsMaskedWhereUnseen)
 {
   // A 190 px wide image sees y > (99.5 − 189.5) / 100 = −0.9: of the cell y ∈ [−1.0, −0.8) (column
   // 15) only the left 10 of its 20 view columns.
@@ -122,7 +122,7 @@ TEST_F(DownwardCamera, CellBeyondTheImageEdgeIsMaskedWhereUnseen)
   EXPECT_EQ(cv::countNonZero(view.masks[0].colRange(0, 10)), 200);
 }
 
-TEST_F(DownwardCamera, RectifiedSetAtTheImagesScaleIsColourTextureOfTheSamePixels)
+TEST_F(DownwardGroundView, RectifiedSetAtTheImagesScaleIsColourTextureOfTheSamePixels)
 {
   // At 1 cm a pixel the view is the image shifted (above), so each cell's descriptor is
   // colour_texture of its square in the image.
@@ -244,14 +244,14 @@ TEST(ColourTextureRectified, OneTextureAtTwoRangesGivesOneDescriptor)
   EXPECT_NEAR(rectified_near(colour + 2), rectified_far(colour + 2), 1.0f);
 }
 
-TEST_F(DownwardCamera, NoCellGivesAnEmptyView)
+TEST_F(DownwardGroundView, NoCellGivesAnEmptyView)
 {
   const auto view = pcl_terrain::rectifyGroundCells(randomImage(200, 200, CV_8UC3), grid_, camera_, {}, 0.01f, 3);
   EXPECT_TRUE(view.image.empty());
   EXPECT_TRUE(view.cells.empty());
 }
 
-TEST_F(DownwardCamera, BadInputIsRejectedWithItsReason)
+TEST_F(DownwardGroundView, BadInputIsRejectedWithItsReason)
 {
   const cv::Mat image = randomImage(200, 200, CV_8UC3);
   const std::vector<int> cells{grid_.cellAt(0.1f, -0.1f)};
@@ -282,7 +282,7 @@ TEST_F(DownwardCamera, BadInputIsRejectedWithItsReason)
             npos);
 }
 
-TEST_F(DownwardCamera, RectifiedSetNeedsTheGridNotPatches)
+TEST_F(DownwardGroundView, RectifiedSetNeedsTheGridNotPatches)
 {
   pcl_terrain::ImageFeatureParameters parameters;
   parameters.type = ImageFeatureType::colour_texture_rectified;
