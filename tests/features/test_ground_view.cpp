@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <random>
@@ -154,6 +155,19 @@ TEST_F(DownwardGroundView, RectifiedSetAtTheImagesScaleIsColourTextureOfTheSameP
     for (Eigen::Index c = 0; c < expected.cols(); ++c)
       EXPECT_FLOAT_EQ(features.values(rows[k], c), expected(static_cast<Eigen::Index>(k), c))
           << "cell " << features.cells[static_cast<std::size_t>(rows[k])] << ", column " << c;
+}
+
+TEST_F(DownwardGroundView, GreyImageGivesTheFeaturesOfItsBgrCopy)
+{
+  const cv::Mat grey = randomImage(200, 200, CV_8UC1);
+  cv::Mat bgr;
+  cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
+  pcl_terrain::ImageFeatureParameters parameters;
+  parameters.type = ImageFeatureType::colour_texture_rectified;
+  const pcl_terrain::ImageCellFeatureExtractor extractor(parameters);
+  const auto from_grey = extractor.compute(grey, grid_, camera_), from_bgr = extractor.compute(bgr, grid_, camera_);
+  ASSERT_EQ(from_grey.cells, from_bgr.cells);
+  EXPECT_EQ(from_grey.values, from_bgr.values);
 }
 
 /** The simulated FX6 camera (docs/simulation.md): 640 × 480, f = 500 px, k1 = −0.12, k2 = 0.03,

@@ -650,12 +650,11 @@ ImageCellFeatureExtractor::computeGroundView(const cv::Mat& image,
                                              const CameraModel& camera,
                                              const std::vector<int>& cells) const
 {
-  cv::Mat bgr, grey;
-  toBgrAndGrey(image, bgr, grey, "compute");
-  // The margin lets the patterns' largest circle at a cell's edge read the ground beyond it, as
-  // they read the image around a patch.
+  // The view keeps the image's type (grey or BGR); computePatches() converts the view as it would
+  // convert the image. The margin lets the patterns' largest circle at a cell's edge read the
+  // ground beyond it, as they read the image around a patch.
   const GroundView view =
-      rectifyGroundCells(bgr, grid, camera, cells, 0.001f * parameters_.ground_resolution_mm, riu2_radii.back());
+      rectifyGroundCells(image, grid, camera, cells, 0.001f * parameters_.ground_resolution_mm, riu2_radii.back());
   std::vector<CellPatch> squares(cells.size());
   for (std::size_t i = 0; i < cells.size(); ++i) {
     squares[i].cell = cells[i];

@@ -84,8 +84,8 @@ enum class ImageFeatureType {
 /** \brief The names of the image descriptors in ImageFeatureType's order, the dissertation's
  * first: what imageFeatureType() parses and imageFeatureTypeName() gives. */
 inline constexpr std::array<const char*, 10> image_feature_set_names{
-    "lbp",      "ltp",          "tsurf",    "mean_rgb",       "colour",
-    "opponent_lbp", "lbp_riu2", "colour_texture", "colour_texture_tsurf", "colour_texture_rectified"};
+    "lbp", "ltp", "tsurf", "mean_rgb", "colour", "opponent_lbp",
+    "lbp_riu2", "colour_texture", "colour_texture_tsurf", "colour_texture_rectified"};
 static_assert(static_cast<std::size_t>(ImageFeatureType::colour_texture_rectified) + 1 == image_feature_set_names.size(),
               "one name per ImageFeatureType");
 
