@@ -75,14 +75,18 @@ enum class ImageFeatureType {
   opponent_lbp, ///< LBP histogram per opponent colour channel, 3 × 256 bins
   lbp_riu2,     ///< rotation-invariant uniform LBP at radii 1, 2, 3, 3 × 10 bins
   colour_texture, ///< the combined descriptor: the parts of imageFeatureParts(), concatenated
-  colour_texture_tsurf ///< colour_texture then TSURF (σ = tsurf_scale): the ablation's candidate with shape
+  colour_texture_tsurf, ///< colour_texture then TSURF (σ = tsurf_scale): the ablation's candidate with shape
+  /** colour_texture measured on the ground-rectified view (features/ground_view.h) at
+   * ground_resolution_mm, so that texture has the same metric scale in every cell */
+  colour_texture_rectified
 };
 
 /** \brief The names of the image descriptors in ImageFeatureType's order, the dissertation's
  * first: what imageFeatureType() parses and imageFeatureTypeName() gives. */
-inline constexpr std::array<const char*, 9> image_feature_set_names{
-    "lbp", "ltp", "tsurf", "mean_rgb", "colour", "opponent_lbp", "lbp_riu2", "colour_texture", "colour_texture_tsurf"};
-static_assert(static_cast<std::size_t>(ImageFeatureType::colour_texture_tsurf) + 1 == image_feature_set_names.size(),
+inline constexpr std::array<const char*, 10> image_feature_set_names{
+    "lbp", "ltp", "tsurf", "mean_rgb", "colour", "opponent_lbp",
+    "lbp_riu2", "colour_texture", "colour_texture_tsurf", "colour_texture_rectified"};
+static_assert(static_cast<std::size_t>(ImageFeatureType::colour_texture_rectified) + 1 == image_feature_set_names.size(),
               "one name per ImageFeatureType");
 
 /** \brief The feature set `pcl_terrain train` uses for images when no `-f` is given: the best of
@@ -100,6 +104,13 @@ struct ImageFeatureParameters {
    * patch's mean grey (isolatedPatchImage()), so the cut edge adds no response and wavelets that
    * see only the fill give 0. Costs one full-image integral per patch instead of one per image. */
   bool tsurf_isolated{false};
+  /** Ground sampling of colour_texture_rectified's view, millimetres per view pixel: radii 1–3 px
+   * of its patterns are then 4–12 mm on the ground in every cell. 4 mm: the coarsest of the
+   * resolutions whose 5-fold rate on the training drive was within noise of the best (2–4 mm,
+   * docs/results-cellwise.md, "Texture at a fixed metric scale"); it is also about the ground
+   * sampling along the view of the nearest usable cells of the FX6 camera, so that near cells are
+   * hardly subsampled. */
+  float ground_resolution_mm{4.0f};
 
   /** \brief Throws InvalidParameter naming the first invalid field (prefix + name). */
   void
@@ -126,7 +137,8 @@ imageFeatureNames(ImageFeatureType type);
 /** \brief The feature-set name a model records, with the parameters that change the features:
  * `lbp`, `ltp k=9`, `tsurf sigma=30`, `tsurf sigma=30 flat` (no Gaussian), `tsurf sigma=30
  * isolated` (tsurf_isolated), `tsurf sigma=30 flat isolated`, `mean_rgb`, `colour`,
- * `opponent_lbp`, `lbp_riu2`; a combined set adds the parameters of its parts (`colour_texture_tsurf sigma=30`). */
+ * `opponent_lbp`, `lbp_riu2`; a combined set adds the parameters of its parts (`colour_texture_tsurf sigma=30`),
+ * the rectified set its ground resolution (`colour_texture_rectified mm=4`). */
 std::string
 imageFeatureSetName(const ImageFeatureParameters& parameters);
 
@@ -230,12 +242,13 @@ public:
 
   /** \brief Features of given patches (e.g. from projectCellPatches()).
    * \throws InvalidInput if a patch lies (partly) outside the image or its mask does not match
-   * its bounds */
+   * its bounds, or for colour_texture_rectified, which needs the grid and camera of compute() */
   FeatureMatrix
   computePatches(const cv::Mat& image, const std::vector<CellPatch>& patches) const;
 
   /** \brief The descriptor of a whole image (a texture crop): every pixel, or those whose alpha is
-   * non-zero for a 4-channel image; TSURF at the image centre.
+   * non-zero for a 4-channel image; TSURF at the image centre. A crop has no ground geometry:
+   * colour_texture_rectified describes it as it is, as colour_texture does.
    * \throws InvalidInput for an empty image or an unsupported type */
   Eigen::VectorXf
   computeImage(const cv::Mat& image) const;
@@ -257,6 +270,9 @@ private:
                const cv::Mat& integral,
                const CellPatch& patch,
                float* out) const;
+  /** colour_texture of the given cells on their ground-rectified view. */
+  FeatureMatrix
+  computeGroundView(const cv::Mat& image, const TerrainGrid& grid, const CameraModel& camera, const std::vector<int>& cells) const;
   /** TSURF with context: one integral image of the whole frame. */
   bool
   needsImageIntegral() const;
