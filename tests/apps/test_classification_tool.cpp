@@ -146,7 +146,7 @@ TEST_F(ClassificationTool, TrainOnImageFoldersWithoutFeaturesUsesTheRecommendedC
   EXPECT_NE(unknown.exit_code, 0);
   EXPECT_NE(unknown.output.find("hsv not in {lidar,lidar_normalized,lidar_context,lidar_context_normalized,"
                                 "lidar_context_wide,lbp,ltp,tsurf,mean_rgb,colour,opponent_lbp,lbp_riu2,colour_texture,"
-                                "colour_texture_tsurf}"),
+                                "colour_texture_tsurf,colour_texture_rectified}"),
             npos)
       << unknown.output;
 }
