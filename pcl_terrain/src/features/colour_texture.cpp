@@ -24,6 +24,21 @@ namespace {
 #define PCL_TERRAIN_AVX2_CLONES
 #endif
 
+/** Pixels of one block of the per-frame loops. A block's length is known at compile time, so that
+ * the compiler vectorizes it whole: a row's pixels beyond its last full vector ran one at a time
+ * and took a quarter of the riu2 codes' time. A row's last block ends at the row's end and
+ * overlaps the one before it; each output depends on its own pixel alone, so a pixel coded twice
+ * gets the same value twice. */
+constexpr int block_pixels = 32;
+
+/** Start of the block of a row of `width` >= block_pixels pixels that covers x: x, or for the last
+ * block, width − block_pixels. */
+inline int
+blockStart(int x, int width)
+{
+  return std::min(x, width - block_pixels);
+}
+
 void
 checkRegion(const char* where, const cv::Mat& image, int type, const char* expected, const cv::Rect& bounds, const cv::Mat& mask)
 {
@@ -201,7 +216,12 @@ inline std::uint8_t
 riu2BinOf(std::uint8_t code)
 {
   const auto rotated = static_cast<std::uint8_t>((code >> 1) | (code << 7));
-  return onesOf(static_cast<std::uint8_t>(code ^ rotated)) <= 2 ? onesOf(code) : std::uint8_t{riu2_bins - 1};
+  // At most two changes: clearing the lowest set bit of the changes twice leaves none (cheaper
+  // than counting them).
+  const auto changes = static_cast<std::uint8_t>(code ^ rotated);
+  const auto but_one = static_cast<std::uint8_t>(changes & static_cast<std::uint8_t>(changes - 1));
+  const auto but_two = static_cast<std::uint8_t>(but_one & static_cast<std::uint8_t>(but_one - 1));
+  return but_two == 0 ? onesOf(code) : std::uint8_t{riu2_bins - 1};
 }
 
 const std::array<Ring, riu2_radii.size()>&
@@ -330,16 +350,15 @@ labTables()
   return tables;
 }
 
-/** One block of at most 256 pixels of labChromaRow(): the table look-ups one pixel at a time, then
- * the arithmetic over the block, which vectorizes. */
-PCL_TERRAIN_AVX2_CLONES void
+/** One block of at most block_pixels pixels of labChromaRow(): the table look-ups one pixel at a
+ * time, then the arithmetic over the block, which vectorizes. */
+[[gnu::always_inline]] inline void
 labChromaBlock(const LabTables& tables, const std::uint8_t* bgr, int count, std::int8_t* a_star, std::int8_t* b_star,
                std::uint8_t* bins)
 {
   constexpr int xyz_half = 1 << (LabTables::xyz_shift - 1);
   constexpr int ab_offset = (128 << LabTables::f_shift) + (1 << (LabTables::f_shift - 1));
-  constexpr int block = 256;
-  std::int32_t fx[block], fy[block], fz[block];
+  std::int32_t fx[block_pixels], fy[block_pixels], fz[block_pixels];
   const std::int32_t* m = tables.bgr_to_xyz.data();
   for (int i = 0; i < count; ++i) {
     const std::int32_t b = tables.linear[bgr[3 * i]], g = tables.linear[bgr[3 * i + 1]], r = tables.linear[bgr[3 * i + 2]];
@@ -359,14 +378,18 @@ labChromaBlock(const LabTables& tables, const std::uint8_t* bgr, int count, std:
 }
 
 /** bgrToLabChroma(), and each pixel's a*b* histogram bin into bins unless it is null. */
-void
+PCL_TERRAIN_AVX2_CLONES void
 labChromaRow(const std::uint8_t* bgr, int count, std::int8_t* a_star, std::int8_t* b_star, std::uint8_t* bins)
 {
-  constexpr int block = 256; // labChromaBlock()'s scratch
   const LabTables& tables = labTables();
-  for (int first = 0; first < count; first += block)
-    labChromaBlock(tables, bgr + 3 * first, std::min(block, count - first), a_star + first, b_star + first,
-                   bins ? bins + first : nullptr);
+  if (count < block_pixels) {
+    labChromaBlock(tables, bgr, count, a_star, b_star, bins);
+    return;
+  }
+  for (int x = 0; x < count; x += block_pixels) {
+    const int first = blockStart(x, count);
+    labChromaBlock(tables, bgr + 3 * first, block_pixels, a_star + first, b_star + first, bins ? bins + first : nullptr);
+  }
 }
 
 /** A diagonal neighbour of circularBinRow(): its footprint's rows and weights. */
@@ -384,23 +407,26 @@ struct Diagonal {
   , w11(static_cast<std::int16_t>(tap.w11))
   {}
 
-  /** Bit `bit` if the neighbour of pixel x is at least the centre (scaled as patternRow() scales it). */
+  /** Bit `bit` if the neighbour of pixel x is at least the centre (scaled as patternRow() scales it).
+   * The weights sum to weight_one, so Σ w (v − 128) = Σ w v − 128 weight_one: one subtraction
+   * instead of four, and in 16-bit lanes, where the sum of the w v may wrap, the difference does
+   * not (it fits an int16). */
   std::uint8_t
   atLeast(int x, std::int16_t scaled_centre, int bit) const
   {
-    const auto sample = static_cast<std::int16_t>(w00 * (top[x] - 128) + w01 * (top[x + 1] - 128) +
-                                                  w10 * (bottom[x] - 128) + w11 * (bottom[x + 1] - 128));
+    const auto sample = static_cast<std::int16_t>(w00 * top[x] + w01 * top[x + 1] + w10 * bottom[x] +
+                                                  w11 * bottom[x + 1] - 128 * weight_one);
     return sample >= scaled_centre ? static_cast<std::uint8_t>(1u << bit) : std::uint8_t{0};
   }
 };
 
 /** The riu2 bins of the `width` pixels of row y from x_first at one radius, whose circles must
  * lie inside the image: the comparisons of patternRow() with the ring's taps, but all eight in
- * registers in one pass over the row. On a circle of 8 neighbours the four on the axes (the
+ * registers in one pass over the pixels. On a circle of 8 neighbours the four on the axes (the
  * ring's even taps) lie on pixels and are compared directly; the four diagonal ones are bilinear. */
 [[gnu::always_inline]] inline void
-circularBinRow(const cv::Mat& grey, int y, int x_first, int width, int radius, const Ring& ring,
-               std::uint8_t* __restrict bins)
+circularBins(const cv::Mat& grey, int y, int x_first, int width, int radius, const Ring& ring,
+             std::uint8_t* __restrict bins)
 {
   const std::uint8_t* centre = grey.ptr<std::uint8_t>(y) + x_first;
   const std::uint8_t* above = grey.ptr<std::uint8_t>(y - radius) + x_first;
@@ -416,6 +442,18 @@ circularBinRow(const cv::Mat& grey, int y, int x_first, int width, int radius, c
         (above[x] >= c ? 64u : 0u) | d7.atLeast(x, scaled, 7));
     bins[x] = riu2BinOf(code);
   }
+}
+
+/** circularBins() of a row: whole blocks, then the last block ending at the row's end. */
+[[gnu::always_inline]] inline void
+circularBinRow(const cv::Mat& grey, int y, int x_first, int width, int radius, const Ring& ring, std::uint8_t* bins)
+{
+  const int whole = width - width % block_pixels;
+  circularBins(grey, y, x_first, whole, radius, ring, bins);
+  if (whole > 0 && whole < width)
+    circularBins(grey, y, x_first + width - block_pixels, block_pixels, radius, ring, bins + width - block_pixels);
+  else if (whole == 0)
+    circularBins(grey, y, x_first, width, radius, ring, bins); // a row shorter than a block
 }
 
 /** The riu2 codes of PixelCodeMaps (its riu2_) of row y of region: each radius's bins where the
