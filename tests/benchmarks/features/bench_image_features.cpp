@@ -3,8 +3,9 @@
 // The camera half of the cell-wise classification of one FX6 frame (issue 16: the recommended
 // camera set for the whole grid ≤ 2 ms): every camera descriptor for the usable cell patches of a
 // 640 × 480 image, the recommended set also computed patch by patch (what the extractor did before
-// the per-frame pixel codes), and OpenCV's own Lab conversion and calcHist over the same pixels as
-// the stock counterpart of its colour half, beside the library's a*, b* conversion of them.
+// the per-frame pixel codes), its frame path stage by stage, and OpenCV's own Lab conversion and
+// calcHist over the same pixels as the stock counterpart of its colour half, beside the library's
+// a*, b* conversion of them.
 
 #include <benchmark_inputs.h>
 
@@ -196,6 +197,47 @@ BM_LabChromaOfRegion(benchmark::State& state)
   setCounters(state, in);
 }
 BENCHMARK(BM_LabChromaOfRegion)->Unit(benchmark::kMicrosecond);
+
+/** The stages of colour_texture's frame path, each alone: where its time goes. */
+enum class FrameStage { grey_image, riu2_codes, lab_codes, patch_counts };
+
+void
+BM_ColourTextureStage(benchmark::State& state, FrameStage stage)
+{
+  const auto& in = imageInput();
+  cv::Mat grey;
+  cv::cvtColor(in.image, grey, cv::COLOR_BGR2GRAY);
+  pcl_terrain::PixelCodeMaps codes;
+  codes.computeRiu2(grey, in.region);
+  codes.computeChromaticity(in.image, in.region);
+  float out[pcl_terrain::multi_radius_riu2_length + pcl_terrain::chromaticity_length];
+  for (auto _ : state) {
+    switch (stage) {
+    case FrameStage::grey_image:
+      cv::cvtColor(in.image, grey, cv::COLOR_BGR2GRAY);
+      break;
+    case FrameStage::riu2_codes:
+      codes.computeRiu2(grey, in.region);
+      break;
+    case FrameStage::lab_codes:
+      codes.computeChromaticity(in.image, in.region);
+      break;
+    case FrameStage::patch_counts:
+      for (const auto& patch : in.usable) {
+        codes.riu2Histograms(patch.bounds, patch.mask, out);
+        codes.chromaticityStatistics(patch.bounds, patch.mask, out + pcl_terrain::multi_radius_riu2_length);
+        benchmark::DoNotOptimize(out);
+      }
+      break;
+    }
+    benchmark::ClobberMemory();
+  }
+  setCounters(state, in);
+}
+BENCHMARK_CAPTURE(BM_ColourTextureStage, grey_image, FrameStage::grey_image)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ColourTextureStage, riu2_codes, FrameStage::riu2_codes)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ColourTextureStage, lab_codes, FrameStage::lab_codes)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ColourTextureStage, patch_counts, FrameStage::patch_counts)->Unit(benchmark::kMicrosecond);
 
 /** A descriptor with the projection of the grid's cells (ImageCellFeatureExtractor::compute). */
 void
