@@ -9,27 +9,31 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace pcl_terrain {
 
 namespace {
 
-// The per-frame loops below are also compiled for AVX2 (16 lanes of 16 bits instead of SSE2's 8)
-// and the one the CPU supports is chosen at load time (GCC's function multiversioning): the build
-// targets plain x86-64, and both paths do the same integer arithmetic, so give the same codes.
+// The per-frame loops below are also compiled for AVX-512 (x86-64-v4: 32 lanes of 16 bits, and 32
+// vector registers, so the riu2 loop's weights stay in registers) and AVX2 (16 lanes instead of
+// SSE2's 8), and the one the CPU supports is chosen at load time (GCC's function multiversioning):
+// the build targets plain x86-64, and all paths do the same integer arithmetic, so give the same
+// codes. The AVX-512 path paid off only once rows ran in whole blocks (block_pixels): before, a
+// row's remainder beyond its last full vector, up to 63 pixels, ran one pixel at a time.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define PCL_TERRAIN_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#define PCL_TERRAIN_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
-#define PCL_TERRAIN_AVX2_CLONES
+#define PCL_TERRAIN_SIMD_CLONES
 #endif
 
-/** Pixels of one block of the per-frame loops. A block's length is known at compile time, so that
- * the compiler vectorizes it whole: a row's pixels beyond its last full vector ran one at a time
- * and took a quarter of the riu2 codes' time. A row's last block ends at the row's end and
- * overlaps the one before it; each output depends on its own pixel alone, so a pixel coded twice
- * gets the same value twice. */
-constexpr int block_pixels = 32;
+/** Pixels of one block of the per-frame loops, a multiple of the widest vector (64 bytes). A row is
+ * coded in whole blocks, its last block ending at the row's end and overlapping the one before it,
+ * so that no pixel runs in the compiler's one-pixel-at-a-time remainder loop (which took a quarter
+ * of the riu2 codes' time); each output depends on its own pixel alone, so a pixel coded twice gets
+ * the same value twice. */
+constexpr int block_pixels = 64;
 
 /** Start of the block of a row of `width` >= block_pixels pixels that covers x: x, or for the last
  * block, width − block_pixels. */
@@ -378,7 +382,7 @@ labChromaBlock(const LabTables& tables, const std::uint8_t* bgr, int count, std:
 }
 
 /** bgrToLabChroma(), and each pixel's a*b* histogram bin into bins unless it is null. */
-PCL_TERRAIN_AVX2_CLONES void
+PCL_TERRAIN_SIMD_CLONES void
 labChromaRow(const std::uint8_t* bgr, int count, std::int8_t* a_star, std::int8_t* b_star, std::uint8_t* bins)
 {
   const LabTables& tables = labTables();
@@ -458,7 +462,7 @@ circularBinRow(const cv::Mat& grey, int y, int x_first, int width, int radius, c
 
 /** The riu2 codes of PixelCodeMaps (its riu2_) of row y of region: each radius's bins where the
  * circle fits, then the three bins as one number. */
-PCL_TERRAIN_AVX2_CLONES void
+PCL_TERRAIN_SIMD_CLONES void
 riu2CodeRow(const cv::Mat& grey, int y, const cv::Rect& region, std::uint8_t* radius_bins, std::uint16_t* code)
 {
   const auto& rings = riu2Rings();
@@ -484,7 +488,7 @@ riu2CodeRow(const cv::Mat& grey, int y, const cv::Rect& region, std::uint8_t* ra
 }
 
 /** Σa*, Σb*, Σa*², Σb*² of the masked pixels of one row (mask_row null: all). */
-PCL_TERRAIN_AVX2_CLONES void
+PCL_TERRAIN_SIMD_CLONES void
 maskedChromaSums(const std::int8_t* a_star, const std::int8_t* b_star, const std::uint8_t* mask_row, int width,
                  std::int64_t* sums)
 {
@@ -503,39 +507,88 @@ maskedChromaSums(const std::int8_t* a_star, const std::int8_t* b_star, const std
   sums[3] += bb_sum;
 }
 
-/** The span [first, last) of a mask row of `width` pixels from its first to its last masked pixel
- * (mask_row null: all): a cell's box holds much that is not the cell, and counting it into a dump
- * entry costs as much as counting a pixel. */
-inline void
-maskedSpan(const std::uint8_t* mask_row, int width, int& first, int& last)
-{
-  first = 0;
-  last = width;
-  if (!mask_row)
-    return;
-  while (first < last && mask_row[first] == 0)
-    ++first;
-  while (last > first && mask_row[last - 1] == 0)
-    --last;
-}
+/** The part of a patch's mask row to count: [first, last) from its first to its last masked pixel,
+ * and the row's mask there, or null when every pixel of the span is masked (then the counting
+ * loops read no mask). A cell's box holds much that is not the cell, and counting it into a dump
+ * entry costs as much as counting a pixel; a cell is convex, so its spans are mostly whole. */
+struct MaskedSpan {
+  int first, last;
+  const std::uint8_t* mask;
 
-/** Counts codes[x] of the masked pixels of a row into counts (mask_row null: all); unmasked pixels
- * go to counts[dump]. Even and odd pixels count into two tables (the second at counts + stride), so
- * that runs of one code — a smooth surface — do not wait on their own increments. */
-template <typename Code>
-void
-countMaskedCodes(const Code* codes, const std::uint8_t* mask_row, int width, std::uint32_t* counts,
-                 std::size_t stride, std::uint32_t dump)
-{
-  std::uint32_t* odd = counts + stride;
-  int x = 0;
-  for (; x + 1 < width; x += 2) {
-    ++counts[!mask_row || mask_row[x] != 0 ? codes[x] : dump];
-    ++odd[!mask_row || mask_row[x + 1] != 0 ? codes[x + 1] : dump];
+  /** The span of row `mask_row` of `width` pixels (null: all of them). */
+  MaskedSpan(const std::uint8_t* mask_row, int width) : first(0), last(width), mask(nullptr)
+  {
+    if (!mask_row)
+      return;
+    // Eight pixels at a time through the part outside the cell (half the box's width near the
+    // camera, where cells are wide and oblique), then one at a time.
+    const auto eight_unmasked = [mask_row](int x) {
+      std::uint64_t eight;
+      std::memcpy(&eight, mask_row + x, sizeof eight);
+      return eight == 0;
+    };
+    while (last - first >= 8 && eight_unmasked(first))
+      first += 8;
+    while (first < last && mask_row[first] == 0)
+      ++first;
+    while (last - first >= 8 && eight_unmasked(last - 8))
+      last -= 8;
+    while (last > first && mask_row[last - 1] == 0)
+      --last;
+    if (std::memchr(mask_row + first, 0, static_cast<std::size_t>(last - first)))
+      mask = mask_row + first;
   }
-  if (x < width)
-    ++counts[!mask_row || mask_row[x] != 0 ? codes[x] : dump];
-}
+
+  int
+  width() const
+  {
+    return last - first;
+  }
+};
+
+/** Tables a patch's codes are counted into: pixel x of a row into table x % ways, so that runs of
+ * one code — a smooth surface, or the clamped corner bins of a saturated one — do not wait on their
+ * own increments; each table with a dump entry (index `codes`) for the unmasked pixels of a span. */
+template <std::size_t codes, std::size_t ways>
+class InterleavedCounts {
+public:
+  /** Counts codes[x] of the masked pixels of a row (mask_row null: all). */
+  template <typename Code>
+  void
+  add(const Code* row_codes, const std::uint8_t* mask_row, int width)
+  {
+    int x = 0;
+    for (; x + static_cast<int>(ways) <= width; x += static_cast<int>(ways))
+      for (std::size_t way = 0; way < ways; ++way)
+        ++counts_[way][codeAt(row_codes, mask_row, x + static_cast<int>(way))];
+    for (; x < width; ++x)
+      ++counts_[0][codeAt(row_codes, mask_row, x)];
+  }
+
+  /** Pixels counted with code c. */
+  std::uint32_t
+  operator[](std::size_t c) const
+  {
+    std::uint32_t sum = 0;
+    for (const auto& table : counts_)
+      sum += table[c];
+    return sum;
+  }
+
+private:
+  template <typename Code>
+  static std::size_t
+  codeAt(const Code* row_codes, const std::uint8_t* mask_row, int x)
+  {
+    return !mask_row || mask_row[x] != 0 ? row_codes[x] : codes;
+  }
+
+  std::array<std::array<std::uint32_t, codes + 1>, ways> counts_{};
+};
+
+/** InterleavedCounts' tables per patch: riu2's 1332 entries are zeroed and summed per patch, so
+ * two; the colour bins' 65 are cheap, and a weakly saturated surface fills few of them, so four. */
+constexpr std::size_t riu2_ways = 2, chroma_ways = 4;
 
 } // namespace
 
@@ -632,15 +685,12 @@ PixelCodeMaps::riu2Histograms(const cv::Rect& bounds, const cv::Mat& mask, float
 {
   checkCoded("riu2Histograms", riu2_region_, bounds, mask);
   constexpr int per_radius = riu2_bins + 1; // the bins and "outside"
-  constexpr std::uint32_t codes = per_radius * per_radius * per_radius;
-  std::array<std::uint32_t, 2 * (codes + 1)> counts{}; // two tables (countMaskedCodes()), each with its dump
+  InterleavedCounts<per_radius * per_radius * per_radius, riu2_ways> counts;
   const int x0 = bounds.x - riu2_region_.x, y0 = bounds.y - riu2_region_.y;
+  const bool masked = !mask.empty();
   for (int y = 0; y < bounds.height; ++y) {
-    const std::uint8_t* mask_row = mask.empty() ? nullptr : mask.ptr<std::uint8_t>(y);
-    int first, last;
-    maskedSpan(mask_row, bounds.width, first, last);
-    countMaskedCodes(riu2_.ptr<std::uint16_t>(y0 + y) + x0 + first, mask_row ? mask_row + first : nullptr, last - first,
-                     counts.data(), codes + 1, codes);
+    const MaskedSpan span(masked ? mask.ptr<std::uint8_t>(y) : nullptr, bounds.width);
+    counts.add(riu2_.ptr<std::uint16_t>(y0 + y) + x0 + span.first, span.mask, span.width());
   }
   std::uint32_t marginals[riu2_radii.size()][per_radius] = {};
   std::size_t code = 0;
@@ -648,7 +698,7 @@ PixelCodeMaps::riu2Histograms(const cv::Rect& bounds, const cv::Mat& mask, float
     for (int b2 = 0; b2 < per_radius; ++b2) {
       std::uint32_t pair = 0;
       for (int b3 = 0; b3 < per_radius; ++b3, ++code) {
-        const std::uint32_t count = counts[code] + counts[codes + 1 + code];
+        const std::uint32_t count = counts[code];
         marginals[2][b3] += count;
         pair += count;
       }
@@ -666,24 +716,21 @@ void
 PixelCodeMaps::chromaticityStatistics(const cv::Rect& bounds, const cv::Mat& mask, float* out) const
 {
   checkCoded("chromaticityStatistics", lab_region_, bounds, mask);
-  constexpr std::uint32_t bins = chromaticity_bins * chromaticity_bins;
-  std::array<std::uint32_t, 2 * (bins + 1)> counts{};
+  constexpr std::size_t bins = chromaticity_bins * chromaticity_bins;
+  InterleavedCounts<bins, chroma_ways> counts;
   std::int64_t sums[4] = {}; // Σa*, Σb*, Σa*², Σb*²
   const int x0 = bounds.x - lab_region_.x, y0 = bounds.y - lab_region_.y;
+  const bool masked = !mask.empty();
   for (int y = 0; y < bounds.height; ++y) {
-    const std::uint8_t* mask_row = mask.empty() ? nullptr : mask.ptr<std::uint8_t>(y);
-    int first, last;
-    maskedSpan(mask_row, bounds.width, first, last);
-    if (mask_row)
-      mask_row += first;
-    const int x = x0 + first;
-    maskedChromaSums(a_star_.ptr<std::int8_t>(y0 + y) + x, b_star_.ptr<std::int8_t>(y0 + y) + x, mask_row, last - first, sums);
-    countMaskedCodes(chroma_bin_.ptr<std::uint8_t>(y0 + y) + x, mask_row, last - first, counts.data(), bins + 1, bins);
+    const MaskedSpan span(masked ? mask.ptr<std::uint8_t>(y) : nullptr, bounds.width);
+    const int x = x0 + span.first;
+    maskedChromaSums(a_star_.ptr<std::int8_t>(y0 + y) + x, b_star_.ptr<std::int8_t>(y0 + y) + x, span.mask, span.width(), sums);
+    counts.add(chroma_bin_.ptr<std::uint8_t>(y0 + y) + x, span.mask, span.width());
   }
   std::uint32_t histogram[bins];
   int count = 0;
-  for (std::uint32_t bin = 0; bin < bins; ++bin) {
-    histogram[bin] = counts[bin] + counts[bins + 1 + bin];
+  for (std::size_t bin = 0; bin < bins; ++bin) {
+    histogram[bin] = counts[bin];
     count += static_cast<int>(histogram[bin]);
   }
   writeChromaticity(sums[0], sums[1], sums[2], sums[3], histogram, count, out);
@@ -691,4 +738,4 @@ PixelCodeMaps::chromaticityStatistics(const cv::Rect& bounds, const cv::Mat& mas
 
 } // namespace pcl_terrain
 
-#undef PCL_TERRAIN_AVX2_CLONES // a unity build compiles the next source in the same unit
+#undef PCL_TERRAIN_SIMD_CLONES // a unity build compiles the next source in the same unit

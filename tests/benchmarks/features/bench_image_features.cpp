@@ -9,9 +9,11 @@
 
 #include <benchmark_inputs.h>
 
+#include <pcl_terrain/common/error.h>
 #include <pcl_terrain/features/colour_texture.h>
 #include <pcl_terrain/features/image_cell_features.h>
 #include <pcl_terrain/io/cloud_reader.h>
+#include <pcl_terrain/io/image_io.h>
 #include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
 
 #include <benchmark/benchmark.h>
@@ -61,6 +63,17 @@ perPatchColourTexture(const ImageInput& in, pcl_terrain::FeatureMatrix& values)
   }
 }
 
+/** Checked once, outside timing: the extractor's per-frame codes give the per-patch output bit for bit. */
+void
+checkFrameCodes(const ImageInput& in)
+{
+  const auto fast = extractorOf(ImageFeatureType::colour_texture).computePatches(in.image, in.usable);
+  pcl_terrain::FeatureMatrix reference(fast.rows(), fast.cols());
+  perPatchColourTexture(in, reference);
+  if (std::memcmp(fast.data(), reference.data(), sizeof(float) * static_cast<std::size_t>(fast.size())) != 0)
+    benchmarkFailure("colour_texture from the frame's codes differs from the per-patch functions");
+}
+
 const ImageInput&
 imageInput()
 {
@@ -83,12 +96,29 @@ imageInput()
       }
     if (in.usable.size() < 50)
       benchmarkFailure("fewer than 50 usable cell patches: the camera does not see the grid");
-    // Checked once, outside timing: the extractor's per-frame codes give the per-patch output bit for bit.
-    const auto fast = extractorOf(ImageFeatureType::colour_texture).computePatches(in.image, in.usable);
-    pcl_terrain::FeatureMatrix reference(fast.rows(), fast.cols());
-    perPatchColourTexture(in, reference);
-    if (std::memcmp(fast.data(), reference.data(), sizeof(float) * static_cast<std::size_t>(fast.size())) != 0)
-      benchmarkFailure("colour_texture from the frame's codes differs from the per-patch functions");
+    checkFrameCodes(in);
+    return in;
+  }();
+  return input;
+}
+
+/** The same patches over a real photograph, RELLIS-3D frame 104 (1920 × 1200, resized to 640 ×
+ * 480): grass, mud and puddles, smooth and weakly saturated, so that many pixels share a code where
+ * noise's rarely do. Its image is empty when the shared data is missing. */
+const ImageInput&
+photoInput()
+{
+  static const ImageInput input = [] {
+    ImageInput in = imageInput();
+    const std::string path = std::string(PCL_TERRAIN_SHARED_DATA_DIR) + "/rellis3d-000104/frame000104-1581624663_149.jpg";
+    try {
+      cv::resize(pcl_terrain::io::readImage(path), in.image, in.image.size(), 0, 0, cv::INTER_AREA);
+    }
+    catch (const pcl_terrain::IoError&) {
+      in.image.release();
+      return in;
+    }
+    checkFrameCodes(in);
     return in;
   }();
   return input;
@@ -127,6 +157,24 @@ BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, colour_texture, ImageFeatureType::c
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, colour_texture_tsurf, ImageFeatureType::colour_texture_tsurf)
     ->Unit(benchmark::kMicrosecond);
+
+/** The recommended set for the same patches of the real photograph (photoInput()). */
+void
+BM_ColourTextureOfPhoto(benchmark::State& state)
+{
+  const auto& in = photoInput();
+  if (in.image.empty()) {
+    state.SkipWithError("rellis3d-000104 not found under PCL_TERRAIN_SHARED_DATA_DIR");
+    return;
+  }
+  const auto extractor = extractorOf(ImageFeatureType::colour_texture);
+  for (auto _ : state) {
+    const pcl_terrain::FeatureMatrix values = extractor.computePatches(in.image, in.usable);
+    benchmark::DoNotOptimize(values.data());
+  }
+  setCounters(state, in);
+}
+BENCHMARK(BM_ColourTextureOfPhoto)->Unit(benchmark::kMicrosecond);
 
 /** The recommended set patch by patch: each box's patterns and Lab conversion evaluated anew. */
 void
