@@ -362,6 +362,65 @@ TEST(BgrToLabChroma, EqualsOpenCvLabForEveryColour)
             "[pcl_terrain::bgrToLabChroma] count = -1; expected >= 0");
 }
 
+TEST(BgrToLabChroma, EveryCountAndStartEqualsOpenCvLab)
+{
+  // Rows are converted in blocks, the last one shifted back to end at the row's end: every count
+  // from one pixel to several blocks, from several starts, against cv::cvtColor.
+  const cv::Mat bgr = noise(1, 300, CV_8UC3, 31);
+  cv::Mat lab;
+  cv::cvtColor(bgr, lab, cv::COLOR_BGR2Lab);
+  std::vector<std::int8_t> a(static_cast<std::size_t>(bgr.cols)), b(a.size());
+  for (const int start : {0, 1, 7}) {
+    for (int count = 1; start + count <= bgr.cols; ++count) {
+      std::fill(a.begin(), a.end(), std::int8_t{0});
+      pcl_terrain::bgrToLabChroma(bgr.ptr<std::uint8_t>(0) + 3 * start, count, a.data(), b.data());
+      int wrong = 0;
+      for (int x = 0; x < count; ++x) {
+        const cv::Vec3b expected = lab.at<cv::Vec3b>(0, start + x);
+        wrong += a[static_cast<std::size_t>(x)] != expected[1] - 128 || b[static_cast<std::size_t>(x)] != expected[2] - 128;
+      }
+      EXPECT_EQ(wrong, 0) << count << " pixels from " << start;
+    }
+  }
+}
+
+TEST(PixelCodeMaps, RegionsOfEveryWidthAndPlaceEqualThePerPatchFunctionsBitForBit)
+{
+  // The codes run over each row in blocks and the image's border rows and columns leave out the
+  // circles that do not fit: regions narrower than a block, of whole blocks and between, at the
+  // image's edges and inside, unmasked and under a mask with holes.
+  for (const std::uint64_t seed : {5u, 6u}) {
+    cv::Mat bgr = noise(24, 300, CV_8UC3, seed);
+    if (seed == 6)
+      cv::GaussianBlur(bgr, bgr, {5, 5}, 1.5);
+    cv::Mat grey;
+    cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+    for (const int width : {1, 2, 5, 63, 64, 65, 127, 128, 129, 200, 300})
+      for (const int x : {0, 1, 2, 3, 4, 150, bgr.cols - width - 2, bgr.cols - width})
+        for (const int y : {0, 3, 21}) {
+          if (x < 0 || x + width > bgr.cols)
+            continue;
+          const cv::Rect region(x, y, width, y == 21 ? 3 : (y == 0 ? 24 : 10));
+          pcl_terrain::PixelCodeMaps codes;
+          codes.computeRiu2(grey, region);
+          codes.computeChromaticity(bgr, region);
+          cv::Mat holes = noise(region.height, region.width, CV_8U, seed + static_cast<std::uint64_t>(width));
+          const cv::Mat mask = holes >= 60;
+          for (const cv::Mat& patch_mask : {cv::Mat(), mask}) {
+            std::vector<float> fast(pcl_terrain::multi_radius_riu2_length), reference(fast.size());
+            codes.riu2Histograms(region, patch_mask, fast.data());
+            pcl_terrain::multiRadiusRiu2Histograms(grey, region, patch_mask, reference.data());
+            EXPECT_EQ(fast, reference) << "seed " << seed << " region " << region << " masked " << !patch_mask.empty();
+            fast.assign(pcl_terrain::chromaticity_length, -1.0f);
+            reference.assign(fast.size(), -2.0f);
+            codes.chromaticityStatistics(region, patch_mask, fast.data());
+            pcl_terrain::chromaticityStatistics(bgr, region, patch_mask, reference.data());
+            EXPECT_EQ(fast, reference) << "seed " << seed << " region " << region << " masked " << !patch_mask.empty();
+          }
+        }
+  }
+}
+
 TEST(ImageCellFeatureExtractor, ThreadsSharingOneExtractorGetTheSerialResults)
 {
   // The frame's pixel codes are kept per thread: concurrent frames must not see each other's.

@@ -508,9 +508,8 @@ maskedChromaSums(const std::int8_t* a_star, const std::int8_t* b_star, const std
 }
 
 /** The part of a patch's mask row to count: [first, last) from its first to its last masked pixel,
- * and the row's mask there, or null when every pixel of the span is masked (then the counting
- * loops read no mask). A cell's box holds much that is not the cell, and counting it into a dump
- * entry costs as much as counting a pixel; a cell is convex, so its spans are mostly whole. */
+ * and the row's mask there (null for a patch without mask). A cell's box holds much that is not the
+ * cell, and counting it into a dump entry costs as much as counting a pixel. */
 struct MaskedSpan {
   int first, last;
   const std::uint8_t* mask;
@@ -535,8 +534,7 @@ struct MaskedSpan {
       last -= 8;
     while (last > first && mask_row[last - 1] == 0)
       --last;
-    if (std::memchr(mask_row + first, 0, static_cast<std::size_t>(last - first)))
-      mask = mask_row + first;
+    mask = mask_row + first;
   }
 
   int
