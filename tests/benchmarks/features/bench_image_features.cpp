@@ -2,10 +2,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The camera half of the cell-wise classification of one FX6 frame (issue 16: the recommended
 // camera set for the whole grid ≤ 2 ms): every camera descriptor for the usable cell patches of a
-// 640 × 480 image, the recommended set also computed patch by patch (what the extractor did before
-// the per-frame pixel codes), its frame path stage by stage, and OpenCV's own Lab conversion and
-// calcHist over the same pixels as the stock counterpart of its colour half, beside the library's
-// a*, b* conversion of them.
+// 640 × 480 image, the recommended set also over a real photograph, patch by patch (what the
+// extractor did before the per-frame pixel codes) and stage by stage, and OpenCV's own Lab
+// conversion and calcHist over the same pixels as the stock counterpart of its colour half, beside
+// the library's a*, b* conversion of them.
 
 #include <benchmark_inputs.h>
 
