@@ -17,13 +17,15 @@ namespace pcl_terrain {
 namespace {
 
 // The per-frame loops below are also compiled for AVX-512 (x86-64-v4: 32 lanes of 16 bits, and 32
-// vector registers, so the riu2 loop's weights stay in registers) and AVX2 (16 lanes instead of
+// vector registers where AVX2's 16 spill the riu2 loop's weights) and AVX2 (16 lanes instead of
 // SSE2's 8), and the one the CPU supports is chosen at load time (GCC's function multiversioning):
 // the build targets plain x86-64, and all paths do the same integer arithmetic, so give the same
 // codes. The AVX-512 path paid off only once rows ran in whole blocks (block_pixels): before, a
-// row's remainder beyond its last full vector, up to 63 pixels, ran one pixel at a time.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+// row's remainder beyond its last full vector ran one pixel at a time.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && __GNUC__ >= 11
 #define PCL_TERRAIN_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
+#elif defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define PCL_TERRAIN_SIMD_CLONES __attribute__((target_clones("avx2", "default"))) // no x86-64-v4 before GCC 11
 #else
 #define PCL_TERRAIN_SIMD_CLONES
 #endif
@@ -519,8 +521,7 @@ struct MaskedSpan {
   {
     if (!mask_row)
       return;
-    // Eight pixels at a time through the part outside the cell (half the box's width near the
-    // camera, where cells are wide and oblique), then one at a time.
+    // Eight pixels at a time through the part of the box outside the cell, then one at a time.
     const auto eight_unmasked = [mask_row](int x) {
       std::uint64_t eight;
       std::memcpy(&eight, mask_row + x, sizeof eight);
