@@ -2,15 +2,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The camera half of the cell-wise classification of one FX6 frame (issue 16: the recommended
 // camera set for the whole grid ≤ 2 ms): every camera descriptor for the usable cell patches of a
-// 640 × 480 image, the recommended set also computed patch by patch (what the extractor did before
-// the per-frame pixel codes), and OpenCV's own Lab conversion and calcHist over the same pixels as
-// the stock counterpart of its colour half, beside the library's a*, b* conversion of them.
+// 640 × 480 image, the recommended set also over a real photograph, patch by patch (what the
+// extractor did before the per-frame pixel codes) and stage by stage, and OpenCV's own Lab
+// conversion and calcHist over the same pixels as the stock counterpart of its colour half, beside
+// the library's a*, b* conversion of them.
 
 #include <benchmark_inputs.h>
 
+#include <pcl_terrain/common/error.h>
 #include <pcl_terrain/features/colour_texture.h>
 #include <pcl_terrain/features/image_cell_features.h>
 #include <pcl_terrain/io/cloud_reader.h>
+#include <pcl_terrain/io/image_io.h>
 #include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
 
 #include <benchmark/benchmark.h>
@@ -60,6 +63,17 @@ perPatchColourTexture(const ImageInput& in, pcl_terrain::FeatureMatrix& values)
   }
 }
 
+/** Checked once, outside timing: the extractor's per-frame codes give the per-patch output bit for bit. */
+void
+checkFrameCodes(const ImageInput& in)
+{
+  const auto fast = extractorOf(ImageFeatureType::colour_texture).computePatches(in.image, in.usable);
+  pcl_terrain::FeatureMatrix reference(fast.rows(), fast.cols());
+  perPatchColourTexture(in, reference);
+  if (std::memcmp(fast.data(), reference.data(), sizeof(float) * static_cast<std::size_t>(fast.size())) != 0)
+    benchmarkFailure("colour_texture from the frame's codes differs from the per-patch functions");
+}
+
 const ImageInput&
 imageInput()
 {
@@ -82,12 +96,29 @@ imageInput()
       }
     if (in.usable.size() < 50)
       benchmarkFailure("fewer than 50 usable cell patches: the camera does not see the grid");
-    // Checked once, outside timing: the extractor's per-frame codes give the per-patch output bit for bit.
-    const auto fast = extractorOf(ImageFeatureType::colour_texture).computePatches(in.image, in.usable);
-    pcl_terrain::FeatureMatrix reference(fast.rows(), fast.cols());
-    perPatchColourTexture(in, reference);
-    if (std::memcmp(fast.data(), reference.data(), sizeof(float) * static_cast<std::size_t>(fast.size())) != 0)
-      benchmarkFailure("colour_texture from the frame's codes differs from the per-patch functions");
+    checkFrameCodes(in);
+    return in;
+  }();
+  return input;
+}
+
+/** The same patches over a real photograph, RELLIS-3D frame 104 (1920 × 1200, resized to 640 ×
+ * 480): grass, mud and puddles, smooth and weakly saturated, so that many pixels share a code where
+ * noise's rarely do. Its image is empty when the shared data is missing. */
+const ImageInput&
+photoInput()
+{
+  static const ImageInput input = [] {
+    ImageInput in = imageInput();
+    const std::string path = std::string(PCL_TERRAIN_SHARED_DATA_DIR) + "/rellis3d-000104/frame000104-1581624663_149.jpg";
+    try {
+      cv::resize(pcl_terrain::io::readImage(path), in.image, in.image.size(), 0, 0, cv::INTER_AREA);
+    }
+    catch (const pcl_terrain::IoError&) {
+      in.image.release();
+      return in;
+    }
+    checkFrameCodes(in);
     return in;
   }();
   return input;
@@ -126,6 +157,24 @@ BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, colour_texture, ImageFeatureType::c
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ImageFeaturesWholeGrid, colour_texture_tsurf, ImageFeatureType::colour_texture_tsurf)
     ->Unit(benchmark::kMicrosecond);
+
+/** The recommended set for the same patches of the real photograph (photoInput()). */
+void
+BM_ColourTextureOfPhoto(benchmark::State& state)
+{
+  const auto& in = photoInput();
+  if (in.image.empty()) {
+    state.SkipWithError("rellis3d-000104 not found under PCL_TERRAIN_SHARED_DATA_DIR");
+    return;
+  }
+  const auto extractor = extractorOf(ImageFeatureType::colour_texture);
+  for (auto _ : state) {
+    const pcl_terrain::FeatureMatrix values = extractor.computePatches(in.image, in.usable);
+    benchmark::DoNotOptimize(values.data());
+  }
+  setCounters(state, in);
+}
+BENCHMARK(BM_ColourTextureOfPhoto)->Unit(benchmark::kMicrosecond);
 
 /** The recommended set patch by patch: each box's patterns and Lab conversion evaluated anew. */
 void
@@ -196,6 +245,47 @@ BM_LabChromaOfRegion(benchmark::State& state)
   setCounters(state, in);
 }
 BENCHMARK(BM_LabChromaOfRegion)->Unit(benchmark::kMicrosecond);
+
+/** The stages of colour_texture's frame path, each alone: where its time goes. */
+enum class FrameStage { grey_image, riu2_codes, lab_codes, patch_counts };
+
+void
+BM_ColourTextureStage(benchmark::State& state, FrameStage stage)
+{
+  const auto& in = imageInput();
+  cv::Mat grey;
+  cv::cvtColor(in.image, grey, cv::COLOR_BGR2GRAY);
+  pcl_terrain::PixelCodeMaps codes;
+  codes.computeRiu2(grey, in.region);
+  codes.computeChromaticity(in.image, in.region);
+  float out[pcl_terrain::multi_radius_riu2_length + pcl_terrain::chromaticity_length];
+  for (auto _ : state) {
+    switch (stage) {
+    case FrameStage::grey_image:
+      cv::cvtColor(in.image, grey, cv::COLOR_BGR2GRAY);
+      break;
+    case FrameStage::riu2_codes:
+      codes.computeRiu2(grey, in.region);
+      break;
+    case FrameStage::lab_codes:
+      codes.computeChromaticity(in.image, in.region);
+      break;
+    case FrameStage::patch_counts:
+      for (const auto& patch : in.usable) {
+        codes.riu2Histograms(patch.bounds, patch.mask, out);
+        codes.chromaticityStatistics(patch.bounds, patch.mask, out + pcl_terrain::multi_radius_riu2_length);
+        benchmark::DoNotOptimize(out);
+      }
+      break;
+    }
+    benchmark::ClobberMemory();
+  }
+  setCounters(state, in);
+}
+BENCHMARK_CAPTURE(BM_ColourTextureStage, grey_image, FrameStage::grey_image)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ColourTextureStage, riu2_codes, FrameStage::riu2_codes)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ColourTextureStage, lab_codes, FrameStage::lab_codes)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ColourTextureStage, patch_counts, FrameStage::patch_counts)->Unit(benchmark::kMicrosecond);
 
 /** A descriptor with the projection of the grid's cells (ImageCellFeatureExtractor::compute). */
 void
