@@ -5,12 +5,12 @@
 // perspective mapping of the same view (cv::warpPerspective with the ground homography), and the
 // whole grid's colour_texture_rectified beside colour_texture on the image patches.
 
+#include "campus_camera_frame.h"
+
 #include <benchmark_inputs.h>
 
 #include <pcl_terrain/features/ground_view.h>
 #include <pcl_terrain/features/image_cell_features.h>
-#include <pcl_terrain/io/cloud_reader.h>
-#include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
 
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
@@ -23,13 +23,9 @@ namespace {
 using pcl_terrain::ImageFeatureType;
 using pcl_terrain_test::benchmarkFailure;
 
-/** The campus frame's grid seen by a 640 × 480 pinhole camera at the LiDAR origin, aligned with the
- * (pitched-down) FX6, without distortion so that a homography maps the ground exactly; a seeded
- * uniform-noise image. */
-struct GroundInput {
-  pcl_terrain::TerrainGrid grid;
-  pcl_terrain::CameraModel camera;
-  cv::Mat image;
+/** The campus camera frame (without distortion, so that a homography maps the ground exactly)
+ * and the view of its usable cells. */
+struct GroundInput : pcl_terrain_test::CampusCameraFrame {
   std::vector<int> usable_cells;
   float resolution_m{0.001f * pcl_terrain::ImageFeatureParameters().ground_resolution_mm};
   int margin_px{3};
@@ -42,15 +38,7 @@ groundInput()
 {
   static const GroundInput input = [] {
     GroundInput in;
-    cv::setNumThreads(1); // one core: no OpenCV worker threads whose time the timer would not see
-    pcl_terrain::LidarGridPipeline pipeline;
-    in.grid = pipeline.process(pcl_terrain::io::readCloud(PCL_TERRAIN_SAMPLES_DIR "/data/fx6_campus_frame.pcd").cloud).grid;
-    Eigen::Matrix3d level;
-    level << 0, -1, 0, 0, 0, -1, 1, 0, 0; // camera x = −y, y = −z, z = x of the LiDAR
-    in.camera.camera_T_lidar.linear() = level;
-    in.image.create(480, 640, CV_8UC3);
-    cv::theRNG().state = 42;
-    cv::randu(in.image, cv::Scalar::all(0), cv::Scalar::all(256));
+    pcl_terrain_test::loadCampusCameraFrame(in);
     for (const auto& patch : pcl_terrain::projectCellPatches(in.grid, in.camera))
       if (patch.usable)
         in.usable_cells.push_back(patch.cell);

@@ -7,14 +7,14 @@
 // conversion and calcHist over the same pixels as the stock counterpart of its colour half, beside
 // the library's a*, b* conversion of them.
 
+#include "campus_camera_frame.h"
+
 #include <benchmark_inputs.h>
 
 #include <pcl_terrain/common/error.h>
 #include <pcl_terrain/features/colour_texture.h>
 #include <pcl_terrain/features/image_cell_features.h>
-#include <pcl_terrain/io/cloud_reader.h>
 #include <pcl_terrain/io/image_io.h>
-#include <pcl_terrain/pipeline/lidar_grid_pipeline.h>
 
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
@@ -29,12 +29,8 @@ namespace {
 using pcl_terrain::ImageFeatureType;
 using pcl_terrain_test::benchmarkFailure;
 
-/** The campus frame's grid seen by a 640 × 480 camera at the LiDAR origin, aligned with the
- * (pitched-down) FX6; a seeded uniform-noise image (the worst case for the pattern branches). */
-struct ImageInput {
-  pcl_terrain::TerrainGrid grid;
-  pcl_terrain::CameraModel camera;
-  cv::Mat image;
+/** The campus camera frame and its usable cell patches. */
+struct ImageInput : pcl_terrain_test::CampusCameraFrame {
   std::vector<pcl_terrain::CellPatch> usable;
   cv::Rect region; // union of the usable patches' bounds
   int pixels{0};   // masked pixels of the usable patches
@@ -79,15 +75,7 @@ imageInput()
 {
   static const ImageInput input = [] {
     ImageInput in;
-    cv::setNumThreads(1); // one core: no OpenCV worker threads whose time the timer would not see
-    pcl_terrain::LidarGridPipeline pipeline;
-    in.grid = pipeline.process(pcl_terrain::io::readCloud(PCL_TERRAIN_SAMPLES_DIR "/data/fx6_campus_frame.pcd").cloud).grid;
-    Eigen::Matrix3d level;
-    level << 0, -1, 0, 0, 0, -1, 1, 0, 0; // camera x = −y, y = −z, z = x of the LiDAR
-    in.camera.camera_T_lidar.linear() = level;
-    in.image.create(480, 640, CV_8UC3);
-    cv::theRNG().state = 42;
-    cv::randu(in.image, cv::Scalar::all(0), cv::Scalar::all(256));
+    pcl_terrain_test::loadCampusCameraFrame(in);
     for (auto& patch : pcl_terrain::projectCellPatches(in.grid, in.camera))
       if (patch.usable) {
         in.region = in.usable.empty() ? patch.bounds : in.region | patch.bounds;
