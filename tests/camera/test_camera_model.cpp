@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 #include <opencv2/calib3d.hpp>
 
+#include <cstdint>
 #include <random>
+#include <vector>
 
 namespace {
 
@@ -40,6 +42,37 @@ TEST(CameraModel, ProjectionEqualsOpenCvProjectPoints)
     EXPECT_NEAR(pixel->x(), expected[i].x, 1e-9);
     EXPECT_NEAR(pixel->y(), expected[i].y, 1e-9);
   }
+}
+
+TEST(CameraModel, ProjectCameraLineEqualsProjectCameraPointByPoint)
+{
+  const auto camera = distortedCamera();
+  // A line from behind the camera (z = −0.5) through the view and out of the image on the right.
+  const Eigen::Vector3d start(-2.0, 0.3, -0.5), step(0.011, -0.0007, 0.0123);
+  constexpr int count = 400;
+  std::vector<float> u(count), v(count);
+  std::vector<std::uint8_t> inside(count);
+  camera.projectCameraLine(start, step, count, u.data(), v.data(), inside.data());
+  int behind = 0, in_image = 0;
+  for (int i = 0; i < count; ++i) {
+    const auto pixel = camera.projectCamera(start + i * step);
+    if (!pixel) {
+      ++behind;
+      EXPECT_EQ(u[i], -1.0f) << i;
+      EXPECT_EQ(v[i], -1.0f) << i;
+      EXPECT_EQ(inside[i], 0) << i;
+      continue;
+    }
+    EXPECT_EQ(u[i], static_cast<float>(pixel->x())) << i; // the same arithmetic, bit for bit
+    EXPECT_EQ(v[i], static_cast<float>(pixel->y())) << i;
+    const bool centre_in_image = pixel->x() >= -0.5 && pixel->y() >= -0.5 && pixel->x() < camera.width - 0.5 &&
+                                 pixel->y() < camera.height - 0.5;
+    EXPECT_EQ(inside[i], centre_in_image ? 255 : 0) << i;
+    in_image += centre_in_image;
+  }
+  EXPECT_EQ(behind, 41); // z = −0.5 + 0.0123 i > 0 from i = 41 on
+  EXPECT_GT(in_image, 0);
+  EXPECT_LT(in_image, count - behind); // and some in front but outside the image
 }
 
 TEST(CameraModel, PixelRayInvertsProjection)

@@ -3,6 +3,8 @@
 #include <pcl_terrain/camera/camera_model.h>
 #include <pcl_terrain/common/parameter_check.h>
 
+#include <algorithm>
+
 namespace pcl_terrain {
 
 namespace {
@@ -38,6 +40,40 @@ CameraModel::projectCamera(const Eigen::Vector3d& point_camera) const
     return std::nullopt;
   const Eigen::Vector2d distorted = distort(point_camera.head<2>() / point_camera.z(), distortion);
   return Eigen::Vector2d(fx * distorted.x() + cx, fy * distorted.y() + cy);
+}
+
+void
+CameraModel::projectCameraLine(const Eigen::Vector3d& start,
+                               const Eigen::Vector3d& step,
+                               int count,
+                               float* u,
+                               float* v,
+                               std::uint8_t* inside) const
+{
+  // In blocks: first the pixels of a block in plain double arithmetic, which the compiler
+  // vectorizes across points (a point behind the camera divides by z <= 0 into a value dropped
+  // below), then the outputs chosen from them.
+  constexpr int block = 64;
+  double pixel_u[block], pixel_v[block], depth[block];
+  for (int first = 0; first < count; first += block) {
+    const int n = std::min(block, count - first);
+    for (int j = 0; j < n; ++j) {
+      const Eigen::Vector3d point = start + (first + j) * step;
+      const Eigen::Vector2d distorted = distort(point.head<2>() / point.z(), distortion);
+      pixel_u[j] = fx * distorted.x() + cx;
+      pixel_v[j] = fy * distorted.y() + cy;
+      depth[j] = point.z();
+    }
+    for (int j = 0; j < n; ++j) {
+      const bool in_front = depth[j] > 0.0;
+      u[first + j] = in_front ? static_cast<float>(pixel_u[j]) : -1.0f;
+      v[first + j] = in_front ? static_cast<float>(pixel_v[j]) : -1.0f;
+      inside[first + j] = in_front && pixel_u[j] >= -0.5 && pixel_v[j] >= -0.5 && pixel_u[j] < width - 0.5 &&
+                                  pixel_v[j] < height - 0.5
+                              ? 255
+                              : 0;
+    }
+  }
 }
 
 std::optional<Eigen::Vector2d>

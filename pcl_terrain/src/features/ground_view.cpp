@@ -69,19 +69,9 @@ rectifyGroundCells(const cv::Mat& image,
   for (int v = 0; v < height; ++v) {
     const Eigen::Vector3d row_start =
         camera_T_ground * Eigen::Vector3d(view.x_top - (v + 0.5) * resolution_m, view.y_left - 0.5 * resolution_m, 0.0);
-    float* u_row = map_u.ptr<float>(v);
-    float* v_row = map_v.ptr<float>(v);
-    std::uint8_t* seen_row = view.seen.ptr<std::uint8_t>(v);
-    for (int u = 0; u < width; ++u) {
-      const auto pixel = camera.projectCamera(row_start + u * step);
-      // Behind the camera: any coordinate outside the image, so that the border pixel fills it.
-      u_row[u] = pixel ? static_cast<float>(pixel->x()) : -1.0f;
-      v_row[u] = pixel ? static_cast<float>(pixel->y()) : -1.0f;
-      seen_row[u] = pixel && pixel->x() >= -0.5 && pixel->y() >= -0.5 && pixel->x() < camera.width - 0.5 &&
-                            pixel->y() < camera.height - 0.5
-                        ? 255
-                        : 0;
-    }
+    // Behind the camera the map is −1, outside the image, so that the border pixel fills it.
+    camera.projectCameraLine(row_start, step, width, map_u.ptr<float>(v), map_v.ptr<float>(v),
+                             view.seen.ptr<std::uint8_t>(v));
   }
   cv::remap(image, view.image, map_u, map_v, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
 

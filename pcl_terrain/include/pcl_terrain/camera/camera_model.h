@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -39,6 +40,20 @@ struct CameraModel {
    * outside the image. */
   std::optional<Eigen::Vector2d>
   projectCamera(const Eigen::Vector3d& point_camera) const;
+
+  /** \brief projectCamera() of the camera-frame points start + i · step, i = 0 … count − 1, with
+   * the same arithmetic, in one loop without a call per point (a ground view projects some
+   * 350 000 points a frame).
+   * \param[out] u, v the pixel of each point as float; −1 behind the camera
+   * \param[out] inside 255 where the point is in front and its pixel centre lies in the image,
+   *   [−½, width − ½) × [−½, height − ½); 0 elsewhere */
+  void
+  projectCameraLine(const Eigen::Vector3d& start,
+                    const Eigen::Vector3d& step,
+                    int count,
+                    float* u,
+                    float* v,
+                    std::uint8_t* inside) const;
 
   /** \brief Pixel of a LiDAR-frame point (camera_T_lidar, then projectCamera()). */
   std::optional<Eigen::Vector2d>
