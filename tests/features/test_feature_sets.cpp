@@ -48,6 +48,11 @@ TEST(FeatureSets, NonImageOrUnknownWordsAreRejectedNamingTheModel)
   EXPECT_NE(errorMessage<pcl_terrain::InvalidInput>([] { pcl_terrain::imageFeatureSetParameters("ltp k=9 wide", "b.forest"); })
                 .find("b.forest: unknown word 'wide' in the feature set 'ltp k=9 wide'"),
             std::string::npos);
+  for (const std::string set : {"ltp k=nine", "tsurf sigma=30px", "colour_texture_rectified mm=", "ltp k=1e99"})
+    EXPECT_NE(errorMessage<pcl_terrain::InvalidInput>([&] { pcl_terrain::imageFeatureSetParameters(set, "c.forest"); })
+                  .find("c.forest: no number in '" + set.substr(set.find(' ') + 1) + "' of the feature set '" + set + "'"),
+              std::string::npos)
+        << set;
 }
 
 TEST(FeatureSets, LidarAppearanceColumnsFollowTheFeatureNames)

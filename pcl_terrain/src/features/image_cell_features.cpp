@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <cstring>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace pcl_terrain {
 
@@ -304,17 +306,33 @@ imageFeatureSetParameters(const std::string& feature_set, const std::string& sou
   catch (const InvalidParameter&) {
     PCL_TERRAIN_THROW(InvalidInput, source << ": a model of " << feature_set << " features, not of camera features");
   }
+  // The value of a word `key=value`: the whole rest must be a number, else the model is not one
+  // this library wrote.
+  const auto value = [&](const std::string& key_value, std::size_t key_length) {
+    std::size_t used = 0;
+    float number = 0.0f;
+    try {
+      number = std::stof(key_value.substr(key_length), &used);
+    }
+    catch (const std::logic_error&) { // invalid_argument, out_of_range
+      used = 0;
+    }
+    if (used == 0 || used != key_value.size() - key_length)
+      PCL_TERRAIN_THROW(InvalidInput, source << ": no number in '" << key_value << "' of the feature set '" << feature_set
+                                             << "'");
+    return number;
+  };
   while (words >> word) {
     if (word.rfind("k=", 0) == 0)
-      parameters.ltp_threshold = std::stoi(word.substr(2));
+      parameters.ltp_threshold = static_cast<int>(value(word, 2));
     else if (word.rfind("sigma=", 0) == 0)
-      parameters.tsurf_scale = std::stof(word.substr(6));
+      parameters.tsurf_scale = value(word, 6);
     else if (word == "flat")
       parameters.tsurf_gaussian = false;
     else if (word == "isolated")
       parameters.tsurf_isolated = true;
     else if (word.rfind("mm=", 0) == 0)
-      parameters.ground_resolution_mm = std::stof(word.substr(3));
+      parameters.ground_resolution_mm = value(word, 3);
     else
       PCL_TERRAIN_THROW(InvalidInput, source << ": unknown word '" << word << "' in the feature set '" << feature_set << "'");
   }
